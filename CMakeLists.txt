@@ -1,0 +1,51 @@
+cmake_minimum_required(VERSION 3.25)
+project(spp VERSION 0.1.0
+        DESCRIPTION "A deformable self-propelled particle under external forcing"
+        LANGUAGES CXX)
+
+# Release unless the user asks otherwise: the integrators are the product.
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+option(SPP_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(SPP_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+option(SPP_WARNINGS_AS_ERRORS "Treat compiler warnings as errors" OFF)
+option(SPP_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(tomlplusplus 3 REQUIRED)
+find_package(CLI11 2 REQUIRED)
+
+# Every spp target links these two: warnings, and floating-point settings that
+# keep results identical between builds (no fused multiply-add contraction, as
+# in Box2D's determinism setup).
+add_library(spp_warnings INTERFACE)
+target_compile_options(spp_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow
+                       $<$<BOOL:${SPP_WARNINGS_AS_ERRORS}>:-Werror>
+                       # GCC 12 reports std::string concatenation as overlapping
+                       # memcpy at -O2 (its bug 105651): noise, not a finding.
+                       $<$<CXX_COMPILER_ID:GNU>:-Wno-restrict>)
+add_library(spp_fp INTERFACE)
+target_compile_options(spp_fp INTERFACE -ffp-contract=off)
+if(SPP_SANITIZE)
+  target_compile_options(spp_warnings INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer)
+  target_link_options(spp_warnings INTERFACE -fsanitize=address,undefined)
+endif()
+
+add_subdirectory(src)
+
+if(SPP_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(SPP_BUILD_BENCHMARKS)
+  add_subdirectory(bench)
+endif()
+
+install(TARGETS spp RUNTIME DESTINATION bin)

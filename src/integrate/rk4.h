@@ -1,0 +1,68 @@
+#pragma once
+
+#include "integrate/numerical_failure.h"
+#include "integrate/sample_clock.h"
+#include "integrate/step_statistics.h"
+
+namespace spp::integrate {
+
+// One classical Runge-Kutta step of size dt from y, given f0 = f(y).
+template <class Model>
+void rk4Step(const Model& model, const typename Model::State& y, const typename Model::State& f0,
+             double dt, typename Model::State& out) {
+  using State = typename Model::State;
+  State k2, k3, k4, tmp;
+  tmp.noalias() = y + (0.5 * dt) * f0;
+  model.derivative(tmp, k2);
+  tmp.noalias() = y + (0.5 * dt) * k2;
+  model.derivative(tmp, k3);
+  tmp.noalias() = y + dt * k3;
+  model.derivative(tmp, k4);
+  out.noalias() = y + (dt / 6.0) * (f0 + 2.0 * (k2 + k3) + k4);
+}
+
+// Fixed-step RK4 (the paper's method, dt = 1e-4) from (t0, y) until the clock's
+// last sample. The steps stay on the grid t0 + k dt whatever the sampling; a
+// sample between grid points comes from the cubic Hermite interpolant of the
+// step (both end slopes are evaluated anyway: f(y1) is the next step's f0), so
+// that samples fall at exact times without bending the trajectory to them.
+// sink.sample(t, y) is called once per sample, in order, and sink.stepped(t)
+// after every step (for progress reports).
+template <class Model, class Sink>
+StepStatistics integrateRk4(const Model& model, typename Model::State y, double t0, double dt,
+                            const SampleClock& clock, Sink&& sink) {
+  using State = typename Model::State;
+  StepStatistics stats;
+  std::int64_t next = 0;
+  while (next < clock.count() && clock.time(next) <= t0) sink.sample(clock.time(next++), y);
+
+  State f0, y1, f1, sample;
+  model.derivative(y, f0);
+  ++stats.evaluations;
+  for (std::int64_t k = 0; next < clock.count(); ++k) {
+    const double t = t0 + static_cast<double>(k) * dt;
+    const double t1 = t0 + static_cast<double>(k + 1) * dt;
+    rk4Step(model, y, f0, dt, y1);
+    stats.evaluations += 3;
+    ++stats.accepted;
+    if (!Model::isRegular(y1)) {
+      throw NumericalFailure("the state stopped being finite or ran away", t1, toVector(y1));
+    }
+    model.derivative(y1, f1);
+    ++stats.evaluations;
+    while (next < clock.count() && clock.time(next) <= t1) {
+      const double ts = clock.time(next++);
+      const double th = (ts - t) / dt;
+      const double th2 = th * th, th3 = th2 * th;
+      sample.noalias() = (2 * th3 - 3 * th2 + 1) * y + ((th3 - 2 * th2 + th) * dt) * f0 +
+                         (3 * th2 - 2 * th3) * y1 + ((th3 - th2) * dt) * f1;
+      sink.sample(ts, sample);
+    }
+    y = y1;
+    f0 = f1;
+    sink.stepped(t1);
+  }
+  return stats;
+}
+
+}  // namespace spp::integrate

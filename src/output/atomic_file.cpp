@@ -1,0 +1,52 @@
+#include "output/atomic_file.h"
+
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstring>
+
+#include "output/io_error.h"
+
+namespace spp::output {
+namespace {
+
+std::string failure(const std::string& what, const std::string& path) {
+  return "cannot " + what + " " + path + ": " + std::strerror(errno);
+}
+
+}  // namespace
+
+AtomicFile::AtomicFile(std::string path)
+    : path_(std::move(path)), temporary_(path_ + ".part-" + std::to_string(::getpid())) {
+  file_ = std::fopen(temporary_.c_str(), "wb");
+  if (file_ == nullptr) throw IoError(failure("write", path_));
+  // Large writes: the CSV of a long run is tens of megabytes.
+  std::setvbuf(file_, nullptr, _IOFBF, 1 << 20);
+}
+
+AtomicFile::~AtomicFile() {
+  if (file_ != nullptr) {
+    std::fclose(file_);
+    std::remove(temporary_.c_str());
+  }
+}
+
+void AtomicFile::commit() {
+  const bool written = std::fflush(file_) == 0 && !std::ferror(file_);
+  const int savedErrno = errno;
+  const bool closed = std::fclose(file_) == 0;
+  file_ = nullptr;
+  if (!written || !closed) {
+    if (!written) errno = savedErrno;
+    const std::string message = failure("write", path_);
+    std::remove(temporary_.c_str());
+    throw IoError(message);
+  }
+  if (std::rename(temporary_.c_str(), path_.c_str()) != 0) {
+    const std::string message = failure("rename the finished file to", path_);
+    std::remove(temporary_.c_str());
+    throw IoError(message);
+  }
+}
+
+}  // namespace spp::output

@@ -1,0 +1,28 @@
+#pragma once
+
+#include <chrono>
+#include <string>
+
+namespace spp::output {
+
+// A one-line progress report on stderr ("simulate  42%  t = 420 / 1000
+// 3.1e+06 steps/s  ETA 12 s"), redrawn at most five times a second, and only
+// when stderr is a terminal: logs and pipes stay clean.
+class Progress {
+ public:
+  Progress(std::string label, double total, std::string unit);
+  ~Progress();
+  void update(double done);
+  void finish();
+
+ private:
+  std::string label_;
+  double total_;
+  std::string unit_;
+  bool enabled_;
+  bool drawn_ = false;
+  std::chrono::steady_clock::time_point start_;
+  std::chrono::steady_clock::time_point last_;
+};
+
+}  // namespace spp::output

@@ -1,0 +1,61 @@
+#pragma once
+
+#include <string>
+#include <string_view>
+
+#include <Eigen/Core>
+#include <toml++/toml.h>
+
+#include "model/parameters.h"
+
+namespace spp::scene {
+
+// Which equations a scene integrates (model.equations).
+enum class Equations {
+  kFull,      // "full": the tensor form of eqs (1.1)-(1.2)
+  kReduced,   // "reduced": the two-variable phi-psi equations
+  kReducedS,  // "reduced-s": the three-variable equations that keep s
+};
+
+enum class Method { kDopri5, kRk4 };
+
+std::string_view toString(Equations e);
+std::string_view toString(Method m);
+
+struct InitialConditions {
+  // Defaults: a small generic state on no symmetry axis (SPEC.md), so that no
+  // symmetric solution is picked by accident.
+  Eigen::Vector2d v{0.3, 0.1};
+  Eigen::Vector2d S{0.05, -0.02};
+  Eigen::Vector2d position{0.0, 0.0};
+  // For the reduced equations; psi inside (pi/4, 3pi/4), where s > 0 for b < 0.
+  double phi = 1.0;
+  double psi = 1.3;
+  double s = 0.3;
+};
+
+struct IntegratorSettings {
+  Method method = Method::kDopri5;
+  double dt = 1e-4;  // rk4's step, dopri5's first step
+  double rtol = 1e-9;
+  double atol = 1e-12;
+};
+
+struct TimeSettings {
+  double transient = 500.0;
+  double duration = 100.0;
+};
+
+// A validated scene: every value present, in range, with its defaults filled.
+struct Scene {
+  std::string path;
+  std::string title;
+  Equations equations = Equations::kFull;
+  model::Parameters parameters;
+  InitialConditions initial;
+  IntegratorSettings integrator;
+  TimeSettings time;
+  toml::table document;  // the file after --set overrides, as read
+};
+
+}  // namespace spp::scene

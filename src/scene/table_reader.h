@@ -1,0 +1,49 @@
+#pragma once
+
+#include <optional>
+#include <set>
+#include <string>
+#include <string_view>
+
+#include <Eigen/Core>
+#include <toml++/toml.h>
+
+#include "scene/input_error.h"
+
+namespace spp::scene {
+
+// Reads typed values from one TOML table and remembers which keys it read, so
+// that finish() can reject every key nobody asked for: a typo must not pass
+// silently. Every error names the file position and the dotted key.
+class TableReader {
+ public:
+  // table may be null (the section is absent): then every value is absent.
+  TableReader(const toml::table* table, std::string prefix, SourceLocation tableLocation);
+
+  std::optional<double> number(std::string_view key);  // finite; integers accepted
+  double requiredNumber(std::string_view key);
+  std::optional<std::string> string(std::string_view key);
+  std::optional<Eigen::Vector2d> pair(std::string_view key);  // [x, y], finite
+  TableReader table(std::string_view key);  // a reader of nothing if absent
+  bool has(std::string_view key) const;
+
+  // Throws InputError for the first key (in file order) that was not read.
+  void finish() const;
+
+  std::string dotted(std::string_view key) const;
+  SourceLocation locationOf(std::string_view key) const;
+  [[noreturn]] void fail(std::string_view key, const std::string& message) const;
+
+ private:
+  const toml::node* find(std::string_view key);
+
+  const toml::table* table_;
+  std::string prefix_;
+  SourceLocation tableLocation_;
+  std::set<std::string, std::less<>> read_;
+};
+
+// A short description of a TOML value's type for messages ("a string", ...).
+std::string describeType(const toml::node& node);
+
+}  // namespace spp::scene

@@ -1,0 +1,141 @@
+#include "simulation/run.h"
+
+#include <cmath>
+#include <sstream>
+
+#include "integrate/dopri5.h"
+#include "integrate/numerical_failure.h"
+#include "integrate/rk4.h"
+#include "model/angles.h"
+#include "model/full_model.h"
+#include "model/reduced_model.h"
+
+namespace spp::simulation {
+namespace {
+
+using model::FullModel;
+using model::ReducedModel;
+using model::ReducedSModel;
+
+// Sample from a state of each model.
+Sample observe(const FullModel&, double t, const FullModel::State& y, model::PolarView& view) {
+  Sample s;
+  s.t = t;
+  s.x = y[FullModel::kX];
+  s.y = y[FullModel::kY];
+  s.v1 = y[FullModel::kV1];
+  s.v2 = y[FullModel::kV2];
+  s.s11 = y[FullModel::kS11];
+  s.s12 = y[FullModel::kS12];
+  s.polar = view(s.v1, s.v2, s.s11, s.s12);
+  return s;
+}
+
+Sample fromReduced(double t, double x, double y, double phi, double psi, double v, double s) {
+  Sample out;
+  out.t = t;
+  out.x = x;
+  out.y = y;
+  out.polar.v = v;
+  out.polar.s = s;
+  out.polar.phi = model::wrap(phi, model::kTwoPi);
+  out.polar.theta = model::wrap(phi + psi, model::kPi);
+  out.polar.psi = model::wrap(psi, model::kPi);
+  const model::TensorComponents c = model::toTensor(v, phi, s, phi + psi);
+  out.v1 = c.v1;
+  out.v2 = c.v2;
+  out.s11 = c.s11;
+  out.s12 = c.s12;
+  return out;
+}
+
+Sample observe(const ReducedModel& m, double t, const ReducedModel::State& y, model::PolarView&) {
+  const double phi = y[ReducedModel::kPhi], psi = y[ReducedModel::kPsi];
+  const model::SlavedMagnitudes mag = m.magnitudes(phi, psi);
+  return fromReduced(t, y[ReducedModel::kX], y[ReducedModel::kY], phi, psi, mag.v, mag.s);
+}
+
+Sample observe(const ReducedSModel& m, double t, const ReducedSModel::State& y,
+               model::PolarView&) {
+  const double phi = y[ReducedSModel::kPhi], psi = y[ReducedSModel::kPsi], s = y[ReducedSModel::kS];
+  return fromReduced(t, y[ReducedSModel::kX], y[ReducedSModel::kY], phi, psi,
+                     m.speed(phi, psi, s), s);
+}
+
+template <class Model>
+struct Sink {
+  const Model& model;
+  const RunCallbacks& callbacks;
+  model::PolarView view;
+  std::int64_t samples = 0;
+  std::int64_t steps = 0;
+
+  void sample(double t, const typename Model::State& y) {
+    ++samples;
+    if (callbacks.onSample) callbacks.onSample(observe(model, t, y, view));
+  }
+  void stepped(double t) {
+    if ((++steps & 0x3fff) == 0 && callbacks.onProgress) callbacks.onProgress(t);
+  }
+};
+
+template <class Model>
+std::string describeFailure(const integrate::NumericalFailure& f) {
+  std::ostringstream out;
+  out.precision(6);
+  out << "numerical failure at t = " << f.time() << ": " << f.what() << " (";
+  for (std::size_t i = 0; i < f.state().size(); ++i) {
+    out << (i ? ", " : "") << Model::kNames[i] << " = " << f.state()[i];
+  }
+  out << ")";
+  return out.str();
+}
+
+template <class Model>
+RunResult integrate(const Model& model, const typename Model::State& y0, const scene::Scene& scene,
+                    double every, const RunCallbacks& callbacks) {
+  const integrate::SampleClock clock(scene.time.transient, every, endTime(scene));
+  Sink<Model> sink{model, callbacks, {}, 0, 0};
+  RunResult result;
+  try {
+    const scene::IntegratorSettings& in = scene.integrator;
+    if (in.method == scene::Method::kRk4) {
+      result.steps = integrate::integrateRk4(model, y0, 0.0, in.dt, clock, sink);
+    } else {
+      const integrate::Dopri5Settings settings{in.rtol, in.atol, in.dt};
+      result.steps = integrate::integrateDopri5(model, y0, 0.0, settings, clock, sink);
+    }
+  } catch (const integrate::NumericalFailure& f) {
+    std::string hint = scene.integrator.method == scene::Method::kRk4
+                           ? "; a smaller integrator.dt or method = \"dopri5\" may help"
+                           : "";
+    throw SimulationFailure(describeFailure<Model>(f) + hint);
+  }
+  result.samples = sink.samples;
+  return result;
+}
+
+}  // namespace
+
+RunResult run(const scene::Scene& scene, double every, const RunCallbacks& callbacks) {
+  const scene::InitialConditions& init = scene.initial;
+  switch (scene.equations) {
+    case scene::Equations::kFull: {
+      FullModel::State y0;
+      y0 << init.position[0], init.position[1], init.v[0], init.v[1], init.S[0], init.S[1];
+      return integrate(FullModel(scene.parameters), y0, scene, every, callbacks);
+    }
+    case scene::Equations::kReduced: {
+      ReducedModel::State y0(init.position[0], init.position[1], init.phi, init.psi);
+      return integrate(ReducedModel(scene.parameters), y0, scene, every, callbacks);
+    }
+    case scene::Equations::kReducedS: {
+      ReducedSModel::State y0;
+      y0 << init.position[0], init.position[1], init.phi, init.psi, init.s;
+      return integrate(ReducedSModel(scene.parameters), y0, scene, every, callbacks);
+    }
+  }
+  throw std::logic_error("unknown equations");
+}
+
+}  // namespace spp::simulation

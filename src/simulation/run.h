@@ -1,0 +1,54 @@
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <stdexcept>
+#include <string>
+
+#include "integrate/step_statistics.h"
+#include "model/polar_view.h"
+#include "scene/scene.h"
+
+// Turns a validated scene into a sampled trajectory, whatever its equations
+// and integrator: the one place that knows how scene keys map onto models.
+namespace spp::simulation {
+
+// One sample in every representation: the tensor components and the polar view.
+// For the reduced equations v1 ... S12 are derived from (v, phi, s, theta).
+struct Sample {
+  double t = 0.0;
+  double x = 0.0;
+  double y = 0.0;
+  double v1 = 0.0;
+  double v2 = 0.0;
+  double s11 = 0.0;
+  double s12 = 0.0;
+  model::PolarState polar;
+};
+
+struct RunResult {
+  integrate::StepStatistics steps;
+  std::int64_t samples = 0;
+};
+
+// The state blew up or the equations became singular (exit code 3). The
+// message names the time and the state.
+class SimulationFailure : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+struct RunCallbacks {
+  std::function<void(const Sample&)> onSample;
+  // Called every few thousand steps with the simulated time reached.
+  std::function<void(double t)> onProgress;
+};
+
+// Integrates from t = 0 and samples every `every` time units on
+// [transient, transient + duration] (both ends included). Throws SimulationFailure.
+RunResult run(const scene::Scene& scene, double every, const RunCallbacks& callbacks);
+
+// transient + duration: where run() stops.
+inline double endTime(const scene::Scene& s) { return s.time.transient + s.time.duration; }
+
+}  // namespace spp::simulation

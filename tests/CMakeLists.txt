@@ -1,0 +1,42 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# One executable per layer, mirroring src/. Tests that run the spp program are
+# labelled "cli"; none of them needs a display or a GPU.
+function(spp_test name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS;LABELS" ${ARGN})
+  add_executable(${name} ${ARG_SOURCES})
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest GTest::gtest_main spp_warnings)
+  target_compile_definitions(${name} PRIVATE
+    SPP_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    SPP_FIXTURES_DIR="${CMAKE_CURRENT_SOURCE_DIR}/fixtures")
+  gtest_discover_tests(${name} PROPERTIES LABELS "${ARG_LABELS}" DISCOVERY_TIMEOUT 60)
+endfunction()
+
+spp_test(model_tests
+  SOURCES model/cubic_test.cpp model/full_model_test.cpp model/polar_view_test.cpp
+          model/polar_model_test.cpp model/reduced_model_test.cpp
+  LIBS spp_physics LABELS model)
+
+spp_test(integrate_tests
+  SOURCES integrate/rk4_test.cpp integrate/dopri5_test.cpp
+  LIBS spp_physics LABELS integrate)
+
+spp_test(analysis_tests
+  SOURCES analysis/analytic_test.cpp analysis/stability_test.cpp
+  LIBS spp_simulation LABELS analysis)
+
+spp_test(scene_tests
+  SOURCES scene/scene_loader_test.cpp scene/overrides_test.cpp scene/shipped_scenes_test.cpp
+  LIBS spp_simulation LABELS scene)
+
+spp_test(cli_tests
+  SOURCES cli/simulate_cli_test.cpp
+  LIBS spp_physics LABELS cli)
+target_compile_definitions(cli_tests PRIVATE SPP_EXECUTABLE="$<TARGET_FILE:spp>")
+add_dependencies(cli_tests spp)
+
+spp_test(output_tests
+  SOURCES output/csv_writer_test.cpp
+  LIBS spp_output LABELS output)
