@@ -1,5 +1,6 @@
 #include "output/atomic_file.h"
 
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <cerrno>
@@ -16,8 +17,12 @@ std::string failure(const std::string& what, const std::string& path) {
 
 }  // namespace
 
-AtomicFile::AtomicFile(std::string path)
-    : path_(std::move(path)), temporary_(path_ + ".part-" + std::to_string(::getpid())) {
+AtomicFile::AtomicFile(std::string path) : path_(std::move(path)) {
+  // A device or a pipe (/dev/null, /dev/stdout, a FIFO) is written in place:
+  // renaming over it would replace the device with a regular file.
+  struct stat st {};
+  const bool special = ::stat(path_.c_str(), &st) == 0 && !S_ISREG(st.st_mode);
+  temporary_ = special ? path_ : path_ + ".part-" + std::to_string(::getpid());
   file_ = std::fopen(temporary_.c_str(), "wb");
   if (file_ == nullptr) throw IoError(failure("write", path_));
   // Large writes: the CSV of a long run is tens of megabytes.
@@ -27,7 +32,7 @@ AtomicFile::AtomicFile(std::string path)
 AtomicFile::~AtomicFile() {
   if (file_ != nullptr) {
     std::fclose(file_);
-    std::remove(temporary_.c_str());
+    if (temporary_ != path_) std::remove(temporary_.c_str());
   }
 }
 
@@ -39,9 +44,10 @@ void AtomicFile::commit() {
   if (!written || !closed) {
     if (!written) errno = savedErrno;
     const std::string message = failure("write", path_);
-    std::remove(temporary_.c_str());
+    if (temporary_ != path_) std::remove(temporary_.c_str());
     throw IoError(message);
   }
+  if (temporary_ == path_) return;
   if (std::rename(temporary_.c_str(), path_.c_str()) != 0) {
     const std::string message = failure("rename the finished file to", path_);
     std::remove(temporary_.c_str());

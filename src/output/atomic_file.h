@@ -8,7 +8,8 @@ namespace spp::output {
 // A file that appears at its final name only when it is complete: it is
 // written to a temporary name beside it and renamed by commit(). Destroyed
 // without commit() (an error, an exception), it removes the temporary file,
-// so nothing half-written is ever left at the final name. Throws IoError.
+// so nothing half-written is ever left at the final name. A path that is a
+// device or a pipe is written directly. Throws IoError.
 class AtomicFile {
  public:
   explicit AtomicFile(std::string path);

@@ -63,6 +63,8 @@ struct BadCase {
   const char* key;
 };
 
+void PrintTo(const BadCase& b, std::ostream* os) { *os << b.file; }
+
 class BadSceneCli : public testing::TestWithParam<BadCase> {};
 
 TEST_P(BadSceneCli, ExitsWithCode2AndOneLineThatSaysWhere) {
@@ -87,7 +89,11 @@ INSTANTIATE_TEST_SUITE_P(
                     BadCase{"dt_zero.toml", "9:6:", "integrator.dt"},
                     BadCase{"negative_duration.toml", "10:12:", "time.duration"},
                     BadCase{"nan_value.toml", "7:5:", "model.g"},
-                    BadCase{"syntax_error.toml", "8:", "TOML syntax"}));
+                    BadCase{"syntax_error.toml", "8:", "TOML syntax"}),
+    [](const testing::TestParamInfo<BadCase>& param) {
+      const std::string file = param.param.file;
+      return file.substr(0, file.find('.'));
+    });
 
 TEST(SimulateCli, BadOverridesAndOptionsExitWithCode2) {
   const std::string scene = kScenes + "/free/circular.toml";
@@ -123,6 +129,15 @@ TEST(SimulateCli, AnUnwritableFolderExitsWithCode1) {
   EXPECT_EQ(r.exitCode, 1) << r.err;
   EXPECT_EQ(countLines(r.err), 1u) << r.err;
   EXPECT_NE(r.err.find("/nonexistent-dir/out.csv"), std::string::npos) << r.err;
+}
+
+TEST(SimulateCli, AFullDiskExitsWithCode1) {
+  // /dev/full refuses every write with ENOSPC, as a full disk does.
+  const ProgramResult r = runSpp("simulate " + kScenes + "/free/circular.toml --csv /dev/full");
+  EXPECT_EQ(r.exitCode, 1) << r.err;
+  EXPECT_EQ(countLines(r.err), 1u) << r.err;
+  EXPECT_NE(r.err.find("No space left"), std::string::npos) << r.err;
+  EXPECT_TRUE(std::filesystem::is_character_file("/dev/full"));
 }
 
 TEST(SimulateCli, HelpAndVersionExitWithCode0) {

@@ -42,6 +42,19 @@ TEST(AtomicFile, LeavesNothingWhenNotCommitted) {
   EXPECT_TRUE(std::filesystem::is_empty(dir.path()));
 }
 
+TEST(AtomicFile, WritesDevicesInPlace) {
+  {
+    AtomicFile file("/dev/null");
+    std::fputs("discarded", file.handle());
+    file.commit();
+  }
+  EXPECT_TRUE(std::filesystem::is_character_file("/dev/null")) << "/dev/null is still a device";
+  AtomicFile full("/dev/full");
+  std::fputs("more than fits", full.handle());
+  EXPECT_THROW(full.commit(), IoError);
+  EXPECT_TRUE(std::filesystem::is_character_file("/dev/full"));
+}
+
 TEST(AtomicFile, ReportsAMissingFolder) {
   EXPECT_THROW(AtomicFile("/nonexistent-dir/z.csv"), IoError);
 }

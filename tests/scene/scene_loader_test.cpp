@@ -89,6 +89,8 @@ struct BadScene {
   const char* fragment;
 };
 
+void PrintTo(const BadScene& b, std::ostream* os) { *os << b.key << " at line " << b.line; }
+
 class BadSceneTest : public testing::TestWithParam<BadScene> {};
 
 TEST_P(BadSceneTest, NamesFileLineColumnAndKey) {
@@ -144,7 +146,12 @@ INSTANTIATE_TEST_SUITE_P(
         BadScene{"[model]\ngamma = 3\nkappa = 1\ntitle = 5\n", 4, 1, "model.title", "unknown key"},
         BadScene{"title = 5\n[model]\ngamma = 3\nkappa = 1\n", 1, 9, "title", "expected a string"},
         BadScene{"[model]\ngamma = 3\nkappa = 1\n[time]\nduration = 10 s\n", 5, 0, "", "TOML syntax"},
-        BadScene{"[model]\ngamma = 3\nkappa = 1\nmodel = 2\n[time\n", 5, 0, "", "TOML syntax"}));
+        BadScene{"[model]\ngamma = 3\nkappa = 1\nmodel = 2\n[time\n", 5, 0, "", "TOML syntax"}),
+    [](const testing::TestParamInfo<BadScene>& param) {
+      std::string name = std::to_string(param.index) + "_" + param.param.key;
+      for (char& c : name) c = std::isalnum(static_cast<unsigned char>(c)) ? c : '_';
+      return name;
+    });
 
 TEST(SceneLoader, MissingFileIsAnInputError) {
   try {

@@ -1,0 +1,72 @@
+#!/usr/bin/env bash
+# spp's whole set-up on a fresh Debian 12, then one job:
+#
+#   bash scripts/setup.sh demo    set up, build, and run the main job
+#   bash scripts/setup.sh test    set up, build, and run the whole test suite
+#   bash scripts/setup.sh build   set up and build only
+#
+# "Set up" installs, with apt-get (as root, or through sudo), every Debian
+# package spp needs that is missing; nothing else is downloaded. The build is
+# a Release build in build/ (CMake + Ninja), reused when it is already there.
+set -euo pipefail
+
+job="${1:-build}"
+case "$job" in
+  demo | test | build) ;;
+  *)
+    echo "usage: bash scripts/setup.sh [demo|test|build]" >&2
+    exit 2
+    ;;
+esac
+
+root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+cd "$root"
+
+# Why each package: the compiler and build tools; Eigen (state vectors, small
+# matrices); toml++ (scene files with line and column in errors); CLI11 (the
+# command line); GoogleTest and Google Benchmark (tests, benchmarks).
+packages=(
+  g++ cmake ninja-build pkg-config
+  libeigen3-dev libtomlplusplus-dev libcli11-dev
+  libgtest-dev libgmock-dev libbenchmark-dev
+)
+
+missing=()
+for package in "${packages[@]}"; do
+  if ! dpkg-query -W -f='${Status}' "$package" 2>/dev/null | grep -q "install ok installed"; then
+    missing+=("$package")
+  fi
+done
+
+if ((${#missing[@]} > 0)); then
+  echo "spp setup: installing ${missing[*]}"
+  if [[ $(id -u) -eq 0 ]]; then
+    sudo=()
+  elif command -v sudo >/dev/null; then
+    sudo=(sudo)
+  else
+    echo "spp setup: missing packages (${missing[*]}) and neither root nor sudo to install them" >&2
+    exit 1
+  fi
+  "${sudo[@]}" apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive "${sudo[@]}" apt-get install -y -qq --no-install-recommends \
+    "${missing[@]}"
+fi
+
+cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release >/dev/null
+cmake --build build -j "$(nproc)"
+
+case "$job" in
+  demo)
+    # The main job until the renderer lands: simulate a shipped scene, the
+    # zigzag-1 motion under a gravity-like force, and write its trajectory.
+    mkdir -p out
+    build/spp simulate scenes/gravity/zigzag1.toml --csv out/zigzag1.csv
+    echo "spp: wrote out/zigzag1.csv ($(($(wc -l <out/zigzag1.csv) - 1)) samples); first rows:"
+    head -n 4 out/zigzag1.csv
+    ;;
+  test)
+    ctest --test-dir build --output-on-failure -j "$(nproc)"
+    ;;
+  build) ;;
+esac
