@@ -2,9 +2,9 @@
 // arithmetic. Target (issue 2): spp's RK4 no slower than 1.3 x the plain loop.
 //   build/spp_bench                       all of them
 //   build/spp_bench --benchmark_filter=Step
-#include <cstdio>
-
 #include <benchmark/benchmark.h>
+
+#include <cstdio>
 
 #include "integrate/dopri5.h"
 #include "integrate/rk4.h"
@@ -73,8 +73,8 @@ void BM_Rk4Run1e7(benchmark::State& state) {
                                  spp::integrate::SampleClock(0.0, 0.01, 1000.0), sink);
     benchmark::DoNotOptimize(sink.last);
   }
-  state.counters["ns/step"] = benchmark::Counter(1e7, benchmark::Counter::kIsIterationInvariantRate |
-                                                           benchmark::Counter::kInvert);
+  state.counters["ns/step"] = benchmark::Counter(
+      1e7, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
 }
 BENCHMARK(BM_Rk4Run1e7)->Unit(benchmark::kMillisecond)->Iterations(3);
 
@@ -84,8 +84,8 @@ void BM_PlainLoopRun1e7(benchmark::State& state) {
     PlainState s = plainRk4({0.0, 0.0, 0.5, 0.1, 0.1, 0.0}, p, kDt, 10000000);
     benchmark::DoNotOptimize(s);
   }
-  state.counters["ns/step"] = benchmark::Counter(1e7, benchmark::Counter::kIsIterationInvariantRate |
-                                                           benchmark::Counter::kInvert);
+  state.counters["ns/step"] = benchmark::Counter(
+      1e7, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
 }
 BENCHMARK(BM_PlainLoopRun1e7)->Unit(benchmark::kMillisecond)->Iterations(3);
 
@@ -95,9 +95,9 @@ void BM_Dopri5Run(benchmark::State& state) {
   std::int64_t steps = 0;
   for (auto _ : state) {
     NullSink sink;
-    const auto stats = spp::integrate::integrateDopri5(
-        m, start(), 0.0, spp::integrate::Dopri5Settings{},
-        spp::integrate::SampleClock(0.0, 0.01, 1000.0), sink);
+    const auto stats =
+        spp::integrate::integrateDopri5(m, start(), 0.0, spp::integrate::Dopri5Settings{},
+                                        spp::integrate::SampleClock(0.0, 0.01, 1000.0), sink);
     steps = stats.accepted;
     benchmark::DoNotOptimize(sink.last);
   }
@@ -119,8 +119,8 @@ void BM_SimulateScene1e7(benchmark::State& state) {
     writer.finish("/dev/null");
   }
   std::fclose(null);
-  state.counters["ns/step"] = benchmark::Counter(1e7, benchmark::Counter::kIsIterationInvariantRate |
-                                                           benchmark::Counter::kInvert);
+  state.counters["ns/step"] = benchmark::Counter(
+      1e7, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
 }
 BENCHMARK(BM_SimulateScene1e7)->Unit(benchmark::kMillisecond)->Iterations(3);
 

@@ -12,8 +12,8 @@ static inline void rhs(const PlainParams& p, const PlainState& y, PlainState& d)
 }
 
 static inline PlainState axpy(const PlainState& y, double h, const PlainState& k) {
-  return {y.x + h * k.x,     y.y + h * k.y,     y.v1 + h * k.v1,
-          y.v2 + h * k.v2,   y.s11 + h * k.s11, y.s12 + h * k.s12};
+  return {y.x + h * k.x,   y.y + h * k.y,     y.v1 + h * k.v1,
+          y.v2 + h * k.v2, y.s11 + h * k.s11, y.s12 + h * k.s12};
 }
 
 PlainState plainRk4(PlainState s, const PlainParams& p, double dt, long steps) {

@@ -1,9 +1,8 @@
 #include "analysis/stability.h"
 
-#include <cmath>
-
 #include <Eigen/Eigenvalues>
 #include <Eigen/LU>
+#include <cmath>
 
 #include "analysis/analytic.h"
 

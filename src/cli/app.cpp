@@ -26,9 +26,10 @@ int report(const std::string& prefix, const char* message, int code) {
 }  // namespace
 
 int runApp(int argc, char** argv) {
-  CLI::App app("spp: a deformable self-propelled particle under external forcing\n"
-               "(Tarama & Ohta, eqs 1.1-1.2): simulate its motion from a scene file.",
-               "spp");
+  CLI::App app(
+      "spp: a deformable self-propelled particle under external forcing\n"
+      "(Tarama & Ohta, eqs 1.1-1.2): simulate its motion from a scene file.",
+      "spp");
   app.set_version_flag("--version", std::string(SPP_VERSION));
   app.require_subcommand(1);
   Action action;

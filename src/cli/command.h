@@ -1,10 +1,9 @@
 #pragma once
 
+#include <CLI/CLI.hpp>
 #include <functional>
 #include <string>
 #include <vector>
-
-#include <CLI/CLI.hpp>
 
 #include "scene/overrides.h"
 
@@ -15,9 +14,10 @@ using Action = std::function<int()>;
 
 // The --set KEY=VALUE option that every command takes.
 inline void addOverrideOption(CLI::App& command, std::vector<std::string>& sets) {
-  command.add_option("--set", sets,
-                     "Override one scene key: KEY a dotted path, VALUE in TOML syntax "
-                     "(--set model.g=0.5 --set initial.v=[0.3,0.0]); repeatable")
+  command
+      .add_option("--set", sets,
+                  "Override one scene key: KEY a dotted path, VALUE in TOML syntax "
+                  "(--set model.g=0.5 --set initial.v=[0.3,0.0]); repeatable")
       ->type_name("KEY=VALUE")
       ->take_all()
       ->expected(1);

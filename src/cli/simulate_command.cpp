@@ -31,9 +31,9 @@ int runSimulate(const SimulateOptions& o) {
   // Everything is validated before anything is opened for writing.
   const scene::Scene scene = scene::loadScene(o.scenePath, parseOverrides(o.sets));
   if (scene.time.duration / o.every > kMaxSamples) {
-    throw scene::InputError({"--every", 0, 0}, "",
-                            "gives more than 1e9 rows for time.duration = " +
-                                std::to_string(scene.time.duration));
+    throw scene::InputError(
+        {"--every", 0, 0}, "",
+        "gives more than 1e9 rows for time.duration = " + std::to_string(scene.time.duration));
   }
 
   std::unique_ptr<output::AtomicFile> file;
@@ -59,14 +59,15 @@ int runSimulate(const SimulateOptions& o) {
 
 void addSimulateCommand(CLI::App& app, Action& action) {
   auto options = std::make_shared<SimulateOptions>();
-  CLI::App* command = app.add_subcommand(
-      "simulate", "Integrate a scene and print its sampled trajectory as CSV");
+  CLI::App* command =
+      app.add_subcommand("simulate", "Integrate a scene and print its sampled trajectory as CSV");
   command->add_option("SCENE", options->scenePath, "Scene file (TOML)")->required();
-  command->add_option("--csv", options->csvPath,
-                      "Write the CSV here (default '-': standard output)")
+  command
+      ->add_option("--csv", options->csvPath, "Write the CSV here (default '-': standard output)")
       ->type_name("FILE");
-  command->add_option("--every", options->every,
-                      "Sampling interval in time units, from the end of the transient")
+  command
+      ->add_option("--every", options->every,
+                   "Sampling interval in time units, from the end of the transient")
       ->type_name("DT")
       ->default_val(0.01);
   addOverrideOption(*command, options->sets);

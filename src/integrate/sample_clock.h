@@ -10,11 +10,13 @@ namespace spp::integrate {
 class SampleClock {
  public:
   SampleClock(double first, double every, double last)
-      : first_(first), every_(every),
+      : first_(first),
+        every_(every),
         // The relative slack keeps a last sample that rounding puts a hair
         // beyond `last` (duration 1, every 0.1: 10.000000000000002 steps).
-        count_(static_cast<std::int64_t>(std::floor((last - first) / every * (1.0 + 1e-12) + 1e-9)) +
-               1) {}
+        count_(
+            static_cast<std::int64_t>(std::floor((last - first) / every * (1.0 + 1e-12) + 1e-9)) +
+            1) {}
 
   std::int64_t count() const { return count_; }
   double time(std::int64_t k) const { return first_ + static_cast<double>(k) * every_; }

@@ -18,9 +18,8 @@ FullModel::Jacobian FullModel::jacobian(const Core& c) const {
   Jacobian j;
   // Rows: dv1, dv2, dS11, dS12; columns: v1, v2, S11, S12.
   j << gamma - 3 * v1 * v1 - v2 * v2 - a * s11, -2 * v1 * v2 - a * s12, -a * v1, -a * v2,
-      -2 * v1 * v2 - a * s12, gamma - v1 * v1 - 3 * v2 * v2 + a * s11, a * v2, -a * v1,
-      b * v1, -b * v2, -kappa, 0.0,
-      b * v2, b * v1, 0.0, -kappa;
+      -2 * v1 * v2 - a * s12, gamma - v1 * v1 - 3 * v2 * v2 + a * s11, a * v2, -a * v1, b * v1,
+      -b * v2, -kappa, 0.0, b * v2, b * v1, 0.0, -kappa;
   return j;
 }
 

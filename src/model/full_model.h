@@ -4,7 +4,6 @@
 #include <array>
 #include <string_view>
 
-
 #include "model/parameters.h"
 
 namespace spp::model {

@@ -77,8 +77,8 @@ Eigen::Vector3d ReducedSModel::flow(double phi, double psi, double s) const {
 
 Eigen::Vector3d ReducedSModel::flowAt(double phi, double psi, double s, double v) const {
   const Eigen::Vector2d f = angularFlow(p_, phi, psi, v, s);
-  const double ds = -p_.kappa * s + p_.b * v * v * std::cos(2.0 * psi) +
-                    p_.h * std::cos(2.0 * (phi + psi));
+  const double ds =
+      -p_.kappa * s + p_.b * v * v * std::cos(2.0 * psi) + p_.h * std::cos(2.0 * (phi + psi));
   return {f[0], f[1], ds};
 }
 

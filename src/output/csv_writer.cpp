@@ -14,8 +14,8 @@ CsvWriter::CsvWriter(std::FILE* out) : out_(out) {}
 void CsvWriter::header() { std::fputs("t,x,y,v1,v2,S11,S12,v,phi,s,theta,psi\n", out_); }
 
 void CsvWriter::row(const simulation::Sample& s) {
-  const double values[] = {s.t,       s.x,       s.y,     s.v1,          s.v2,        s.s11,
-                           s.s12,     s.polar.v, s.polar.phi, s.polar.s, s.polar.theta, s.polar.psi};
+  const double values[] = {s.t,   s.x,       s.y,         s.v1,      s.v2,          s.s11,
+                           s.s12, s.polar.v, s.polar.phi, s.polar.s, s.polar.theta, s.polar.psi};
   char line[12 * 32];
   char* at = line;
   for (std::size_t i = 0; i < std::size(values); ++i) {

@@ -26,8 +26,9 @@ void Progress::update(double done) {
   const double fraction = total_ > 0.0 ? std::min(1.0, done / total_) : 1.0;
   const double rate = elapsed > 0.0 ? done / elapsed : 0.0;
   const double eta = fraction > 0.0 ? elapsed * (1.0 - fraction) / fraction : 0.0;
-  std::fprintf(stderr, "\r%s %3.0f%%  %s = %.6g / %.6g  %.3g %s/s  ETA %.0f s\x1b[K", label_.c_str(),
-               100.0 * fraction, unit_.c_str(), done, total_, rate, unit_.c_str(), std::ceil(eta));
+  std::fprintf(stderr, "\r%s %3.0f%%  %s = %.6g / %.6g  %.3g %s/s  ETA %.0f s\x1b[K",
+               label_.c_str(), 100.0 * fraction, unit_.c_str(), done, total_, rate, unit_.c_str(),
+               std::ceil(eta));
   std::fflush(stderr);
   drawn_ = true;
 }

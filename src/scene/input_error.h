@@ -1,9 +1,9 @@
 #pragma once
 
+#include <toml++/toml.h>
+
 #include <stdexcept>
 #include <string>
-
-#include <toml++/toml.h>
 
 namespace spp::scene {
 

@@ -1,10 +1,10 @@
 #pragma once
 
-#include <string>
-#include <string_view>
+#include <toml++/toml.h>
 
 #include <Eigen/Core>
-#include <toml++/toml.h>
+#include <string>
+#include <string_view>
 
 #include "model/parameters.h"
 

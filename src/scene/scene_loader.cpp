@@ -26,23 +26,28 @@ double boundedBelow(TableReader& r, std::string_view key, double fallback, bool 
   const std::optional<double> value = r.number(key);
   if (!value) return fallback;
   if (allowZero ? *value < 0.0 : *value <= 0.0) {
-    r.fail(key, std::string("must be ") + (allowZero ? ">= 0" : "> 0") + ", got " + show(*value) +
-                    why);
+    r.fail(key,
+           std::string("must be ") + (allowZero ? ">= 0" : "> 0") + ", got " + show(*value) + why);
   }
   return *value;
 }
 
 void readModel(TableReader r, Scene& scene) {
   if (const auto eq = r.string("equations")) {
-    if (*eq == "full") scene.equations = Equations::kFull;
-    else if (*eq == "reduced") scene.equations = Equations::kReduced;
-    else if (*eq == "reduced-s") scene.equations = Equations::kReducedS;
-    else r.fail("equations", "expected \"full\", \"reduced\" or \"reduced-s\", got " + quoted(*eq));
+    if (*eq == "full")
+      scene.equations = Equations::kFull;
+    else if (*eq == "reduced")
+      scene.equations = Equations::kReduced;
+    else if (*eq == "reduced-s")
+      scene.equations = Equations::kReducedS;
+    else
+      r.fail("equations", "expected \"full\", \"reduced\" or \"reduced-s\", got " + quoted(*eq));
   }
   model::Parameters& p = scene.parameters;
   p.gamma = r.requiredNumber("gamma");
   p.kappa = r.requiredNumber("kappa");
-  if (p.kappa <= 0.0) r.fail("kappa", "must be > 0 (the deformation relaxes), got " + show(p.kappa));
+  if (p.kappa <= 0.0)
+    r.fail("kappa", "must be > 0 (the deformation relaxes), got " + show(p.kappa));
   p.a = r.number("a").value_or(p.a);
   p.b = r.number("b").value_or(p.b);
   p.g = r.number("g").value_or(p.g);
@@ -57,8 +62,9 @@ void readInitial(TableReader r, Scene& scene) {
   if (scene.equations == Equations::kFull) {
     for (const char* key : {"phi", "psi", "s"}) {
       if (r.has(key)) {
-        r.fail(key, "applies to the reduced equations; the full model starts from initial.v "
-                    "and initial.S");
+        r.fail(key,
+               "applies to the reduced equations; the full model starts from initial.v "
+               "and initial.S");
       }
     }
   }
@@ -70,12 +76,14 @@ void readInitial(TableReader r, Scene& scene) {
   }
 
   if (scene.equations == Equations::kReduced && r.has("s")) {
-    r.fail("s", "applies to equations = \"reduced-s\" only; \"reduced\" computes s from phi and psi");
+    r.fail("s",
+           "applies to equations = \"reduced-s\" only; \"reduced\" computes s from phi and psi");
   }
   if (tensorGiven) {
     // The reduced equations may start from a tensor state: take its polar view.
     for (const char* key : {"phi", "psi", "s"}) {
-      if (r.has(key)) r.fail(key, "give either initial.v and initial.S or the polar angles, not both");
+      if (r.has(key))
+        r.fail(key, "give either initial.v and initial.S or the polar angles, not both");
     }
     model::PolarView view;
     const model::PolarState polar = view(init.v[0], init.v[1], init.S[0], init.S[1]);
@@ -88,8 +96,9 @@ void readInitial(TableReader r, Scene& scene) {
   if (scene.equations == Equations::kReducedS) {
     init.s = boundedBelow(r, "s", init.s, false, " (eqs A1.3 and 3-2.33 divide by s)");
     if (!(init.s > 0.0)) {
-      r.fail(r.has("v") ? "v" : "S", "the polar view of this state has s = 0, where the "
-                                     "three-variable equations are singular");
+      r.fail(r.has("v") ? "v" : "S",
+             "the polar view of this state has s = 0, where the "
+             "three-variable equations are singular");
     }
   }
   r.finish();
@@ -98,9 +107,12 @@ void readInitial(TableReader r, Scene& scene) {
 void readIntegrator(TableReader r, Scene& scene) {
   IntegratorSettings& in = scene.integrator;
   if (const auto method = r.string("method")) {
-    if (*method == "dopri5") in.method = Method::kDopri5;
-    else if (*method == "rk4") in.method = Method::kRk4;
-    else r.fail("method", "expected \"dopri5\" or \"rk4\", got " + quoted(*method));
+    if (*method == "dopri5")
+      in.method = Method::kDopri5;
+    else if (*method == "rk4")
+      in.method = Method::kRk4;
+    else
+      r.fail("method", "expected \"dopri5\" or \"rk4\", got " + quoted(*method));
   }
   in.dt = boundedBelow(r, "dt", in.dt, false);
   in.rtol = boundedBelow(r, "rtol", in.rtol, false);
@@ -127,9 +139,12 @@ toml::table parseDocument(std::string_view text, const std::string& path) {
 
 std::string_view toString(Equations e) {
   switch (e) {
-    case Equations::kFull: return "full";
-    case Equations::kReduced: return "reduced";
-    case Equations::kReducedS: return "reduced-s";
+    case Equations::kFull:
+      return "full";
+    case Equations::kReduced:
+      return "reduced";
+    case Equations::kReducedS:
+      return "reduced-s";
   }
   return "?";
 }

@@ -17,21 +17,28 @@ std::string show(const toml::node& node) {
 
 std::string describeType(const toml::node& node) {
   switch (node.type()) {
-    case toml::node_type::string: return "a string";
-    case toml::node_type::integer: return "an integer";
-    case toml::node_type::floating_point: return "a number";
-    case toml::node_type::boolean: return "a boolean";
-    case toml::node_type::array: return "an array";
-    case toml::node_type::table: return "a table";
+    case toml::node_type::string:
+      return "a string";
+    case toml::node_type::integer:
+      return "an integer";
+    case toml::node_type::floating_point:
+      return "a number";
+    case toml::node_type::boolean:
+      return "a boolean";
+    case toml::node_type::array:
+      return "an array";
+    case toml::node_type::table:
+      return "a table";
     case toml::node_type::date:
     case toml::node_type::time:
-    case toml::node_type::date_time: return "a date or time";
-    default: return "a value";
+    case toml::node_type::date_time:
+      return "a date or time";
+    default:
+      return "a value";
   }
 }
 
-TableReader::TableReader(const toml::table* table, std::string prefix,
-                         SourceLocation tableLocation)
+TableReader::TableReader(const toml::table* table, std::string prefix, SourceLocation tableLocation)
     : table_(table), prefix_(std::move(prefix)), tableLocation_(std::move(tableLocation)) {}
 
 std::string TableReader::dotted(std::string_view key) const {

@@ -1,12 +1,12 @@
 #pragma once
 
+#include <toml++/toml.h>
+
+#include <Eigen/Core>
 #include <optional>
 #include <set>
 #include <string>
 #include <string_view>
-
-#include <Eigen/Core>
-#include <toml++/toml.h>
 
 #include "scene/input_error.h"
 
@@ -24,7 +24,7 @@ class TableReader {
   double requiredNumber(std::string_view key);
   std::optional<std::string> string(std::string_view key);
   std::optional<Eigen::Vector2d> pair(std::string_view key);  // [x, y], finite
-  TableReader table(std::string_view key);  // a reader of nothing if absent
+  TableReader table(std::string_view key);                    // a reader of nothing if absent
   bool has(std::string_view key) const;
 
   // Throws InputError for the first key (in file order) that was not read.

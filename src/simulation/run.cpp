@@ -55,11 +55,10 @@ Sample observe(const ReducedModel& m, double t, const ReducedModel::State& y, mo
   return fromReduced(t, y[ReducedModel::kX], y[ReducedModel::kY], phi, psi, mag.v, mag.s);
 }
 
-Sample observe(const ReducedSModel& m, double t, const ReducedSModel::State& y,
-               model::PolarView&) {
+Sample observe(const ReducedSModel& m, double t, const ReducedSModel::State& y, model::PolarView&) {
   const double phi = y[ReducedSModel::kPhi], psi = y[ReducedSModel::kPsi], s = y[ReducedSModel::kS];
-  return fromReduced(t, y[ReducedSModel::kX], y[ReducedSModel::kY], phi, psi,
-                     m.speed(phi, psi, s), s);
+  return fromReduced(t, y[ReducedSModel::kX], y[ReducedSModel::kY], phi, psi, m.speed(phi, psi, s),
+                     s);
 }
 
 template <class Model>

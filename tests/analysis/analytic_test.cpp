@@ -1,8 +1,8 @@
 #include "analysis/analytic.h"
 
-#include <cmath>
-
 #include <gtest/gtest.h>
+
+#include <cmath>
 
 #include "model/angles.h"
 #include "model/full_model.h"
@@ -38,7 +38,8 @@ Attractor settle(const model::Parameters& p, double tEnd) {
   Attractor a;
   a.y = test::dopri5To(m, y0, tEnd, 1e-12, 1e-14);
   model::PolarView view;
-  a.polar = view(a.y[FullModel::kV1], a.y[FullModel::kV2], a.y[FullModel::kS11], a.y[FullModel::kS12]);
+  a.polar =
+      view(a.y[FullModel::kV1], a.y[FullModel::kV2], a.y[FullModel::kS11], a.y[FullModel::kS12]);
   FullModel::State d;
   m.derivative(a.y, d);
   const double v1 = a.y[FullModel::kV1], v2 = a.y[FullModel::kV2];

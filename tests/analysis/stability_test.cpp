@@ -1,8 +1,8 @@
 #include "analysis/stability.h"
 
-#include <cmath>
-
 #include <gtest/gtest.h>
+
+#include <cmath>
 
 #include "analysis/analytic.h"
 #include "support/tolerances.h"

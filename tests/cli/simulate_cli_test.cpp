@@ -1,7 +1,7 @@
+#include <gtest/gtest.h>
+
 #include <filesystem>
 #include <string>
-
-#include <gtest/gtest.h>
 
 #include "support/run_program.h"
 
@@ -20,8 +20,8 @@ std::size_t countLines(const std::string& s) {
 std::string firstLine(const std::string& s) { return s.substr(0, s.find('\n')); }
 
 TEST(SimulateCli, PrintsTheSpecCsv) {
-  const ProgramResult r = runSpp("simulate " + kScenes +
-                                 "/free/circular.toml --every 0.5 --set time.duration=10");
+  const ProgramResult r =
+      runSpp("simulate " + kScenes + "/free/circular.toml --every 0.5 --set time.duration=10");
   ASSERT_EQ(r.exitCode, 0) << r.err;
   EXPECT_EQ(firstLine(r.out), "t,x,y,v1,v2,S11,S12,v,phi,s,theta,psi");
   EXPECT_EQ(countLines(r.out), 1u + 21u) << "samples at 0, 0.5, ..., 10 past the transient";
@@ -73,27 +73,26 @@ TEST_P(BadSceneCli, ExitsWithCode2AndOneLineThatSaysWhere) {
   const ProgramResult r = runSpp("simulate " + kBad + "/" + GetParam().file + " --csv " + csv);
   EXPECT_EQ(r.exitCode, 2) << r.err;
   EXPECT_EQ(countLines(r.err), 1u) << r.err;
-  EXPECT_NE(r.err.find(std::string(GetParam().file) + ":" + GetParam().location),
-            std::string::npos)
+  EXPECT_NE(r.err.find(std::string(GetParam().file) + ":" + GetParam().location), std::string::npos)
       << r.err;
   EXPECT_NE(r.err.find(GetParam().key), std::string::npos) << r.err;
   EXPECT_FALSE(std::filesystem::exists(csv)) << "nothing is written";
   EXPECT_EQ(r.out, "");
 }
 
-INSTANTIATE_TEST_SUITE_P(
-    Fixtures, BadSceneCli,
-    testing::Values(BadCase{"unknown_key.toml", "7:1:", "model.kapa"},
-                    BadCase{"wrong_type.toml", "5:9:", "model.gamma"},
-                    BadCase{"kappa_negative.toml", "6:9:", "model.kappa"},
-                    BadCase{"dt_zero.toml", "9:6:", "integrator.dt"},
-                    BadCase{"negative_duration.toml", "10:12:", "time.duration"},
-                    BadCase{"nan_value.toml", "7:5:", "model.g"},
-                    BadCase{"syntax_error.toml", "8:", "TOML syntax"}),
-    [](const testing::TestParamInfo<BadCase>& param) {
-      const std::string file = param.param.file;
-      return file.substr(0, file.find('.'));
-    });
+INSTANTIATE_TEST_SUITE_P(Fixtures, BadSceneCli,
+                         testing::Values(BadCase{"unknown_key.toml", "7:1:", "model.kapa"},
+                                         BadCase{"wrong_type.toml", "5:9:", "model.gamma"},
+                                         BadCase{"kappa_negative.toml", "6:9:", "model.kappa"},
+                                         BadCase{"dt_zero.toml", "9:6:", "integrator.dt"},
+                                         BadCase{"negative_duration.toml",
+                                                 "10:12:", "time.duration"},
+                                         BadCase{"nan_value.toml", "7:5:", "model.g"},
+                                         BadCase{"syntax_error.toml", "8:", "TOML syntax"}),
+                         [](const testing::TestParamInfo<BadCase>& param) {
+                           const std::string file = param.param.file;
+                           return file.substr(0, file.find('.'));
+                         });
 
 TEST(SimulateCli, BadOverridesAndOptionsExitWithCode2) {
   const std::string scene = kScenes + "/free/circular.toml";
@@ -124,8 +123,8 @@ TEST(SimulateCli, ABlowUpExitsWithCode3AndNamesTheTimeAndState) {
 }
 
 TEST(SimulateCli, AnUnwritableFolderExitsWithCode1) {
-  const ProgramResult r = runSpp("simulate " + kScenes +
-                                 "/free/circular.toml --csv /nonexistent-dir/out.csv");
+  const ProgramResult r =
+      runSpp("simulate " + kScenes + "/free/circular.toml --csv /nonexistent-dir/out.csv");
   EXPECT_EQ(r.exitCode, 1) << r.err;
   EXPECT_EQ(countLines(r.err), 1u) << r.err;
   EXPECT_NE(r.err.find("/nonexistent-dir/out.csv"), std::string::npos) << r.err;

@@ -1,8 +1,8 @@
 #include "integrate/dopri5.h"
 
-#include <vector>
-
 #include <gtest/gtest.h>
+
+#include <vector>
 
 #include "model/full_model.h"
 #include "model/reduced_model.h"

@@ -1,9 +1,9 @@
 #include "integrate/rk4.h"
 
+#include <gtest/gtest.h>
+
 #include <cmath>
 #include <vector>
-
-#include <gtest/gtest.h>
 
 #include "model/full_model.h"
 #include "support/trajectory.h"

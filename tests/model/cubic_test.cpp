@@ -1,8 +1,8 @@
 #include "model/cubic.h"
 
-#include <cmath>
-
 #include <gtest/gtest.h>
+
+#include <cmath>
 
 namespace spp::model {
 namespace {

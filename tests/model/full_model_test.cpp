@@ -1,9 +1,9 @@
 #include "model/full_model.h"
 
-#include <random>
+#include <gtest/gtest.h>
 
 #include <Eigen/Dense>
-#include <gtest/gtest.h>
+#include <random>
 
 #include "support/tolerances.h"
 

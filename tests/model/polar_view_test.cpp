@@ -1,8 +1,8 @@
 #include "model/polar_view.h"
 
-#include <cmath>
-
 #include <gtest/gtest.h>
+
+#include <cmath>
 
 #include "model/angles.h"
 

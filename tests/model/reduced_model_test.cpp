@@ -1,9 +1,9 @@
 #include "model/reduced_model.h"
 
-#include <cmath>
+#include <gtest/gtest.h>
 
 #include <Eigen/Eigenvalues>
-#include <gtest/gtest.h>
+#include <cmath>
 
 #include "analysis/analytic.h"
 #include "model/angles.h"
@@ -97,7 +97,8 @@ TEST(ReducedSModel, IsTheThreeVariableReductionForBothForces) {
         {
           const Parameters& p = grav.parameters();
           const double c = std::cos(2 * psi);
-          const double v = largestNonNegativeRoot(p.gamma / 3 - a / 6 * s * c, p.g / 2 * std::sin(phi));
+          const double v =
+              largestNonNegativeRoot(p.gamma / 3 - a / 6 * s * c, p.g / 2 * std::sin(phi));
           if (!(v > 0)) continue;
           const Eigen::Vector3d got = grav.flow(phi, psi, s);
           const double pull = p.g / v * std::cos(phi);
@@ -111,8 +112,9 @@ TEST(ReducedSModel, IsTheThreeVariableReductionForBothForces) {
           const double v = inner >= 0 ? std::sqrt(inner) : 0.0;  // eq (3-2.34)
           const Eigen::Vector3d got = elec.flow(phi, psi, s);
           EXPECT_NEAR(got[0], -a / 2 * s * std::sin(2 * psi), 1e-12);
-          EXPECT_NEAR(got[1], -(b * v * v - a * s * s) / (2 * s) * std::sin(2 * psi) -
-                                  p.h / (2 * s) * std::sin(2 * (phi + psi)),
+          EXPECT_NEAR(got[1],
+                      -(b * v * v - a * s * s) / (2 * s) * std::sin(2 * psi) -
+                          p.h / (2 * s) * std::sin(2 * (phi + psi)),
                       1e-12);
           EXPECT_NEAR(got[2], -p.kappa * s + b * v * v * c + p.h * std::cos(2 * (phi + psi)),
                       1e-12);

@@ -1,9 +1,9 @@
 #include "output/csv_writer.h"
 
+#include <gtest/gtest.h>
+
 #include <cstdio>
 #include <filesystem>
-
-#include <gtest/gtest.h>
 
 #include "output/atomic_file.h"
 #include "output/io_error.h"

@@ -114,7 +114,8 @@ INSTANTIATE_TEST_SUITE_P(
     Scenes, BadSceneTest,
     testing::Values(
         BadScene{"[model]\ngamma = 3\nkapa = 0.2\nkappa = 1\n", 3, 1, "model.kapa", "unknown key"},
-        BadScene{"[model]\ngamma = \"three\"\nkappa = 1\n", 2, 9, "model.gamma", "expected a number"},
+        BadScene{"[model]\ngamma = \"three\"\nkappa = 1\n", 2, 9, "model.gamma",
+                 "expected a number"},
         BadScene{"[model]\ngamma = 3\nkappa = 0\n", 3, 9, "model.kappa", "must be > 0"},
         BadScene{"[model]\ngamma = 3\nkappa = -0.5\n", 3, 9, "model.kappa", "must be > 0"},
         BadScene{"[model]\ngamma = nan\nkappa = 1\n", 2, 9, "model.gamma", "finite"},
@@ -145,7 +146,8 @@ INSTANTIATE_TEST_SUITE_P(
                  "unknown key"},
         BadScene{"[model]\ngamma = 3\nkappa = 1\ntitle = 5\n", 4, 1, "model.title", "unknown key"},
         BadScene{"title = 5\n[model]\ngamma = 3\nkappa = 1\n", 1, 9, "title", "expected a string"},
-        BadScene{"[model]\ngamma = 3\nkappa = 1\n[time]\nduration = 10 s\n", 5, 0, "", "TOML syntax"},
+        BadScene{"[model]\ngamma = 3\nkappa = 1\n[time]\nduration = 10 s\n", 5, 0, "",
+                 "TOML syntax"},
         BadScene{"[model]\ngamma = 3\nkappa = 1\nmodel = 2\n[time\n", 5, 0, "", "TOML syntax"}),
     [](const testing::TestParamInfo<BadScene>& param) {
       std::string name = std::to_string(param.index) + "_" + param.param.key;

@@ -1,10 +1,10 @@
+#include <gtest/gtest.h>
+
 #include <cmath>
 #include <filesystem>
 #include <set>
 #include <string>
 #include <vector>
-
-#include <gtest/gtest.h>
 
 #include "model/angles.h"
 #include "scene/scene_loader.h"
@@ -33,8 +33,8 @@ const std::vector<ShippedScene> kScenes = {
 const std::filesystem::path kRoot = std::filesystem::path(SPP_SOURCE_DIR) / "scenes";
 
 struct Summary {
-  double turns = 0.0;       // net winding of phi
-  double phiSpread = 0.0;   // largest excursion of phi from its first value
+  double turns = 0.0;      // net winding of phi
+  double phiSpread = 0.0;  // largest excursion of phi from its first value
   double vMin = INFINITY, vMax = 0.0, vMean = 0.0;
   double driftX = 0.0, driftY = 0.0;  // mean velocity over the window
 };
@@ -102,7 +102,8 @@ INSTANTIATE_TEST_SUITE_P(Scenes, ShippedSceneTest, testing::ValuesIn(kScenes),
                          [](const testing::TestParamInfo<ShippedScene>& param) {
                            std::string name = param.param.path;
                            name = name.substr(0, name.find('.'));
-                           for (char& c : name) c = std::isalnum(static_cast<unsigned char>(c)) ? c : '_';
+                           for (char& c : name)
+                             c = std::isalnum(static_cast<unsigned char>(c)) ? c : '_';
                            return name;
                          });
 
