@@ -21,6 +21,13 @@ option(SPP_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer"
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(tomlplusplus 3 REQUIRED)
 find_package(CLI11 2 REQUIRED)
+find_package(PNG REQUIRED)
+find_package(Freetype REQUIRED)
+find_package(Threads REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(OSMESA REQUIRED osmesa)
+set(SPP_FONT_PATH "/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf" CACHE FILEPATH
+    "DejaVu Sans, as Debian's fonts-dejavu-core installs it")
 
 # Every spp target links these two: warnings, and floating-point settings that
 # keep results identical between builds (no fused multiply-add contraction, as

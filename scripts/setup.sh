@@ -24,11 +24,15 @@ cd "$root"
 
 # Why each package: the compiler and build tools; Eigen (state vectors, small
 # matrices); toml++ (scene files with line and column in errors); CLI11 (the
-# command line); GoogleTest and Google Benchmark (tests, benchmarks).
+# command line); OSMesa (a headless OpenGL 4.5 context on the CPU), libpng
+# (frames), FreeType with DejaVu Sans (text, Greek letters); GoogleTest and
+# Google Benchmark (tests, benchmarks); ffmpeg (videos and the README's
+# gallery sheets from frame sequences).
 packages=(
   g++ cmake ninja-build pkg-config
   libeigen3-dev libtomlplusplus-dev libcli11-dev
-  libgtest-dev libgmock-dev libbenchmark-dev
+  libosmesa6-dev libpng-dev libfreetype-dev fonts-dejavu-core
+  libgtest-dev libgmock-dev libbenchmark-dev ffmpeg
 )
 
 missing=()
@@ -58,12 +62,9 @@ cmake --build build -j "$(nproc)"
 
 case "$job" in
   demo)
-    # The main job until the renderer lands: simulate a shipped scene, the
-    # zigzag-1 motion under a gravity-like force, and write its trajectory.
-    mkdir -p out
-    build/spp simulate scenes/gravity/zigzag1.toml --csv out/zigzag1.csv
-    echo "spp: wrote out/zigzag1.csv ($(($(wc -l <out/zigzag1.csv) - 1)) samples); first rows:"
-    head -n 4 out/zigzag1.csv
+    # The main job: render a shipped scene, the zigzag-1 motion under a
+    # gravity-like force, as a PNG sequence in out/zigzag1/.
+    build/spp render scenes/gravity/zigzag1.toml -o out/zigzag1
     ;;
   test)
     ctest --test-dir build --output-on-failure -j "$(nproc)"

@@ -2,7 +2,10 @@
 #   spp_physics    model, integrate, analysis  (Eigen only: no I/O, no GL)
 #   spp_scene      scene files                 (+ toml++)
 #   spp_simulation scene -> sampled trajectory
-#   spp_output     CSV, atomic files, progress
+#   spp_output     CSV, PNG (+ libpng), atomic files, progress
+#   spp_frame      frame description: samples -> shapes, labels, camera (no GL)
+#   spp_render     OSMesa + GLSL renderer      (+ OSMesa, FreeType)
+#   spp_pipeline   scene -> frames on disk
 #   spp            the command line            (+ CLI11)
 
 add_library(spp_physics STATIC
@@ -32,15 +35,61 @@ target_link_libraries(spp_simulation PUBLIC spp_scene PRIVATE spp_warnings)
 add_library(spp_output STATIC
   output/atomic_file.cpp
   output/csv_writer.cpp
+  output/frame_sequence.cpp
+  output/png_writer.cpp
   output/progress.cpp
 )
-target_link_libraries(spp_output PUBLIC spp_simulation PRIVATE spp_warnings)
+target_link_libraries(spp_output PUBLIC spp_simulation Threads::Threads PRIVATE PNG::PNG spp_warnings)
+
+# The frame description: simulation samples -> plain shapes, labels, camera. No GL.
+add_library(spp_frame STATIC
+  frame/grid.cpp
+  frame/particle_view.cpp
+  frame/text_format.cpp
+  frame/trail.cpp
+)
+target_link_libraries(spp_frame PUBLIC spp_simulation PRIVATE spp_warnings)
+
+# Shaders are embedded at build time, so that spp runs from any folder.
+file(GLOB SPP_SHADERS CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/shaders/*.vert
+     ${PROJECT_SOURCE_DIR}/shaders/*.frag)
+set(SPP_EMBEDDED_SHADERS ${CMAKE_CURRENT_BINARY_DIR}/embedded_shaders.cpp)
+add_custom_command(
+  OUTPUT ${SPP_EMBEDDED_SHADERS}
+  COMMAND ${CMAKE_COMMAND} -DSHADER_DIR=${PROJECT_SOURCE_DIR}/shaders
+          -DOUTPUT=${SPP_EMBEDDED_SHADERS} -P ${PROJECT_SOURCE_DIR}/cmake/embed_shaders.cmake
+  DEPENDS ${SPP_SHADERS} ${PROJECT_SOURCE_DIR}/cmake/embed_shaders.cmake
+  COMMENT "Embedding shaders")
+
+# The only layer that knows GL: OSMesa (never libGL as well), FreeType.
+add_library(spp_render STATIC
+  render/gl_api.cpp
+  render/glyph_atlas.cpp
+  render/osmesa_context.cpp
+  render/renderer.cpp
+  render/shader_program.cpp
+  render/tessellate.cpp
+  ${SPP_EMBEDDED_SHADERS}
+)
+target_include_directories(spp_render PUBLIC ${OSMESA_INCLUDE_DIRS})
+target_link_libraries(spp_render PUBLIC spp_frame ${OSMESA_LINK_LIBRARIES} Freetype::Freetype
+                      PRIVATE spp_warnings)
+target_compile_definitions(spp_render PRIVATE SPP_FONT_PATH="${SPP_FONT_PATH}"
+                           PUBLIC GL_GLEXT_PROTOTYPES=1)
+
+add_library(spp_pipeline STATIC
+  pipeline/frame_timing.cpp
+  pipeline/render_run.cpp
+)
+target_link_libraries(spp_pipeline PUBLIC spp_render spp_output PRIVATE spp_warnings)
+target_compile_definitions(spp_pipeline PRIVATE SPP_VERSION="${PROJECT_VERSION}")
 
 add_library(spp_cli STATIC
   cli/app.cpp
+  cli/render_command.cpp
   cli/simulate_command.cpp
 )
-target_link_libraries(spp_cli PUBLIC spp_output CLI11::CLI11 PRIVATE spp_warnings)
+target_link_libraries(spp_cli PUBLIC spp_pipeline CLI11::CLI11 PRIVATE spp_warnings)
 target_compile_definitions(spp_cli PRIVATE SPP_VERSION="${PROJECT_VERSION}")
 
 add_executable(spp cli/main.cpp)

@@ -32,11 +32,24 @@ spp_test(scene_tests
   LIBS spp_simulation LABELS scene)
 
 spp_test(cli_tests
-  SOURCES cli/simulate_cli_test.cpp
-  LIBS spp_physics LABELS cli)
+  SOURCES cli/simulate_cli_test.cpp cli/render_cli_test.cpp
+  LIBS spp_physics PNG::PNG LABELS "cli;gl")
 target_compile_definitions(cli_tests PRIVATE SPP_EXECUTABLE="$<TARGET_FILE:spp>")
 add_dependencies(cli_tests spp)
 
 spp_test(output_tests
   SOURCES output/csv_writer_test.cpp
   LIBS spp_output LABELS output)
+
+spp_test(frame_tests
+  SOURCES frame/particle_view_test.cpp
+  LIBS spp_frame LABELS frame)
+
+spp_test(render_tests
+  SOURCES render/tessellate_test.cpp render/glyph_atlas_test.cpp
+  LIBS spp_render LABELS render)
+
+# Needs a GL context (OSMesa's llvmpipe, no display or GPU): label "gl".
+spp_test(render_gl_tests
+  SOURCES render/renderer_gl_test.cpp
+  LIBS spp_render PNG::PNG LABELS "render;gl")

@@ -5,8 +5,10 @@
 #include <string>
 
 #include "cli/command.h"
+#include "cli/render_command.h"
 #include "cli/simulate_command.h"
 #include "output/io_error.h"
+#include "render/render_error.h"
 #include "scene/input_error.h"
 #include "simulation/run.h"
 
@@ -28,11 +30,12 @@ int report(const std::string& prefix, const char* message, int code) {
 int runApp(int argc, char** argv) {
   CLI::App app(
       "spp: a deformable self-propelled particle under external forcing\n"
-      "(Tarama & Ohta, eqs 1.1-1.2): simulate its motion from a scene file.",
+      "(Tarama & Ohta, eqs 1.1-1.2): simulate and render its motion from a scene file.",
       "spp");
   app.set_version_flag("--version", std::string(SPP_VERSION));
   app.require_subcommand(1);
   Action action;
+  addRenderCommand(app, action);
   addSimulateCommand(app, action);
 
   try {
@@ -54,6 +57,8 @@ int runApp(int argc, char** argv) {
     return report("", e.what(), kExitInvalidInput);
   } catch (const simulation::SimulationFailure& e) {
     return report("spp: ", e.what(), kExitNumerical);
+  } catch (const render::RenderError& e) {
+    return report("spp: render error: ", e.what(), kExitFailure);
   } catch (const output::IoError& e) {
     return report("spp: error: ", e.what(), kExitFailure);
   } catch (const std::exception& e) {

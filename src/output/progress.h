@@ -13,6 +13,7 @@ class Progress {
   Progress(std::string label, double total, std::string unit);
   ~Progress();
   void update(double done);
+  void setTotal(double total) { total_ = total; }
   void finish();
 
  private:

@@ -46,6 +46,31 @@ struct TimeSettings {
   double duration = 100.0;
 };
 
+enum class Antialias { kAnalytic, kMsaa4, kNone };
+enum class CameraMode { kFollow, kFit };
+std::string_view toString(Antialias a);
+std::string_view toString(CameraMode c);
+
+// [render]: how `spp render` turns the run into frames.
+struct RenderSettings {
+  int width = 1280;
+  int height = 720;
+  double fps = 30.0;
+  double speed = 4.0;  // simulated time units per second of video
+  Antialias antialias = Antialias::kAnalytic;
+  CameraMode camera = CameraMode::kFollow;
+  double view = 14.0;  // world units shown across the image's height (follow)
+  double trail = 30.0;  // time span of the trail
+  double bodyRadius = 0.45;  // radius of the undeformed, circular body (world units)
+  // The body's aspect ratio is exp(deformation_scale * s): monotonic in s, area
+  // pi R^2 whatever s, as the model's traceless S conserves the area.
+  double deformationScale = 0.5;
+  double velocityScale = 0.6;  // arrow length = velocity_scale * |v| (world units)
+  bool grid = true;
+  bool labels = true;
+  int pngLevel = 1;  // zlib level 0-9: 1 is fast and, on flat colours, small
+};
+
 // A validated scene: every value present, in range, with its defaults filled.
 struct Scene {
   std::string path;
@@ -55,6 +80,7 @@ struct Scene {
   InitialConditions initial;
   IntegratorSettings integrator;
   TimeSettings time;
+  RenderSettings render;
   toml::table document;  // the file after --set overrides, as read
 };
 

@@ -120,6 +120,47 @@ void readIntegrator(TableReader r, Scene& scene) {
   r.finish();
 }
 
+int integerIn(TableReader& r, std::string_view key, int fallback, std::int64_t lo, std::int64_t hi) {
+  const std::optional<std::int64_t> value = r.integer(key);
+  if (!value) return fallback;
+  if (*value < lo || *value > hi) {
+    r.fail(key, "must be from " + std::to_string(lo) + " to " + std::to_string(hi) + ", got " +
+                    std::to_string(*value));
+  }
+  return static_cast<int>(*value);
+}
+
+// The largest renderbuffer Mesa's llvmpipe offers here (GL_MAX_RENDERBUFFER_SIZE).
+constexpr int kMaxImageSide = 16384;
+
+void readRender(TableReader r, Scene& scene) {
+  RenderSettings& rs = scene.render;
+  rs.width = integerIn(r, "width", rs.width, 16, kMaxImageSide);
+  rs.height = integerIn(r, "height", rs.height, 16, kMaxImageSide);
+  rs.fps = boundedBelow(r, "fps", rs.fps, false);
+  rs.speed = boundedBelow(r, "speed", rs.speed, false);
+  if (const auto aa = r.string("antialias")) {
+    if (*aa == "analytic") rs.antialias = Antialias::kAnalytic;
+    else if (*aa == "msaa4") rs.antialias = Antialias::kMsaa4;
+    else if (*aa == "none") rs.antialias = Antialias::kNone;
+    else r.fail("antialias", "expected \"analytic\", \"msaa4\" or \"none\", got " + quoted(*aa));
+  }
+  if (const auto camera = r.string("camera")) {
+    if (*camera == "follow") rs.camera = CameraMode::kFollow;
+    else if (*camera == "fit") rs.camera = CameraMode::kFit;
+    else r.fail("camera", "expected \"follow\" or \"fit\", got " + quoted(*camera));
+  }
+  rs.view = boundedBelow(r, "view", rs.view, false);
+  rs.trail = boundedBelow(r, "trail", rs.trail, true);
+  rs.bodyRadius = boundedBelow(r, "body_radius", rs.bodyRadius, false);
+  rs.deformationScale = boundedBelow(r, "deformation_scale", rs.deformationScale, true);
+  rs.velocityScale = boundedBelow(r, "velocity_scale", rs.velocityScale, true);
+  rs.grid = r.boolean("grid").value_or(rs.grid);
+  rs.labels = r.boolean("labels").value_or(rs.labels);
+  rs.pngLevel = integerIn(r, "png_level", rs.pngLevel, 0, 9);
+  r.finish();
+}
+
 void readTime(TableReader r, Scene& scene) {
   scene.time.transient = boundedBelow(r, "transient", scene.time.transient, true);
   scene.time.duration = boundedBelow(r, "duration", scene.time.duration, true);
@@ -151,6 +192,17 @@ std::string_view toString(Equations e) {
 
 std::string_view toString(Method m) { return m == Method::kRk4 ? "rk4" : "dopri5"; }
 
+std::string_view toString(Antialias a) {
+  switch (a) {
+    case Antialias::kAnalytic: return "analytic";
+    case Antialias::kMsaa4: return "msaa4";
+    case Antialias::kNone: return "none";
+  }
+  return "?";
+}
+
+std::string_view toString(CameraMode c) { return c == CameraMode::kFit ? "fit" : "follow"; }
+
 Scene sceneFromDocument(toml::table document, const std::string& path) {
   Scene scene;
   scene.path = path;
@@ -162,6 +214,7 @@ Scene sceneFromDocument(toml::table document, const std::string& path) {
     readInitial(root.table("initial"), scene);
     readIntegrator(root.table("integrator"), scene);
     readTime(root.table("time"), scene);
+    readRender(root.table("render"), scene);
     root.finish();
   }
   scene.document = std::move(document);

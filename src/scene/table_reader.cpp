@@ -80,6 +80,20 @@ double TableReader::requiredNumber(std::string_view key) {
   return *value;
 }
 
+std::optional<std::int64_t> TableReader::integer(std::string_view key) {
+  const toml::node* node = find(key);
+  if (!node) return std::nullopt;
+  if (!node->is_integer()) fail(key, "expected an integer, got " + describeType(*node));
+  return node->value<std::int64_t>().value();
+}
+
+std::optional<bool> TableReader::boolean(std::string_view key) {
+  const toml::node* node = find(key);
+  if (!node) return std::nullopt;
+  if (!node->is_boolean()) fail(key, "expected true or false, got " + describeType(*node));
+  return node->value<bool>().value();
+}
+
 std::optional<std::string> TableReader::string(std::string_view key) {
   const toml::node* node = find(key);
   if (!node) return std::nullopt;

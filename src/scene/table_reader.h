@@ -3,6 +3,7 @@
 #include <toml++/toml.h>
 
 #include <Eigen/Core>
+#include <cstdint>
 #include <optional>
 #include <set>
 #include <string>
@@ -22,6 +23,8 @@ class TableReader {
 
   std::optional<double> number(std::string_view key);  // finite; integers accepted
   double requiredNumber(std::string_view key);
+  std::optional<std::int64_t> integer(std::string_view key);
+  std::optional<bool> boolean(std::string_view key);
   std::optional<std::string> string(std::string_view key);
   std::optional<Eigen::Vector2d> pair(std::string_view key);  // [x, y], finite
   TableReader table(std::string_view key);                    // a reader of nothing if absent

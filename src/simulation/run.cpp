@@ -92,8 +92,7 @@ std::string describeFailure(const integrate::NumericalFailure& f) {
 
 template <class Model>
 RunResult integrate(const Model& model, const typename Model::State& y0, const scene::Scene& scene,
-                    double every, const RunCallbacks& callbacks) {
-  const integrate::SampleClock clock(scene.time.transient, every, endTime(scene));
+                    const integrate::SampleClock& clock, const RunCallbacks& callbacks) {
   Sink<Model> sink{model, callbacks, {}, 0, 0};
   RunResult result;
   try {
@@ -117,21 +116,26 @@ RunResult integrate(const Model& model, const typename Model::State& y0, const s
 }  // namespace
 
 RunResult run(const scene::Scene& scene, double every, const RunCallbacks& callbacks) {
+  return run(scene, integrate::SampleClock(scene.time.transient, every, endTime(scene)), callbacks);
+}
+
+RunResult run(const scene::Scene& scene, const integrate::SampleClock& clock,
+              const RunCallbacks& callbacks) {
   const scene::InitialConditions& init = scene.initial;
   switch (scene.equations) {
     case scene::Equations::kFull: {
       FullModel::State y0;
       y0 << init.position[0], init.position[1], init.v[0], init.v[1], init.S[0], init.S[1];
-      return integrate(FullModel(scene.parameters), y0, scene, every, callbacks);
+      return integrate(FullModel(scene.parameters), y0, scene, clock, callbacks);
     }
     case scene::Equations::kReduced: {
       ReducedModel::State y0(init.position[0], init.position[1], init.phi, init.psi);
-      return integrate(ReducedModel(scene.parameters), y0, scene, every, callbacks);
+      return integrate(ReducedModel(scene.parameters), y0, scene, clock, callbacks);
     }
     case scene::Equations::kReducedS: {
       ReducedSModel::State y0;
       y0 << init.position[0], init.position[1], init.phi, init.psi, init.s;
-      return integrate(ReducedSModel(scene.parameters), y0, scene, every, callbacks);
+      return integrate(ReducedSModel(scene.parameters), y0, scene, clock, callbacks);
     }
   }
   throw std::logic_error("unknown equations");

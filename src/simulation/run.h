@@ -5,6 +5,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "integrate/sample_clock.h"
 #include "integrate/step_statistics.h"
 #include "model/polar_view.h"
 #include "scene/scene.h"
@@ -47,6 +48,10 @@ struct RunCallbacks {
 // Integrates from t = 0 and samples every `every` time units on
 // [transient, transient + duration] (both ends included). Throws SimulationFailure.
 RunResult run(const scene::Scene& scene, double every, const RunCallbacks& callbacks);
+
+// The same with any sample times (they may start inside the transient).
+RunResult run(const scene::Scene& scene, const integrate::SampleClock& clock,
+              const RunCallbacks& callbacks);
 
 // transient + duration: where run() stops.
 inline double endTime(const scene::Scene& s) { return s.time.transient + s.time.duration; }

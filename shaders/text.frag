@@ -1,0 +1,11 @@
+// FreeType's antialiased coverage, one byte a pixel, as alpha.
+in vec2 v_uv;
+in vec4 v_color;
+
+uniform sampler2D u_atlas;
+
+out vec4 o_color;
+
+void main() {
+  o_color = vec4(v_color.rgb, v_color.a * texture(u_atlas, v_uv).r);
+}

@@ -1,0 +1,16 @@
+// Glyph quads from the FreeType atlas, in pixels, y down.
+layout(location = 0) in vec2 a_position;
+layout(location = 1) in vec2 a_uv;
+layout(location = 2) in vec4 a_color;
+
+uniform vec2 u_viewport;
+
+out vec2 v_uv;
+out vec4 v_color;
+
+void main() {
+  gl_Position = vec4(a_position.x / u_viewport.x * 2.0 - 1.0,
+                     1.0 - a_position.y / u_viewport.y * 2.0, 0.0, 1.0);
+  v_uv = a_uv;
+  v_color = a_color;
+}

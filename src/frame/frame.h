@@ -1,0 +1,107 @@
+#pragma once
+
+#include <string>
+#include <variant>
+#include <vector>
+
+#include <Eigen/Core>
+
+// A frame as plain data: what to draw, in which colours, where, with which
+// camera. Made by the frame description layer, drawn by the render layer;
+// nothing here knows of GL.
+namespace spp::frame {
+
+using Vec2 = Eigen::Vector2d;
+
+struct Color {
+  float r = 0, g = 0, b = 0, a = 1;
+  static constexpr Color rgb(unsigned hex, float alpha = 1.0f) {
+    return {static_cast<float>((hex >> 16) & 0xff) / 255.0f,
+            static_cast<float>((hex >> 8) & 0xff) / 255.0f, static_cast<float>(hex & 0xff) / 255.0f,
+            alpha};
+  }
+  Color withAlpha(float alpha) const { return {r, g, b, alpha}; }
+  bool operator==(const Color&) const = default;
+};
+
+// A rectangle of the image in pixels, origin at the top-left, y down.
+struct PixelRect {
+  double x = 0, y = 0, width = 0, height = 0;
+};
+
+// Maps world coordinates (y up) into a viewport: the world point `center` lands
+// at the viewport's centre, one world unit is `pixelsPerUnit` pixels on both
+// axes, so that circles stay round at any image size.
+struct Camera {
+  Vec2 center{0, 0};
+  double pixelsPerUnit = 1.0;
+  PixelRect viewport;
+
+  Vec2 toPixels(const Vec2& world) const {
+    return {viewport.x + 0.5 * viewport.width + (world.x() - center.x()) * pixelsPerUnit,
+            viewport.y + 0.5 * viewport.height - (world.y() - center.y()) * pixelsPerUnit};
+  }
+  // The world rectangle the viewport shows: (min corner, max corner).
+  std::pair<Vec2, Vec2> visibleWorld() const {
+    const Vec2 half(0.5 * viewport.width / pixelsPerUnit, 0.5 * viewport.height / pixelsPerUnit);
+    return {center - half, center + half};
+  }
+};
+
+// Shapes. Sizes in world units are marked so; widths of strokes are in pixels,
+// so that lines keep their weight whatever the zoom.
+struct Ellipse {
+  Vec2 center;
+  double semiMajor = 0;  // along `angle`
+  double semiMinor = 0;
+  double angle = 0;  // of the major axis, radians from +x
+  Color fill;
+  Color stroke;
+  double strokePx = 0;
+};
+
+// A thick polyline with a colour per point (the trail fades along it).
+struct Polyline {
+  std::vector<Vec2> points;
+  std::vector<Color> colors;  // one per point, or one for all
+  double widthPx = 1;
+};
+
+struct Arrow {
+  Vec2 from;
+  Vec2 to;
+  Color color;
+  double widthPx = 2;
+  double headLengthPx = 12;
+  double headWidthPx = 10;
+  bool doubleHeaded = false;  // an axis, not a direction (the field E E)
+};
+
+using Shape = std::variant<Ellipse, Polyline, Arrow>;
+
+// A part of the image with its own camera; shapes are clipped to its viewport.
+struct View {
+  Camera camera;
+  std::vector<Shape> shapes;  // drawn in order
+};
+
+enum class Anchor { kLeft, kCenter, kRight };
+
+// Text in pixels: `position` is the start (or centre, or end) of the baseline.
+struct Label {
+  std::string text;  // UTF-8; Greek letters as themselves
+  Vec2 position;
+  double sizePx = 16;
+  Color color;
+  Anchor anchor = Anchor::kLeft;
+};
+
+struct Frame {
+  int width = 0;
+  int height = 0;
+  Color background{1, 1, 1, 1};
+  std::vector<View> views;  // drawn in order
+  std::vector<Label> labels;  // drawn last, over everything
+};
+
+}  // namespace spp::frame

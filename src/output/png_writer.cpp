@@ -1,0 +1,53 @@
+#include "output/png_writer.h"
+
+#include <png.h>
+
+#include <csetjmp>
+#include <vector>
+
+#include "output/atomic_file.h"
+#include "output/io_error.h"
+
+namespace spp::output {
+namespace {
+
+struct PngWrite {
+  png_structp png = nullptr;
+  png_infop info = nullptr;
+  ~PngWrite() { png_destroy_write_struct(&png, &info); }
+};
+
+}  // namespace
+
+void writePng(const std::string& path, const std::uint8_t* rgba, int width, int height,
+              int level) {
+  AtomicFile file(path);
+  std::vector<png_bytep> rows(static_cast<std::size_t>(height));
+  for (int y = 0; y < height; ++y) {
+    rows[static_cast<std::size_t>(y)] =
+        const_cast<png_bytep>(rgba + static_cast<std::size_t>(height - 1 - y) * width * 4);
+  }
+  {
+    PngWrite w;
+    w.png = png_create_write_struct(PNG_LIBPNG_VER_STRING, nullptr, nullptr, nullptr);
+    if (w.png == nullptr) throw IoError("libpng could not start for " + path);
+    w.info = png_create_info_struct(w.png);
+    if (w.info == nullptr) throw IoError("libpng could not start for " + path);
+    // libpng reports errors by longjmp; nothing with a destructor lives between
+    // here and the calls below.
+    if (setjmp(png_jmpbuf(w.png))) throw IoError("cannot write " + path + " (libpng failed)");
+    png_init_io(w.png, file.handle());
+    png_set_compression_level(w.png, level);
+    png_set_filter(w.png, PNG_FILTER_TYPE_BASE, PNG_FILTER_NONE);
+    png_set_IHDR(w.png, w.info, static_cast<png_uint_32>(width), static_cast<png_uint_32>(height),
+                 8, PNG_COLOR_TYPE_RGB, PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_BASE,
+                 PNG_FILTER_TYPE_BASE);
+    png_write_info(w.png, w.info);
+    png_set_filler(w.png, 0, PNG_FILLER_AFTER);
+    png_write_image(w.png, rows.data());
+    png_write_end(w.png, nullptr);
+  }
+  file.commit();
+}
+
+}  // namespace spp::output

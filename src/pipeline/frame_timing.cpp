@@ -1,0 +1,30 @@
+#include "pipeline/frame_timing.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace spp::pipeline {
+namespace {
+// The trail's sampling: fine enough that a turn of radius ~1 looks round.
+constexpr double kMaxTrailSpacing = 0.05;
+}  // namespace
+
+FrameTiming FrameTiming::of(const scene::Scene& scene) {
+  FrameTiming t;
+  const scene::RenderSettings& r = scene.render;
+  t.frameInterval = r.speed / r.fps;
+  t.frames = static_cast<std::int64_t>(std::floor(scene.time.duration / t.frameInterval * (1 + 1e-12) + 1e-9)) + 1;
+  t.substeps = std::max(1, static_cast<int>(std::ceil(t.frameInterval / kMaxTrailSpacing - 1e-9)));
+  const double every = t.sampleEvery();
+  t.leadIn = static_cast<std::int64_t>(std::floor(std::min(scene.time.transient, r.trail) / every + 1e-9));
+  t.first = scene.time.transient - static_cast<double>(t.leadIn) * every;
+  return t;
+}
+
+integrate::SampleClock FrameTiming::clock() const {
+  const double every = sampleEvery();
+  const std::int64_t samples = leadIn + (frames - 1) * substeps;
+  return integrate::SampleClock(first, every, first + static_cast<double>(samples) * every);
+}
+
+}  // namespace spp::pipeline

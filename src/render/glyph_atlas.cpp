@@ -1,0 +1,154 @@
+#include "render/glyph_atlas.h"
+
+#include <ft2build.h>
+#include FT_FREETYPE_H
+
+#include <cmath>
+#include <filesystem>
+
+#include "render/render_error.h"
+
+namespace spp::render {
+
+std::string defaultFontPath() { return SPP_FONT_PATH; }
+
+GlyphAtlas::GlyphAtlas(const std::string& fontPath, int side)
+    : side_(side), pixels_(static_cast<std::size_t>(side) * side, 0) {
+  if (FT_Init_FreeType(&library_) != 0) throw RenderError("FreeType could not start");
+  if (FT_New_Face(library_, fontPath.c_str(), 0, &face_) != 0) {
+    FT_Done_FreeType(library_);
+    throw RenderError("cannot load the font " + fontPath +
+                      (std::filesystem::exists(fontPath) ? "" : " (install fonts-dejavu-core)"));
+  }
+}
+
+GlyphAtlas::~GlyphAtlas() {
+  FT_Done_Face(face_);
+  FT_Done_FreeType(library_);
+}
+
+bool GlyphAtlas::hasKerning() const { return FT_HAS_KERNING(face_); }
+
+bool GlyphAtlas::takeDirty() {
+  const bool was = dirty_;
+  dirty_ = false;
+  return was;
+}
+
+void GlyphAtlas::setSize(int sizePx) {
+  if (sizePx == currentSize_) return;
+  if (FT_Set_Pixel_Sizes(face_, 0, static_cast<FT_UInt>(sizePx)) != 0) {
+    throw RenderError("FreeType cannot size the font to " + std::to_string(sizePx) + " px");
+  }
+  currentSize_ = sizePx;
+}
+
+const GlyphAtlas::Glyph& GlyphAtlas::glyph(char32_t codepoint, int sizePx) {
+  const auto key = std::make_pair(codepoint, sizePx);
+  if (auto it = glyphs_.find(key); it != glyphs_.end()) return it->second;
+  setSize(sizePx);
+  if (FT_Load_Char(face_, codepoint, FT_LOAD_RENDER) != 0) {
+    throw RenderError("FreeType cannot render U+" + std::to_string(static_cast<unsigned>(codepoint)));
+  }
+  const FT_GlyphSlot slot = face_->glyph;
+  const FT_Bitmap& bitmap = slot->bitmap;
+  Glyph g;
+  g.width = static_cast<int>(bitmap.width);
+  g.height = static_cast<int>(bitmap.rows);
+  g.left = slot->bitmap_left;
+  g.top = slot->bitmap_top;
+  g.advance = static_cast<double>(slot->advance.x) / 64.0;
+  g.index = FT_Get_Char_Index(face_, codepoint);
+  // Next shelf when the row is full; one pixel of padding against bleeding.
+  if (shelfX_ + g.width + 1 > side_) {
+    shelfX_ = 1;
+    shelfY_ += shelfHeight_ + 1;
+    shelfHeight_ = 0;
+  }
+  if (shelfY_ + g.height + 1 > side_) throw RenderError("the glyph atlas is full");
+  g.x = shelfX_;
+  g.y = shelfY_;
+  for (int row = 0; row < g.height; ++row) {
+    const std::uint8_t* source = bitmap.buffer + row * bitmap.pitch;
+    std::copy(source, source + g.width,
+              pixels_.begin() + static_cast<std::ptrdiff_t>(g.y + row) * side_ + g.x);
+  }
+  shelfX_ += g.width + 1;
+  shelfHeight_ = std::max(shelfHeight_, g.height);
+  dirty_ = true;
+  return glyphs_.emplace(key, g).first->second;
+}
+
+double GlyphAtlas::kerning(const Glyph& left, const Glyph& right, int sizePx) {
+  if (!hasKerning()) return 0.0;
+  setSize(sizePx);
+  FT_Vector delta{};
+  FT_Get_Kerning(face_, left.index, right.index, FT_KERNING_DEFAULT, &delta);
+  return static_cast<double>(delta.x) / 64.0;
+}
+
+std::u32string decodeUtf8(std::string_view text) {
+  std::u32string out;
+  for (std::size_t i = 0; i < text.size();) {
+    const unsigned char c = static_cast<unsigned char>(text[i]);
+    const int length = c < 0x80 ? 1 : (c >> 5) == 0x6 ? 2 : (c >> 4) == 0xe ? 3 : (c >> 3) == 0x1e ? 4 : 0;
+    if (length == 0 || i + static_cast<std::size_t>(length) > text.size()) {
+      out.push_back(U'\uFFFD');  // not UTF-8: show the replacement character
+      ++i;
+      continue;
+    }
+    char32_t cp = length == 1 ? c : c & (0x7f >> length);
+    for (int k = 1; k < length; ++k) cp = (cp << 6) | (static_cast<unsigned char>(text[i + k]) & 0x3f);
+    out.push_back(cp);
+    i += static_cast<std::size_t>(length);
+  }
+  return out;
+}
+
+namespace {
+
+template <class Visit>
+double walk(GlyphAtlas& atlas, const std::u32string& text, int size, Visit&& visit) {
+  double pen = 0.0;
+  const GlyphAtlas::Glyph* previous = nullptr;
+  for (const char32_t cp : text) {
+    const GlyphAtlas::Glyph& g = atlas.glyph(cp, size);
+    if (previous) pen += atlas.kerning(*previous, g, size);
+    visit(g, pen);
+    pen += g.advance;
+    previous = &g;
+  }
+  return pen;
+}
+
+}  // namespace
+
+double labelWidth(GlyphAtlas& atlas, const std::string& text, double sizePx) {
+  const int size = std::max(1, static_cast<int>(std::lround(sizePx)));
+  return walk(atlas, decodeUtf8(text), size, [](const GlyphAtlas::Glyph&, double) {});
+}
+
+std::vector<PlacedGlyph> layoutLabel(GlyphAtlas& atlas, const frame::Label& label) {
+  const int size = std::max(1, static_cast<int>(std::lround(label.sizePx)));
+  const std::u32string text = decodeUtf8(label.text);
+  const double width = walk(atlas, text, size, [](const GlyphAtlas::Glyph&, double) {});
+  double originX = label.position.x();
+  if (label.anchor == frame::Anchor::kCenter) originX -= 0.5 * width;
+  if (label.anchor == frame::Anchor::kRight) originX -= width;
+  const double baseline = std::round(label.position.y());
+  const float inv = 1.0f / static_cast<float>(atlas.side());
+  std::vector<PlacedGlyph> placed;
+  walk(atlas, text, size, [&](const GlyphAtlas::Glyph& g, double pen) {
+    if (g.width == 0 || g.height == 0) return;  // a space
+    const double x = std::round(originX + pen) + g.left;
+    const double y = baseline - g.top;
+    placed.push_back({static_cast<float>(x), static_cast<float>(y),
+                      static_cast<float>(x + g.width), static_cast<float>(y + g.height),
+                      static_cast<float>(g.x) * inv, static_cast<float>(g.y) * inv,
+                      static_cast<float>(g.x + g.width) * inv,
+                      static_cast<float>(g.y + g.height) * inv});
+  });
+  return placed;
+}
+
+}  // namespace spp::render

@@ -1,0 +1,135 @@
+#include "render/tessellate.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace spp::render {
+
+using frame::Color;
+using frame::Vec2;
+
+namespace {
+
+Vec2 perpendicular(const Vec2& d) { return {-d.y(), d.x()}; }
+
+void push(std::vector<StrokeVertex>& out, const Vec2& p, double across, double halfWidth,
+          const Color& c) {
+  out.push_back({static_cast<float>(p.x()), static_cast<float>(p.y()), static_cast<float>(across),
+                 static_cast<float>(halfWidth), c.r, c.g, c.b, c.a});
+}
+
+}  // namespace
+
+void appendPixelPolyline(const std::vector<Vec2>& input, const std::vector<Color>& colors,
+                         double widthPx, std::vector<StrokeVertex>& out) {
+  // Drop repeated points: a zero-length segment has no direction.
+  std::vector<Vec2> p;
+  std::vector<Color> c;
+  p.reserve(input.size());
+  for (std::size_t i = 0; i < input.size(); ++i) {
+    if (!p.empty() && (input[i] - p.back()).squaredNorm() < 1e-12) continue;
+    p.push_back(input[i]);
+    c.push_back(colors.size() == input.size() ? colors[i] : colors.empty() ? Color{} : colors[0]);
+  }
+  if (p.size() < 2) return;
+  const double half = 0.5 * widthPx;
+  const double reach = half + kFeatherMarginPx;
+  // Per point: the offset of the strip's edge from the centre line.
+  std::vector<Vec2> offset(p.size());
+  std::vector<Vec2> direction(p.size() - 1);
+  for (std::size_t i = 0; i + 1 < p.size(); ++i) direction[i] = (p[i + 1] - p[i]).normalized();
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    const Vec2 nPrev = perpendicular(direction[i == 0 ? 0 : i - 1]);
+    const Vec2 nNext = perpendicular(direction[std::min(i, direction.size() - 1)]);
+    Vec2 miter = nPrev + nNext;
+    // A U-turn: no mitre exists; fall back to the incoming normal.
+    miter = miter.squaredNorm() < 1e-12 ? nPrev : miter.normalized();
+    // The mitre is longer than the half-width by 1 / cos(half the turn);
+    // capped at 4x so a sharp corner does not shoot out a spike.
+    const double scale = reach / std::max(0.25, miter.dot(nNext));
+    offset[i] = miter * scale;
+  }
+  // Square caps within the feather margin at both ends.
+  const Vec2 start = p.front() - direction.front() * kFeatherMarginPx;
+  const Vec2 end = p.back() + direction.back() * kFeatherMarginPx;
+  for (std::size_t i = 0; i + 1 < p.size(); ++i) {
+    const Vec2 a = i == 0 ? start : p[i];
+    const Vec2 b = i + 2 == p.size() ? end : p[i + 1];
+    const Vec2 a0 = a + offset[i], a1 = a - offset[i];
+    const Vec2 b0 = b + offset[i + 1], b1 = b - offset[i + 1];
+    push(out, a0, reach, half, c[i]);
+    push(out, a1, -reach, half, c[i]);
+    push(out, b0, reach, half, c[i + 1]);
+    push(out, b0, reach, half, c[i + 1]);
+    push(out, a1, -reach, half, c[i]);
+    push(out, b1, -reach, half, c[i + 1]);
+  }
+}
+
+void appendPolyline(const frame::Polyline& line, const frame::Camera& camera,
+                    std::vector<StrokeVertex>& out) {
+  std::vector<Vec2> pixels;
+  pixels.reserve(line.points.size());
+  for (const Vec2& p : line.points) pixels.push_back(camera.toPixels(p));
+  appendPixelPolyline(pixels, line.colors, line.widthPx, out);
+}
+
+void appendShape(ShapeKind kind, const Vec2& center, const Vec2& axis, const Vec2& size,
+                 const Color& fill, const Color& stroke, double strokePx,
+                 std::vector<ShapeVertex>& out) {
+  const Vec2 ex = axis.normalized(), ey = perpendicular(ex);
+  const double margin = 0.5 * strokePx + kFeatherMarginPx + 0.5;
+  // The quad in the shape's frame: ellipses and boxes are centred, a triangle
+  // runs from its base at 0 to its apex at size.x.
+  const double x0 = kind == ShapeKind::kTriangle ? -margin : -size.x() - margin;
+  const double x1 = size.x() + margin;
+  const double y0 = -size.y() - margin, y1 = size.y() + margin;
+  auto vertex = [&](double lx, double ly) {
+    const Vec2 p = center + lx * ex + ly * ey;
+    ShapeVertex v{static_cast<float>(p.x()),   static_cast<float>(p.y()),
+                  static_cast<float>(lx),      static_cast<float>(ly),
+                  static_cast<float>(size.x()), static_cast<float>(size.y()),
+                  static_cast<float>(0.5 * strokePx), static_cast<float>(kind),
+                  {fill.r, fill.g, fill.b, fill.a},   {stroke.r, stroke.g, stroke.b, stroke.a}};
+    out.push_back(v);
+  };
+  vertex(x0, y0);
+  vertex(x1, y0);
+  vertex(x1, y1);
+  vertex(x0, y0);
+  vertex(x1, y1);
+  vertex(x0, y1);
+}
+
+void appendEllipse(const frame::Ellipse& e, const frame::Camera& camera,
+                   std::vector<ShapeVertex>& out) {
+  // World angles turn counter-clockwise with y up; pixels have y down.
+  const Vec2 axis(std::cos(e.angle), -std::sin(e.angle));
+  appendShape(ShapeKind::kEllipse, camera.toPixels(e.center), axis,
+              Vec2(e.semiMajor, e.semiMinor) * camera.pixelsPerUnit, e.fill, e.stroke, e.strokePx,
+              out);
+}
+
+void appendArrow(const frame::Arrow& arrow, const frame::Camera& camera,
+                 std::vector<StrokeVertex>& strokes, std::vector<ShapeVertex>& shapes) {
+  const Vec2 from = camera.toPixels(arrow.from), to = camera.toPixels(arrow.to);
+  const double length = (to - from).norm();
+  if (length < 1e-9) return;
+  const Vec2 d = (to - from) / length;
+  // A head never takes more than half the arrow.
+  const double head = std::min(arrow.headLengthPx, 0.5 * length);
+  const double headWidth = arrow.headWidthPx * head / arrow.headLengthPx;
+  // The shaft stops inside the head, so that no seam shows.
+  const Vec2 shaftStart = arrow.doubleHeaded ? from + d * (0.6 * head) : from;
+  const Vec2 shaftEnd = to - d * (0.6 * head);
+  appendPixelPolyline({shaftStart, shaftEnd}, {arrow.color}, arrow.widthPx, strokes);
+  const Color none{0, 0, 0, 0};
+  appendShape(ShapeKind::kTriangle, to - d * head, d, Vec2(head, 0.5 * headWidth), arrow.color,
+              none, 0.0, shapes);
+  if (arrow.doubleHeaded) {
+    appendShape(ShapeKind::kTriangle, from + d * head, -d, Vec2(head, 0.5 * headWidth),
+                arrow.color, none, 0.0, shapes);
+  }
+}
+
+}  // namespace spp::render

@@ -1,0 +1,109 @@
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include "support/png_io.h"
+#include "support/run_program.h"
+
+namespace spp::test {
+namespace {
+
+const std::string kScenes = std::string(SPP_SOURCE_DIR) + "/scenes";
+const std::string kSmall =
+    " --set time.duration=1 --set render.width=320 --set render.height=180";
+
+std::vector<std::filesystem::path> frames(const std::filesystem::path& dir) {
+  std::vector<std::filesystem::path> out;
+  for (const auto& e : std::filesystem::directory_iterator(dir)) {
+    if (e.path().extension() == ".png") out.push_back(e.path());
+  }
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+TEST(RenderCli, WritesNumberedFramesOfTheSceneSizeAndRunJson) {
+  TempDir dir;
+  const auto out = dir.path() / "frames";
+  const ProgramResult r =
+      runSpp("render " + kScenes + "/gravity/zigzag1.toml -o " + out.string() + kSmall);
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  // duration 1 at speed 4 and 30 fps: t = 500, 500.133, ..., 500.933: 8 frames.
+  const auto files = frames(out);
+  ASSERT_EQ(files.size(), 8u);
+  EXPECT_EQ(files.front().filename(), "frame_00000.png");
+  EXPECT_EQ(files.back().filename(), "frame_00007.png");
+  for (const auto& f : files) {
+    Image image;
+    ASSERT_TRUE(readPng(f.string(), image)) << f;
+    EXPECT_EQ(image.width, 320);
+    EXPECT_EQ(image.height, 180);
+  }
+  const std::string json = readFile(out / "run.json");
+  EXPECT_NE(json.find("\"frames\" : 8"), std::string::npos) << json;
+  EXPECT_NE(json.find("\"g\" : 1.2"), std::string::npos) << json;
+  EXPECT_NE(json.find("\"duration\" : 1"), std::string::npos) << "the scene after overrides";
+  EXPECT_NE(json.find("frames_per_second"), std::string::npos);
+  // Nothing but the frames and run.json: no temporary files left.
+  EXPECT_EQ(std::distance(std::filesystem::directory_iterator(out), {}), 9);
+}
+
+TEST(RenderCli, TheSameSceneGivesTheSameBytes) {
+  TempDir dir;
+  const std::string args = "render " + kScenes + "/electric/zigzag1.toml" + kSmall + " -o ";
+  ASSERT_EQ(runSpp(args + (dir.path() / "a").string()).exitCode, 0);
+  ASSERT_EQ(runSpp(args + (dir.path() / "b").string() + " --set render.camera='\"fit\"'").exitCode, 0);
+  ASSERT_EQ(runSpp(args + (dir.path() / "c").string()).exitCode, 0);
+  const auto a = frames(dir.path() / "a"), b = frames(dir.path() / "b"), c = frames(dir.path() / "c");
+  ASSERT_EQ(a.size(), c.size());
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    EXPECT_EQ(readFile(a[i]), readFile(c[i])) << a[i].filename();
+  }
+  EXPECT_NE(readFile(a[3]), readFile(b[3])) << "a different camera gives a different picture";
+}
+
+TEST(RenderCli, InvalidInputWritesNothing) {
+  TempDir dir;
+  const auto out = dir.path() / "frames";
+  for (const std::string& bad :
+       {std::string(" --set render.fps=0"), std::string(" --set render.antialias='\"ssaa\"'"),
+        std::string(" --png-level 12"), std::string(" --set render.width=100000")}) {
+    const ProgramResult r =
+        runSpp("render " + kScenes + "/free/circular.toml -o " + out.string() + bad);
+    EXPECT_EQ(r.exitCode, 2) << bad << ": " << r.err;
+    EXPECT_NE(r.err.find("render."), std::string::npos) << r.err;
+    EXPECT_FALSE(std::filesystem::exists(out)) << bad;
+  }
+}
+
+TEST(RenderCli, ABlowUpIsFoundBeforeAnyFrameIsWritten) {
+  TempDir dir;
+  const auto out = dir.path() / "frames";
+  const ProgramResult r = runSpp("render " + kScenes + "/free/circular.toml -o " + out.string() +
+                                 " --set integrator.method='\"rk4\"' --set integrator.dt=1.5");
+  EXPECT_EQ(r.exitCode, 3) << r.err;
+  EXPECT_NE(r.err.find("at t = "), std::string::npos) << r.err;
+  EXPECT_FALSE(std::filesystem::exists(out));
+}
+
+TEST(RenderCli, AFolderThatCannotBeMadeExitsWithCode1) {
+  const ProgramResult r =
+      runSpp("render " + kScenes + "/free/circular.toml -o /proc/spp-cannot-be-here" + kSmall);
+  EXPECT_EQ(r.exitCode, 1) << r.err;
+  EXPECT_NE(r.err.find("/proc/spp-cannot-be-here"), std::string::npos) << r.err;
+}
+
+TEST(RenderCli, FramesOfALongerEarlierRunAreRemoved) {
+  TempDir dir;
+  const auto out = dir.path() / "frames";
+  std::filesystem::create_directories(out);
+  std::ofstream(out / "frame_00099.png") << "stale";
+  std::ofstream(out / "notes.txt") << "mine";
+  ASSERT_EQ(runSpp("render " + kScenes + "/free/circular.toml -o " + out.string() + kSmall).exitCode, 0);
+  EXPECT_FALSE(std::filesystem::exists(out / "frame_00099.png"));
+  EXPECT_TRUE(std::filesystem::exists(out / "notes.txt")) << "other files are left alone";
+}
+
+}  // namespace
+}  // namespace spp::test

@@ -1,0 +1,207 @@
+#include "frame/particle_view.h"
+
+#include <cmath>
+#include <variant>
+
+#include <gtest/gtest.h>
+
+#include "frame/body.h"
+#include "frame/grid.h"
+#include "frame/palette.h"
+#include "frame/text_format.h"
+#include "model/angles.h"
+
+namespace spp::frame {
+namespace {
+
+scene::Scene gravityScene() {
+  scene::Scene s;
+  s.title = "test scene";
+  s.parameters.gamma = 3.0;
+  s.parameters.kappa = 0.2;
+  s.parameters.g = 1.2;
+  return s;
+}
+
+simulation::Sample sampleAt(double t, double x, double y) {
+  simulation::Sample s;
+  s.t = t;
+  s.x = x;
+  s.y = y;
+  s.v1 = 1.2;
+  s.v2 = -0.5;
+  s.polar.v = std::hypot(s.v1, s.v2);
+  s.polar.s = 1.1;
+  s.polar.theta = 0.4;
+  return s;
+}
+
+template <class T>
+std::vector<const T*> shapesOf(const View& view) {
+  std::vector<const T*> out;
+  for (const Shape& s : view.shapes) {
+    if (const T* t = std::get_if<T>(&s)) out.push_back(t);
+  }
+  return out;
+}
+
+TEST(BodyShape, KeepsTheAreaAndElongatesWithS) {
+  double lastAspect = 1.0;
+  for (double s : {0.0, 0.3, 1.0, 2.5}) {
+    const BodyShape b = bodyShape(s, 0.7, 0.45, 0.5);
+    EXPECT_NEAR(b.semiMajor * b.semiMinor, 0.45 * 0.45, 1e-15) << "area pi R^2";
+    const double aspect = b.semiMajor / b.semiMinor;
+    EXPECT_NEAR(aspect, std::exp(0.5 * s), 1e-12);
+    EXPECT_GE(aspect, lastAspect);
+    lastAspect = aspect;
+    EXPECT_EQ(b.angle, 0.7) << "the long axis is n";
+  }
+  EXPECT_EQ(bodyShape(2.0, 0.0, 1.0, 0.0).semiMajor, 1.0) << "scale 0: a circle";
+}
+
+TEST(ParticleView, BodyAxisAndArrowStandWhereTheStateSays) {
+  scene::Scene scene = gravityScene();
+  scene.render.grid = false;
+  Trail trail(30.0, 0.05);
+  const simulation::Sample now = sampleAt(100.0, 3.0, -2.0);
+  trail.push(now.t, {now.x, now.y});
+  const View view = particleView({now, trail, scene, std::nullopt}, {0, 0, 1280, 720});
+
+  const auto ellipses = shapesOf<Ellipse>(view);
+  ASSERT_EQ(ellipses.size(), 1u);
+  EXPECT_EQ(ellipses[0]->center, Vec2(3.0, -2.0));
+  EXPECT_NEAR(ellipses[0]->angle, 0.4, 1e-15);
+  const BodyShape b = bodyShape(1.1, 0.4, scene.render.bodyRadius, scene.render.deformationScale);
+  EXPECT_NEAR(ellipses[0]->semiMajor, b.semiMajor, 1e-15);
+
+  const auto arrows = shapesOf<Arrow>(view);
+  ASSERT_EQ(arrows.size(), 1u);
+  EXPECT_EQ(arrows[0]->from, Vec2(3.0, -2.0)) << "the arrow starts at the centre";
+  EXPECT_NEAR((arrows[0]->to - arrows[0]->from).norm(), scene.render.velocityScale * now.polar.v, 1e-12)
+      << "its length is proportional to |v|";
+  EXPECT_NEAR(std::atan2(arrows[0]->to.y() - arrows[0]->from.y(), arrows[0]->to.x() - arrows[0]->from.x()),
+              std::atan2(now.v2, now.v1), 1e-12);
+
+  // The axis n through the centre, along theta, reaching beyond the body.
+  const auto lines = shapesOf<Polyline>(view);
+  ASSERT_EQ(lines.size(), 1u) << "no trail yet with a single point, no grid";
+  const Vec2 d = lines[0]->points[1] - lines[0]->points[0];
+  EXPECT_NEAR(std::atan2(d.y(), d.x()), 0.4, 1e-12);
+  EXPECT_NEAR(0.5 * (lines[0]->points[0] + lines[0]->points[1]).x(), 3.0, 1e-12);
+  EXPECT_GT(0.5 * d.norm(), b.semiMajor);
+}
+
+TEST(ParticleView, FollowCameraCentresTheParticleAtTheSceneScale) {
+  scene::Scene scene = gravityScene();
+  Trail trail(30.0, 0.05);
+  const simulation::Sample now = sampleAt(10.0, 7.0, 5.0);
+  const View view = particleView({now, trail, scene, std::nullopt}, {0, 0, 1280, 720});
+  EXPECT_EQ(view.camera.center, Vec2(7.0, 5.0));
+  EXPECT_NEAR(view.camera.pixelsPerUnit, 720.0 / scene.render.view, 1e-12);
+  EXPECT_EQ(view.camera.toPixels({7.0, 5.0}), Vec2(640.0, 360.0));
+  // y up in the world, down in pixels; the same scale on both axes.
+  const Vec2 up = view.camera.toPixels({7.0, 6.0}), right = view.camera.toPixels({8.0, 5.0});
+  EXPECT_NEAR(360.0 - up.y(), right.x() - 640.0, 1e-12);
+}
+
+TEST(ParticleView, FitCameraFramesTheWholePath) {
+  scene::Scene scene = gravityScene();
+  scene.render.camera = scene::CameraMode::kFit;
+  PathBounds bounds;
+  bounds.add({-10.0, -3.0});
+  bounds.add({30.0, 4.0});
+  Trail trail(30.0, 0.05);
+  const View view =
+      particleView({sampleAt(1.0, 0.0, 0.0), trail, scene, bounds}, {0, 0, 1280, 720});
+  for (const Vec2& corner : {Vec2(-10, -3), Vec2(30, 4), Vec2(-10, 4), Vec2(30, -3)}) {
+    const Vec2 p = view.camera.toPixels(corner);
+    EXPECT_GT(p.x(), 0.0);
+    EXPECT_LT(p.x(), 1280.0);
+    EXPECT_GT(p.y(), 0.0);
+    EXPECT_LT(p.y(), 720.0);
+  }
+}
+
+TEST(ParticleView, TrailRunsFromTheOldestKeptPointToNowAndFades) {
+  scene::Scene scene = gravityScene();
+  scene.render.grid = false;
+  scene.render.trail = 2.0;
+  Trail trail(scene.render.trail, 0.1);
+  for (int i = 0; i <= 50; ++i) trail.push(0.1 * i, {0.1 * i, 0.0});  // t = 0 .. 5
+  const View view = particleView({sampleAt(5.0, 5.0, 0.0), trail, scene, std::nullopt},
+                                 {0, 0, 1280, 720});
+  const auto lines = shapesOf<Polyline>(view);
+  ASSERT_EQ(lines.size(), 2u);  // the trail, then the axis
+  const Polyline& t = *lines[0];
+  EXPECT_NEAR(t.points.front().x(), 3.0, 1e-9) << "the trail starts 2 time units back";
+  EXPECT_NEAR(t.points.back().x(), 5.0, 1e-9) << "and ends at the particle";
+  ASSERT_EQ(t.colors.size(), t.points.size());
+  for (std::size_t i = 1; i < t.colors.size(); ++i) EXPECT_GT(t.colors[i].a, t.colors[i - 1].a);
+  EXPECT_NEAR(t.colors.front().a, 0.0, 1e-6) << "fully faded at the span";
+}
+
+TEST(ParticleView, LabelsNameTheSceneTimeAndParametersWithGreekLetters) {
+  scene::Scene scene = gravityScene();
+  Trail trail(30.0, 0.05);
+  const Frame f = describeParticleFrame({sampleAt(512.25, 0, 0), trail, scene, std::nullopt});
+  EXPECT_EQ(f.width, 1280);
+  EXPECT_EQ(f.height, 720);
+  std::vector<std::string> texts;
+  for (const Label& l : f.labels) texts.push_back(l.text);
+  EXPECT_EQ(texts[0], "test scene");
+  EXPECT_EQ(texts[1], "t = 512.25");
+  EXPECT_EQ(texts[2], "\u03b3 = 3    \u03ba = 0.2    g = 1.2");
+  ASSERT_EQ(f.views.size(), 2u) << "the particle view and the force inset";
+  const auto arrows = shapesOf<Arrow>(f.views[1]);
+  ASSERT_EQ(arrows.size(), 1u);
+  EXPECT_LT(arrows[0]->to.y(), arrows[0]->from.y()) << "gravity points down: (0, -g)";
+  EXPECT_NEAR(arrows[0]->to.x(), arrows[0]->from.x(), 1e-12);
+}
+
+TEST(ParticleView, ElectricForceIsShownAsAnAxisAlongE) {
+  scene::Scene scene = gravityScene();
+  scene.parameters.g = 0.0;
+  scene.parameters.h = 0.6;
+  Trail trail(30.0, 0.05);
+  const Frame f = describeParticleFrame({sampleAt(1, 0, 0), trail, scene, std::nullopt});
+  ASSERT_EQ(f.views.size(), 2u);
+  for (const Arrow* a : shapesOf<Arrow>(f.views[1])) {
+    EXPECT_TRUE(a->doubleHeaded) << "Q depends on E E: no sign";
+    EXPECT_NEAR(a->to.y(), a->from.y(), 1e-12) << "along E = (1, 0)";
+  }
+  scene.parameters.h = 0.0;
+  EXPECT_EQ(describeParticleFrame({sampleAt(1, 0, 0), trail, scene, std::nullopt}).views.size(), 1u)
+      << "no force, no inset";
+}
+
+TEST(Trail, KeepsOnlyItsSpanInAFixedRing) {
+  Trail trail(1.0, 0.1);
+  const std::size_t capacity = trail.capacity();
+  for (int i = 0; i < 1000; ++i) trail.push(0.1 * i, {static_cast<double>(i), 0.0});
+  EXPECT_EQ(trail.capacity(), capacity) << "memory does not grow with the run";
+  EXPECT_EQ(trail.size(), 11u);  // t = 98.9 .. 99.9
+  EXPECT_EQ(trail[0].position.x(), 989.0);
+  EXPECT_EQ(trail[trail.size() - 1].position.x(), 999.0);
+}
+
+TEST(Grid, NiceStepsAndLinesOverTheView) {
+  EXPECT_DOUBLE_EQ(niceStep(14.0, 7.0), 2.0);
+  EXPECT_DOUBLE_EQ(niceStep(0.7, 7.0), 0.1);
+  EXPECT_DOUBLE_EQ(niceStep(35.0, 7.0), 5.0);
+  Camera c;
+  c.center = {0.5, 0.5};
+  c.pixelsPerUnit = 720.0 / 14.0;
+  c.viewport = {0, 0, 1280, 720};
+  const std::vector<Shape> grid = worldGrid(c, 1.0);
+  // The view spans x in [-11.9, 12.9] and y in [-6.5, 7.5]: lines every 2 at
+  // x = -10 .. 12 and y = -6 .. 6.
+  EXPECT_EQ(grid.size(), 12u + 7u);
+}
+
+TEST(TextFormat, UsesATrueMinusSign) {
+  EXPECT_EQ(formatNumber(-0.5), "\u22120.5");
+  EXPECT_EQ(formatFixed(3.14159, 2), "3.14");
+}
+
+}  // namespace
+}  // namespace spp::frame
