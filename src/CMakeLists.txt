@@ -38,6 +38,7 @@ add_library(spp_output STATIC
   output/frame_sequence.cpp
   output/png_writer.cpp
   output/progress.cpp
+  output/video_writer.cpp
 )
 target_link_libraries(spp_output PUBLIC spp_simulation Threads::Threads PRIVATE PNG::PNG spp_warnings)
 

@@ -16,6 +16,7 @@ struct RenderOptions {
   std::string scenePath;
   std::string directory;
   std::optional<int> pngLevel;
+  std::string video;
   std::vector<std::string> sets;
 };
 
@@ -30,10 +31,12 @@ int runRender(const RenderOptions& o) {
       scene, directory, [&](std::int64_t done, std::int64_t total) {
         progress.setTotal(static_cast<double>(total));
         progress.update(static_cast<double>(done));
-      });
+      },
+      o.video);
   progress.finish();
-  std::printf("spp: wrote %lld frames and run.json to %s (%dx%d, %.1f frames/s)\n",
-              static_cast<long long>(report.frames), directory.c_str(), scene.render.width,
+  std::printf("spp: wrote %lld frames and run.json to %s%s (%dx%d, %.1f frames/s)\n",
+              static_cast<long long>(report.frames), directory.c_str(),
+              o.video.empty() ? "" : (" and " + o.video).c_str(), scene.render.width,
               scene.render.height, report.framesPerSecond);
   return 0;
 }
@@ -51,6 +54,9 @@ void addRenderCommand(CLI::App& app, Action& action) {
   command->add_option("--png-level", options->pngLevel,
                       "zlib compression level of the PNGs, 0-9 (render.png_level; default 1)")
       ->type_name("N");
+  command->add_option("--video", options->video,
+                      "Also encode the frames as an H.264 video (needs the ffmpeg program)")
+      ->type_name("FILE.mp4");
   addOverrideOption(*command, options->sets);
   command->footer(
       "Frames show t = transient + k * speed / fps up to transient + duration ([render] keys "

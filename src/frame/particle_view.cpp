@@ -146,10 +146,12 @@ Frame describeParticleFrame(const ParticleViewInput& in) {
                           palette::kText, Anchor::kRight});
   frame.labels.push_back({parameterLine(in.scene), {margin, r.height - margin}, 16.0 * u,
                           palette::kText, Anchor::kLeft});
-  if (in.scene.parameters.g != 0.0 || in.scene.parameters.h != 0.0) {
-    const std::string force = in.scene.parameters.g != 0.0 && in.scene.parameters.h != 0.0
-                                  ? "force: g and E"
-                                  : in.scene.parameters.g != 0.0 ? "gravity-like force" : "electric-like field E";
+  // The inset's legend under it: which force, and its symbol.
+  const model::Parameters& p = in.scene.parameters;
+  if (p.g != 0.0 || p.h != 0.0) {
+    const std::string force = p.g != 0.0 && p.h != 0.0 ? "forces: g (arrow), E (lines)"
+                              : p.g != 0.0           ? "gravity-like force g"
+                                                     : "electric-like field E";
     frame.labels.push_back({force, {r.width - margin, r.height - margin}, 14.0 * u,
                             palette::kSubtleText, Anchor::kRight});
   }

@@ -1,18 +1,18 @@
 #include "output/frame_sequence.h"
 
+#include <algorithm>
 #include <cstdio>
 
 #include "output/png_writer.h"
 
 namespace spp::output {
-namespace {
-constexpr std::size_t kMaxQueued = 2;
-}
-
 FrameSequenceWriter::FrameSequenceWriter(std::string directory, int width, int height,
                                          int pngLevel)
     : directory_(std::move(directory)), width_(width), height_(height), level_(pngLevel) {
-  worker_ = std::thread([this] { work(); });
+  const unsigned cores = std::max(1u, std::thread::hardware_concurrency());
+  const unsigned workers = std::min(cores, 4u);
+  maxQueued_ = workers;
+  for (unsigned i = 0; i < workers; ++i) workers_.emplace_back([this] { work(); });
 }
 
 FrameSequenceWriter::~FrameSequenceWriter() {
@@ -21,7 +21,7 @@ FrameSequenceWriter::~FrameSequenceWriter() {
     closing_ = true;
   }
   changed_.notify_all();
-  if (worker_.joinable()) worker_.join();
+  for (std::thread& w : workers_) w.join();
 }
 
 std::string FrameSequenceWriter::frameName(std::int64_t index) {
@@ -36,7 +36,7 @@ void FrameSequenceWriter::rethrow() {
 
 void FrameSequenceWriter::submit(std::int64_t index, const std::vector<std::uint8_t>& pixels) {
   std::unique_lock lock(mutex_);
-  changed_.wait(lock, [&] { return queue_.size() < kMaxQueued || failure_; });
+  changed_.wait(lock, [&] { return queue_.size() < maxQueued_ || failure_; });
   rethrow();
   std::vector<std::uint8_t> copy;
   if (!spare_.empty()) {
@@ -51,7 +51,7 @@ void FrameSequenceWriter::submit(std::int64_t index, const std::vector<std::uint
 
 void FrameSequenceWriter::finish() {
   std::unique_lock lock(mutex_);
-  changed_.wait(lock, [&] { return (queue_.empty() && !busy_) || failure_; });
+  changed_.wait(lock, [&] { return (queue_.empty() && busyWorkers_ == 0) || failure_; });
   rethrow();
 }
 
@@ -62,7 +62,7 @@ void FrameSequenceWriter::work() {
     if (queue_.empty()) return;
     Job job = std::move(queue_.front());
     queue_.pop_front();
-    busy_ = true;
+    ++busyWorkers_;
     const bool skip = failure_ != nullptr;
     lock.unlock();
     changed_.notify_all();
@@ -78,7 +78,7 @@ void FrameSequenceWriter::work() {
     lock.lock();
     if (error && !failure_) failure_ = error;
     spare_.push_back(std::move(job.pixels));
-    busy_ = false;
+    --busyWorkers_;
     lock.unlock();
     changed_.notify_all();
   }

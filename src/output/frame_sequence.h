@@ -11,9 +11,10 @@
 
 namespace spp::output {
 
-// DIR/frame_00000.png, frame_00001.png, ...: encoded on a worker thread while
-// the caller draws the next frame (PNG encoding costs about as much as drawing
-// a frame on llvmpipe). At most two frames wait, so memory stays bounded.
+// DIR/frame_00000.png, frame_00001.png, ...: encoded on worker threads (one a
+// core) while the caller draws the next frame: on llvmpipe a 720p frame takes
+// about 2 ms to draw and 5-7 ms to encode. At most one frame a worker waits,
+// so memory stays bounded.
 class FrameSequenceWriter {
  public:
   FrameSequenceWriter(std::string directory, int width, int height, int pngLevel);
@@ -44,9 +45,10 @@ class FrameSequenceWriter {
   std::deque<Job> queue_;
   std::vector<std::vector<std::uint8_t>> spare_;
   bool closing_ = false;
-  bool busy_ = false;
   std::exception_ptr failure_;
-  std::thread worker_;
+  std::size_t maxQueued_;
+  int busyWorkers_ = 0;
+  std::vector<std::thread> workers_;
 };
 
 }  // namespace spp::output

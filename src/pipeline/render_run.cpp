@@ -13,6 +13,7 @@
 #include "output/atomic_file.h"
 #include "output/frame_sequence.h"
 #include "output/io_error.h"
+#include "output/video_writer.h"
 #include "pipeline/frame_timing.h"
 #include "render/renderer.h"
 #include "simulation/run.h"
@@ -90,7 +91,8 @@ void writeReport(const scene::Scene& scene, const std::string& directory,
 }  // namespace
 
 RenderReport renderScene(const scene::Scene& scene, const std::string& directory,
-                         const std::function<void(std::int64_t, std::int64_t)>& onFrame) {
+                         const std::function<void(std::int64_t, std::int64_t)>& onFrame,
+                         const std::string& videoPath) {
   // glibc hands freed heap back to the OS after each frame and llvmpipe faults
   // it in again: keeping it made rendering about 3x faster here.
   mallopt(M_TRIM_THRESHOLD, 512 << 20);
@@ -106,6 +108,8 @@ RenderReport renderScene(const scene::Scene& scene, const std::string& directory
   makeDirectory(directory);
   render::Renderer renderer(r.width, r.height, r.antialias);
   output::FrameSequenceWriter writer(directory, r.width, r.height, r.pngLevel);
+  std::optional<output::VideoWriter> video;
+  if (!videoPath.empty()) video.emplace(videoPath, r.width, r.height, r.fps);
   frame::Trail trail(r.trail, timing.sampleEvery());
   std::int64_t j = 0;
   simulation::RunCallbacks callbacks;
@@ -114,11 +118,14 @@ RenderReport renderScene(const scene::Scene& scene, const std::string& directory
     const std::int64_t k = timing.frameOfSample(j++);
     if (k < 0) return;
     const frame::Frame f = frame::describeParticleFrame({s, trail, scene, fit});
-    writer.submit(k, renderer.draw(f));
+    const std::vector<std::uint8_t>& pixels = renderer.draw(f);
+    writer.submit(k, pixels);
+    if (video) video->write(pixels);
     if (onFrame) onFrame(k + 1, timing.frames);
   };
   simulation::run(scene, timing.clock(), callbacks);
   writer.finish();
+  if (video) video->finish();
   removeStaleFrames(directory, timing.frames);
 
   RenderReport report;

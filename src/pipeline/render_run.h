@@ -20,7 +20,9 @@ struct RenderReport {
 // simulated once before anything is written, so that a blow-up (exit 3) leaves
 // no frames, and so that the `fit` camera knows the path. Throws InputError,
 // SimulationFailure, RenderError or IoError.
+// With `videoPath` set, the frames also go to an H.264 video through ffmpeg.
 RenderReport renderScene(const scene::Scene& scene, const std::string& directory,
-                         const std::function<void(std::int64_t frame, std::int64_t frames)>& onFrame);
+                         const std::function<void(std::int64_t frame, std::int64_t frames)>& onFrame,
+                         const std::string& videoPath = "");
 
 }  // namespace spp::pipeline
