@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <set>
@@ -14,63 +15,109 @@ namespace spp::scene {
 namespace {
 
 // What a shipped scene must end in, by the criteria its title names: phi
-// winding or not, drift or not. (The motion classifier will take over.)
-enum class Motion { kMotionless, kStraight, kCircular, kZigzagFalling, kZigzagAlongE };
+// winding or not, drift or not, and for the zigzags the number of psi maxima
+// per oscillation of phi (1 for zigzag-1, 3 for zigzag-2; the paper's Figs 3
+// and 8). The motion classifier will take these over.
+enum class Motion {
+  kMotionless,
+  kStraight,       // v and phi constant
+  kCircular,       // free: phi winds at constant speed
+  kCircularForced, // phi winds, speed varies, no net drift (electric)
+  kCircularDrift,  // phi winds, the centre drifts across the force (gravity)
+  kZigzag1,
+  kZigzag2,
+};
+
+enum class Drift { kNone, kDown, kAlongE, kAcrossE, kAcrossG };
 
 struct ShippedScene {
   const char* path;  // relative to scenes/
   Motion motion;
+  Drift drift;
 };
 
 const std::vector<ShippedScene> kScenes = {
-    {"free/motionless.toml", Motion::kMotionless},
-    {"free/straight.toml", Motion::kStraight},
-    {"free/circular.toml", Motion::kCircular},
-    {"gravity/zigzag1.toml", Motion::kZigzagFalling},
-    {"electric/zigzag1.toml", Motion::kZigzagAlongE},
+    {"free/motionless.toml", Motion::kMotionless, Drift::kNone},
+    {"free/straight.toml", Motion::kStraight, Drift::kNone},
+    {"free/circular.toml", Motion::kCircular, Drift::kNone},
+    {"gravity/straight_falling.toml", Motion::kStraight, Drift::kDown},
+    {"gravity/zigzag1.toml", Motion::kZigzag1, Drift::kDown},
+    {"gravity/zigzag2.toml", Motion::kZigzag2, Drift::kDown},
+    {"gravity/circular_drift.toml", Motion::kCircularDrift, Drift::kAcrossG},
+    {"gravity/circular_drift_kappa075.toml", Motion::kCircularDrift, Drift::kAcrossG},
+    {"electric/straight.toml", Motion::kStraight, Drift::kAlongE},
+    {"electric/zigzag1.toml", Motion::kZigzag1, Drift::kAlongE},
+    {"electric/zigzag2.toml", Motion::kZigzag2, Drift::kAcrossE},
+    {"electric/circular.toml", Motion::kCircularForced, Drift::kNone},
 };
+
+void PrintTo(const ShippedScene& s, std::ostream* os) { *os << s.path; }
 
 const std::filesystem::path kRoot = std::filesystem::path(SPP_SOURCE_DIR) / "scenes";
 
 struct Summary {
-  double turns = 0.0;      // net winding of phi
-  double phiSpread = 0.0;  // largest excursion of phi from its first value
+  double turns = 0.0;      // net winding of phi over whole periods
+  double phiSpread = 0.0;  // max - min of the unwrapped phi
   double vMin = INFINITY, vMax = 0.0, vMean = 0.0;
-  double driftX = 0.0, driftY = 0.0;  // mean velocity over the window
+  Eigen::Vector2d drift{0, 0};  // mean velocity over whole periods
+  double psiMaximaPerOscillation = 0.0;  // non-winding motions
 };
 
 Summary summarise(const Scene& scene) {
-  Summary s;
   std::vector<simulation::Sample> samples;
   simulation::RunCallbacks callbacks;
   callbacks.onSample = [&](const simulation::Sample& x) { samples.push_back(x); };
-  simulation::run(scene, 0.05, callbacks);
-  double unwrapped = 0.0;
+  simulation::run(scene, 0.02, callbacks);
+  Summary s;
+  std::vector<double> phi(samples.size());
   for (std::size_t i = 0; i < samples.size(); ++i) {
-    const simulation::Sample& x = samples[i];
-    if (i > 0) {
-      unwrapped += std::remainder(x.polar.phi - samples[i - 1].polar.phi, model::kTwoPi);
-    }
-    s.phiSpread = std::max(s.phiSpread, std::abs(unwrapped));
-    s.vMin = std::min(s.vMin, x.polar.v);
-    s.vMax = std::max(s.vMax, x.polar.v);
-    s.vMean += x.polar.v / static_cast<double>(samples.size());
+    phi[i] = i == 0 ? samples[0].polar.phi
+                    : phi[i - 1] + std::remainder(samples[i].polar.phi - samples[i - 1].polar.phi,
+                                                  model::kTwoPi);
+    s.vMin = std::min(s.vMin, samples[i].polar.v);
+    s.vMax = std::max(s.vMax, samples[i].polar.v);
+    s.vMean += samples[i].polar.v / static_cast<double>(samples.size());
   }
-  s.turns = unwrapped / model::kTwoPi;
-  const double span = samples.back().t - samples.front().t;
-  s.driftX = (samples.back().x - samples.front().x) / span;
-  s.driftY = (samples.back().y - samples.front().y) / span;
+  const auto [lo, hi] = std::minmax_element(phi.begin(), phi.end());
+  s.phiSpread = *hi - *lo;
+  // Whole periods: between the first and last upward crossings of a level of
+  // phi (its mean when phi swings; the starting value plus turns when it winds).
+  const double mean = 0.5 * (*lo + *hi);
+  const bool winds = s.phiSpread > 2 * model::kTwoPi;
+  std::vector<std::size_t> crossings;
+  for (std::size_t i = 1; i < phi.size(); ++i) {
+    if (winds) {
+      const double a = std::floor((phi[i - 1] - phi[0]) / model::kTwoPi);
+      const double b = std::floor((phi[i] - phi[0]) / model::kTwoPi);
+      if (a != b) crossings.push_back(i);
+    } else if (phi[i - 1] < mean && phi[i] >= mean) {
+      crossings.push_back(i);
+    }
+  }
+  if (crossings.size() < 2) return s;
+  const std::size_t first = crossings.front(), last = crossings.back();
+  const simulation::Sample &a = samples[first], &b = samples[last];
+  s.drift = Eigen::Vector2d(b.x - a.x, b.y - a.y) / (b.t - a.t);
+  s.turns = (phi[last] - phi[first]) / model::kTwoPi;
+  int maxima = 0;
+  for (std::size_t i = first + 1; i < last; ++i) {
+    const double p0 = samples[i - 1].polar.psi, p1 = samples[i].polar.psi, p2 = samples[i + 1].polar.psi;
+    maxima += p1 > p0 && p1 >= p2;
+  }
+  s.psiMaximaPerOscillation = static_cast<double>(maxima) / static_cast<double>(crossings.size() - 1);
   return s;
 }
-
-void PrintTo(const ShippedScene& s, std::ostream* os) { *os << s.path; }
 
 class ShippedSceneTest : public testing::TestWithParam<ShippedScene> {};
 
 TEST_P(ShippedSceneTest, EndsInItsMotion) {
   const Scene scene = loadScene((kRoot / GetParam().path).string());
   EXPECT_FALSE(scene.title.empty());
+  EXPECT_TRUE(scene.title.find("Fig") != std::string::npos ||
+              scene.title.find("section") != std::string::npos)
+      << "the title names the paper's figure (or section, for the free particle)";
   const Summary s = summarise(scene);
+  const double speed = s.drift.norm();
   switch (GetParam().motion) {
     case Motion::kMotionless:
       EXPECT_LT(s.vMax, 1e-8);
@@ -84,16 +131,46 @@ TEST_P(ShippedSceneTest, EndsInItsMotion) {
       EXPECT_GT(std::abs(s.turns), 2.0);
       EXPECT_LT(s.vMax - s.vMin, 1e-6) << "free circular motion has constant speed";
       break;
-    case Motion::kZigzagFalling:
-      EXPECT_LT(std::abs(s.turns), 0.5) << "phi does not wind";
-      EXPECT_GT(s.phiSpread, 0.3) << "but swings";
-      EXPECT_LT(s.driftY, -0.5 * s.vMean) << "while falling";
+    case Motion::kCircularForced:
+    case Motion::kCircularDrift:
+      EXPECT_GT(std::abs(s.turns), 2.0) << "phi winds";
+      EXPECT_GT(s.vMax - s.vMin, 1e-3) << "the force modulates the speed";
       break;
-    case Motion::kZigzagAlongE:
-      EXPECT_LT(std::abs(s.turns), 0.5) << "phi does not wind";
-      EXPECT_GT(s.phiSpread, 0.3) << "but swings";
-      EXPECT_GT(std::abs(s.driftX), 0.5 * s.vMean) << "while moving along E";
-      EXPECT_LT(std::abs(s.driftY), 0.05 * s.vMean);
+    case Motion::kZigzag1:
+    case Motion::kZigzag2: {
+      // Crossings fall on samples 0.02 apart: a residue of a sample's turn.
+      EXPECT_LT(std::abs(s.turns), 0.01) << "phi does not wind";
+      EXPECT_GT(s.phiSpread, 0.5) << "but swings";
+      const double expected = GetParam().motion == Motion::kZigzag1 ? 1.0 : 3.0;
+      EXPECT_NEAR(s.psiMaximaPerOscillation, expected, 0.25);
+      break;
+    }
+  }
+  switch (GetParam().drift) {
+    case Drift::kNone:
+      if (GetParam().motion != Motion::kMotionless && GetParam().motion != Motion::kStraight) {
+        EXPECT_LT(speed, 1e-3 * s.vMean) << "no net drift over whole periods";
+      }
+      break;
+    case Drift::kDown:
+      if (GetParam().motion == Motion::kStraight) break;  // phi = 3 pi / 2, checked below
+      EXPECT_LT(s.drift.y(), -0.3 * s.vMean);
+      EXPECT_LT(std::abs(s.drift.x()), 1e-3 * s.vMean);
+      break;
+    case Drift::kAlongE:
+      if (GetParam().motion == Motion::kStraight) break;
+      EXPECT_GT(std::abs(s.drift.x()), 0.5 * s.vMean);
+      EXPECT_LT(std::abs(s.drift.y()), 1e-3 * s.vMean);
+      break;
+    case Drift::kAcrossE:
+      EXPECT_GT(std::abs(s.drift.y()), 0.2 * s.vMean);
+      EXPECT_LT(std::abs(s.drift.x()), 1e-3 * s.vMean);
+      break;
+    case Drift::kAcrossG:
+      // Nearly perpendicular to the force, slightly along it (eta < 0, section 4).
+      EXPECT_GT(std::abs(s.drift.x()), 0.03);
+      EXPECT_LT(s.drift.y(), 0.0);
+      EXPECT_LT(std::abs(s.drift.y()), 0.3 * std::abs(s.drift.x()));
       break;
   }
 }
@@ -102,8 +179,7 @@ INSTANTIATE_TEST_SUITE_P(Scenes, ShippedSceneTest, testing::ValuesIn(kScenes),
                          [](const testing::TestParamInfo<ShippedScene>& param) {
                            std::string name = param.param.path;
                            name = name.substr(0, name.find('.'));
-                           for (char& c : name)
-                             c = std::isalnum(static_cast<unsigned char>(c)) ? c : '_';
+                           for (char& c : name) c = std::isalnum(static_cast<unsigned char>(c)) ? c : '_';
                            return name;
                          });
 
