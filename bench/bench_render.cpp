@@ -1,10 +1,9 @@
 // Frame costs at 1280x720 on Mesa's llvmpipe: the draw (with each kind of
 // antialiasing), the PNG encoding, and `spp render` end to end.
+#include <benchmark/benchmark.h>
 #include <malloc.h>
 
 #include <filesystem>
-
-#include <benchmark/benchmark.h>
 
 #include "frame/particle_view.h"
 #include "output/png_writer.h"

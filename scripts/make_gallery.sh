@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Remakes the README's gallery: for each motion, spp renders the shipped scene
-# at 640x360 and ffmpeg tiles three frames, evenly spread, into media/NAME.png.
+# at 640x360 (20 world units high, a trail of 40 time units) and ffmpeg tiles
+# three frames, evenly spread over 40 time units, into media/NAME.png.
 #   bash scripts/make_gallery.sh        (after bash scripts/setup.sh build)
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
@@ -16,7 +17,7 @@ for scene in "${scenes[@]}"; do
   name="${scene//\//_}"
   dir="out/gallery/$name"
   build/spp render "scenes/$scene.toml" -o "$dir" --set render.width=640 --set render.height=360 \
-    --set time.duration=40 --png-level 6 >/dev/null
+    --set time.duration=40 --set render.view=20 --set render.trail=40 --png-level 6 >/dev/null
   frames=$(find "$dir" -name 'frame_*.png' | wc -l)
   step=$(((frames - 1) / 2))
   ffmpeg -y -loglevel error -i "$dir/frame_%05d.png" \

@@ -24,11 +24,13 @@ int runRender(const RenderOptions& o) {
   std::vector<scene::Override> overrides = parseOverrides(o.sets);
   if (o.pngLevel) overrides.push_back({"render.png_level", std::to_string(*o.pngLevel)});
   const scene::Scene scene = scene::loadScene(o.scenePath, overrides);
-  const std::string directory =
-      o.directory.empty() ? "out/" + std::filesystem::path(o.scenePath).stem().string() : o.directory;
+  const std::string directory = o.directory.empty()
+                                    ? "out/" + std::filesystem::path(o.scenePath).stem().string()
+                                    : o.directory;
   output::Progress progress("render", 0.0, "frames");
   const pipeline::RenderReport report = pipeline::renderScene(
-      scene, directory, [&](std::int64_t done, std::int64_t total) {
+      scene, directory,
+      [&](std::int64_t done, std::int64_t total) {
         progress.setTotal(static_cast<double>(total));
         progress.update(static_cast<double>(done));
       },
@@ -48,14 +50,17 @@ void addRenderCommand(CLI::App& app, Action& action) {
   CLI::App* command = app.add_subcommand(
       "render", "Simulate a scene and render it as a PNG frame sequence (offscreen, OSMesa)");
   command->add_option("SCENE", options->scenePath, "Scene file (TOML)")->required();
-  command->add_option("-o,--output", options->directory,
-                      "Folder for frame_00000.png ... and run.json (default out/SCENE-NAME)")
+  command
+      ->add_option("-o,--output", options->directory,
+                   "Folder for frame_00000.png ... and run.json (default out/SCENE-NAME)")
       ->type_name("DIR");
-  command->add_option("--png-level", options->pngLevel,
-                      "zlib compression level of the PNGs, 0-9 (render.png_level; default 1)")
+  command
+      ->add_option("--png-level", options->pngLevel,
+                   "zlib compression level of the PNGs, 0-9 (render.png_level; default 1)")
       ->type_name("N");
-  command->add_option("--video", options->video,
-                      "Also encode the frames as an H.264 video (needs the ffmpeg program)")
+  command
+      ->add_option("--video", options->video,
+                   "Also encode the frames as an H.264 video (needs the ffmpeg program)")
       ->type_name("FILE.mp4");
   addOverrideOption(*command, options->sets);
   command->footer(

@@ -1,10 +1,9 @@
 #pragma once
 
+#include <Eigen/Core>
 #include <string>
 #include <variant>
 #include <vector>
-
-#include <Eigen/Core>
 
 // A frame as plain data: what to draw, in which colours, where, with which
 // camera. Made by the frame description layer, drawn by the render layer;
@@ -100,7 +99,7 @@ struct Frame {
   int width = 0;
   int height = 0;
   Color background{1, 1, 1, 1};
-  std::vector<View> views;  // drawn in order
+  std::vector<View> views;    // drawn in order
   std::vector<Label> labels;  // drawn last, over everything
 };
 

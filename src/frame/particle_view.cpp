@@ -47,20 +47,26 @@ std::optional<View> forceInset(const scene::Scene& scene, double u) {
   view.camera.viewport = {r.width - side - 16.0 * u, r.height - side - 40.0 * u, side, side};
   view.camera.pixelsPerUnit = 1.0;
   // Length grows with the force and saturates: g / (g + 1) of the inset.
-  auto length = [&](double f) { return std::max(0.2, std::abs(f) / (std::abs(f) + 1.0)) * 0.8 * side; };
+  auto length = [&](double f) {
+    return std::max(0.2, std::abs(f) / (std::abs(f) + 1.0)) * 0.8 * side;
+  };
   if (p.g != 0.0) {
     const double l = length(p.g) * (p.g > 0 ? 1.0 : -1.0);
     const double x = p.h != 0.0 ? -0.3 * side : 0.0;
-    view.shapes.emplace_back(Arrow{{x, 0.5 * l}, {x, -0.5 * l}, palette::kForce, 3.0 * u, 14.0 * u,
-                                   11.0 * u, false});
+    view.shapes.emplace_back(
+        Arrow{{x, 0.5 * l}, {x, -0.5 * l}, palette::kForce, 3.0 * u, 14.0 * u, 11.0 * u, false});
   }
   if (p.h != 0.0) {
     const double l = 0.8 * side;
     const float alpha = static_cast<float>(0.35 + 0.65 * std::abs(p.h) / (std::abs(p.h) + 1.0));
     const double x = p.g != 0.0 ? 0.15 * side : 0.0;
     for (double y : {-0.25 * side, 0.0, 0.25 * side}) {
-      view.shapes.emplace_back(Arrow{{x - 0.5 * l, y}, {x + 0.5 * l, y},
-                                     palette::kForce.withAlpha(alpha), 2.0 * u, 10.0 * u, 8.0 * u,
+      view.shapes.emplace_back(Arrow{{x - 0.5 * l, y},
+                                     {x + 0.5 * l, y},
+                                     palette::kForce.withAlpha(alpha),
+                                     2.0 * u,
+                                     10.0 * u,
+                                     8.0 * u,
                                      true});
     }
   }
@@ -110,20 +116,24 @@ View particleView(const ParticleViewInput& in, const PixelRect& viewport) {
   View view;
   view.camera = particleCamera(r, position, in.fitBounds, viewport);
   if (r.grid) view.shapes = worldGrid(view.camera, 1.0 * u);
-  if (auto trail = trailLine(in.trail, in.now.t, 2.5 * u)) view.shapes.emplace_back(std::move(*trail));
+  if (auto trail = trailLine(in.trail, in.now.t, 2.5 * u))
+    view.shapes.emplace_back(std::move(*trail));
 
-  const BodyShape body = bodyShape(in.now.polar.s, in.now.polar.theta, r.bodyRadius, r.deformationScale);
+  const BodyShape body =
+      bodyShape(in.now.polar.s, in.now.polar.theta, r.bodyRadius, r.deformationScale);
   view.shapes.emplace_back(Ellipse{position, body.semiMajor, body.semiMinor, body.angle,
                                    palette::kBodyFill, palette::kBodyEdge, 1.5 * u});
   // The long axis n, a little beyond the body on both sides.
   const Vec2 n(std::cos(body.angle), std::sin(body.angle));
   const double reach = 1.3 * body.semiMajor;
-  view.shapes.emplace_back(segment(position - reach * n, position + reach * n, palette::kAxis, 1.5 * u));
+  view.shapes.emplace_back(
+      segment(position - reach * n, position + reach * n, palette::kAxis, 1.5 * u));
   // The velocity, proportional to |v|; left out when shorter than its own head.
   const Vec2 velocity(in.now.v1, in.now.v2);
   const Vec2 tip = position + r.velocityScale * velocity;
   if ((tip - position).norm() * view.camera.pixelsPerUnit > 14.0 * u) {
-    view.shapes.emplace_back(Arrow{position, tip, palette::kVelocity, 3.0 * u, 14.0 * u, 11.0 * u, false});
+    view.shapes.emplace_back(
+        Arrow{position, tip, palette::kVelocity, 3.0 * u, 14.0 * u, 11.0 * u, false});
   }
   return view;
 }
@@ -135,25 +145,35 @@ Frame describeParticleFrame(const ParticleViewInput& in) {
   frame.width = r.width;
   frame.height = r.height;
   frame.background = palette::kBackground;
-  frame.views.push_back(particleView(in, {0, 0, static_cast<double>(r.width), static_cast<double>(r.height)}));
+  frame.views.push_back(
+      particleView(in, {0, 0, static_cast<double>(r.width), static_cast<double>(r.height)}));
   if (auto inset = forceInset(in.scene, u)) frame.views.push_back(std::move(*inset));
   if (!r.labels) return frame;
 
   const double margin = 16.0 * u;
   const std::string title = in.scene.title.empty() ? in.scene.path : in.scene.title;
   frame.labels.push_back({title, {margin, 30.0 * u}, 20.0 * u, palette::kText, Anchor::kLeft});
-  frame.labels.push_back({"t = " + formatFixed(in.now.t, 2), {r.width - margin, 30.0 * u}, 18.0 * u,
-                          palette::kText, Anchor::kRight});
-  frame.labels.push_back({parameterLine(in.scene), {margin, r.height - margin}, 16.0 * u,
-                          palette::kText, Anchor::kLeft});
+  frame.labels.push_back({"t = " + formatFixed(in.now.t, 2),
+                          {r.width - margin, 30.0 * u},
+                          18.0 * u,
+                          palette::kText,
+                          Anchor::kRight});
+  frame.labels.push_back({parameterLine(in.scene),
+                          {margin, r.height - margin},
+                          16.0 * u,
+                          palette::kText,
+                          Anchor::kLeft});
   // The inset's legend under it: which force, and its symbol.
   const model::Parameters& p = in.scene.parameters;
   if (p.g != 0.0 || p.h != 0.0) {
     const std::string force = p.g != 0.0 && p.h != 0.0 ? "forces: g (arrow), E (lines)"
-                              : p.g != 0.0           ? "gravity-like force g"
-                                                     : "electric-like field E";
-    frame.labels.push_back({force, {r.width - margin, r.height - margin}, 14.0 * u,
-                            palette::kSubtleText, Anchor::kRight});
+                              : p.g != 0.0             ? "gravity-like force g"
+                                                       : "electric-like field E";
+    frame.labels.push_back({force,
+                            {r.width - margin, r.height - margin},
+                            14.0 * u,
+                            palette::kSubtleText,
+                            Anchor::kRight});
   }
   return frame;
 }

@@ -5,8 +5,7 @@
 namespace spp::frame {
 
 Trail::Trail(double span, double spacing)
-    : span_(span),
-      points_(static_cast<std::size_t>(std::ceil(span / spacing * (1 + 1e-9))) + 2) {}
+    : span_(span), points_(static_cast<std::size_t>(std::ceil(span / spacing * (1 + 1e-9))) + 2) {}
 
 void Trail::push(double t, const Vec2& position) {
   const std::size_t slot = (head_ + size_) % points_.size();

@@ -6,8 +6,7 @@
 #include "output/png_writer.h"
 
 namespace spp::output {
-FrameSequenceWriter::FrameSequenceWriter(std::string directory, int width, int height,
-                                         int pngLevel)
+FrameSequenceWriter::FrameSequenceWriter(std::string directory, int width, int height, int pngLevel)
     : directory_(std::move(directory)), width_(width), height_(height), level_(pngLevel) {
   const unsigned cores = std::max(1u, std::thread::hardware_concurrency());
   const unsigned workers = std::min(cores, 4u);

@@ -19,8 +19,7 @@ struct PngWrite {
 
 }  // namespace
 
-void writePng(const std::string& path, const std::uint8_t* rgba, int width, int height,
-              int level) {
+void writePng(const std::string& path, const std::uint8_t* rgba, int width, int height, int level) {
   AtomicFile file(path);
   std::vector<png_bytep> rows(static_cast<std::size_t>(height));
   for (int y = 0; y < height; ++y) {

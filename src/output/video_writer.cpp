@@ -25,9 +25,9 @@ VideoWriter::VideoWriter(std::string path, int width, int height, double fps)
     throw IoError("cannot write " + path_ + ": the ffmpeg program is not installed");
   }
   const std::filesystem::path p(path_);
-  temporary_ = (p.parent_path() / (".part-" + std::to_string(::getpid()) + "-" +
-                                   p.filename().string()))
-                   .string();
+  temporary_ =
+      (p.parent_path() / (".part-" + std::to_string(::getpid()) + "-" + p.filename().string()))
+          .string();
   // yuv420p and even sizes: what players expect of H.264.
   const std::string command =
       "ffmpeg -y -loglevel error -f rawvideo -pix_fmt rgba -s " + std::to_string(width) + "x" +

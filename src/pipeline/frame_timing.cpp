@@ -13,10 +13,13 @@ FrameTiming FrameTiming::of(const scene::Scene& scene) {
   FrameTiming t;
   const scene::RenderSettings& r = scene.render;
   t.frameInterval = r.speed / r.fps;
-  t.frames = static_cast<std::int64_t>(std::floor(scene.time.duration / t.frameInterval * (1 + 1e-12) + 1e-9)) + 1;
+  t.frames = static_cast<std::int64_t>(
+                 std::floor(scene.time.duration / t.frameInterval * (1 + 1e-12) + 1e-9)) +
+             1;
   t.substeps = std::max(1, static_cast<int>(std::ceil(t.frameInterval / kMaxTrailSpacing - 1e-9)));
   const double every = t.sampleEvery();
-  t.leadIn = static_cast<std::int64_t>(std::floor(std::min(scene.time.transient, r.trail) / every + 1e-9));
+  t.leadIn =
+      static_cast<std::int64_t>(std::floor(std::min(scene.time.transient, r.trail) / every + 1e-9));
   t.first = scene.time.transient - static_cast<double>(t.leadIn) * every;
   return t;
 }

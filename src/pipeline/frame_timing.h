@@ -13,11 +13,11 @@ namespace spp::pipeline {
 // so that a curve stays smooth), starting up to render.trail before the first
 // frame so that the first frame already has its trail.
 struct FrameTiming {
-  double frameInterval = 0;   // simulated time between frames
+  double frameInterval = 0;  // simulated time between frames
   std::int64_t frames = 0;
   int substeps = 1;
-  std::int64_t leadIn = 0;    // samples before the first frame
-  double first = 0;           // time of the first sample
+  std::int64_t leadIn = 0;  // samples before the first frame
+  double first = 0;         // time of the first sample
 
   static FrameTiming of(const scene::Scene& scene);
   integrate::SampleClock clock() const;

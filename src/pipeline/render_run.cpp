@@ -39,7 +39,8 @@ frame::PathBounds prepass(const scene::Scene& scene, const FrameTiming& timing) 
 void makeDirectory(const std::string& directory) {
   std::error_code error;
   std::filesystem::create_directories(directory, error);
-  if (error) throw output::IoError("cannot create the folder " + directory + ": " + error.message());
+  if (error)
+    throw output::IoError("cannot create the folder " + directory + ": " + error.message());
 }
 
 // Frames a longer earlier run left in the folder would pass for part of this one.
@@ -54,8 +55,8 @@ void removeStaleFrames(const std::string& directory, std::int64_t frames) {
   }
 }
 
-void writeReport(const scene::Scene& scene, const std::string& directory,
-                 const FrameTiming& timing, const RenderReport& report) {
+void writeReport(const scene::Scene& scene, const std::string& directory, const FrameTiming& timing,
+                 const RenderReport& report) {
   const model::Parameters& p = scene.parameters;
   const scene::RenderSettings& r = scene.render;
   toml::table json{
@@ -64,8 +65,9 @@ void writeReport(const scene::Scene& scene, const std::string& directory,
       {"scene", scene.document},
       {"title", scene.title},
       {"equations", std::string(scene::toString(scene.equations))},
-      {"parameters", toml::table{{"gamma", p.gamma}, {"kappa", p.kappa}, {"a", p.a}, {"b", p.b},
-                                 {"g", p.g}, {"h", p.h}}},
+      {"parameters",
+       toml::table{
+           {"gamma", p.gamma}, {"kappa", p.kappa}, {"a", p.a}, {"b", p.b}, {"g", p.g}, {"h", p.h}}},
       {"frames", report.frames},
       {"frame_pattern", "frame_%05d.png"},
       {"width", r.width},
@@ -74,11 +76,13 @@ void writeReport(const scene::Scene& scene, const std::string& directory,
       {"speed", r.speed},
       {"frame_interval", timing.frameInterval},
       {"first_frame_time", scene.time.transient},
-      {"last_frame_time", scene.time.transient + static_cast<double>(report.frames - 1) * timing.frameInterval},
+      {"last_frame_time",
+       scene.time.transient + static_cast<double>(report.frames - 1) * timing.frameInterval},
       {"antialias", std::string(scene::toString(r.antialias))},
       {"camera", std::string(scene::toString(r.camera))},
       {"renderer", report.renderer},
-      {"timing", toml::table{{"seconds", report.seconds}, {"frames_per_second", report.framesPerSecond}}},
+      {"timing",
+       toml::table{{"seconds", report.seconds}, {"frames_per_second", report.framesPerSecond}}},
   };
   output::AtomicFile file(directory + "/run.json");
   std::ostringstream text;

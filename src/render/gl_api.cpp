@@ -14,8 +14,8 @@ void load() {
   // OSMesaGetProcAddress answers non-NULL even for names Mesa lacks, so this
   // catches a broken installation, not a missing feature; features are checked
   // through the context's version.
-#define SPP_GL_LOAD(name)                                                           \
-  name = reinterpret_cast<decltype(name)>(OSMesaGetProcAddress("gl" #name));        \
+#define SPP_GL_LOAD(name)                                                    \
+  name = reinterpret_cast<decltype(name)>(OSMesaGetProcAddress("gl" #name)); \
   if (name == nullptr) throw RenderError("OSMesa has no entry point gl" #name);
   SPP_GL_FUNCTIONS(SPP_GL_LOAD)
 #undef SPP_GL_LOAD

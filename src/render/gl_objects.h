@@ -33,15 +33,15 @@ class GlObject {
   GLuint id_;
 };
 
-#define SPP_GL_GEN_TRAITS(Name, gen, del)                \
-  struct Name##Traits {                                  \
-    static GLuint create() {                             \
-      GLuint id = 0;                                     \
-      gl::gen(1, &id);                                   \
-      return id;                                         \
-    }                                                    \
+#define SPP_GL_GEN_TRAITS(Name, gen, del)               \
+  struct Name##Traits {                                 \
+    static GLuint create() {                            \
+      GLuint id = 0;                                    \
+      gl::gen(1, &id);                                  \
+      return id;                                        \
+    }                                                   \
     static void destroy(GLuint id) { gl::del(1, &id); } \
-  };                                                     \
+  };                                                    \
   using Name = GlObject<Name##Traits>;
 
 SPP_GL_GEN_TRAITS(Buffer, GenBuffers, DeleteBuffers)

@@ -48,7 +48,8 @@ const GlyphAtlas::Glyph& GlyphAtlas::glyph(char32_t codepoint, int sizePx) {
   if (auto it = glyphs_.find(key); it != glyphs_.end()) return it->second;
   setSize(sizePx);
   if (FT_Load_Char(face_, codepoint, FT_LOAD_RENDER) != 0) {
-    throw RenderError("FreeType cannot render U+" + std::to_string(static_cast<unsigned>(codepoint)));
+    throw RenderError("FreeType cannot render U+" +
+                      std::to_string(static_cast<unsigned>(codepoint)));
   }
   const FT_GlyphSlot slot = face_->glyph;
   const FT_Bitmap& bitmap = slot->bitmap;
@@ -91,14 +92,19 @@ std::u32string decodeUtf8(std::string_view text) {
   std::u32string out;
   for (std::size_t i = 0; i < text.size();) {
     const unsigned char c = static_cast<unsigned char>(text[i]);
-    const int length = c < 0x80 ? 1 : (c >> 5) == 0x6 ? 2 : (c >> 4) == 0xe ? 3 : (c >> 3) == 0x1e ? 4 : 0;
+    const int length = c < 0x80           ? 1
+                       : (c >> 5) == 0x6  ? 2
+                       : (c >> 4) == 0xe  ? 3
+                       : (c >> 3) == 0x1e ? 4
+                                          : 0;
     if (length == 0 || i + static_cast<std::size_t>(length) > text.size()) {
       out.push_back(U'\uFFFD');  // not UTF-8: show the replacement character
       ++i;
       continue;
     }
     char32_t cp = length == 1 ? c : c & (0x7f >> length);
-    for (int k = 1; k < length; ++k) cp = (cp << 6) | (static_cast<unsigned char>(text[i + k]) & 0x3f);
+    for (int k = 1; k < length; ++k)
+      cp = (cp << 6) | (static_cast<unsigned char>(text[i + k]) & 0x3f);
     out.push_back(cp);
     i += static_cast<std::size_t>(length);
   }
@@ -142,10 +148,9 @@ std::vector<PlacedGlyph> layoutLabel(GlyphAtlas& atlas, const frame::Label& labe
     if (g.width == 0 || g.height == 0) return;  // a space
     const double x = std::round(originX + pen) + g.left;
     const double y = baseline - g.top;
-    placed.push_back({static_cast<float>(x), static_cast<float>(y),
-                      static_cast<float>(x + g.width), static_cast<float>(y + g.height),
-                      static_cast<float>(g.x) * inv, static_cast<float>(g.y) * inv,
-                      static_cast<float>(g.x + g.width) * inv,
+    placed.push_back({static_cast<float>(x), static_cast<float>(y), static_cast<float>(x + g.width),
+                      static_cast<float>(y + g.height), static_cast<float>(g.x) * inv,
+                      static_cast<float>(g.y) * inv, static_cast<float>(g.x + g.width) * inv,
                       static_cast<float>(g.y + g.height) * inv});
   });
   return placed;

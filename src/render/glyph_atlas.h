@@ -19,11 +19,11 @@ namespace spp::render {
 class GlyphAtlas {
  public:
   struct Glyph {
-    int x = 0, y = 0;          // in the atlas
+    int x = 0, y = 0;  // in the atlas
     int width = 0, height = 0;
-    int left = 0, top = 0;     // bitmap offset from the pen, y up
-    double advance = 0;        // pixels
-    unsigned index = 0;        // FreeType's glyph index
+    int left = 0, top = 0;  // bitmap offset from the pen, y up
+    double advance = 0;     // pixels
+    unsigned index = 0;     // FreeType's glyph index
   };
 
   explicit GlyphAtlas(const std::string& fontPath, int side = 1024);

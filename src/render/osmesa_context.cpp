@@ -31,13 +31,20 @@ OsMesaContext::OsMesaContext(int width, int height)
   // shaders need, which softpipe offers too.
   for (const int minor : {5, 3}) {
     const int major = minor == 5 ? 4 : 3;
-    const int attributes[] = {OSMESA_FORMAT,        OSMESA_RGBA,
-                              OSMESA_DEPTH_BITS,    0,
-                              OSMESA_STENCIL_BITS,  0,
-                              OSMESA_ACCUM_BITS,    0,
-                              OSMESA_PROFILE,       OSMESA_CORE_PROFILE,
-                              OSMESA_CONTEXT_MAJOR_VERSION, major,
-                              OSMESA_CONTEXT_MINOR_VERSION, minor,
+    const int attributes[] = {OSMESA_FORMAT,
+                              OSMESA_RGBA,
+                              OSMESA_DEPTH_BITS,
+                              0,
+                              OSMESA_STENCIL_BITS,
+                              0,
+                              OSMESA_ACCUM_BITS,
+                              0,
+                              OSMESA_PROFILE,
+                              OSMESA_CORE_PROFILE,
+                              OSMESA_CONTEXT_MAJOR_VERSION,
+                              major,
+                              OSMESA_CONTEXT_MINOR_VERSION,
+                              minor,
                               0};
     context_ = OSMesaCreateContextAttribs(attributes, nullptr);
     if (context_ != nullptr) break;

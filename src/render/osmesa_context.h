@@ -1,10 +1,10 @@
 #pragma once
 
+#include <GL/osmesa.h>
+
 #include <cstdint>
 #include <string>
 #include <vector>
-
-#include <GL/osmesa.h>
 
 namespace spp::render {
 

@@ -77,8 +77,8 @@ Renderer::Renderer(int width, int height, scene::Antialias antialias, const std:
   gl::TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
   gl::TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
   gl::PixelStorei(GL_UNPACK_ALIGNMENT, 1);
-  gl::TexImage2D(GL_TEXTURE_2D, 0, GL_R8, atlas_.side(), atlas_.side(), 0, GL_RED,
-                 GL_UNSIGNED_BYTE, nullptr);
+  gl::TexImage2D(GL_TEXTURE_2D, 0, GL_R8, atlas_.side(), atlas_.side(), 0, GL_RED, GL_UNSIGNED_BYTE,
+                 nullptr);
   checkError("creating the glyph atlas texture");
 
   if (antialias == scene::Antialias::kMsaa4) {

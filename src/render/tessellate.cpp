@@ -86,11 +86,16 @@ void appendShape(ShapeKind kind, const Vec2& center, const Vec2& axis, const Vec
   const double y0 = -size.y() - margin, y1 = size.y() + margin;
   auto vertex = [&](double lx, double ly) {
     const Vec2 p = center + lx * ex + ly * ey;
-    ShapeVertex v{static_cast<float>(p.x()),   static_cast<float>(p.y()),
-                  static_cast<float>(lx),      static_cast<float>(ly),
-                  static_cast<float>(size.x()), static_cast<float>(size.y()),
-                  static_cast<float>(0.5 * strokePx), static_cast<float>(kind),
-                  {fill.r, fill.g, fill.b, fill.a},   {stroke.r, stroke.g, stroke.b, stroke.a}};
+    ShapeVertex v{static_cast<float>(p.x()),
+                  static_cast<float>(p.y()),
+                  static_cast<float>(lx),
+                  static_cast<float>(ly),
+                  static_cast<float>(size.x()),
+                  static_cast<float>(size.y()),
+                  static_cast<float>(0.5 * strokePx),
+                  static_cast<float>(kind),
+                  {fill.r, fill.g, fill.b, fill.a},
+                  {stroke.r, stroke.g, stroke.b, stroke.a}};
     out.push_back(v);
   };
   vertex(x0, y0);
@@ -127,8 +132,8 @@ void appendArrow(const frame::Arrow& arrow, const frame::Camera& camera,
   appendShape(ShapeKind::kTriangle, to - d * head, d, Vec2(head, 0.5 * headWidth), arrow.color,
               none, 0.0, shapes);
   if (arrow.doubleHeaded) {
-    appendShape(ShapeKind::kTriangle, from + d * head, -d, Vec2(head, 0.5 * headWidth),
-                arrow.color, none, 0.0, shapes);
+    appendShape(ShapeKind::kTriangle, from + d * head, -d, Vec2(head, 0.5 * headWidth), arrow.color,
+                none, 0.0, shapes);
   }
 }
 

@@ -19,7 +19,7 @@ enum class ShapeKind { kEllipse = 0, kTriangle = 1, kBox = 2 };
 
 struct ShapeVertex {
   float x, y;
-  float localX, localY;         // in the shape's own frame, pixels
+  float localX, localY;  // in the shape's own frame, pixels
   float sizeX, sizeY, halfStroke, kind;
   float fill[4];
   float stroke[4];

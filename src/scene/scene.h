@@ -59,8 +59,8 @@ struct RenderSettings {
   double speed = 4.0;  // simulated time units per second of video
   Antialias antialias = Antialias::kAnalytic;
   CameraMode camera = CameraMode::kFollow;
-  double view = 14.0;  // world units shown across the image's height (follow)
-  double trail = 30.0;  // time span of the trail
+  double view = 14.0;        // world units shown across the image's height (follow)
+  double trail = 30.0;       // time span of the trail
   double bodyRadius = 0.45;  // radius of the undeformed, circular body (world units)
   // The body's aspect ratio is exp(deformation_scale * s): monotonic in s, area
   // pi R^2 whatever s, as the model's traceless S conserves the area.

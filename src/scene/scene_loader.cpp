@@ -120,7 +120,8 @@ void readIntegrator(TableReader r, Scene& scene) {
   r.finish();
 }
 
-int integerIn(TableReader& r, std::string_view key, int fallback, std::int64_t lo, std::int64_t hi) {
+int integerIn(TableReader& r, std::string_view key, int fallback, std::int64_t lo,
+              std::int64_t hi) {
   const std::optional<std::int64_t> value = r.integer(key);
   if (!value) return fallback;
   if (*value < lo || *value > hi) {
@@ -140,15 +141,22 @@ void readRender(TableReader r, Scene& scene) {
   rs.fps = boundedBelow(r, "fps", rs.fps, false);
   rs.speed = boundedBelow(r, "speed", rs.speed, false);
   if (const auto aa = r.string("antialias")) {
-    if (*aa == "analytic") rs.antialias = Antialias::kAnalytic;
-    else if (*aa == "msaa4") rs.antialias = Antialias::kMsaa4;
-    else if (*aa == "none") rs.antialias = Antialias::kNone;
-    else r.fail("antialias", "expected \"analytic\", \"msaa4\" or \"none\", got " + quoted(*aa));
+    if (*aa == "analytic")
+      rs.antialias = Antialias::kAnalytic;
+    else if (*aa == "msaa4")
+      rs.antialias = Antialias::kMsaa4;
+    else if (*aa == "none")
+      rs.antialias = Antialias::kNone;
+    else
+      r.fail("antialias", "expected \"analytic\", \"msaa4\" or \"none\", got " + quoted(*aa));
   }
   if (const auto camera = r.string("camera")) {
-    if (*camera == "follow") rs.camera = CameraMode::kFollow;
-    else if (*camera == "fit") rs.camera = CameraMode::kFit;
-    else r.fail("camera", "expected \"follow\" or \"fit\", got " + quoted(*camera));
+    if (*camera == "follow")
+      rs.camera = CameraMode::kFollow;
+    else if (*camera == "fit")
+      rs.camera = CameraMode::kFit;
+    else
+      r.fail("camera", "expected \"follow\" or \"fit\", got " + quoted(*camera));
   }
   rs.view = boundedBelow(r, "view", rs.view, false);
   rs.trail = boundedBelow(r, "trail", rs.trail, true);
@@ -194,9 +202,12 @@ std::string_view toString(Method m) { return m == Method::kRk4 ? "rk4" : "dopri5
 
 std::string_view toString(Antialias a) {
   switch (a) {
-    case Antialias::kAnalytic: return "analytic";
-    case Antialias::kMsaa4: return "msaa4";
-    case Antialias::kNone: return "none";
+    case Antialias::kAnalytic:
+      return "analytic";
+    case Antialias::kMsaa4:
+      return "msaa4";
+    case Antialias::kNone:
+      return "none";
   }
   return "?";
 }

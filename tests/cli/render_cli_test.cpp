@@ -1,8 +1,8 @@
+#include <gtest/gtest.h>
+
 #include <filesystem>
 #include <fstream>
 #include <string>
-
-#include <gtest/gtest.h>
 
 #include "support/png_io.h"
 #include "support/run_program.h"
@@ -11,8 +11,7 @@ namespace spp::test {
 namespace {
 
 const std::string kScenes = std::string(SPP_SOURCE_DIR) + "/scenes";
-const std::string kSmall =
-    " --set time.duration=1 --set render.width=320 --set render.height=180";
+const std::string kSmall = " --set time.duration=1 --set render.width=320 --set render.height=180";
 
 std::vector<std::filesystem::path> frames(const std::filesystem::path& dir) {
   std::vector<std::filesystem::path> out;
@@ -53,9 +52,11 @@ TEST(RenderCli, TheSameSceneGivesTheSameBytes) {
   TempDir dir;
   const std::string args = "render " + kScenes + "/electric/zigzag1.toml" + kSmall + " -o ";
   ASSERT_EQ(runSpp(args + (dir.path() / "a").string()).exitCode, 0);
-  ASSERT_EQ(runSpp(args + (dir.path() / "b").string() + " --set render.camera='\"fit\"'").exitCode, 0);
+  ASSERT_EQ(runSpp(args + (dir.path() / "b").string() + " --set render.camera='\"fit\"'").exitCode,
+            0);
   ASSERT_EQ(runSpp(args + (dir.path() / "c").string()).exitCode, 0);
-  const auto a = frames(dir.path() / "a"), b = frames(dir.path() / "b"), c = frames(dir.path() / "c");
+  const auto a = frames(dir.path() / "a"), b = frames(dir.path() / "b"),
+             c = frames(dir.path() / "c");
   ASSERT_EQ(a.size(), c.size());
   for (std::size_t i = 0; i < a.size(); ++i) {
     EXPECT_EQ(readFile(a[i]), readFile(c[i])) << a[i].filename();
@@ -100,7 +101,8 @@ TEST(RenderCli, FramesOfALongerEarlierRunAreRemoved) {
   std::filesystem::create_directories(out);
   std::ofstream(out / "frame_00099.png") << "stale";
   std::ofstream(out / "notes.txt") << "mine";
-  ASSERT_EQ(runSpp("render " + kScenes + "/free/circular.toml -o " + out.string() + kSmall).exitCode, 0);
+  ASSERT_EQ(
+      runSpp("render " + kScenes + "/free/circular.toml -o " + out.string() + kSmall).exitCode, 0);
   EXPECT_FALSE(std::filesystem::exists(out / "frame_00099.png"));
   EXPECT_TRUE(std::filesystem::exists(out / "notes.txt")) << "other files are left alone";
 }

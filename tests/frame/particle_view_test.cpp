@@ -1,9 +1,9 @@
 #include "frame/particle_view.h"
 
+#include <gtest/gtest.h>
+
 #include <cmath>
 #include <variant>
-
-#include <gtest/gtest.h>
 
 #include "frame/body.h"
 #include "frame/grid.h"
@@ -77,10 +77,12 @@ TEST(ParticleView, BodyAxisAndArrowStandWhereTheStateSays) {
   const auto arrows = shapesOf<Arrow>(view);
   ASSERT_EQ(arrows.size(), 1u);
   EXPECT_EQ(arrows[0]->from, Vec2(3.0, -2.0)) << "the arrow starts at the centre";
-  EXPECT_NEAR((arrows[0]->to - arrows[0]->from).norm(), scene.render.velocityScale * now.polar.v, 1e-12)
+  EXPECT_NEAR((arrows[0]->to - arrows[0]->from).norm(), scene.render.velocityScale * now.polar.v,
+              1e-12)
       << "its length is proportional to |v|";
-  EXPECT_NEAR(std::atan2(arrows[0]->to.y() - arrows[0]->from.y(), arrows[0]->to.x() - arrows[0]->from.x()),
-              std::atan2(now.v2, now.v1), 1e-12);
+  EXPECT_NEAR(
+      std::atan2(arrows[0]->to.y() - arrows[0]->from.y(), arrows[0]->to.x() - arrows[0]->from.x()),
+      std::atan2(now.v2, now.v1), 1e-12);
 
   // The axis n through the centre, along theta, reaching beyond the body.
   const auto lines = shapesOf<Polyline>(view);
@@ -128,8 +130,8 @@ TEST(ParticleView, TrailRunsFromTheOldestKeptPointToNowAndFades) {
   scene.render.trail = 2.0;
   Trail trail(scene.render.trail, 0.1);
   for (int i = 0; i <= 50; ++i) trail.push(0.1 * i, {0.1 * i, 0.0});  // t = 0 .. 5
-  const View view = particleView({sampleAt(5.0, 5.0, 0.0), trail, scene, std::nullopt},
-                                 {0, 0, 1280, 720});
+  const View view =
+      particleView({sampleAt(5.0, 5.0, 0.0), trail, scene, std::nullopt}, {0, 0, 1280, 720});
   const auto lines = shapesOf<Polyline>(view);
   ASSERT_EQ(lines.size(), 2u);  // the trail, then the axis
   const Polyline& t = *lines[0];

@@ -1,14 +1,13 @@
 // Tests that need a GL context (OSMesa, llvmpipe): CTest label "gl".
-#include "render/renderer.h"
+#include <gtest/gtest.h>
 
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <set>
 
-#include <gtest/gtest.h>
-
 #include "render/render_error.h"
+#include "render/renderer.h"
 #include "render/shader_program.h"
 #include "support/png_io.h"
 
@@ -34,12 +33,17 @@ frame::Frame sampleFrame(int width, int height) {
   }
   trail.widthPx = 3;
   view.shapes.emplace_back(trail);
-  view.shapes.emplace_back(frame::Ellipse{{0, 0}, 1.2, 0.6, 0.5, Color::rgb(0x56b4e9, 0.85f),
-                                          Color::rgb(0x0072b2), 2.0});
-  view.shapes.emplace_back(frame::Arrow{{0, 0}, {2.0, 1.0}, Color::rgb(0xd55e00), 3, 14, 11, false});
-  view.shapes.emplace_back(frame::Arrow{{-2.5, 2.3}, {-0.5, 2.3}, Color::rgb(0x555555), 2, 10, 8, true});
+  view.shapes.emplace_back(frame::Ellipse{
+      {0, 0}, 1.2, 0.6, 0.5, Color::rgb(0x56b4e9, 0.85f), Color::rgb(0x0072b2), 2.0});
+  view.shapes.emplace_back(
+      frame::Arrow{{0, 0}, {2.0, 1.0}, Color::rgb(0xd55e00), 3, 14, 11, false});
+  view.shapes.emplace_back(
+      frame::Arrow{{-2.5, 2.3}, {-0.5, 2.3}, Color::rgb(0x555555), 2, 10, 8, true});
   f.views.push_back(view);
-  f.labels.push_back({"\u03c6, \u03c8, \u03b3 = 3, \u03ba = 0.2", {10, 24}, 18, Color::rgb(0x222222),
+  f.labels.push_back({"\u03c6, \u03c8, \u03b3 = 3, \u03ba = 0.2",
+                      {10, 24},
+                      18,
+                      Color::rgb(0x222222),
                       frame::Anchor::kLeft});
   return f;
 }
@@ -51,7 +55,8 @@ TEST(RendererGl, BackgroundIsOpaqueWhiteAndEveryPixelOpaque) {
   EXPECT_EQ(corner[0], 255);
   EXPECT_EQ(corner[1], 255);
   EXPECT_EQ(corner[2], 255);
-  for (std::size_t i = 3; i < image.rgba.size(); i += 4) ASSERT_EQ(image.rgba[i], 255) << "pixel " << i / 4;
+  for (std::size_t i = 3; i < image.rgba.size(); i += 4)
+    ASSERT_EQ(image.rgba[i], 255) << "pixel " << i / 4;
   // Inside the body, clear of the arrow: its fill colour (alpha 0.85) over white.
   const std::uint8_t* centre = image.at(142, 130);
   EXPECT_NEAR(centre[2], 0.85 * 0xe9 + 0.15 * 255, 2);
@@ -65,7 +70,8 @@ TEST(RendererGl, ACircleStaysRoundInAWideImage) {
     frame::View view;
     view.camera.pixelsPerUnit = std::min(w, h) / 4.0;
     view.camera.viewport = {0, 0, static_cast<double>(w), static_cast<double>(h)};
-    view.shapes.emplace_back(frame::Ellipse{{0, 0}, 1, 1, 0.3, Color{0, 0, 0, 1}, Color{0, 0, 0, 0}, 0});
+    view.shapes.emplace_back(
+        frame::Ellipse{{0, 0}, 1, 1, 0.3, Color{0, 0, 0, 1}, Color{0, 0, 0, 0}, 0});
     f.views.push_back(view);
     Renderer r(w, h, scene::Antialias::kAnalytic);
     const test::Image image = test::fromBottomUp(r.draw(f), w, h);

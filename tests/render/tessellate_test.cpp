@@ -1,8 +1,8 @@
 #include "render/tessellate.h"
 
-#include <cmath>
-
 #include <gtest/gtest.h>
+
+#include <cmath>
 
 namespace spp::render {
 namespace {

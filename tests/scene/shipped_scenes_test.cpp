@@ -20,10 +20,10 @@ namespace {
 // and 8). The motion classifier will take these over.
 enum class Motion {
   kMotionless,
-  kStraight,       // v and phi constant
-  kCircular,       // free: phi winds at constant speed
-  kCircularForced, // phi winds, speed varies, no net drift (electric)
-  kCircularDrift,  // phi winds, the centre drifts across the force (gravity)
+  kStraight,        // v and phi constant
+  kCircular,        // free: phi winds at constant speed
+  kCircularForced,  // phi winds, speed varies, no net drift (electric)
+  kCircularDrift,   // phi winds, the centre drifts across the force (gravity)
   kZigzag1,
   kZigzag2,
 };
@@ -59,7 +59,7 @@ struct Summary {
   double turns = 0.0;      // net winding of phi over whole periods
   double phiSpread = 0.0;  // max - min of the unwrapped phi
   double vMin = INFINITY, vMax = 0.0, vMean = 0.0;
-  Eigen::Vector2d drift{0, 0};  // mean velocity over whole periods
+  Eigen::Vector2d drift{0, 0};           // mean velocity over whole periods
   double psiMaximaPerOscillation = 0.0;  // non-winding motions
 };
 
@@ -101,10 +101,12 @@ Summary summarise(const Scene& scene) {
   s.turns = (phi[last] - phi[first]) / model::kTwoPi;
   int maxima = 0;
   for (std::size_t i = first + 1; i < last; ++i) {
-    const double p0 = samples[i - 1].polar.psi, p1 = samples[i].polar.psi, p2 = samples[i + 1].polar.psi;
+    const double p0 = samples[i - 1].polar.psi, p1 = samples[i].polar.psi,
+                 p2 = samples[i + 1].polar.psi;
     maxima += p1 > p0 && p1 >= p2;
   }
-  s.psiMaximaPerOscillation = static_cast<double>(maxima) / static_cast<double>(crossings.size() - 1);
+  s.psiMaximaPerOscillation =
+      static_cast<double>(maxima) / static_cast<double>(crossings.size() - 1);
   return s;
 }
 
@@ -179,7 +181,8 @@ INSTANTIATE_TEST_SUITE_P(Scenes, ShippedSceneTest, testing::ValuesIn(kScenes),
                          [](const testing::TestParamInfo<ShippedScene>& param) {
                            std::string name = param.param.path;
                            name = name.substr(0, name.find('.'));
-                           for (char& c : name) c = std::isalnum(static_cast<unsigned char>(c)) ? c : '_';
+                           for (char& c : name)
+                             c = std::isalnum(static_cast<unsigned char>(c)) ? c : '_';
                            return name;
                          });
 
