@@ -14,6 +14,7 @@ add_library(spp_physics STATIC
   model/polar_view.cpp
   model/reduced_model.cpp
   analysis/analytic.cpp
+  analysis/phase_fixed_points.cpp
   analysis/stability.cpp
 )
 target_include_directories(spp_physics PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

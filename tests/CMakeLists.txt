@@ -24,7 +24,7 @@ spp_test(integrate_tests
   LIBS spp_physics LABELS integrate)
 
 spp_test(analysis_tests
-  SOURCES analysis/analytic_test.cpp analysis/stability_test.cpp
+  SOURCES analysis/analytic_test.cpp analysis/stability_test.cpp analysis/phase_fixed_points_test.cpp
   LIBS spp_simulation LABELS analysis)
 
 spp_test(scene_tests
