@@ -47,6 +47,7 @@ target_link_libraries(spp_output PUBLIC spp_simulation Threads::Threads PRIVATE 
 add_library(spp_frame STATIC
   frame/grid.cpp
   frame/particle_view.cpp
+  frame/phase_portrait.cpp
   frame/text_format.cpp
   frame/trail.cpp
 )
@@ -81,6 +82,7 @@ target_compile_definitions(spp_render PRIVATE SPP_FONT_PATH="${SPP_FONT_PATH}"
 
 add_library(spp_pipeline STATIC
   pipeline/frame_timing.cpp
+  pipeline/portrait_figure.cpp
   pipeline/render_run.cpp
 )
 target_link_libraries(spp_pipeline PUBLIC spp_render spp_output PRIVATE spp_warnings)
@@ -88,6 +90,7 @@ target_compile_definitions(spp_pipeline PRIVATE SPP_VERSION="${PROJECT_VERSION}"
 
 add_library(spp_cli STATIC
   cli/app.cpp
+  cli/portrait_command.cpp
   cli/render_command.cpp
   cli/simulate_command.cpp
 )

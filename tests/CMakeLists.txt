@@ -42,7 +42,7 @@ spp_test(output_tests
   LIBS spp_output LABELS output)
 
 spp_test(frame_tests
-  SOURCES frame/particle_view_test.cpp
+  SOURCES frame/particle_view_test.cpp frame/phase_portrait_test.cpp
   LIBS spp_frame LABELS frame)
 
 spp_test(render_tests

@@ -49,7 +49,9 @@ double hopfForceElectric(const model::Parameters& p) {
   return p.gamma > gc ? std::abs(p.b) * (p.gamma - gc) : kNaN;
 }
 
-double elongationFlipForce(const model::Parameters& p) { return std::abs(p.b) * p.gamma; }
+double elongationFlipForce(const model::Parameters& p) {
+  return p.gamma > 0.0 ? std::abs(p.b) * p.gamma : kNaN;  // h > 0: only for gamma > 0
+}
 
 double pitchforkForce(const model::Parameters& p) {
   return p.gamma < 0.0 ? -std::abs(p.b) * p.gamma / model::couplingB(p) : kNaN;

@@ -1,11 +1,10 @@
 #include "analysis/phase_fixed_points.h"
 
+#include <Eigen/Eigenvalues>
+#include <Eigen/LU>
 #include <algorithm>
 #include <cmath>
 #include <optional>
-
-#include <Eigen/Eigenvalues>
-#include <Eigen/LU>
 
 #include "model/angles.h"
 
@@ -41,10 +40,14 @@ double torusDistance(double dphi, double dpsi) {
 
 std::string_view toString(Stability s) {
   switch (s) {
-    case Stability::kStable: return "stable";
-    case Stability::kUnstable: return "unstable";
-    case Stability::kSaddle: return "saddle";
-    case Stability::kNeutral: return "neutral";
+    case Stability::kStable:
+      return "stable";
+    case Stability::kUnstable:
+      return "unstable";
+    case Stability::kSaddle:
+      return "saddle";
+    case Stability::kNeutral:
+      return "neutral";
   }
   return "?";
 }

@@ -1,9 +1,8 @@
 #pragma once
 
+#include <Eigen/Core>
 #include <string_view>
 #include <vector>
-
-#include <Eigen/Core>
 
 #include "model/reduced_model.h"
 
@@ -15,8 +14,8 @@ enum class Stability { kStable, kUnstable, kSaddle, kNeutral };
 std::string_view toString(Stability s);
 
 struct PhaseFixedPoint {
-  double phi = 0;  // in [0, 2 pi)
-  double psi = 0;  // in [0, pi)
+  double phi = 0;            // in [0, 2 pi)
+  double psi = 0;            // in [0, pi)
   Eigen::Matrix2d jacobian;  // L of eq (3-1.10): d(F, G) / d(phi, psi)
   Eigen::Vector2cd eigenvalues;
   Stability stability = Stability::kNeutral;

@@ -5,6 +5,7 @@
 #include <string>
 
 #include "cli/command.h"
+#include "cli/portrait_command.h"
 #include "cli/render_command.h"
 #include "cli/simulate_command.h"
 #include "output/io_error.h"
@@ -36,6 +37,7 @@ int runApp(int argc, char** argv) {
   app.require_subcommand(1);
   Action action;
   addRenderCommand(app, action);
+  addPortraitCommand(app, action);
   addSimulateCommand(app, action);
 
   try {

@@ -7,6 +7,7 @@
 
 #include "output/progress.h"
 #include "pipeline/render_run.h"
+#include "scene/input_error.h"
 #include "scene/scene_loader.h"
 
 namespace spp::cli {
@@ -22,7 +23,13 @@ struct RenderOptions {
 
 int runRender(const RenderOptions& o) {
   std::vector<scene::Override> overrides = parseOverrides(o.sets);
-  if (o.pngLevel) overrides.push_back({"render.png_level", std::to_string(*o.pngLevel)});
+  if (o.pngLevel) {
+    if (*o.pngLevel < 0 || *o.pngLevel > 9) {
+      throw scene::InputError({"--png-level", 0, 0}, "",
+                              "must be from 0 to 9, got " + std::to_string(*o.pngLevel));
+    }
+    overrides.push_back({"render.png_level", std::to_string(*o.pngLevel)});
+  }
   const scene::Scene scene = scene::loadScene(o.scenePath, overrides);
   const std::string directory = o.directory.empty()
                                     ? "out/" + std::filesystem::path(o.scenePath).stem().string()

@@ -31,9 +31,11 @@ int runSimulate(const SimulateOptions& o) {
   // Everything is validated before anything is opened for writing.
   const scene::Scene scene = scene::loadScene(o.scenePath, parseOverrides(o.sets));
   if (scene.time.duration / o.every > kMaxSamples) {
-    throw scene::InputError(
-        {"--every", 0, 0}, "",
-        "gives more than 1e9 rows for time.duration = " + std::to_string(scene.time.duration));
+    char message[160];
+    std::snprintf(message, sizeof message,
+                  "--every %g with time.duration = %g gives %.3g rows, more than 1e9", o.every,
+                  scene.time.duration, scene.time.duration / o.every);
+    throw scene::InputError({scene.path, 0, 0}, "time.duration", message);
   }
 
   std::unique_ptr<output::AtomicFile> file;

@@ -76,7 +76,18 @@ struct Arrow {
   bool doubleHeaded = false;  // an axis, not a direction (the field E E)
 };
 
-using Shape = std::variant<Ellipse, Polyline, Arrow>;
+// A symbol of a fixed size in pixels at a world point: the paper's marks for
+// fixed points (filled square: stable; open circle: unstable; cross: saddle).
+struct Marker {
+  enum class Kind { kFilledSquare, kOpenCircle, kCross, kFilledCircle };
+  Vec2 center;
+  Kind kind = Kind::kFilledCircle;
+  double sizePx = 10;  // the symbol's full width
+  Color color;
+  double strokePx = 2;
+};
+
+using Shape = std::variant<Ellipse, Polyline, Arrow, Marker>;
 
 // A part of the image with its own camera; shapes are clipped to its viewport.
 struct View {

@@ -1,5 +1,6 @@
 #include "frame/grid.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "frame/palette.h"
@@ -25,12 +26,14 @@ std::vector<Shape> worldGrid(const Camera& camera, double lineWidthPx) {
     p.widthPx = lineWidthPx;
     lines.emplace_back(std::move(p));
   };
-  for (double k = std::ceil(lo.x() / step); k * step <= hi.x(); ++k) {
-    line({k * step, lo.y()}, {k * step, hi.y()}, k == 0);
-  }
-  for (double k = std::ceil(lo.y() / step); k * step <= hi.y(); ++k) {
-    line({lo.x(), k * step}, {hi.x(), k * step}, k == 0);
-  }
+  // Counted loops: far from the origin (beyond 2^53 steps) k + 1 == k.
+  auto lines1d = [&](double from, double to, auto&& draw) {
+    const double first = std::ceil(from / step);
+    const auto count = static_cast<int>(std::min(1000.0, std::floor(to / step) - first + 1));
+    for (int i = 0; i < count; ++i) draw((first + i) * step, first + i == 0);
+  };
+  lines1d(lo.x(), hi.x(), [&](double x, bool axis) { line({x, lo.y()}, {x, hi.y()}, axis); });
+  lines1d(lo.y(), hi.y(), [&](double y, bool axis) { line({lo.x(), y}, {hi.x(), y}, axis); });
   return lines;
 }
 

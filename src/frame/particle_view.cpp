@@ -38,13 +38,13 @@ std::optional<Polyline> trailLine(const Trail& trail, double now, double widthPx
 // world unit is one pixel: gravity as the arrow (0, -g); the electric-like
 // force as double-headed lines along E, since Q = h (E E - I/2) does not change
 // with the sign of E.
-std::optional<View> forceInset(const scene::Scene& scene, double u) {
+std::optional<View> forceInset(const scene::Scene& scene, const PixelRect& rect, double u) {
   const model::Parameters& p = scene.parameters;
   if (p.g == 0.0 && p.h == 0.0) return std::nullopt;
-  const scene::RenderSettings& r = scene.render;
   const double side = 110.0 * u;
   View view;
-  view.camera.viewport = {r.width - side - 16.0 * u, r.height - side - 40.0 * u, side, side};
+  view.camera.viewport = {rect.x + rect.width - side - 16.0 * u,
+                          rect.y + rect.height - side - 40.0 * u, side, side};
   view.camera.pixelsPerUnit = 1.0;
   // Length grows with the force and saturates: g / (g + 1) of the inset.
   auto length = [&](double f) {
@@ -73,6 +73,8 @@ std::optional<View> forceInset(const scene::Scene& scene, double u) {
   return view;
 }
 
+}  // namespace
+
 std::string parameterLine(const scene::Scene& scene) {
   const model::Parameters& p = scene.parameters;
   std::string line = "\u03b3 = " + formatNumber(p.gamma) + "    \u03ba = " + formatNumber(p.kappa);
@@ -87,9 +89,9 @@ std::string parameterLine(const scene::Scene& scene) {
   return line;
 }
 
-}  // namespace
-
-double uiScale(const scene::RenderSettings& render) { return render.height / 720.0; }
+double uiScale(const scene::RenderSettings& render) {
+  return std::min(render.width / 1280.0, render.height / 720.0);
+}
 
 Camera particleCamera(const scene::RenderSettings& render, const Vec2& particle,
                       const std::optional<PathBounds>& fitBounds, const PixelRect& viewport) {
@@ -138,43 +140,45 @@ View particleView(const ParticleViewInput& in, const PixelRect& viewport) {
   return view;
 }
 
-Frame describeParticleFrame(const ParticleViewInput& in) {
-  const scene::RenderSettings& r = in.scene.render;
-  const double u = uiScale(r);
-  Frame frame;
-  frame.width = r.width;
-  frame.height = r.height;
-  frame.background = palette::kBackground;
-  frame.views.push_back(
-      particleView(in, {0, 0, static_cast<double>(r.width), static_cast<double>(r.height)}));
-  if (auto inset = forceInset(in.scene, u)) frame.views.push_back(std::move(*inset));
-  if (!r.labels) return frame;
+void appendParticleView(const ParticleViewInput& in, const PixelRect& rect, Frame& frame) {
+  const double u = uiScale(in.scene.render);
+  frame.views.push_back(particleView(in, rect));
+  if (auto inset = forceInset(in.scene, rect, u)) frame.views.push_back(std::move(*inset));
+  if (!in.scene.render.labels) return;
 
-  const double margin = 16.0 * u;
+  const double margin = 16.0 * u, left = rect.x + margin, right = rect.x + rect.width - margin;
+  const double top = rect.y + 30.0 * u, bottom = rect.y + rect.height - margin;
   const std::string title = in.scene.title.empty() ? in.scene.path : in.scene.title;
-  frame.labels.push_back({title, {margin, 30.0 * u}, 20.0 * u, palette::kText, Anchor::kLeft});
+  // A half-width view (layout "both") takes a smaller title.
+  const bool narrow = rect.width < 900 * u;
+  frame.labels.push_back(
+      {title, {left, top}, (narrow ? 14.0 : 20.0) * u, palette::kText, Anchor::kLeft});
   frame.labels.push_back({"t = " + formatFixed(in.now.t, 2),
-                          {r.width - margin, 30.0 * u},
+                          {right, top + (narrow ? 26.0 * u : 0.0)},
                           18.0 * u,
                           palette::kText,
                           Anchor::kRight});
-  frame.labels.push_back({parameterLine(in.scene),
-                          {margin, r.height - margin},
-                          16.0 * u,
-                          palette::kText,
-                          Anchor::kLeft});
+  frame.labels.push_back(
+      {parameterLine(in.scene), {left, bottom}, 16.0 * u, palette::kText, Anchor::kLeft});
   // The inset's legend under it: which force, and its symbol.
   const model::Parameters& p = in.scene.parameters;
   if (p.g != 0.0 || p.h != 0.0) {
     const std::string force = p.g != 0.0 && p.h != 0.0 ? "forces: g (arrow), E (lines)"
                               : p.g != 0.0             ? "gravity-like force g"
                                                        : "electric-like field E";
-    frame.labels.push_back({force,
-                            {r.width - margin, r.height - margin},
-                            14.0 * u,
-                            palette::kSubtleText,
-                            Anchor::kRight});
+    frame.labels.push_back(
+        {force, {right, bottom}, 14.0 * u, palette::kSubtleText, Anchor::kRight});
   }
+}
+
+Frame describeParticleFrame(const ParticleViewInput& in) {
+  const scene::RenderSettings& r = in.scene.render;
+  Frame frame;
+  frame.width = r.width;
+  frame.height = r.height;
+  frame.background = palette::kBackground;
+  appendParticleView(in, {0, 0, static_cast<double>(r.width), static_cast<double>(r.height)},
+                     frame);
   return frame;
 }
 

@@ -35,10 +35,16 @@ struct ParticleViewInput {
   std::optional<PathBounds> fitBounds;
 };
 Frame describeParticleFrame(const ParticleViewInput& input);
+// The same into a part of a larger frame (render.layout = "both").
+void appendParticleView(const ParticleViewInput& input, const PixelRect& rect, Frame& frame);
 
 // The pieces, for tests and for other layouts.
 View particleView(const ParticleViewInput& input, const PixelRect& viewport);
-// Line widths and text sizes scale with the image's height (720 px = 1).
+// Line widths and text sizes scale with the image (1280x720 = 1), by its
+// smaller ratio so that labels fit a narrow image too.
 double uiScale(const scene::RenderSettings& render);
+// "γ = 3    κ = 0.2    g = 1.2" (and a, b where not the paper's, the equations
+// where not the full model).
+std::string parameterLine(const scene::Scene& scene);
 
 }  // namespace spp::frame

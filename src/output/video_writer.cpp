@@ -25,6 +25,10 @@ VideoWriter::VideoWriter(std::string path, int width, int height, double fps)
     throw IoError("cannot write " + path_ + ": the ffmpeg program is not installed");
   }
   const std::filesystem::path p(path_);
+  const std::filesystem::path folder = p.parent_path().empty() ? "." : p.parent_path();
+  if (!std::filesystem::is_directory(folder)) {
+    throw IoError("cannot write " + path_ + ": no folder " + folder.string());
+  }
   temporary_ =
       (p.parent_path() / (".part-" + std::to_string(::getpid()) + "-" + p.filename().string()))
           .string();
@@ -32,7 +36,7 @@ VideoWriter::VideoWriter(std::string path, int width, int height, double fps)
   const std::string command =
       "ffmpeg -y -loglevel error -f rawvideo -pix_fmt rgba -s " + std::to_string(width) + "x" +
       std::to_string(height) + " -r " + std::to_string(fps) +
-      " -i - -vf 'vflip,pad=ceil(iw/2)*2:ceil(ih/2)*2' -c:v libx264 -preset veryfast "
+      " -i - -vf 'vflip,pad=ceil(iw/2)*2:ceil(ih/2)*2:color=white' -c:v libx264 -preset veryfast "
       "-pix_fmt yuv420p -movflags +faststart -f mp4 " +
       shellQuoted(temporary_);
   pipe_ = ::popen(command.c_str(), "w");

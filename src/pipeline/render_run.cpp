@@ -3,13 +3,19 @@
 #include <malloc.h>
 
 #include <chrono>
+#include <cmath>
 #include <filesystem>
 #include <optional>
 #include <regex>
 #include <sstream>
 
+#include "analysis/phase_fixed_points.h"
+#include "frame/palette.h"
 #include "frame/particle_view.h"
+#include "frame/phase_portrait.h"
+#include "frame/text_format.h"
 #include "frame/trail.h"
+#include "model/reduced_model.h"
 #include "output/atomic_file.h"
 #include "output/frame_sequence.h"
 #include "output/io_error.h"
@@ -23,17 +29,46 @@ namespace {
 
 frame::Vec2 positionOf(const simulation::Sample& s) { return {s.x, s.y}; }
 
-// The path the frames show, for the `fit` camera; also the dry run that finds a
-// blow-up before any file is written.
-frame::PathBounds prepass(const scene::Scene& scene, const FrameTiming& timing) {
+// What the frames need of the whole run before the first is drawn: the path's
+// bounds for the `fit` camera and, for a portrait layout, the phi-psi path of
+// every sample. Also the dry run that finds a blow-up before any file is written.
+struct Prepass {
   frame::PathBounds bounds;
+  std::vector<frame::Vec2> phasePath;  // (phi, psi) of sample j, every sample
+};
+
+Prepass prepass(const scene::Scene& scene, const FrameTiming& timing) {
+  Prepass out;
+  const bool portrait = scene.render.layout != scene::Layout::kParticle;
   std::int64_t j = 0;
   simulation::RunCallbacks callbacks;
   callbacks.onSample = [&](const simulation::Sample& s) {
-    if (j++ >= timing.leadIn) bounds.add(positionOf(s));
+    if (j++ >= timing.leadIn) out.bounds.add(positionOf(s));
+    if (portrait) out.phasePath.emplace_back(s.polar.phi, s.polar.psi);
   };
   simulation::run(scene, timing.clock(), callbacks);
-  return bounds;
+  return out;
+}
+
+// The phi-psi plot of an animation: the attractor over the rendered window,
+// faint; the last render.trail time units of it, bold; the state now.
+frame::PhasePortrait livePortrait(const frame::PhasePortrait& still, const Prepass& pre,
+                                  const FrameTiming& timing, std::int64_t j, double trail) {
+  frame::PhasePortrait p = still;
+  frame::PhaseCurve faint;
+  faint.points.assign(pre.phasePath.begin() + timing.leadIn, pre.phasePath.end());
+  faint.color = frame::curveColor(0).withAlpha(0.25f);
+  faint.widthPx = 1.5;
+  p.curves.push_back(std::move(faint));
+  const auto recent = static_cast<std::int64_t>(std::ceil(trail / timing.sampleEvery()));
+  frame::PhaseCurve bold;
+  bold.points.assign(pre.phasePath.begin() + std::max<std::int64_t>(0, j - recent),
+                     pre.phasePath.begin() + j + 1);
+  bold.color = frame::curveColor(0);
+  bold.widthPx = 2.5;
+  p.curves.push_back(std::move(bold));
+  p.current = pre.phasePath[static_cast<std::size_t>(j)];
+  return p;
 }
 
 void makeDirectory(const std::string& directory) {
@@ -80,6 +115,7 @@ void writeReport(const scene::Scene& scene, const std::string& directory, const 
        scene.time.transient + static_cast<double>(report.frames - 1) * timing.frameInterval},
       {"antialias", std::string(scene::toString(r.antialias))},
       {"camera", std::string(scene::toString(r.camera))},
+      {"layout", std::string(scene::toString(r.layout))},
       {"renderer", report.renderer},
       {"timing",
        toml::table{{"seconds", report.seconds}, {"frames_per_second", report.framesPerSecond}}},
@@ -90,6 +126,31 @@ void writeReport(const scene::Scene& scene, const std::string& directory, const 
   const std::string s = text.str();
   std::fwrite(s.data(), 1, s.size(), file.handle());
   file.commit();
+}
+
+frame::Frame describeFrame(const scene::Scene& scene, const frame::ParticleViewInput& in,
+                           const frame::PhasePortrait& still, const Prepass& pre,
+                           const FrameTiming& timing, std::int64_t j) {
+  const scene::RenderSettings& r = scene.render;
+  if (r.layout == scene::Layout::kParticle) return frame::describeParticleFrame(in);
+  frame::Frame f;
+  f.width = r.width;
+  f.height = r.height;
+  f.background = frame::palette::kBackground;
+  const double w = r.width, h = r.height, u = frame::uiScale(r);
+  const frame::PhasePortrait live = livePortrait(still, pre, timing, j, r.trail);
+  if (r.layout == scene::Layout::kBoth) {
+    frame::appendParticleView(in, {0, 0, 0.5 * w, h}, f);
+    frame::describePhasePortrait(live, {0.5 * w, 0.0, 0.5 * w, h}, 0.8 * u, f);
+  } else {
+    frame::describePhasePortrait(live, {0, 0, w, h}, u, f);
+    f.labels.push_back({"t = " + frame::formatFixed(in.now.t, 2),
+                        {w - 16 * u, 30 * u},
+                        18 * u,
+                        frame::palette::kText,
+                        frame::Anchor::kRight});
+  }
+  return f;
 }
 
 }  // namespace
@@ -103,25 +164,36 @@ RenderReport renderScene(const scene::Scene& scene, const std::string& directory
   const auto start = std::chrono::steady_clock::now();
   const FrameTiming timing = FrameTiming::of(scene);
   const scene::RenderSettings& r = scene.render;
+  const Prepass pre = prepass(scene, timing);
   std::optional<frame::PathBounds> fit;
-  {
-    const frame::PathBounds bounds = prepass(scene, timing);
-    if (r.camera == scene::CameraMode::kFit) fit = bounds;
+  if (r.camera == scene::CameraMode::kFit) fit = pre.bounds;
+  frame::PhasePortrait still;
+  if (r.layout != scene::Layout::kParticle) {
+    const model::ReducedModel reduced(scene.parameters);
+    still.title = "φ-ψ plane";
+    still.subtitle = "fixed points of the reduced equations: ■ stable, ○ unstable, × saddle";
+    if (scene.portrait.fixedPoints) still.fixedPoints = analysis::findPhaseFixedPoints(reduced);
+    still.flow = [reduced](double phi, double psi) { return reduced.flow(phi, psi); };
+    still.directionField = scene.portrait.directionField;
+    still.nullclines = scene.portrait.nullclines;
   }
 
   makeDirectory(directory);
+  // An old run.json would vouch for a folder this run is rewriting.
+  std::filesystem::remove(directory + "/run.json");
   render::Renderer renderer(r.width, r.height, r.antialias);
   output::FrameSequenceWriter writer(directory, r.width, r.height, r.pngLevel);
   std::optional<output::VideoWriter> video;
   if (!videoPath.empty()) video.emplace(videoPath, r.width, r.height, r.fps);
-  frame::Trail trail(r.trail, timing.sampleEvery());
+  // The trail never holds more than the run samples.
+  frame::Trail trail(std::min(r.trail, simulation::endTime(scene)), timing.sampleEvery());
   std::int64_t j = 0;
   simulation::RunCallbacks callbacks;
   callbacks.onSample = [&](const simulation::Sample& s) {
     trail.push(s.t, positionOf(s));
     const std::int64_t k = timing.frameOfSample(j++);
     if (k < 0) return;
-    const frame::Frame f = frame::describeParticleFrame({s, trail, scene, fit});
+    const frame::Frame f = describeFrame(scene, {s, trail, scene, fit}, still, pre, timing, j - 1);
     const std::vector<std::uint8_t>& pixels = renderer.draw(f);
     writer.submit(k, pixels);
     if (video) video->write(pixels);

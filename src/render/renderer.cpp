@@ -1,5 +1,7 @@
 #include "render/renderer.h"
 
+#include <algorithm>
+#include <bit>
 #include <cstddef>
 #include <variant>
 
@@ -42,7 +44,11 @@ Renderer::Renderer(int width, int height, scene::Antialias antialias, const std:
       stroke_{buildProgram("stroke.vert", "stroke.frag"), {}, {}},
       shape_{buildProgram("shape.vert", "shape.frag"), {}, {}},
       text_{buildProgram("text.vert", "text.frag"), {}, {}},
-      atlas_(fontPath) {
+      // Text grows with the image: so does the atlas (the texture's limit caps it).
+      atlas_(fontPath,
+             std::clamp(
+                 static_cast<int>(std::bit_ceil(static_cast<unsigned>(std::max(width, height)))),
+                 1024, 8192)) {
   // Vertex layouts (the shaders' locations).
   gl::BindVertexArray(stroke_.vertexArray.id());
   gl::BindBuffer(GL_ARRAY_BUFFER, stroke_.buffer.id());
@@ -147,6 +153,12 @@ void Renderer::drawView(const frame::View& view) {
     } else if (const auto* ellipse = std::get_if<frame::Ellipse>(&shape)) {
       flushStrokes();
       appendEllipse(*ellipse, view.camera, shapes_);
+    } else if (const auto* marker = std::get_if<frame::Marker>(&shape)) {
+      flushShapes();
+      flushStrokes();
+      appendMarker(*marker, view.camera, strokes_, shapes_);
+      flushStrokes();
+      flushShapes();
     } else if (const auto* arrow = std::get_if<frame::Arrow>(&shape)) {
       flushShapes();
       flushStrokes();

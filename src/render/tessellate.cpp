@@ -115,6 +115,32 @@ void appendEllipse(const frame::Ellipse& e, const frame::Camera& camera,
               out);
 }
 
+void appendMarker(const frame::Marker& m, const frame::Camera& camera,
+                  std::vector<StrokeVertex>& strokes, std::vector<ShapeVertex>& shapes) {
+  const Vec2 c = camera.toPixels(m.center);
+  const double half = 0.5 * m.sizePx;
+  const Color white{1, 1, 1, 1};
+  using Kind = frame::Marker::Kind;
+  switch (m.kind) {
+    case Kind::kFilledSquare:
+      appendShape(ShapeKind::kBox, c, {1, 0}, {half, half}, m.color, m.color, 0.0, shapes);
+      break;
+    case Kind::kFilledCircle:
+      appendShape(ShapeKind::kEllipse, c, {1, 0}, {half, half}, m.color, m.color, 0.0, shapes);
+      break;
+    case Kind::kOpenCircle:
+      // White inside, so that a trajectory under it does not show through.
+      appendShape(ShapeKind::kEllipse, c, {1, 0}, {half, half}, white, m.color, m.strokePx, shapes);
+      break;
+    case Kind::kCross: {
+      const double d = half / std::sqrt(2.0);
+      appendPixelPolyline({c + Vec2(-d, -d), c + Vec2(d, d)}, {m.color}, m.strokePx, strokes);
+      appendPixelPolyline({c + Vec2(-d, d), c + Vec2(d, -d)}, {m.color}, m.strokePx, strokes);
+      break;
+    }
+  }
+}
+
 void appendArrow(const frame::Arrow& arrow, const frame::Camera& camera,
                  std::vector<StrokeVertex>& strokes, std::vector<ShapeVertex>& shapes) {
   const Vec2 from = camera.toPixels(arrow.from), to = camera.toPixels(arrow.to);
@@ -124,9 +150,11 @@ void appendArrow(const frame::Arrow& arrow, const frame::Camera& camera,
   // A head never takes more than half the arrow.
   const double head = std::min(arrow.headLengthPx, 0.5 * length);
   const double headWidth = arrow.headWidthPx * head / arrow.headLengthPx;
-  // The shaft stops inside the head, so that no seam shows.
-  const Vec2 shaftStart = arrow.doubleHeaded ? from + d * (0.6 * head) : from;
-  const Vec2 shaftEnd = to - d * (0.6 * head);
+  // An opaque shaft stops inside the head, so that no seam shows; a
+  // translucent one at the head's base, or the overlap would blend twice.
+  const double into = arrow.color.a < 1.0f ? 1.0 : 0.6;
+  const Vec2 shaftStart = arrow.doubleHeaded ? from + d * (into * head) : from;
+  const Vec2 shaftEnd = to - d * (into * head);
   appendPixelPolyline({shaftStart, shaftEnd}, {arrow.color}, arrow.widthPx, strokes);
   const Color none{0, 0, 0, 0};
   appendShape(ShapeKind::kTriangle, to - d * head, d, Vec2(head, 0.5 * headWidth), arrow.color,

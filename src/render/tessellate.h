@@ -44,6 +44,9 @@ void appendEllipse(const frame::Ellipse& e, const frame::Camera& camera,
 void appendShape(ShapeKind kind, const frame::Vec2& center, const frame::Vec2& axis,
                  const frame::Vec2& size, const frame::Color& fill, const frame::Color& stroke,
                  double strokePx, std::vector<ShapeVertex>& out);
+// A marker: squares and circles as shapes, a cross as two strokes.
+void appendMarker(const frame::Marker& marker, const frame::Camera& camera,
+                  std::vector<StrokeVertex>& strokes, std::vector<ShapeVertex>& shapes);
 // An arrow: its shaft as a stroke, its head(s) as triangles.
 void appendArrow(const frame::Arrow& arrow, const frame::Camera& camera,
                  std::vector<StrokeVertex>& strokes, std::vector<ShapeVertex>& shapes);

@@ -3,11 +3,30 @@
 namespace spp::scene {
 namespace {
 
+// Control characters (a newline in a quoted key or value) would break the
+// one-line rule: they are shown escaped.
+std::string escaped(const std::string& s) {
+  std::string out;
+  for (const char c : s) {
+    if (c == '\n')
+      out += "\\n";
+    else if (c == '\r')
+      out += "\\r";
+    else if (c == '\t')
+      out += "\\t";
+    else if (static_cast<unsigned char>(c) < 0x20)
+      out += '?';
+    else
+      out += c;
+  }
+  return out;
+}
+
 std::string formatError(const SourceLocation& where, const std::string& key,
                         const std::string& message) {
   std::string out = where.str() + ": error: ";
   if (!key.empty()) out += key + ": ";
-  return out + message;
+  return escaped(out + message);
 }
 
 }  // namespace

@@ -41,6 +41,9 @@ Override parseOverride(const std::string& argument) {
                      "expected KEY=VALUE, for instance --set model.g=0.5");
   }
   Override o{argument.substr(0, eq), argument.substr(eq + 1)};
+  if (o.value.find_first_of("\n\r") != std::string::npos) {
+    throw InputError(overrideOrigin(o.key), o.key, "a value must be on one line");
+  }
   for (const std::string& part : splitPath(o.key)) {
     if (!isBareKey(part)) {
       throw InputError(overrideOrigin(o.key), o.key,

@@ -5,6 +5,7 @@
 #include <Eigen/Core>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "model/parameters.h"
 
@@ -47,6 +48,8 @@ struct TimeSettings {
 };
 
 enum class Antialias { kAnalytic, kMsaa4, kNone };
+enum class Layout { kParticle, kPortrait, kBoth };
+std::string_view toString(Layout l);
 enum class CameraMode { kFollow, kFit };
 std::string_view toString(Antialias a);
 std::string_view toString(CameraMode c);
@@ -68,7 +71,20 @@ struct RenderSettings {
   double velocityScale = 0.6;  // arrow length = velocity_scale * |v| (world units)
   bool grid = true;
   bool labels = true;
-  int pngLevel = 1;  // zlib level 0-9: 1 is fast and, on flat colours, small
+  int pngLevel = 1;                   // zlib level 0-9: 1 is fast and, on flat colours, small
+  Layout layout = Layout::kParticle;  // the particle, its phi-psi portrait, or both side by side
+};
+
+// [portrait]: the phi-psi figure of `spp portrait` and of render.layout.
+struct PortraitSettings {
+  // Extra initial states, each drawn as its own attractor (the scene's
+  // [initial] is always the first): coexisting attractors side by side.
+  std::vector<InitialConditions> initial;
+  bool directionField = true;
+  bool nullclines = false;
+  bool fixedPoints = true;
+  int width = 1600;  // the figure of `spp portrait`
+  int height = 1200;
 };
 
 // A validated scene: every value present, in range, with its defaults filled.
@@ -81,6 +97,7 @@ struct Scene {
   IntegratorSettings integrator;
   TimeSettings time;
   RenderSettings render;
+  PortraitSettings portrait;
   toml::table document;  // the file after --set overrides, as read
 };
 

@@ -2,6 +2,7 @@
 
 #include <cerrno>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
@@ -12,7 +13,7 @@
 namespace spp::scene {
 namespace {
 
-std::string quoted(std::string_view s) { return "\"" + std::string(s) + "\""; }
+std::string inQuotes(std::string_view s) { return "\"" + std::string(s) + "\""; }
 
 std::string show(double x) {
   std::ostringstream out;
@@ -32,6 +33,20 @@ double boundedBelow(TableReader& r, std::string_view key, double fallback, bool 
   return *value;
 }
 
+int integerIn(TableReader& r, std::string_view key, int fallback, std::int64_t lo,
+              std::int64_t hi) {
+  const std::optional<std::int64_t> value = r.integer(key);
+  if (!value) return fallback;
+  if (*value < lo || *value > hi) {
+    r.fail(key, "must be from " + std::to_string(lo) + " to " + std::to_string(hi) + ", got " +
+                    std::to_string(*value));
+  }
+  return static_cast<int>(*value);
+}
+
+// The largest renderbuffer Mesa's llvmpipe offers here (GL_MAX_RENDERBUFFER_SIZE).
+constexpr int kMaxImageSide = 16384;
+
 void readModel(TableReader r, Scene& scene) {
   if (const auto eq = r.string("equations")) {
     if (*eq == "full")
@@ -41,7 +56,7 @@ void readModel(TableReader r, Scene& scene) {
     else if (*eq == "reduced-s")
       scene.equations = Equations::kReducedS;
     else
-      r.fail("equations", "expected \"full\", \"reduced\" or \"reduced-s\", got " + quoted(*eq));
+      r.fail("equations", "expected \"full\", \"reduced\" or \"reduced-s\", got " + inQuotes(*eq));
   }
   model::Parameters& p = scene.parameters;
   p.gamma = r.requiredNumber("gamma");
@@ -55,8 +70,7 @@ void readModel(TableReader r, Scene& scene) {
   r.finish();
 }
 
-void readInitial(TableReader r, Scene& scene) {
-  InitialConditions& init = scene.initial;
+void readInitialInto(TableReader r, const Scene& scene, InitialConditions& init) {
   if (const auto position = r.pair("position")) init.position = *position;
   const bool tensorGiven = r.has("v") || r.has("S");
   if (scene.equations == Equations::kFull) {
@@ -104,6 +118,28 @@ void readInitial(TableReader r, Scene& scene) {
   r.finish();
 }
 
+void readInitial(TableReader r, Scene& scene) {
+  InitialConditions init = scene.initial;
+  readInitialInto(std::move(r), scene, init);
+  scene.initial = init;
+}
+
+void readPortrait(TableReader r, Scene& scene) {
+  PortraitSettings& p = scene.portrait;
+  for (TableReader& entry : r.tableArray("initial")) {
+    // Unset keys take the defaults, not the scene's [initial].
+    InitialConditions init;
+    readInitialInto(std::move(entry), scene, init);
+    p.initial.push_back(init);
+  }
+  p.directionField = r.boolean("direction_field").value_or(p.directionField);
+  p.nullclines = r.boolean("nullclines").value_or(p.nullclines);
+  p.fixedPoints = r.boolean("fixed_points").value_or(p.fixedPoints);
+  p.width = integerIn(r, "width", p.width, 16, kMaxImageSide);
+  p.height = integerIn(r, "height", p.height, 16, kMaxImageSide);
+  r.finish();
+}
+
 void readIntegrator(TableReader r, Scene& scene) {
   IntegratorSettings& in = scene.integrator;
   if (const auto method = r.string("method")) {
@@ -112,27 +148,16 @@ void readIntegrator(TableReader r, Scene& scene) {
     else if (*method == "rk4")
       in.method = Method::kRk4;
     else
-      r.fail("method", "expected \"dopri5\" or \"rk4\", got " + quoted(*method));
+      r.fail("method", "expected \"dopri5\" or \"rk4\", got " + inQuotes(*method));
   }
   in.dt = boundedBelow(r, "dt", in.dt, false);
   in.rtol = boundedBelow(r, "rtol", in.rtol, false);
+  // Below a few hundred ulps no step can meet the tolerance in double precision.
+  if (in.rtol < 1e-14)
+    r.fail("rtol", "must be at least 1e-14 (double precision), got " + show(in.rtol));
   in.atol = boundedBelow(r, "atol", in.atol, false);
   r.finish();
 }
-
-int integerIn(TableReader& r, std::string_view key, int fallback, std::int64_t lo,
-              std::int64_t hi) {
-  const std::optional<std::int64_t> value = r.integer(key);
-  if (!value) return fallback;
-  if (*value < lo || *value > hi) {
-    r.fail(key, "must be from " + std::to_string(lo) + " to " + std::to_string(hi) + ", got " +
-                    std::to_string(*value));
-  }
-  return static_cast<int>(*value);
-}
-
-// The largest renderbuffer Mesa's llvmpipe offers here (GL_MAX_RENDERBUFFER_SIZE).
-constexpr int kMaxImageSide = 16384;
 
 void readRender(TableReader r, Scene& scene) {
   RenderSettings& rs = scene.render;
@@ -148,7 +173,7 @@ void readRender(TableReader r, Scene& scene) {
     else if (*aa == "none")
       rs.antialias = Antialias::kNone;
     else
-      r.fail("antialias", "expected \"analytic\", \"msaa4\" or \"none\", got " + quoted(*aa));
+      r.fail("antialias", "expected \"analytic\", \"msaa4\" or \"none\", got " + inQuotes(*aa));
   }
   if (const auto camera = r.string("camera")) {
     if (*camera == "follow")
@@ -156,7 +181,7 @@ void readRender(TableReader r, Scene& scene) {
     else if (*camera == "fit")
       rs.camera = CameraMode::kFit;
     else
-      r.fail("camera", "expected \"follow\" or \"fit\", got " + quoted(*camera));
+      r.fail("camera", "expected \"follow\" or \"fit\", got " + inQuotes(*camera));
   }
   rs.view = boundedBelow(r, "view", rs.view, false);
   rs.trail = boundedBelow(r, "trail", rs.trail, true);
@@ -166,6 +191,16 @@ void readRender(TableReader r, Scene& scene) {
   rs.grid = r.boolean("grid").value_or(rs.grid);
   rs.labels = r.boolean("labels").value_or(rs.labels);
   rs.pngLevel = integerIn(r, "png_level", rs.pngLevel, 0, 9);
+  if (const auto layout = r.string("layout")) {
+    if (*layout == "particle")
+      rs.layout = Layout::kParticle;
+    else if (*layout == "portrait")
+      rs.layout = Layout::kPortrait;
+    else if (*layout == "both")
+      rs.layout = Layout::kBoth;
+    else
+      r.fail("layout", "expected \"particle\", \"portrait\" or \"both\", got " + inQuotes(*layout));
+  }
   r.finish();
 }
 
@@ -214,6 +249,18 @@ std::string_view toString(Antialias a) {
 
 std::string_view toString(CameraMode c) { return c == CameraMode::kFit ? "fit" : "follow"; }
 
+std::string_view toString(Layout l) {
+  switch (l) {
+    case Layout::kParticle:
+      return "particle";
+    case Layout::kPortrait:
+      return "portrait";
+    case Layout::kBoth:
+      return "both";
+  }
+  return "?";
+}
+
 Scene sceneFromDocument(toml::table document, const std::string& path) {
   Scene scene;
   scene.path = path;
@@ -226,6 +273,7 @@ Scene sceneFromDocument(toml::table document, const std::string& path) {
     readIntegrator(root.table("integrator"), scene);
     readTime(root.table("time"), scene);
     readRender(root.table("render"), scene);
+    readPortrait(root.table("portrait"), scene);
     root.finish();
   }
   scene.document = std::move(document);
@@ -240,6 +288,10 @@ Scene parseScene(std::string_view text, const std::string& path,
 }
 
 Scene loadScene(const std::string& path, const std::vector<Override>& overrides) {
+  std::error_code error;
+  if (std::filesystem::is_directory(path, error)) {
+    throw InputError(SourceLocation{path, 0, 0}, "", "is a folder, not a scene file");
+  }
   std::ifstream in(path, std::ios::binary);
   if (!in) {
     throw InputError(SourceLocation{path, 0, 0}, "",

@@ -123,6 +123,25 @@ TableReader TableReader::table(std::string_view key) {
                      SourceLocation::of(node->source(), tableLocation_.origin));
 }
 
+std::vector<TableReader> TableReader::tableArray(std::string_view key) {
+  std::vector<TableReader> out;
+  const toml::node* node = find(key);
+  if (!node) return out;
+  const toml::array* array = node->as_array();
+  if (!array) fail(key, "expected an array of tables, got " + describeType(*node));
+  for (std::size_t i = 0; i < array->size(); ++i) {
+    const toml::node& element = (*array)[i];
+    const std::string name = dotted(key) + "[" + std::to_string(i) + "]";
+    if (!element.is_table()) {
+      throw InputError(SourceLocation::of(element.source(), tableLocation_.origin), name,
+                       "expected a table, got " + describeType(element));
+    }
+    out.emplace_back(element.as_table(), name,
+                     SourceLocation::of(element.source(), tableLocation_.origin));
+  }
+  return out;
+}
+
 void TableReader::finish() const {
   if (table_ == nullptr) return;
   // Report the earliest unknown key in the file, whatever the map order.

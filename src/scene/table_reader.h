@@ -8,6 +8,7 @@
 #include <set>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "scene/input_error.h"
 
@@ -28,6 +29,8 @@ class TableReader {
   std::optional<std::string> string(std::string_view key);
   std::optional<Eigen::Vector2d> pair(std::string_view key);  // [x, y], finite
   TableReader table(std::string_view key);                    // a reader of nothing if absent
+  // An array of tables (inline or [[key]]); each reader is named "key[i]".
+  std::vector<TableReader> tableArray(std::string_view key);
   bool has(std::string_view key) const;
 
   // Throws InputError for the first key (in file order) that was not read.

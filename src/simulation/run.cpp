@@ -32,6 +32,11 @@ Sample observe(const FullModel&, double t, const FullModel::State& y, model::Pol
 }
 
 Sample fromReduced(double t, double x, double y, double phi, double psi, double v, double s) {
+  // (s, psi) and (-s, psi + pi/2) are the same tensor; SPEC.md has s >= 0.
+  if (s < 0.0) {
+    s = -s;
+    psi += 0.5 * model::kPi;
+  }
   Sample out;
   out.t = t;
   out.x = x;

@@ -1,9 +1,9 @@
 #include "analysis/phase_fixed_points.h"
 
-#include <cmath>
+#include <gtest/gtest.h>
 
 #include <Eigen/LU>
-#include <gtest/gtest.h>
+#include <cmath>
 
 #include "analysis/analytic.h"
 #include "model/angles.h"
@@ -72,7 +72,8 @@ TEST(PhaseFixedPoints, ElectricLikeForce) {
       const PhaseFixedPoint* fp = near(points, n * kPi / 2, psi0);
       ASSERT_TRUE(fp) << "n = " << n << ", h = " << h;
       const double sign = n % 2 == 0 ? 1.0 : -1.0;
-      EXPECT_NEAR(fp->jacobian.trace(), (2 * bb * (gamma - gc) + sign * p.a * h / kappa) / (1 + bb), 1e-6);
+      EXPECT_NEAR(fp->jacobian.trace(), (2 * bb * (gamma - gc) + sign * p.a * h / kappa) / (1 + bb),
+                  1e-6);
       EXPECT_NEAR(fp->jacobian.determinant(), -sign * p.a * h, 1e-6);
       if (n % 2 == 1) {
         EXPECT_EQ(fp->stability, Stability::kSaddle) << "n = " << n << ", h = " << h;

@@ -69,11 +69,15 @@ TEST(RenderCli, InvalidInputWritesNothing) {
   const auto out = dir.path() / "frames";
   for (const std::string& bad :
        {std::string(" --set render.fps=0"), std::string(" --set render.antialias='\"ssaa\"'"),
-        std::string(" --png-level 12"), std::string(" --set render.width=100000")}) {
+        std::string(" --png-level 12"), std::string(" --set render.width=100000"),
+        std::string(" --set render.fps=1e300"), std::string(" --set time.duration=1e300"),
+        std::string(" --set render.layout='\"side\"'")}) {
     const ProgramResult r =
         runSpp("render " + kScenes + "/free/circular.toml -o " + out.string() + bad);
     EXPECT_EQ(r.exitCode, 2) << bad << ": " << r.err;
-    EXPECT_NE(r.err.find("render."), std::string::npos) << r.err;
+    EXPECT_TRUE(r.err.find("render.") != std::string::npos ||
+                r.err.find("--png-level") != std::string::npos)
+        << r.err;
     EXPECT_FALSE(std::filesystem::exists(out)) << bad;
   }
 }
@@ -93,6 +97,45 @@ TEST(RenderCli, AFolderThatCannotBeMadeExitsWithCode1) {
       runSpp("render " + kScenes + "/free/circular.toml -o /proc/spp-cannot-be-here" + kSmall);
   EXPECT_EQ(r.exitCode, 1) << r.err;
   EXPECT_NE(r.err.find("/proc/spp-cannot-be-here"), std::string::npos) << r.err;
+}
+
+TEST(RenderCli, LayoutBothShowsTheParticleAndItsPortraitSideBySide) {
+  TempDir dir;
+  const auto out = dir.path() / "frames";
+  const ProgramResult r = runSpp("render " + kScenes + "/gravity/zigzag1.toml -o " + out.string() +
+                                 kSmall + " --set render.layout='\"both\"'");
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  EXPECT_NE(readFile(out / "run.json").find("\"layout\" : \"both\""), std::string::npos);
+  Image image;
+  ASSERT_TRUE(readPng((out / "frame_00007.png").string(), image));
+  // The right half holds the plot: its frame and the curve are dark.
+  int dark = 0;
+  for (int y = 0; y < image.height; ++y) {
+    for (int x = image.width / 2; x < image.width; ++x) dark += image.at(x, y)[0] < 128;
+  }
+  EXPECT_GT(dark, 100);
+}
+
+TEST(PortraitCli, WritesOneFigureWithAPanelPerScene) {
+  TempDir dir;
+  const auto png = dir.path() / "fig.png";
+  const ProgramResult r = runSpp("portrait " + kScenes + "/gravity/zigzag1.toml " + kScenes +
+                                 "/gravity/circular_drift.toml -o " + png.string() +
+                                 " --width 800 --height 300 --set time.duration=30");
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  Image image;
+  ASSERT_TRUE(readPng(png.string(), image));
+  EXPECT_EQ(image.width, 800);
+  EXPECT_EQ(image.height, 300);
+  const ProgramResult again =
+      runSpp("portrait " + kScenes + "/gravity/zigzag1.toml " + kScenes +
+             "/gravity/circular_drift.toml -o " + (dir.path() / "b.png").string() +
+             " --width 800 --height 300 --set time.duration=30");
+  EXPECT_EQ(readFile(png), readFile(dir.path() / "b.png")) << "deterministic";
+  const ProgramResult bad = runSpp("portrait " + kScenes + "/gravity/zigzag1.toml -o " +
+                                   (dir.path() / "c.png").string() + " --width 5");
+  EXPECT_EQ(bad.exitCode, 2) << bad.err;
+  EXPECT_FALSE(std::filesystem::exists(dir.path() / "c.png"));
 }
 
 TEST(RenderCli, FramesOfALongerEarlierRunAreRemoved) {

@@ -2,6 +2,7 @@
 
 #include <filesystem>
 #include <string>
+#include <vector>
 
 #include "support/run_program.h"
 
@@ -54,6 +55,16 @@ TEST(SimulateCli, ReducedEquationsFillEveryColumn) {
     const std::string row = r.out.substr(r.out.find('\n') + 1);
     EXPECT_EQ(row.find(",,"), std::string::npos) << row;
     EXPECT_EQ(row.find("nan"), std::string::npos) << row;
+    // s >= 0 (SPEC.md), whatever sign the slaved s of the reduced model has.
+    std::vector<std::string> cells;
+    for (std::size_t at = 0, next; at != std::string::npos;
+         at = next == std::string::npos ? next : next + 1) {
+      next = row.find_first_of(",\n", at);
+      cells.push_back(row.substr(at, next == std::string::npos ? std::string::npos : next - at));
+      if (cells.size() == 12) break;
+    }
+    ASSERT_EQ(cells.size(), 12u);
+    EXPECT_GE(std::stod(cells[9]), 0.0) << row;
   }
 }
 
@@ -101,7 +112,10 @@ TEST(SimulateCli, BadOverridesAndOptionsExitWithCode2) {
         "simulate " + scene + " --set nonsense", "simulate " + scene + " --every -1",
         "simulate " + scene + " --every 0", "simulate " + scene + " --bogus",
         std::string("simulate"), std::string("frobnicate"),
-        std::string("simulate /nonexistent.toml")}) {
+        std::string("simulate /nonexistent.toml"), std::string("simulate /tmp"),
+        "simulate " + scene + " --set $'model.g=0.5\\nfoo = 1'",
+        "simulate " + scene + " --set integrator.rtol=1e-300",
+        "simulate " + scene + " --set time.duration=1e300"}) {
     const ProgramResult r = runSpp(args);
     EXPECT_EQ(r.exitCode, 2) << args << "\n" << r.err;
     EXPECT_EQ(countLines(r.err), 1u) << args << "\n" << r.err;

@@ -1,0 +1,67 @@
+#include "cli/portrait_command.h"
+
+#include <cstdio>
+#include <memory>
+#include <optional>
+
+#include "pipeline/portrait_figure.h"
+#include "scene/input_error.h"
+#include "scene/scene_loader.h"
+
+namespace spp::cli {
+namespace {
+
+struct PortraitOptions {
+  std::vector<std::string> scenePaths;
+  std::string output;
+  std::optional<int> width;
+  std::optional<int> height;
+  std::vector<std::string> sets;
+};
+
+int runPortrait(const PortraitOptions& o) {
+  const std::vector<scene::Override> overrides = parseOverrides(o.sets);
+  std::vector<scene::Scene> scenes;
+  for (const std::string& path : o.scenePaths) scenes.push_back(scene::loadScene(path, overrides));
+  auto side = [](const std::optional<int>& given, int fallback, const char* name) {
+    if (!given) return fallback;
+    if (*given < 16 || *given > 16384) {
+      throw scene::InputError({name, 0, 0}, "",
+                              "must be from 16 to 16384, got " + std::to_string(*given));
+    }
+    return *given;
+  };
+  const int width = side(o.width, scenes.front().portrait.width, "--width");
+  const int height = side(o.height, scenes.front().portrait.height, "--height");
+  pipeline::writePortraitFigure(scenes, o.output, width, height);
+  std::printf("spp: wrote %s (%dx%d, %zu panel%s)\n", o.output.c_str(), width, height,
+              scenes.size(), scenes.size() == 1 ? "" : "s");
+  return 0;
+}
+
+}  // namespace
+
+void addPortraitCommand(CLI::App& app, Action& action) {
+  auto options = std::make_shared<PortraitOptions>();
+  CLI::App* command = app.add_subcommand(
+      "portrait", "Draw the phi-psi phase portrait of the attractor, with fixed points");
+  command
+      ->add_option("SCENE", options->scenePaths,
+                   "Scene files (TOML); several give panels (a), (b), ...")
+      ->required();
+  command->add_option("-o,--output", options->output, "The figure (PNG)")
+      ->required()
+      ->type_name("FILE.png");
+  command->add_option("--width", options->width,
+                      "Figure width in pixels (portrait.width, default 1600)");
+  command->add_option("--height", options->height,
+                      "Figure height in pixels (portrait.height, default 1200)");
+  addOverrideOption(*command, options->sets);
+  command->footer(
+      "Fixed points of the reduced equations: filled square stable, open circle unstable, cross "
+      "saddle. [portrait] keys: initial (more starting states), direction_field, nullclines, "
+      "fixed_points, width, height.");
+  command->callback([&action, options] { action = [options] { return runPortrait(*options); }; });
+}
+
+}  // namespace spp::cli

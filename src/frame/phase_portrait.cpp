@@ -1,0 +1,234 @@
+#include "frame/phase_portrait.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+
+#include "frame/palette.h"
+#include "model/angles.h"
+
+namespace spp::frame {
+namespace {
+
+using model::kPi;
+using model::kTwoPi;
+
+Polyline line(std::vector<Vec2> points, const Color& color, double widthPx) {
+  Polyline p;
+  p.points = std::move(points);
+  p.colors = {color};
+  p.widthPx = widthPx;
+  return p;
+}
+
+const char* const kPhiTicks[] = {"0", "\u03c0/2", "\u03c0", "3\u03c0/2", "2\u03c0"};
+
+// Arrows of the normalised flow on a grid: where the motion goes, not how fast.
+void directionField(const PhasePortrait& p, double cell, View& view, double u) {
+  const int nx = static_cast<int>(std::round(kTwoPi / cell)),
+            ny = static_cast<int>(std::round(kPi / cell));
+  const Color gray = Color::rgb(0xb0b0b0);
+  for (int i = 0; i < nx; ++i) {
+    for (int k = 0; k < ny; ++k) {
+      const Vec2 at((i + 0.5) * kTwoPi / nx, (k + 0.5) * kPi / ny);
+      const Eigen::Vector2d f = p.flow(at.x(), at.y());
+      if (!f.allFinite() || f.norm() < 1e-12) continue;
+      const Vec2 d = 0.35 * cell * f.normalized();
+      view.shapes.emplace_back(Arrow{at - d, at + d, gray, 1.2 * u, 6.0 * u, 5.0 * u, false});
+    }
+  }
+}
+
+// The zero sets of F and G by marching squares. Cells where the flow is large
+// are skipped: a sign change there is a pole (s = 0, tan 2psi), not a zero.
+void nullclines(const PhasePortrait& p, View& view, double u) {
+  const int nx = 256, ny = 128;
+  std::vector<Eigen::Vector2d> grid(static_cast<std::size_t>((nx + 1) * (ny + 1)));
+  auto at = [&](int i, int k) -> Eigen::Vector2d& {
+    return grid[static_cast<std::size_t>(k * (nx + 1) + i)];
+  };
+  for (int i = 0; i <= nx; ++i) {
+    for (int k = 0; k <= ny; ++k) at(i, k) = p.flow(i * kTwoPi / nx, k * kPi / ny);
+  }
+  const std::array<Color, 2> colors = {Color::rgb(0x009e73), Color::rgb(0xcc79a7)};
+  for (int c = 0; c < 2; ++c) {
+    for (int i = 0; i < nx; ++i) {
+      for (int k = 0; k < ny; ++k) {
+        const double v[4] = {at(i, k)[c], at(i + 1, k)[c], at(i + 1, k + 1)[c], at(i, k + 1)[c]};
+        bool finite = true;
+        double largest = 0;
+        for (double x : v) {
+          finite = finite && std::isfinite(x);
+          largest = std::max(largest, std::abs(x));
+        }
+        if (!finite || largest > 5.0) continue;
+        const Vec2 corner[4] = {{i * kTwoPi / nx, k * kPi / ny},
+                                {(i + 1) * kTwoPi / nx, k * kPi / ny},
+                                {(i + 1) * kTwoPi / nx, (k + 1) * kPi / ny},
+                                {i * kTwoPi / nx, (k + 1) * kPi / ny}};
+        std::vector<Vec2> crossings;
+        for (int e = 0; e < 4; ++e) {
+          const double a = v[e], b = v[(e + 1) % 4];
+          if ((a < 0) != (b < 0)) {
+            const double t = a / (a - b);
+            crossings.push_back(corner[e] + t * (corner[(e + 1) % 4] - corner[e]));
+          }
+        }
+        for (std::size_t s = 0; s + 1 < crossings.size(); s += 2) {
+          view.shapes.emplace_back(
+              line({crossings[s], crossings[s + 1]}, colors[static_cast<std::size_t>(c)], 1.5 * u));
+        }
+      }
+    }
+  }
+}
+
+Marker::Kind markerOf(analysis::Stability s) {
+  switch (s) {
+    case analysis::Stability::kStable:
+      return Marker::Kind::kFilledSquare;
+    case analysis::Stability::kSaddle:
+      return Marker::Kind::kCross;
+    case analysis::Stability::kUnstable:
+    case analysis::Stability::kNeutral:
+      return Marker::Kind::kOpenCircle;
+  }
+  return Marker::Kind::kOpenCircle;
+}
+
+}  // namespace
+
+Color curveColor(std::size_t i) {
+  static constexpr std::array<Color, 6> colors = {Color::rgb(0x0072b2), Color::rgb(0xd55e00),
+                                                  Color::rgb(0x009e73), Color::rgb(0xcc79a7),
+                                                  Color::rgb(0xe69f00), Color::rgb(0x56b4e9)};
+  return colors[i % colors.size()];
+}
+
+std::vector<std::vector<Vec2>> foldOntoTorus(const std::vector<Vec2>& points) {
+  std::vector<std::vector<Vec2>> pieces;
+  std::vector<Vec2> piece;
+  Vec2 previous;
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    const Vec2 p(model::wrap(points[i].x(), kTwoPi), model::wrap(points[i].y(), kPi));
+    // A jump of more than half a period between samples is a wrap.
+    if (i > 0 &&
+        (std::abs(p.x() - previous.x()) > kPi || std::abs(p.y() - previous.y()) > 0.5 * kPi)) {
+      if (piece.size() > 1) pieces.push_back(std::move(piece));
+      piece.clear();
+    }
+    piece.push_back(p);
+    previous = p;
+  }
+  if (piece.size() > 1) pieces.push_back(std::move(piece));
+  return pieces;
+}
+
+void describePhasePortrait(const PhasePortrait& p, const PixelRect& rect, double u, Frame& out) {
+  // Room for the title above, tick labels and axis labels left and below.
+  const double left = 78 * u, right = 36 * u, top = 56 * u, bottom = 100 * u;
+  const double availableW = rect.width - left - right, availableH = rect.height - top - bottom;
+  const double scale = std::min(availableW / kTwoPi, availableH / kPi);
+  const double plotW = scale * kTwoPi, plotH = scale * kPi;
+  const PixelRect plot{rect.x + left + 0.5 * (availableW - plotW),
+                       rect.y + top + 0.5 * (availableH - plotH), plotW, plotH};
+  View view;
+  view.camera.center = {kPi, 0.5 * kPi};
+  view.camera.pixelsPerUnit = scale;
+  view.camera.viewport = plot;
+
+  if (p.flow && p.directionField) directionField(p, kPi / 10, view, u);
+  if (p.flow && p.nullclines) nullclines(p, view, u);
+  for (const PhaseCurve& c : p.curves) {
+    const std::vector<std::vector<Vec2>> pieces = foldOntoTorus(c.points);
+    double extent = 0;
+    for (const auto& piece : pieces) {
+      for (const Vec2& q : piece) extent = std::max(extent, (q - piece.front()).norm());
+    }
+    // An attractor that is a point (a straight motion) is drawn as a dot.
+    if (extent < 1e-6 && !c.points.empty()) {
+      const Vec2 at(model::wrap(c.points.back().x(), kTwoPi),
+                    model::wrap(c.points.back().y(), kPi));
+      view.shapes.emplace_back(Marker{at, Marker::Kind::kFilledCircle, 9 * u, c.color, 0});
+      continue;
+    }
+    for (const std::vector<Vec2>& piece : pieces)
+      view.shapes.emplace_back(line(piece, c.color, c.widthPx * u));
+  }
+  // A point on an edge of the periodic plot stands on the opposite edge too.
+  for (const analysis::PhaseFixedPoint& f : p.fixedPoints) {
+    for (const double phi : {f.phi, f.phi + kTwoPi}) {
+      for (const double psi : {f.psi, f.psi + kPi}) {
+        if ((phi > kTwoPi && f.phi > 1e-9) || (psi > kPi && f.psi > 1e-9)) continue;
+        view.shapes.emplace_back(
+            Marker{{phi, psi}, markerOf(f.stability), 13 * u, palette::kText, 2.2 * u});
+      }
+    }
+  }
+  if (p.current) {
+    const Vec2 now(model::wrap(p.current->x(), kTwoPi), model::wrap(p.current->y(), kPi));
+    view.shapes.emplace_back(
+        Marker{now, Marker::Kind::kFilledCircle, 12 * u, palette::kVelocity, 0});
+  }
+  // The frame, over the curves.
+  view.shapes.emplace_back(
+      line({{0, 0}, {kTwoPi, 0}, {kTwoPi, kPi}, {0, kPi}, {0, 0}}, palette::kText, 1.5 * u));
+  out.views.push_back(std::move(view));
+
+  // Ticks, drawn outside the plot in a view of the whole rect (pixels as world units).
+  View ticks;
+  ticks.camera.viewport = rect;
+  ticks.camera.pixelsPerUnit = 1;
+  ticks.camera.center = {rect.x + 0.5 * rect.width, -(rect.y + 0.5 * rect.height)};
+  auto pixel = [](const Vec2& q) { return Vec2(q.x(), -q.y()); };  // y down -> this view's world
+  const double tick = 7 * u;
+  const Camera& plotCamera = out.views.back().camera;
+  for (int k = 0; k <= 4; ++k) {
+    const Vec2 at = plotCamera.toPixels({k * kPi / 2, 0});
+    ticks.shapes.emplace_back(
+        line({pixel(at), pixel(at + Vec2(0, tick))}, palette::kText, 1.5 * u));
+    out.labels.push_back(
+        {kPhiTicks[k], at + Vec2(0, tick + 20 * u), 17 * u, palette::kText, Anchor::kCenter});
+  }
+  for (int k = 0; k <= 2; ++k) {
+    const Vec2 at = plotCamera.toPixels({0, k * kPi / 2});
+    ticks.shapes.emplace_back(
+        line({pixel(at), pixel(at - Vec2(tick, 0))}, palette::kText, 1.5 * u));
+    out.labels.push_back(
+        {kPhiTicks[k], at + Vec2(-tick - 6 * u, 6 * u), 17 * u, palette::kText, Anchor::kRight});
+  }
+  out.views.push_back(std::move(ticks));
+
+  // Axis labels, title, panel label, legend.
+  out.labels.push_back({"\u03c6",
+                        {plot.x + 0.5 * plot.width, plot.y + plot.height + tick + 50 * u},
+                        22 * u,
+                        palette::kText,
+                        Anchor::kCenter});
+  out.labels.push_back({"\u03c8",
+                        {plot.x - tick - 50 * u, plot.y + 0.5 * plot.height + 8 * u},
+                        22 * u,
+                        palette::kText,
+                        Anchor::kCenter});
+  if (!p.subtitle.empty()) {
+    out.labels.push_back({p.subtitle,
+                          {plot.x, plot.y + plot.height + tick + 82 * u},
+                          15 * u,
+                          palette::kSubtleText,
+                          Anchor::kLeft});
+  }
+  std::string title = p.panelLabel.empty() ? p.title : p.panelLabel + " " + p.title;
+  out.labels.push_back({title, {plot.x, plot.y - 16 * u}, 18 * u, palette::kText, Anchor::kLeft});
+  double legendY = plot.y + 22 * u;
+  for (const PhaseCurve& c : p.curves) {
+    if (c.label.empty()) continue;
+    out.labels.push_back({"\u2014 " + c.label,
+                          {plot.x + plot.width - 10 * u, legendY},
+                          15 * u,
+                          c.color,
+                          Anchor::kRight});
+    legendY += 20 * u;
+  }
+}
+
+}  // namespace spp::frame

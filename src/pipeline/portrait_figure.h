@@ -1,0 +1,21 @@
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "frame/phase_portrait.h"
+#include "scene/scene.h"
+
+namespace spp::pipeline {
+
+// The scene's attractors in the phi-psi plane: one curve from its [initial]
+// state and one from each [portrait].initial state, over [transient,
+// transient + duration], with the fixed points and the flow of the reduced
+// equations of its parameters. Throws SimulationFailure.
+frame::PhasePortrait scenePortrait(const scene::Scene& scene);
+
+// `spp portrait`: one plot per scene, as panels (a), (b), ... of one figure.
+void writePortraitFigure(const std::vector<scene::Scene>& scenes, const std::string& path,
+                         int width, int height);
+
+}  // namespace spp::pipeline
