@@ -25,3 +25,17 @@ for scene in "${scenes[@]}"; do
     -frames:v 1 "media/$name.png"
   echo "media/$name.png: $(du -k "media/$name.png" | cut -f1) KB"
 done
+
+# Phase portraits: the paper's Figs 3 and 8 as four panels each, the
+# coexisting attractors of Fig 1(a) in one plot, and an animation frame with
+# the particle and its portrait side by side.
+build/spp portrait scenes/gravity/{straight_falling,zigzag1,zigzag2,circular_drift}.toml \
+  -o media/portrait_gravity.png --width 1400 --height 1000
+build/spp portrait scenes/electric/{straight,zigzag1,zigzag2,circular}.toml \
+  -o media/portrait_electric.png --width 1400 --height 1000
+build/spp portrait scenes/gravity/coexistence.toml -o media/portrait_coexistence.png \
+  --width 1200 --height 800 --set portrait.nullclines=true
+build/spp render scenes/gravity/zigzag2.toml -o out/gallery/both --set render.layout='"both"' \
+  --set time.duration=12 --png-level 6 >/dev/null
+cp "out/gallery/both/$(ls out/gallery/both | grep frame_ | tail -n 1)" media/layout_both.png
+du -k media/portrait_*.png media/layout_both.png

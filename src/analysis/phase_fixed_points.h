@@ -14,10 +14,10 @@ enum class Stability { kStable, kUnstable, kSaddle, kNeutral };
 std::string_view toString(Stability s);
 
 struct PhaseFixedPoint {
-  double phi = 0;            // in [0, 2 pi)
-  double psi = 0;            // in [0, pi)
-  Eigen::Matrix2d jacobian;  // L of eq (3-1.10): d(F, G) / d(phi, psi)
-  Eigen::Vector2cd eigenvalues;
+  double phi = 0;                                      // in [0, 2 pi)
+  double psi = 0;                                      // in [0, pi)
+  Eigen::Matrix2d jacobian = Eigen::Matrix2d::Zero();  // L of eq (3-1.10): d(F, G) / d(phi, psi)
+  Eigen::Vector2cd eigenvalues = Eigen::Vector2cd::Zero();
   Stability stability = Stability::kNeutral;
 };
 

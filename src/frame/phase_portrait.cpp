@@ -23,6 +23,10 @@ Polyline line(std::vector<Vec2> points, const Color& color, double widthPx) {
 
 const char* const kPhiTicks[] = {"0", "\u03c0/2", "\u03c0", "3\u03c0/2", "2\u03c0"};
 
+// Not among the curves' colours.
+constexpr Color kNullclineF = Color::rgb(0x8c8c8c);
+constexpr Color kNullclineG = Color::rgb(0xcc79a7);
+
 // Arrows of the normalised flow on a grid: where the motion goes, not how fast.
 void directionField(const PhasePortrait& p, double cell, View& view, double u) {
   const int nx = static_cast<int>(std::round(kTwoPi / cell)),
@@ -50,7 +54,7 @@ void nullclines(const PhasePortrait& p, View& view, double u) {
   for (int i = 0; i <= nx; ++i) {
     for (int k = 0; k <= ny; ++k) at(i, k) = p.flow(i * kTwoPi / nx, k * kPi / ny);
   }
-  const std::array<Color, 2> colors = {Color::rgb(0x009e73), Color::rgb(0xcc79a7)};
+  const std::array<Color, 2> colors = {kNullclineF, kNullclineG};
   for (int c = 0; c < 2; ++c) {
     for (int i = 0; i < nx; ++i) {
       for (int k = 0; k < ny; ++k) {
@@ -99,9 +103,9 @@ Marker::Kind markerOf(analysis::Stability s) {
 }  // namespace
 
 Color curveColor(std::size_t i) {
-  static constexpr std::array<Color, 6> colors = {Color::rgb(0x0072b2), Color::rgb(0xd55e00),
-                                                  Color::rgb(0x009e73), Color::rgb(0xcc79a7),
-                                                  Color::rgb(0xe69f00), Color::rgb(0x56b4e9)};
+  static constexpr std::array<Color, 5> colors = {Color::rgb(0x0072b2), Color::rgb(0xd55e00),
+                                                  Color::rgb(0x009e73), Color::rgb(0xe69f00),
+                                                  Color::rgb(0x56b4e9)};
   return colors[i % colors.size()];
 }
 
@@ -126,7 +130,12 @@ std::vector<std::vector<Vec2>> foldOntoTorus(const std::vector<Vec2>& points) {
 
 void describePhasePortrait(const PhasePortrait& p, const PixelRect& rect, double u, Frame& out) {
   // Room for the title above, tick labels and axis labels left and below.
-  const double left = 78 * u, right = 36 * u, top = 56 * u, bottom = 100 * u;
+  // The legend stands under the plot, a line a curve (and the nullclines).
+  int legendLines = 0;
+  for (const PhaseCurve& c : p.curves) legendLines += !c.label.empty();
+  if (p.flow && p.nullclines) legendLines += 2;
+  const double left = 78 * u, right = 36 * u, top = 56 * u;
+  const double bottom = 100 * u + 20 * u * std::max(0, legendLines - 1);
   const double availableW = rect.width - left - right, availableH = rect.height - top - bottom;
   const double scale = std::min(availableW / kTwoPi, availableH / kPi);
   const double plotW = scale * kTwoPi, plotH = scale * kPi;
@@ -219,14 +228,17 @@ void describePhasePortrait(const PhasePortrait& p, const PixelRect& rect, double
   }
   std::string title = p.panelLabel.empty() ? p.title : p.panelLabel + " " + p.title;
   out.labels.push_back({title, {plot.x, plot.y - 16 * u}, 18 * u, palette::kText, Anchor::kLeft});
-  double legendY = plot.y + 22 * u;
+  std::vector<std::pair<std::string, Color>> legend;
   for (const PhaseCurve& c : p.curves) {
-    if (c.label.empty()) continue;
-    out.labels.push_back({"\u2014 " + c.label,
-                          {plot.x + plot.width - 10 * u, legendY},
-                          15 * u,
-                          c.color,
-                          Anchor::kRight});
+    if (!c.label.empty()) legend.emplace_back("\u2014 " + c.label, c.color);
+  }
+  if (p.flow && p.nullclines) {
+    legend.emplace_back("\u2014 nullcline F = 0 (d\u03c6/dt = 0)", kNullclineF);
+    legend.emplace_back("\u2014 nullcline G = 0 (d\u03c8/dt = 0)", kNullclineG);
+  }
+  double legendY = plot.y + plot.height + tick + 50 * u;
+  for (const auto& [text, color] : legend) {
+    out.labels.push_back({text, {plot.x + plot.width, legendY}, 15 * u, color, Anchor::kRight});
     legendY += 20 * u;
   }
 }

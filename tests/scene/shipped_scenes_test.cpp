@@ -45,6 +45,8 @@ const std::vector<ShippedScene> kScenes = {
     {"gravity/zigzag2.toml", Motion::kZigzag2, Drift::kDown},
     {"gravity/circular_drift.toml", Motion::kCircularDrift, Drift::kAcrossG},
     {"gravity/circular_drift_kappa075.toml", Motion::kCircularDrift, Drift::kAcrossG},
+    // Its [initial]; its [portrait] states land on the zigzags (the portrait test).
+    {"gravity/coexistence.toml", Motion::kCircularDrift, Drift::kAcrossG},
     {"electric/straight.toml", Motion::kStraight, Drift::kAlongE},
     {"electric/zigzag1.toml", Motion::kZigzag1, Drift::kAlongE},
     {"electric/zigzag2.toml", Motion::kZigzag2, Drift::kAcrossE},
