@@ -7,6 +7,7 @@
 #include "model/angles.h"
 #include "model/full_model.h"
 #include "model/polar_view.h"
+#include "support/parameters.h"
 #include "support/tolerances.h"
 #include "support/trajectory.h"
 
@@ -16,14 +17,7 @@ namespace {
 using model::FullModel;
 using model::kPi;
 
-model::Parameters params(double gamma, double kappa, double g = 0.0, double h = 0.0) {
-  model::Parameters p;
-  p.gamma = gamma;
-  p.kappa = kappa;
-  p.g = g;
-  p.h = h;
-  return p;
-}
+using test::params;
 
 // The attractor reached from a generic state (not on a symmetry axis).
 struct Attractor {

@@ -7,20 +7,14 @@
 
 #include "analysis/analytic.h"
 #include "model/angles.h"
+#include "support/parameters.h"
 
 namespace spp::analysis {
 namespace {
 
 using model::kPi;
 
-model::Parameters params(double gamma, double kappa, double g, double h) {
-  model::Parameters p;
-  p.gamma = gamma;
-  p.kappa = kappa;
-  p.g = g;
-  p.h = h;
-  return p;
-}
+using test::params;
 
 const PhaseFixedPoint* near(const std::vector<PhaseFixedPoint>& points, double phi, double psi) {
   for (const PhaseFixedPoint& p : points) {

@@ -5,19 +5,13 @@
 #include <cmath>
 
 #include "analysis/analytic.h"
+#include "support/parameters.h"
 #include "support/tolerances.h"
 
 namespace spp::analysis {
 namespace {
 
-model::Parameters params(double gamma, double kappa, double g = 0.0, double h = 0.0) {
-  model::Parameters p;
-  p.gamma = gamma;
-  p.kappa = kappa;
-  p.g = g;
-  p.h = h;
-  return p;
-}
+using test::params;
 
 double fallingGrowthRate(model::Parameters p, double g) {
   p.g = g;

@@ -10,6 +10,7 @@
 #include "frame/palette.h"
 #include "frame/text_format.h"
 #include "model/angles.h"
+#include "support/frame_shapes.h"
 
 namespace spp::frame {
 namespace {
@@ -36,14 +37,7 @@ simulation::Sample sampleAt(double t, double x, double y) {
   return s;
 }
 
-template <class T>
-std::vector<const T*> shapesOf(const View& view) {
-  std::vector<const T*> out;
-  for (const Shape& s : view.shapes) {
-    if (const T* t = std::get_if<T>(&s)) out.push_back(t);
-  }
-  return out;
-}
+using test::shapesOf;
 
 TEST(BodyShape, KeepsTheAreaAndElongatesWithS) {
   double lastAspect = 1.0;

@@ -6,6 +6,7 @@
 #include <variant>
 
 #include "model/angles.h"
+#include "support/frame_shapes.h"
 
 namespace spp::frame {
 namespace {
@@ -13,14 +14,7 @@ namespace {
 using model::kPi;
 using model::kTwoPi;
 
-template <class T>
-std::vector<const T*> shapesOf(const View& view) {
-  std::vector<const T*> out;
-  for (const Shape& s : view.shapes) {
-    if (const T* t = std::get_if<T>(&s)) out.push_back(t);
-  }
-  return out;
-}
+using test::shapesOf;
 
 TEST(PhasePortrait, CurvesAreBrokenWhereTheyWrap) {
   // phi winds through 2 pi once; psi stays inside.
