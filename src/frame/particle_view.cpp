@@ -77,12 +77,12 @@ std::optional<View> forceInset(const scene::Scene& scene, const PixelRect& rect,
 
 std::string parameterLine(const scene::Scene& scene) {
   const model::Parameters& p = scene.parameters;
-  std::string line = "\u03b3 = " + formatNumber(p.gamma) + "    \u03ba = " + formatNumber(p.kappa);
+  std::string line = "\u03b3 = " + formatNumber(p.gamma, 6) + "    \u03ba = " + formatNumber(p.kappa, 6);
   if (p.a != -1.0 || p.b != -0.5) {
     line += "    a = " + formatNumber(p.a) + "    b = " + formatNumber(p.b);
   }
-  if (p.g != 0.0 || p.h == 0.0) line += "    g = " + formatNumber(p.g);
-  if (p.h != 0.0) line += "    h = " + formatNumber(p.h);
+  if (p.g != 0.0 || p.h == 0.0) line += "    g = " + formatNumber(p.g, 6);
+  if (p.h != 0.0) line += "    h = " + formatNumber(p.h, 6);
   if (scene.equations != scene::Equations::kFull) {
     line += "    (" + std::string(scene::toString(scene.equations)) + " equations)";
   }
