@@ -14,6 +14,7 @@ add_library(spp_physics STATIC
   model/polar_view.cpp
   model/reduced_model.cpp
   analysis/analytic.cpp
+  analysis/motion_classifier.cpp
   analysis/phase_fixed_points.cpp
   analysis/stability.cpp
 )
@@ -81,6 +82,7 @@ target_compile_definitions(spp_render PRIVATE SPP_FONT_PATH="${SPP_FONT_PATH}"
                            PUBLIC GL_GLEXT_PROTOTYPES=1)
 
 add_library(spp_pipeline STATIC
+  pipeline/classify_run.cpp
   pipeline/frame_timing.cpp
   pipeline/portrait_figure.cpp
   pipeline/render_run.cpp
@@ -90,6 +92,7 @@ target_compile_definitions(spp_pipeline PRIVATE SPP_VERSION="${PROJECT_VERSION}"
 
 add_library(spp_cli STATIC
   cli/app.cpp
+  cli/classify_command.cpp
   cli/portrait_command.cpp
   cli/render_command.cpp
   cli/simulate_command.cpp

@@ -32,7 +32,7 @@ spp_test(scene_tests
   LIBS spp_simulation LABELS scene)
 
 spp_test(cli_tests
-  SOURCES cli/simulate_cli_test.cpp cli/render_cli_test.cpp
+  SOURCES cli/simulate_cli_test.cpp cli/render_cli_test.cpp cli/classify_cli_test.cpp
   LIBS spp_physics PNG::PNG LABELS "cli;gl")
 target_compile_definitions(cli_tests PRIVATE SPP_EXECUTABLE="$<TARGET_FILE:spp>")
 add_dependencies(cli_tests spp)
@@ -53,3 +53,7 @@ spp_test(render_tests
 spp_test(render_gl_tests
   SOURCES render/renderer_gl_test.cpp
   LIBS spp_render PNG::PNG LABELS "render;gl")
+
+spp_test(pipeline_tests
+  SOURCES pipeline/classify_run_test.cpp
+  LIBS spp_pipeline LABELS pipeline)

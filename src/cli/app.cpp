@@ -4,6 +4,7 @@
 #include <exception>
 #include <string>
 
+#include "cli/classify_command.h"
 #include "cli/command.h"
 #include "cli/portrait_command.h"
 #include "cli/render_command.h"
@@ -38,6 +39,7 @@ int runApp(int argc, char** argv) {
   Action action;
   addRenderCommand(app, action);
   addPortraitCommand(app, action);
+  addClassifyCommand(app, action);
   addSimulateCommand(app, action);
 
   try {

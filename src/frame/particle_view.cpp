@@ -77,7 +77,8 @@ std::optional<View> forceInset(const scene::Scene& scene, const PixelRect& rect,
 
 std::string parameterLine(const scene::Scene& scene) {
   const model::Parameters& p = scene.parameters;
-  std::string line = "\u03b3 = " + formatNumber(p.gamma, 6) + "    \u03ba = " + formatNumber(p.kappa, 6);
+  std::string line =
+      "\u03b3 = " + formatNumber(p.gamma, 6) + "    \u03ba = " + formatNumber(p.kappa, 6);
   if (p.a != -1.0 || p.b != -0.5) {
     line += "    a = " + formatNumber(p.a) + "    b = " + formatNumber(p.b);
   }

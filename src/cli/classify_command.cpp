@@ -1,0 +1,43 @@
+#include "cli/classify_command.h"
+
+#include <cstdio>
+#include <memory>
+
+#include "pipeline/classify_run.h"
+#include "scene/scene_loader.h"
+
+namespace spp::cli {
+namespace {
+
+struct ClassifyOptions {
+  std::string scenePath;
+  bool json = false;
+  std::vector<std::string> sets;
+};
+
+int runClassify(const ClassifyOptions& o) {
+  const scene::Scene scene = scene::loadScene(o.scenePath, parseOverrides(o.sets));
+  const analysis::Classification c = pipeline::classifyScene(scene);
+  std::printf("%s\n", analysis::toJson(c).c_str());
+  if (!c.reason.empty() && c.motion == analysis::Motion::kUnclassified) {
+    std::fprintf(stderr, "spp classify: unclassified: %s\n", c.reason.c_str());
+  }
+  return 0;
+}
+
+}  // namespace
+
+void addClassifyCommand(CLI::App& app, Action& action) {
+  auto options = std::make_shared<ClassifyOptions>();
+  CLI::App* command = app.add_subcommand(
+      "classify", "Run past the transient and name the motion (one JSON object on stdout)");
+  command->add_option("SCENE", options->scenePath, "Scene file (TOML)")->required();
+  command->add_flag("--json", options->json, "Print JSON (the only format; kept for scripts)");
+  addOverrideOption(*command, options->sets);
+  command->footer(
+      "motion: motionless, straight, circular, circular-drift, zigzag-1, zigzag-2 or "
+      "unclassified. Fields as SPEC.md lists; null where they do not apply.");
+  command->callback([&action, options] { action = [options] { return runClassify(*options); }; });
+}
+
+}  // namespace spp::cli

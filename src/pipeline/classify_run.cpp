@@ -1,0 +1,41 @@
+#include "pipeline/classify_run.h"
+
+#include <algorithm>
+
+#include "simulation/run.h"
+
+namespace spp::pipeline {
+namespace {
+
+// Fine enough to place Poincare crossings to ~1e-5 by interpolation.
+constexpr double kSampling = 0.01;
+
+std::vector<analysis::TrajectorySample> window(const scene::Scene& scene) {
+  std::vector<analysis::TrajectorySample> samples;
+  samples.reserve(static_cast<std::size_t>(scene.time.duration / kSampling) + 2);
+  simulation::RunCallbacks callbacks;
+  callbacks.onSample = [&](const simulation::Sample& s) {
+    samples.push_back({s.t, s.x, s.y, s.polar.v, s.polar.phi, s.polar.psi, s.polar.s});
+  };
+  simulation::run(scene, kSampling, callbacks);
+  return samples;
+}
+
+}  // namespace
+
+analysis::Classification classifyScene(const scene::Scene& scene, double timeLimit) {
+  scene::Scene run = scene;
+  while (true) {
+    analysis::Classification c = analysis::classifyTrajectory(window(run), run.parameters);
+    if (c.settled) return c;
+    const double next = std::max(2.0 * run.time.transient, run.time.transient + run.time.duration);
+    if (next + run.time.duration > timeLimit) {
+      c.motion = analysis::Motion::kUnclassified;
+      c.periodic = false;
+      return c;
+    }
+    run.time.transient = next;
+  }
+}
+
+}  // namespace spp::pipeline
