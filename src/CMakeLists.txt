@@ -25,6 +25,7 @@ add_library(spp_scene STATIC
   scene/input_error.cpp
   scene/overrides.cpp
   scene/scene_loader.cpp
+  scene/sweep.cpp
   scene/table_reader.cpp
 )
 target_link_libraries(spp_scene PUBLIC spp_physics tomlplusplus::tomlplusplus PRIVATE spp_warnings)
@@ -49,6 +50,7 @@ add_library(spp_frame STATIC
   frame/grid.cpp
   frame/particle_view.cpp
   frame/phase_portrait.cpp
+  frame/phase_diagram.cpp
   frame/text_format.cpp
   frame/trail.cpp
 )
@@ -83,9 +85,11 @@ target_compile_definitions(spp_render PRIVATE SPP_FONT_PATH="${SPP_FONT_PATH}"
 
 add_library(spp_pipeline STATIC
   pipeline/classify_run.cpp
+  pipeline/diagram_figure.cpp
   pipeline/frame_timing.cpp
   pipeline/portrait_figure.cpp
   pipeline/render_run.cpp
+  pipeline/sweep_run.cpp
 )
 target_link_libraries(spp_pipeline PUBLIC spp_render spp_output PRIVATE spp_warnings)
 target_compile_definitions(spp_pipeline PRIVATE SPP_VERSION="${PROJECT_VERSION}")
@@ -93,6 +97,7 @@ target_compile_definitions(spp_pipeline PRIVATE SPP_VERSION="${PROJECT_VERSION}"
 add_library(spp_cli STATIC
   cli/app.cpp
   cli/classify_command.cpp
+  cli/diagram_command.cpp
   cli/portrait_command.cpp
   cli/render_command.cpp
   cli/simulate_command.cpp

@@ -32,7 +32,7 @@ spp_test(scene_tests
   LIBS spp_simulation LABELS scene)
 
 spp_test(cli_tests
-  SOURCES cli/simulate_cli_test.cpp cli/render_cli_test.cpp cli/classify_cli_test.cpp
+  SOURCES cli/simulate_cli_test.cpp cli/render_cli_test.cpp cli/classify_cli_test.cpp cli/diagram_cli_test.cpp
   LIBS spp_physics PNG::PNG LABELS "cli;gl")
 target_compile_definitions(cli_tests PRIVATE SPP_EXECUTABLE="$<TARGET_FILE:spp>")
 add_dependencies(cli_tests spp)

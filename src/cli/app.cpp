@@ -5,6 +5,7 @@
 #include <string>
 
 #include "cli/classify_command.h"
+#include "cli/diagram_command.h"
 #include "cli/command.h"
 #include "cli/portrait_command.h"
 #include "cli/render_command.h"
@@ -40,6 +41,7 @@ int runApp(int argc, char** argv) {
   addRenderCommand(app, action);
   addPortraitCommand(app, action);
   addClassifyCommand(app, action);
+  addDiagramCommand(app, action);
   addSimulateCommand(app, action);
 
   try {

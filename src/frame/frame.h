@@ -79,7 +79,16 @@ struct Arrow {
 // A symbol of a fixed size in pixels at a world point: the paper's marks for
 // fixed points (filled square: stable; open circle: unstable; cross: saddle).
 struct Marker {
-  enum class Kind { kFilledSquare, kOpenCircle, kCross, kFilledCircle };
+  enum class Kind {
+    kFilledSquare,
+    kOpenCircle,
+    kCross,
+    kFilledCircle,
+    kOpenSquare,
+    kDiamond,
+    kTriangleUp,
+    kTriangleDown,
+  };
   Vec2 center;
   Kind kind = Kind::kFilledCircle;
   double sizePx = 10;  // the symbol's full width

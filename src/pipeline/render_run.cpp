@@ -6,7 +6,6 @@
 #include <cmath>
 #include <filesystem>
 #include <optional>
-#include <regex>
 #include <sstream>
 
 #include "analysis/phase_fixed_points.h"
@@ -80,13 +79,13 @@ void makeDirectory(const std::string& directory) {
 
 // Frames a longer earlier run left in the folder would pass for part of this one.
 void removeStaleFrames(const std::string& directory, std::int64_t frames) {
-  static const std::regex name(R"(frame_(\d{5,})\.png)");
   for (const auto& entry : std::filesystem::directory_iterator(directory)) {
-    std::smatch m;
+    // frame_NNNNN.png, five digits or more.
     const std::string file = entry.path().filename().string();
-    if (std::regex_match(file, m, name) && std::stoll(m[1].str()) >= frames) {
-      std::filesystem::remove(entry.path());
-    }
+    if (!file.starts_with("frame_") || !file.ends_with(".png")) continue;
+    const std::string digits = file.substr(6, file.size() - 10);
+    if (digits.size() < 5 || digits.find_first_not_of("0123456789") != std::string::npos) continue;
+    if (std::stoll(digits) >= frames) std::filesystem::remove(entry.path());
   }
 }
 

@@ -132,6 +132,22 @@ void appendMarker(const frame::Marker& m, const frame::Camera& camera,
       // White inside, so that a trajectory under it does not show through.
       appendShape(ShapeKind::kEllipse, c, {1, 0}, {half, half}, white, m.color, m.strokePx, shapes);
       break;
+    case Kind::kOpenSquare:
+      appendShape(ShapeKind::kBox, c, {1, 0}, {half, half}, white, m.color, m.strokePx, shapes);
+      break;
+    case Kind::kDiamond:
+      appendShape(ShapeKind::kBox, c, {1, 1}, {0.8 * half, 0.8 * half}, m.color, m.color, 0.0,
+                  shapes);
+      break;
+    case Kind::kTriangleUp:
+    case Kind::kTriangleDown: {
+      // Pixels have y down: "up" points to -y. The centroid sits at the centre.
+      const Vec2 axis(0, m.kind == Kind::kTriangleUp ? -1 : 1);
+      const double length = 1.7 * half;
+      appendShape(ShapeKind::kTriangle, c - axis * (length / 3), axis, {length, half}, m.color,
+                  m.color, 0.0, shapes);
+      break;
+    }
     case Kind::kCross: {
       const double d = half / std::sqrt(2.0);
       appendPixelPolyline({c + Vec2(-d, -d), c + Vec2(d, d)}, {m.color}, m.strokePx, strokes);

@@ -1,0 +1,71 @@
+#include "cli/diagram_command.h"
+
+#include <chrono>
+#include <cstdio>
+#include <memory>
+
+#include "output/progress.h"
+#include "pipeline/diagram_figure.h"
+#include "pipeline/sweep_run.h"
+#include "scene/input_error.h"
+#include "scene/sweep.h"
+
+namespace spp::cli {
+namespace {
+
+struct DiagramOptions {
+  std::string sweepPath;
+  std::string output;
+  std::string table;
+  unsigned threads = 0;
+  int width = 1400;
+  int height = 1000;
+  std::vector<std::string> sets;
+};
+
+int runDiagram(const DiagramOptions& o) {
+  for (const auto& [value, name] : {std::pair{o.width, "--width"}, std::pair{o.height, "--height"}}) {
+    if (value < 16 || value > 16384) {
+      throw scene::InputError({name, 0, 0}, "", "must be from 16 to 16384, got " + std::to_string(value));
+    }
+  }
+  const scene::Sweep sweep = scene::loadSweep(o.sweepPath, parseOverrides(o.sets));
+  const auto start = std::chrono::steady_clock::now();
+  output::Progress progress("diagram", 0.0, "runs");
+  const std::vector<pipeline::SweepPoint> points =
+      pipeline::runSweep(sweep, o.threads, [&](std::int64_t done, std::int64_t total) {
+        progress.setTotal(static_cast<double>(total));
+        progress.update(static_cast<double>(done));
+      });
+  progress.finish();
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  if (!o.table.empty()) pipeline::writeSweepTable(points, o.table);
+  pipeline::writeDiagramFigure(sweep, points, o.output, o.width, o.height);
+  std::size_t failed = 0;
+  for (const auto& p : points) failed += !p.failure.empty();
+  std::printf("spp: %zu runs (%d x %d points x %zu initial states) in %.1f s; wrote %s%s%s\n",
+              points.size(), sweep.x.steps, sweep.y.steps, sweep.initialCount(), seconds,
+              o.output.c_str(), o.table.empty() ? "" : " and ", o.table.c_str());
+  if (failed > 0) std::fprintf(stderr, "spp diagram: %zu runs failed numerically (\"failed\" in the table)\n", failed);
+  return 0;
+}
+
+}  // namespace
+
+void addDiagramCommand(CLI::App& app, Action& action) {
+  auto options = std::make_shared<DiagramOptions>();
+  CLI::App* command = app.add_subcommand(
+      "diagram", "Classify a grid of scenes and draw the dynamical phase diagram");
+  command->add_option("SWEEP", options->sweepPath, "Sweep file (TOML, see SPEC.md)")->required();
+  command->add_option("-o,--output", options->output, "The figure (PNG)")->required()->type_name("FILE.png");
+  command->add_option("--table", options->table,
+                      "Also write x,y,init,motion,period,omega_over_omega0,v_mean,s_mean,eta")
+      ->type_name("FILE.csv");
+  command->add_option("--threads", options->threads, "Worker threads (default: one a core)");
+  command->add_option("--width", options->width, "Figure width in pixels")->default_val(1400);
+  command->add_option("--height", options->height, "Figure height in pixels")->default_val(1000);
+  addOverrideOption(*command, options->sets);
+  command->callback([&action, options] { action = [options] { return runDiagram(*options); }; });
+}
+
+}  // namespace spp::cli

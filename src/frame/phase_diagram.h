@@ -1,0 +1,50 @@
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "analysis/motion_classifier.h"
+#include "frame/frame.h"
+
+namespace spp::frame {
+
+// The symbols of the paper's Figs 1 and 6.
+enum class DiagramSymbol {
+  kCross,         // circular or circular-drift
+  kDiamond,       // zigzag-1
+  kSquare,        // zigzag-2
+  kCircle,        // straight-falling (gravity) or motionless
+  kTriangleUp,    // straight, n perpendicular to E
+  kTriangleDown,  // straight, n parallel to E
+  kUnclassified,  // none of these: a small grey dot
+};
+DiagramSymbol symbolOf(const analysis::Classification& c, bool electric);
+const char* symbolMeaning(DiagramSymbol s, bool electric);
+
+struct DiagramPoint {
+  double x, y;
+  std::vector<DiagramSymbol> symbols;  // one per distinct motion found there
+};
+
+// A curve in data coordinates; NaN points break it.
+struct DiagramLine {
+  std::vector<Vec2> points;
+  Color color;
+  double widthPx = 2;
+  std::string label;
+};
+
+struct PhaseDiagram {
+  std::string title, xLabel, yLabel;
+  double x0 = 0, x1 = 1, y0 = 0, y1 = 1;
+  double cellX = 0.1, cellY = 0.1;  // the grid's spacing, for the symbols' size
+  std::vector<DiagramPoint> points;
+  std::vector<DiagramLine> lines;
+  bool electric = false;
+};
+
+// Axes with numeric ticks, the symbols (side by side where motions coexist),
+// the analytic lines over them, a legend under the plot.
+void describePhaseDiagram(const PhaseDiagram& d, const PixelRect& rect, double uiScale, Frame& out);
+
+}  // namespace spp::frame

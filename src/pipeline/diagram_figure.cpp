@@ -1,0 +1,96 @@
+#include "pipeline/diagram_figure.h"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+
+#include "analysis/analytic.h"
+#include "frame/palette.h"
+#include "frame/phase_diagram.h"
+#include "output/png_writer.h"
+#include "render/renderer.h"
+
+namespace spp::pipeline {
+namespace {
+
+std::string axisLabel(const std::string& key) {
+  static const std::map<std::string, std::string> names = {
+      {"model.gamma", "\u03b3"}, {"model.kappa", "\u03ba"}, {"model.g", "g"}, {"model.h", "h"},
+      {"model.a", "a"},          {"model.b", "b"}};
+  const auto it = names.find(key);
+  return it == names.end() ? key : it->second;
+}
+
+// A closed form over gamma, sampled finely; NaN where it does not exist.
+frame::DiagramLine overGamma(const scene::Sweep& sweep, const model::Parameters& base,
+                             double (*f)(const model::Parameters&), frame::Color color, double width,
+                             std::string label) {
+  frame::DiagramLine line;
+  line.color = color;
+  line.widthPx = width;
+  line.label = std::move(label);
+  const int n = 600;
+  for (int i = 0; i <= n; ++i) {
+    model::Parameters p = base;
+    p.gamma = sweep.x.from + (sweep.x.to - sweep.x.from) * i / n;
+    line.points.emplace_back(p.gamma, f(p));
+  }
+  return line;
+}
+
+}  // namespace
+
+void writeDiagramFigure(const scene::Sweep& sweep, const std::vector<SweepPoint>& points,
+                        const std::string& path, int width, int height) {
+  const scene::Scene base = sweep.sceneAt(0, 0, 0);
+  frame::PhaseDiagram d;
+  d.electric = sweep.y.key == "model.h" || (sweep.y.key != "model.g" && base.parameters.h != 0.0);
+  d.title = sweep.title.empty() ? sweep.path : sweep.title;
+  d.xLabel = axisLabel(sweep.x.key);
+  d.yLabel = axisLabel(sweep.y.key);
+  const double dx = sweep.x.steps > 1 ? (sweep.x.to - sweep.x.from) / (sweep.x.steps - 1) : 1.0;
+  const double dy = sweep.y.steps > 1 ? (sweep.y.to - sweep.y.from) / (sweep.y.steps - 1) : 1.0;
+  d.cellX = dx;
+  d.cellY = dy;
+  d.x0 = sweep.x.from - 0.5 * dx;
+  d.x1 = sweep.x.to + 0.5 * dx;
+  d.y0 = sweep.y.from - 0.5 * dy;
+  d.y1 = sweep.y.to + 0.5 * dy;
+  // The distinct motions at each grid point, in a fixed order.
+  std::map<std::pair<int, int>, std::vector<frame::DiagramSymbol>> found;
+  for (const SweepPoint& p : points) {
+    auto& list = found[{p.i, p.k}];
+    const frame::DiagramSymbol s = p.failure.empty() ? frame::symbolOf(p.result, d.electric)
+                                                     : frame::DiagramSymbol::kUnclassified;
+    if (std::find(list.begin(), list.end(), s) == list.end()) list.push_back(s);
+  }
+  for (auto& [at, symbols] : found) {
+    std::sort(symbols.begin(), symbols.end());
+    d.points.push_back({sweep.x.value(at.first), sweep.y.value(at.second), symbols});
+  }
+  if (sweep.x.key == "model.gamma") {
+    const model::Parameters& p = base.parameters;
+    if (sweep.y.key == "model.g") {
+      d.lines.push_back(overGamma(sweep, p, analysis::hopfForceGravity, frame::palette::kText, 3.0,
+                                  "g* (eq N1.5), Hopf"));
+    } else if (sweep.y.key == "model.h") {
+      d.lines.push_back(overGamma(sweep, p, analysis::hopfForceElectric, frame::palette::kText, 3.0,
+                                  "h_H = |b|(\u03b3 \u2212 \u03b3c), Hopf"));
+      d.lines.push_back(overGamma(sweep, p, analysis::elongationFlipForce, frame::Color::rgb(0x888888),
+                                  3.0, "h* = |b|\u03b3 (eq 3-2.100)"));
+      d.lines.push_back(overGamma(sweep, p, analysis::pitchforkForce, frame::palette::kText, 1.2,
+                                  "h_p (eq 3-2.19), pitchfork"));
+    }
+  }
+  frame::Frame figure;
+  figure.width = width;
+  figure.height = height;
+  figure.background = frame::palette::kBackground;
+  const double u = std::min(width / 1400.0, height / 1000.0);
+  frame::describePhaseDiagram(d, {0, 0, static_cast<double>(width), static_cast<double>(height)}, u, figure);
+  render::Renderer renderer(width, height, scene::Antialias::kAnalytic);
+  const std::vector<std::uint8_t>& pixels = renderer.draw(figure);
+  output::writePng(path, pixels.data(), width, height, 6);
+}
+
+}  // namespace spp::pipeline

@@ -1,0 +1,54 @@
+#include <filesystem>
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include "support/png_io.h"
+#include "support/run_program.h"
+
+namespace spp::test {
+namespace {
+
+const std::string kSweeps = std::string(SPP_FIXTURES_DIR) + "/sweeps";
+
+TEST(DiagramCli, WritesTheFigureAndTheSpecTable) {
+  TempDir dir;
+  const auto png = dir.path() / "d.png", csv = dir.path() / "d.csv";
+  const ProgramResult r = runSpp("diagram " + kSweeps + "/small.toml -o " + png.string() +
+                                 " --table " + csv.string() + " --width 700 --height 500");
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  Image image;
+  ASSERT_TRUE(readPng(png.string(), image));
+  EXPECT_EQ(image.width, 700);
+  const std::string table = readFile(csv);
+  EXPECT_EQ(table.substr(0, table.find('\n')),
+            "x,y,init,motion,period,omega_over_omega0,v_mean,s_mean,eta");
+  std::size_t rows = 0;
+  for (char c : table) rows += c == '\n';
+  EXPECT_EQ(rows, 1u + 2 * 3 * 2) << "every point from every initial state";
+  // gamma = 3, kappa = 0.5: h = 2.1 straight (above h_H = 1.125), h = 0.3 circular.
+  EXPECT_NE(table.find("3,2.1,0,straight,"), std::string::npos) << table;
+  EXPECT_NE(table.find("3,0.3,0,circular,"), std::string::npos) << table;
+  // The same classes with one thread as with two.
+  const auto csv1 = dir.path() / "one.csv";
+  ASSERT_EQ(runSpp("diagram " + kSweeps + "/small.toml -o " + (dir.path() / "e.png").string() +
+                   " --table " + csv1.string() + " --threads 1")
+                .exitCode,
+            0);
+  EXPECT_EQ(readFile(csv1), table);
+}
+
+TEST(DiagramCli, BadSweepsExitWithCode2AndWriteNothing) {
+  TempDir dir;
+  for (const char* file : {"bad_key.toml", "bad_steps.toml"}) {
+    const auto png = dir.path() / "d.png";
+    const ProgramResult r = runSpp("diagram " + kSweeps + "/" + file + " -o " + png.string());
+    EXPECT_EQ(r.exitCode, 2) << file << ": " << r.err;
+    EXPECT_FALSE(std::filesystem::exists(png));
+  }
+  EXPECT_NE(runSpp("diagram " + kSweeps + "/bad_steps.toml -o x.png").err.find("bad_steps.toml:4:"),
+            std::string::npos);
+}
+
+}  // namespace
+}  // namespace spp::test
