@@ -116,7 +116,7 @@ Classification classifyTrajectory(const std::vector<TrajectorySample>& samples,
   const std::vector<double> phi = unwrap(phiRaw, kTwoPi), psi = unwrap(psiRaw, kPi);
   const auto [phiLo, phiHi] = range(phi, 0, n);
   const auto [psiLo, psiHi] = range(psi, 0, n);
-    // psi is undefined where s = 0 (on the line h = h*, the body is round).
+  // psi is undefined where s = 0 (on the line h = h*, the body is round).
   const bool round = *c.sMean < kStillSpeed;
   if (phiHi - phiLo < kFixedTolerance && (round || psiHi - psiLo < kFixedTolerance) &&
       vHi - vLo < kFixedTolerance) {

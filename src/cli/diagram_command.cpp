@@ -24,9 +24,11 @@ struct DiagramOptions {
 };
 
 int runDiagram(const DiagramOptions& o) {
-  for (const auto& [value, name] : {std::pair{o.width, "--width"}, std::pair{o.height, "--height"}}) {
+  for (const auto& [value, name] :
+       {std::pair{o.width, "--width"}, std::pair{o.height, "--height"}}) {
     if (value < 16 || value > 16384) {
-      throw scene::InputError({name, 0, 0}, "", "must be from 16 to 16384, got " + std::to_string(value));
+      throw scene::InputError({name, 0, 0}, "",
+                              "must be from 16 to 16384, got " + std::to_string(value));
     }
   }
   const scene::Sweep sweep = scene::loadSweep(o.sweepPath, parseOverrides(o.sets));
@@ -38,7 +40,8 @@ int runDiagram(const DiagramOptions& o) {
         progress.update(static_cast<double>(done));
       });
   progress.finish();
-  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   if (!o.table.empty()) pipeline::writeSweepTable(points, o.table);
   pipeline::writeDiagramFigure(sweep, points, o.output, o.width, o.height);
   std::size_t failed = 0;
@@ -46,7 +49,9 @@ int runDiagram(const DiagramOptions& o) {
   std::printf("spp: %zu runs (%d x %d points x %zu initial states) in %.1f s; wrote %s%s%s\n",
               points.size(), sweep.x.steps, sweep.y.steps, sweep.initialCount(), seconds,
               o.output.c_str(), o.table.empty() ? "" : " and ", o.table.c_str());
-  if (failed > 0) std::fprintf(stderr, "spp diagram: %zu runs failed numerically (\"failed\" in the table)\n", failed);
+  if (failed > 0)
+    std::fprintf(stderr, "spp diagram: %zu runs failed numerically (\"failed\" in the table)\n",
+                 failed);
   return 0;
 }
 
@@ -57,9 +62,12 @@ void addDiagramCommand(CLI::App& app, Action& action) {
   CLI::App* command = app.add_subcommand(
       "diagram", "Classify a grid of scenes and draw the dynamical phase diagram");
   command->add_option("SWEEP", options->sweepPath, "Sweep file (TOML, see SPEC.md)")->required();
-  command->add_option("-o,--output", options->output, "The figure (PNG)")->required()->type_name("FILE.png");
-  command->add_option("--table", options->table,
-                      "Also write x,y,init,motion,period,omega_over_omega0,v_mean,s_mean,eta")
+  command->add_option("-o,--output", options->output, "The figure (PNG)")
+      ->required()
+      ->type_name("FILE.png");
+  command
+      ->add_option("--table", options->table,
+                   "Also write x,y,init,motion,period,omega_over_omega0,v_mean,s_mean,eta")
       ->type_name("FILE.csv");
   command->add_option("--threads", options->threads, "Worker threads (default: one a core)");
   command->add_option("--width", options->width, "Figure width in pixels")->default_val(1400);

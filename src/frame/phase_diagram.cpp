@@ -15,13 +15,20 @@ using analysis::Motion;
 
 Marker::Kind markerOf(DiagramSymbol s) {
   switch (s) {
-    case DiagramSymbol::kCross: return Marker::Kind::kCross;
-    case DiagramSymbol::kDiamond: return Marker::Kind::kDiamond;
-    case DiagramSymbol::kSquare: return Marker::Kind::kOpenSquare;
-    case DiagramSymbol::kCircle: return Marker::Kind::kOpenCircle;
-    case DiagramSymbol::kTriangleUp: return Marker::Kind::kTriangleUp;
-    case DiagramSymbol::kTriangleDown: return Marker::Kind::kTriangleDown;
-    case DiagramSymbol::kUnclassified: return Marker::Kind::kFilledCircle;
+    case DiagramSymbol::kCross:
+      return Marker::Kind::kCross;
+    case DiagramSymbol::kDiamond:
+      return Marker::Kind::kDiamond;
+    case DiagramSymbol::kSquare:
+      return Marker::Kind::kOpenSquare;
+    case DiagramSymbol::kCircle:
+      return Marker::Kind::kOpenCircle;
+    case DiagramSymbol::kTriangleUp:
+      return Marker::Kind::kTriangleUp;
+    case DiagramSymbol::kTriangleDown:
+      return Marker::Kind::kTriangleDown;
+    case DiagramSymbol::kUnclassified:
+      return Marker::Kind::kFilledCircle;
   }
   return Marker::Kind::kFilledCircle;
 }
@@ -29,13 +36,20 @@ Marker::Kind markerOf(DiagramSymbol s) {
 // One colour a motion, besides the shape (Okabe-Ito).
 Color colorOf(DiagramSymbol s) {
   switch (s) {
-    case DiagramSymbol::kCross: return Color::rgb(0x0072b2);
-    case DiagramSymbol::kDiamond: return Color::rgb(0xd55e00);
-    case DiagramSymbol::kSquare: return Color::rgb(0x009e73);
-    case DiagramSymbol::kCircle: return Color::rgb(0x222222);
-    case DiagramSymbol::kTriangleUp: return Color::rgb(0xcc79a7);
-    case DiagramSymbol::kTriangleDown: return Color::rgb(0xe69f00);
-    case DiagramSymbol::kUnclassified: return Color::rgb(0x999999);
+    case DiagramSymbol::kCross:
+      return Color::rgb(0x0072b2);
+    case DiagramSymbol::kDiamond:
+      return Color::rgb(0xd55e00);
+    case DiagramSymbol::kSquare:
+      return Color::rgb(0x009e73);
+    case DiagramSymbol::kCircle:
+      return Color::rgb(0x222222);
+    case DiagramSymbol::kTriangleUp:
+      return Color::rgb(0xcc79a7);
+    case DiagramSymbol::kTriangleDown:
+      return Color::rgb(0xe69f00);
+    case DiagramSymbol::kUnclassified:
+      return Color::rgb(0x999999);
   }
   return {};
 }
@@ -53,28 +67,40 @@ Polyline line(std::vector<Vec2> points, const Color& color, double widthPx) {
 DiagramSymbol symbolOf(const analysis::Classification& c, bool electric) {
   switch (c.motion) {
     case Motion::kCircular:
-    case Motion::kCircularDrift: return DiagramSymbol::kCross;
-    case Motion::kZigzag1: return DiagramSymbol::kDiamond;
-    case Motion::kZigzag2: return DiagramSymbol::kSquare;
-    case Motion::kMotionless: return DiagramSymbol::kCircle;
+    case Motion::kCircularDrift:
+      return DiagramSymbol::kCross;
+    case Motion::kZigzag1:
+      return DiagramSymbol::kDiamond;
+    case Motion::kZigzag2:
+      return DiagramSymbol::kSquare;
+    case Motion::kMotionless:
+      return DiagramSymbol::kCircle;
     case Motion::kStraight:
       if (!electric) return DiagramSymbol::kCircle;
       // Moving along E: n parallel to v is n parallel to E.
       return c.elongation == "parallel" ? DiagramSymbol::kTriangleDown : DiagramSymbol::kTriangleUp;
-    case Motion::kUnclassified: return DiagramSymbol::kUnclassified;
+    case Motion::kUnclassified:
+      return DiagramSymbol::kUnclassified;
   }
   return DiagramSymbol::kUnclassified;
 }
 
 const char* symbolMeaning(DiagramSymbol s, bool electric) {
   switch (s) {
-    case DiagramSymbol::kCross: return electric ? "circular" : "circular-drift";
-    case DiagramSymbol::kDiamond: return "zigzag-1";
-    case DiagramSymbol::kSquare: return "zigzag-2";
-    case DiagramSymbol::kCircle: return electric ? "motionless" : "straight-falling / motionless";
-    case DiagramSymbol::kTriangleUp: return "straight, n \u22a5 E";
-    case DiagramSymbol::kTriangleDown: return "straight, n \u2225 E";
-    case DiagramSymbol::kUnclassified: return "unclassified";
+    case DiagramSymbol::kCross:
+      return electric ? "circular" : "circular-drift";
+    case DiagramSymbol::kDiamond:
+      return "zigzag-1";
+    case DiagramSymbol::kSquare:
+      return "zigzag-2";
+    case DiagramSymbol::kCircle:
+      return electric ? "motionless" : "straight-falling / motionless";
+    case DiagramSymbol::kTriangleUp:
+      return "straight, n \u22a5 E";
+    case DiagramSymbol::kTriangleDown:
+      return "straight, n \u2225 E";
+    case DiagramSymbol::kUnclassified:
+      return "unclassified";
   }
   return "?";
 }
@@ -91,7 +117,8 @@ void describePhaseDiagram(const PhaseDiagram& d, const PixelRect& rect, double u
   auto toPlot = [&](double x, double y) {
     return Vec2((x - d.x0) / (d.x1 - d.x0) * plot.width, (y - d.y0) / (d.y1 - d.y0) * plot.height);
   };
-  const double cellPx = std::min(d.cellX / (d.x1 - d.x0) * plot.width, d.cellY / (d.y1 - d.y0) * plot.height);
+  const double cellPx =
+      std::min(d.cellX / (d.x1 - d.x0) * plot.width, d.cellY / (d.y1 - d.y0) * plot.height);
   const double symbolPx = std::clamp(0.62 * cellPx, 4.0 * u, 16.0 * u);
   for (const DiagramPoint& p : d.points) {
     const std::size_t n = p.symbols.size();
@@ -120,8 +147,9 @@ void describePhaseDiagram(const PhaseDiagram& d, const PixelRect& rect, double u
     }
     flush();
   }
-  view.shapes.emplace_back(line({{0, 0}, {plot.width, 0}, {plot.width, plot.height}, {0, plot.height}, {0, 0}},
-                                palette::kText, 1.5 * u));
+  view.shapes.emplace_back(
+      line({{0, 0}, {plot.width, 0}, {plot.width, plot.height}, {0, plot.height}, {0, 0}},
+           palette::kText, 1.5 * u));
   out.views.push_back(std::move(view));
 
   // Ticks and their labels.
@@ -134,20 +162,28 @@ void describePhaseDiagram(const PhaseDiagram& d, const PixelRect& rect, double u
   const double xStep = niceStep(d.x1 - d.x0, 8), yStep = niceStep(d.y1 - d.y0, 6);
   for (double v = std::ceil(d.x0 / xStep - 1e-9) * xStep; v <= d.x1 + 1e-9 * xStep; v += xStep) {
     const Vec2 at(plot.x + (v - d.x0) / (d.x1 - d.x0) * plot.width, plot.y + plot.height);
-    ticks.shapes.emplace_back(line({pixel(at), pixel(at + Vec2(0, tick))}, palette::kText, 1.5 * u));
-    out.labels.push_back({formatNumber(std::abs(v) < 1e-12 ? 0.0 : v, 3), at + Vec2(0, tick + 20 * u), 16 * u,
-                          palette::kText, Anchor::kCenter});
+    ticks.shapes.emplace_back(
+        line({pixel(at), pixel(at + Vec2(0, tick))}, palette::kText, 1.5 * u));
+    out.labels.push_back({formatNumber(std::abs(v) < 1e-12 ? 0.0 : v, 3),
+                          at + Vec2(0, tick + 20 * u), 16 * u, palette::kText, Anchor::kCenter});
   }
   for (double v = std::ceil(d.y0 / yStep - 1e-9) * yStep; v <= d.y1 + 1e-9 * yStep; v += yStep) {
     const Vec2 at(plot.x, plot.y + plot.height - (v - d.y0) / (d.y1 - d.y0) * plot.height);
-    ticks.shapes.emplace_back(line({pixel(at), pixel(at - Vec2(tick, 0))}, palette::kText, 1.5 * u));
-    out.labels.push_back({formatNumber(std::abs(v) < 1e-12 ? 0.0 : v, 3), at + Vec2(-tick - 6 * u, 6 * u), 16 * u,
-                          palette::kText, Anchor::kRight});
+    ticks.shapes.emplace_back(
+        line({pixel(at), pixel(at - Vec2(tick, 0))}, palette::kText, 1.5 * u));
+    out.labels.push_back({formatNumber(std::abs(v) < 1e-12 ? 0.0 : v, 3),
+                          at + Vec2(-tick - 6 * u, 6 * u), 16 * u, palette::kText, Anchor::kRight});
   }
-  out.labels.push_back({d.xLabel, {plot.x + 0.5 * plot.width, plot.y + plot.height + tick + 50 * u}, 22 * u,
-                        palette::kText, Anchor::kCenter});
-  out.labels.push_back({d.yLabel, {plot.x - tick - 60 * u, plot.y + 0.5 * plot.height + 8 * u}, 22 * u,
-                        palette::kText, Anchor::kCenter});
+  out.labels.push_back({d.xLabel,
+                        {plot.x + 0.5 * plot.width, plot.y + plot.height + tick + 50 * u},
+                        22 * u,
+                        palette::kText,
+                        Anchor::kCenter});
+  out.labels.push_back({d.yLabel,
+                        {plot.x - tick - 60 * u, plot.y + 0.5 * plot.height + 8 * u},
+                        22 * u,
+                        palette::kText,
+                        Anchor::kCenter});
   out.labels.push_back({d.title, {plot.x, plot.y - 18 * u}, 18 * u, palette::kText, Anchor::kLeft});
 
   // Legend: the symbols found, then the lines, in rows under the plot.
@@ -163,12 +199,15 @@ void describePhaseDiagram(const PhaseDiagram& d, const PixelRect& rect, double u
   };
   for (const DiagramSymbol s : used) {
     ticks.shapes.emplace_back(Marker{pixel({x + 8 * u, y - 5 * u}), markerOf(s),
-                                     s == DiagramSymbol::kUnclassified ? 5 * u : 13 * u, colorOf(s), 1.6 * u});
-    out.labels.push_back({symbolMeaning(s, d.electric), {x + 22 * u, y}, 15 * u, palette::kText, Anchor::kLeft});
+                                     s == DiagramSymbol::kUnclassified ? 5 * u : 13 * u, colorOf(s),
+                                     1.6 * u});
+    out.labels.push_back(
+        {symbolMeaning(s, d.electric), {x + 22 * u, y}, 15 * u, palette::kText, Anchor::kLeft});
     advance(220 * u);
   }
   for (const DiagramLine& l : d.lines) {
-    ticks.shapes.emplace_back(line({pixel({x, y - 5 * u}), pixel({x + 22 * u, y - 5 * u})}, l.color, l.widthPx * u));
+    ticks.shapes.emplace_back(
+        line({pixel({x, y - 5 * u}), pixel({x + 22 * u, y - 5 * u})}, l.color, l.widthPx * u));
     out.labels.push_back({l.label, {x + 30 * u, y}, 15 * u, palette::kText, Anchor::kLeft});
     advance(260 * u);
   }

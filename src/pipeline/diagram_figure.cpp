@@ -15,16 +15,16 @@ namespace {
 
 std::string axisLabel(const std::string& key) {
   static const std::map<std::string, std::string> names = {
-      {"model.gamma", "\u03b3"}, {"model.kappa", "\u03ba"}, {"model.g", "g"}, {"model.h", "h"},
-      {"model.a", "a"},          {"model.b", "b"}};
+      {"model.gamma", "\u03b3"}, {"model.kappa", "\u03ba"}, {"model.g", "g"},
+      {"model.h", "h"},          {"model.a", "a"},          {"model.b", "b"}};
   const auto it = names.find(key);
   return it == names.end() ? key : it->second;
 }
 
 // A closed form over gamma, sampled finely; NaN where it does not exist.
 frame::DiagramLine overGamma(const scene::Sweep& sweep, const model::Parameters& base,
-                             double (*f)(const model::Parameters&), frame::Color color, double width,
-                             std::string label) {
+                             double (*f)(const model::Parameters&), frame::Color color,
+                             double width, std::string label) {
   frame::DiagramLine line;
   line.color = color;
   line.widthPx = width;
@@ -76,8 +76,8 @@ void writeDiagramFigure(const scene::Sweep& sweep, const std::vector<SweepPoint>
     } else if (sweep.y.key == "model.h") {
       d.lines.push_back(overGamma(sweep, p, analysis::hopfForceElectric, frame::palette::kText, 3.0,
                                   "h_H = |b|(\u03b3 \u2212 \u03b3c), Hopf"));
-      d.lines.push_back(overGamma(sweep, p, analysis::elongationFlipForce, frame::Color::rgb(0x888888),
-                                  3.0, "h* = |b|\u03b3 (eq 3-2.100)"));
+      d.lines.push_back(overGamma(sweep, p, analysis::elongationFlipForce,
+                                  frame::Color::rgb(0x888888), 3.0, "h* = |b|\u03b3 (eq 3-2.100)"));
       d.lines.push_back(overGamma(sweep, p, analysis::pitchforkForce, frame::palette::kText, 1.2,
                                   "h_p (eq 3-2.19), pitchfork"));
     }
@@ -87,7 +87,8 @@ void writeDiagramFigure(const scene::Sweep& sweep, const std::vector<SweepPoint>
   figure.height = height;
   figure.background = frame::palette::kBackground;
   const double u = std::min(width / 1400.0, height / 1000.0);
-  frame::describePhaseDiagram(d, {0, 0, static_cast<double>(width), static_cast<double>(height)}, u, figure);
+  frame::describePhaseDiagram(d, {0, 0, static_cast<double>(width), static_cast<double>(height)}, u,
+                              figure);
   render::Renderer renderer(width, height, scene::Antialias::kAnalytic);
   const std::vector<std::uint8_t>& pixels = renderer.draw(figure);
   output::writePng(path, pixels.data(), width, height, 6);

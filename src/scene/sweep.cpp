@@ -24,13 +24,15 @@ toml::table parseFile(const std::string& path) {
   try {
     return toml::parse(text.str(), path);
   } catch (const toml::parse_error& e) {
-    throw InputError(SourceLocation::of(e.source(), path), "", "TOML syntax: " + std::string(e.description()));
+    throw InputError(SourceLocation::of(e.source(), path), "",
+                     "TOML syntax: " + std::string(e.description()));
   }
 }
 
 SweepAxis readAxis(TableReader& sweep, const char* name) {
   TableReader axis = sweep.table(name);
-  if (!sweep.has(name)) throw InputError(sweep.locationOf(name), sweep.dotted(name), "required key is missing");
+  if (!sweep.has(name))
+    throw InputError(sweep.locationOf(name), sweep.dotted(name), "required key is missing");
   SweepAxis a;
   const auto key = axis.string("key");
   if (!key) throw InputError(sweep.locationOf(name), axis.dotted("key"), "required key is missing");
@@ -38,8 +40,10 @@ SweepAxis readAxis(TableReader& sweep, const char* name) {
   a.from = axis.requiredNumber("from");
   a.to = axis.requiredNumber("to");
   const auto steps = axis.integer("steps");
-  if (!steps) throw InputError(sweep.locationOf(name), axis.dotted("steps"), "required key is missing");
-  if (*steps < 1 || *steps > 100000) axis.fail("steps", "must be from 1 to 100000, got " + std::to_string(*steps));
+  if (!steps)
+    throw InputError(sweep.locationOf(name), axis.dotted("steps"), "required key is missing");
+  if (*steps < 1 || *steps > 100000)
+    axis.fail("steps", "must be from 1 to 100000, got " + std::to_string(*steps));
   a.steps = static_cast<int>(*steps);
   axis.finish();
   return a;
@@ -72,7 +76,8 @@ Sweep loadSweep(const std::string& path, const std::vector<Override>& overrides)
   s.base = parseFile(s.basePath);
   {
     TableReader sweep = root.table("sweep");
-    if (!root.has("sweep")) throw InputError(SourceLocation{path, 1, 1}, "sweep", "required table is missing");
+    if (!root.has("sweep"))
+      throw InputError(SourceLocation{path, 1, 1}, "sweep", "required table is missing");
     s.x = readAxis(sweep, "x");
     s.y = readAxis(sweep, "y");
     sweep.tableArray("initial");  // tables or an error naming the element

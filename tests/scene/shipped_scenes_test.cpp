@@ -9,6 +9,7 @@
 
 #include "model/angles.h"
 #include "scene/scene_loader.h"
+#include "scene/sweep.h"
 #include "simulation/run.h"
 
 namespace spp::scene {
@@ -194,6 +195,11 @@ TEST(ShippedScenes, EveryShippedSceneIsCheckedAndLoads) {
   for (const auto& entry : std::filesystem::recursive_directory_iterator(kRoot)) {
     if (entry.path().extension() != ".toml") continue;
     const std::string relative = std::filesystem::relative(entry.path(), kRoot).string();
+    // scenes/paper/ holds the sweeps of the paper's figures.
+    if (relative.starts_with("paper/")) {
+      EXPECT_NO_THROW(loadSweep(entry.path().string())) << relative;
+      continue;
+    }
     EXPECT_NO_THROW(loadScene(entry.path().string())) << relative;
     // Benchmark scenes only need to load; every other scene states a motion.
     if (!relative.starts_with("bench/")) {
