@@ -203,7 +203,7 @@ void describePhaseDiagram(const PhaseDiagram& d, const PixelRect& rect, double u
                                      1.6 * u});
     out.labels.push_back(
         {symbolMeaning(s, d.electric), {x + 22 * u, y}, 15 * u, palette::kText, Anchor::kLeft});
-    advance(220 * u);
+    advance(255 * u);
   }
   for (const DiagramLine& l : d.lines) {
     ticks.shapes.emplace_back(
