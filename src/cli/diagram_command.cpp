@@ -35,19 +35,22 @@ int runDiagram(const DiagramOptions& o) {
   const auto start = std::chrono::steady_clock::now();
   output::Progress progress("diagram", 0.0, "runs");
   const std::vector<pipeline::SweepPoint> points =
-      pipeline::runSweep(sweep, o.threads, [&](std::int64_t done, std::int64_t total) {
-        progress.setTotal(static_cast<double>(total));
-        progress.update(static_cast<double>(done));
-      });
+      (sweep.isScan() ? pipeline::runScan : pipeline::runSweep)(
+          sweep, o.threads, [&](std::int64_t done, std::int64_t total) {
+            progress.setTotal(static_cast<double>(total));
+            progress.update(static_cast<double>(done));
+          });
   progress.finish();
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  if (!o.table.empty()) pipeline::writeSweepTable(points, o.table);
-  pipeline::writeDiagramFigure(sweep, points, o.output, o.width, o.height);
+  if (!o.table.empty()) pipeline::writeSweepTable(points, o.table, sweep.isScan());
+  (sweep.isScan() ? pipeline::writeScanFigure : pipeline::writeDiagramFigure)(
+      sweep, points, o.output, o.width, o.height);
   std::size_t failed = 0;
   for (const auto& p : points) failed += !p.failure.empty();
-  std::printf("spp: %zu runs (%d x %d points x %zu initial states) in %.1f s; wrote %s%s%s\n",
-              points.size(), sweep.x.steps, sweep.y.steps, sweep.initialCount(), seconds,
+  std::printf("spp: %zu runs (%d x %d points x %zu initial states%s) in %.1f s; wrote %s%s%s\n",
+              points.size(), sweep.x.steps, std::max(1, sweep.y.steps), sweep.initialCount(),
+              sweep.isScan() && sweep.continuation ? ", followed up and down" : "", seconds,
               o.output.c_str(), o.table.empty() ? "" : " and ", o.table.c_str());
   if (failed > 0)
     std::fprintf(stderr, "spp diagram: %zu runs failed numerically (\"failed\" in the table)\n",

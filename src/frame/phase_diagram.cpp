@@ -106,7 +106,7 @@ const char* symbolMeaning(DiagramSymbol s, bool electric) {
 }
 
 void describePhaseDiagram(const PhaseDiagram& d, const PixelRect& rect, double u, Frame& out) {
-  const double left = 90 * u, right = 30 * u, top = 60 * u, bottom = 150 * u;
+  const double left = 112 * u, right = 30 * u, top = 60 * u, bottom = 150 * u;
   const PixelRect plot{rect.x + left, rect.y + top, rect.width - left - right,
                        rect.height - top - bottom};
   // The view's world is the plot in pixels, origin at its lower left.
@@ -180,7 +180,7 @@ void describePhaseDiagram(const PhaseDiagram& d, const PixelRect& rect, double u
                         palette::kText,
                         Anchor::kCenter});
   out.labels.push_back({d.yLabel,
-                        {plot.x - tick - 60 * u, plot.y + 0.5 * plot.height + 8 * u},
+                        {plot.x - tick - 74 * u, plot.y + 0.5 * plot.height + 8 * u},
                         22 * u,
                         palette::kText,
                         Anchor::kCenter});

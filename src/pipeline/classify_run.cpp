@@ -10,12 +10,22 @@ namespace {
 // Fine enough to place Poincare crossings to ~1e-5 by interpolation.
 constexpr double kSampling = 0.01;
 
-std::vector<analysis::TrajectorySample> window(const scene::Scene& scene) {
+std::vector<analysis::TrajectorySample> window(const scene::Scene& scene,
+                                               scene::InitialConditions* endState) {
   std::vector<analysis::TrajectorySample> samples;
   samples.reserve(static_cast<std::size_t>(scene.time.duration / kSampling) + 2);
   simulation::RunCallbacks callbacks;
   callbacks.onSample = [&](const simulation::Sample& s) {
     samples.push_back({s.t, s.x, s.y, s.polar.v, s.polar.phi, s.polar.psi, s.polar.s});
+    if (endState) {
+      // Position back to the origin: only the state of motion carries over.
+      endState->v = {s.v1, s.v2};
+      endState->S = {s.s11, s.s12};
+      endState->phi = s.polar.phi;
+      endState->psi = s.polar.psi;
+      endState->s = std::max(s.polar.s, 1e-6);
+      endState->position = {0.0, 0.0};
+    }
   };
   simulation::run(scene, kSampling, callbacks);
   return samples;
@@ -23,10 +33,12 @@ std::vector<analysis::TrajectorySample> window(const scene::Scene& scene) {
 
 }  // namespace
 
-analysis::Classification classifyScene(const scene::Scene& scene, double timeLimit) {
+analysis::Classification classifyScene(const scene::Scene& scene, double timeLimit,
+                                       scene::InitialConditions* endState) {
   scene::Scene run = scene;
   while (true) {
-    analysis::Classification c = analysis::classifyTrajectory(window(run), run.parameters);
+    analysis::Classification c =
+        analysis::classifyTrajectory(window(run, endState), run.parameters);
     if (c.settled) return c;
     const double next = std::max(2.0 * run.time.transient, run.time.transient + run.time.duration);
     if (next + run.time.duration > timeLimit) {

@@ -10,6 +10,9 @@ namespace spp::pipeline {
 // Hopf line an oscillation decays over 25 / |Re lambda| or more), the
 // transient is doubled, up to `timeLimit` time units in all; then the motion
 // is unclassified. Throws SimulationFailure.
-analysis::Classification classifyScene(const scene::Scene& scene, double timeLimit = 20000.0);
+// With `endState`, the state at the end of the run is stored there (to
+// continue a branch from it).
+analysis::Classification classifyScene(const scene::Scene& scene, double timeLimit = 20000.0,
+                                       scene::InitialConditions* endState = nullptr);
 
 }  // namespace spp::pipeline

@@ -38,7 +38,72 @@ frame::DiagramLine overGamma(const scene::Sweep& sweep, const model::Parameters&
   return line;
 }
 
+std::string measureLabel(const std::string& measure) {
+  if (measure == "omega_over_omega0") return "\u03c9/\u03c90";
+  if (measure == "eta") return "\u03b7";
+  if (measure == "v_mean") return "v";
+  if (measure == "s_mean") return "s";
+  return "T";
+}
+
+void renderFigure(const frame::PhaseDiagram& d, const std::string& path, int width, int height) {
+  frame::Frame figure;
+  figure.width = width;
+  figure.height = height;
+  figure.background = frame::palette::kBackground;
+  const double u = std::min(width / 1400.0, height / 1000.0);
+  frame::describePhaseDiagram(d, {0, 0, static_cast<double>(width), static_cast<double>(height)}, u,
+                              figure);
+  render::Renderer renderer(width, height, scene::Antialias::kAnalytic);
+  const std::vector<std::uint8_t>& pixels = renderer.draw(figure);
+  output::writePng(path, pixels.data(), width, height, 6);
+}
+
 }  // namespace
+
+void writeScanFigure(const scene::Sweep& sweep, const std::vector<SweepPoint>& points,
+                     const std::string& path, int width, int height) {
+  const scene::Scene base = sweep.sceneAt(0, 0, 0);
+  frame::PhaseDiagram d;
+  d.electric = sweep.x.key == "model.h" || base.parameters.h != 0.0;
+  d.title = sweep.title.empty() ? sweep.path : sweep.title;
+  d.xLabel = axisLabel(sweep.x.key);
+  d.yLabel = measureLabel(sweep.measure);
+  double lo = INFINITY, hi = -INFINITY;
+  for (const SweepPoint& p : points) {
+    const std::optional<double> m =
+        p.failure.empty() ? measureOf(p.result, sweep.measure) : std::nullopt;
+    if (!m || !std::isfinite(*m)) continue;
+    lo = std::min(lo, *m);
+    hi = std::max(hi, *m);
+    d.points.push_back({p.x, *m, {frame::symbolOf(p.result, d.electric)}});
+  }
+  if (!(lo <= hi)) {
+    lo = 0;
+    hi = 1;
+  }
+  const double pad = std::max(0.08 * (hi - lo), 1e-3 * std::max(1.0, std::abs(hi)));
+  const double dx = sweep.x.steps > 1 ? (sweep.x.to - sweep.x.from) / (sweep.x.steps - 1) : 1.0;
+  d.x0 = sweep.x.from - 0.5 * dx;
+  d.x1 = sweep.x.to + 0.5 * dx;
+  d.y0 = lo - pad;
+  d.y1 = hi + pad;
+  d.cellX = dx;
+  d.cellY = (d.y1 - d.y0) / 25;
+  if (sweep.x.key == "model.h" && sweep.measure == "v_mean") {
+    frame::DiagramLine line;
+    line.color = frame::palette::kText;
+    line.widthPx = 1.5;
+    line.label = "v_pf (eq 3-2.20)";
+    for (int i = 0; i <= 600; ++i) {
+      model::Parameters p = base.parameters;
+      p.h = d.x0 + (d.x1 - d.x0) * i / 600;
+      line.points.emplace_back(p.h, analysis::pitchforkSpeed(p));
+    }
+    d.lines.push_back(std::move(line));
+  }
+  renderFigure(d, path, width, height);
+}
 
 void writeDiagramFigure(const scene::Sweep& sweep, const std::vector<SweepPoint>& points,
                         const std::string& path, int width, int height) {
@@ -82,16 +147,7 @@ void writeDiagramFigure(const scene::Sweep& sweep, const std::vector<SweepPoint>
                                   "h_p (eq 3-2.19), pitchfork"));
     }
   }
-  frame::Frame figure;
-  figure.width = width;
-  figure.height = height;
-  figure.background = frame::palette::kBackground;
-  const double u = std::min(width / 1400.0, height / 1000.0);
-  frame::describePhaseDiagram(d, {0, 0, static_cast<double>(width), static_cast<double>(height)}, u,
-                              figure);
-  render::Renderer renderer(width, height, scene::Antialias::kAnalytic);
-  const std::vector<std::uint8_t>& pixels = renderer.draw(figure);
-  output::writePng(path, pixels.data(), width, height, 6);
+  renderFigure(d, path, width, height);
 }
 
 }  // namespace spp::pipeline

@@ -13,4 +13,10 @@ namespace spp::pipeline {
 void writeDiagramFigure(const scene::Sweep& sweep, const std::vector<SweepPoint>& points,
                         const std::string& path, int width, int height);
 
+// A one-parameter scan (the paper's Figs 4, 5, 9, 11): the sweep's measure
+// against x, a symbol for the motion at each run; over h, v_pf (eq 3-2.20)
+// where the measure is the speed.
+void writeScanFigure(const scene::Sweep& sweep, const std::vector<SweepPoint>& points,
+                     const std::string& path, int width, int height);
+
 }  // namespace spp::pipeline

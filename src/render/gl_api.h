@@ -8,28 +8,29 @@
 #include <GL/gl.h>
 #include <GL/glext.h>
 
-#define SPP_GL_FUNCTIONS(X)                                                                       \
-  X(ActiveTexture)                                                                                \
-  X(AttachShader)                                                                                 \
-  X(BindBuffer)                                                                                   \
-  X(BindFramebuffer)                                                                              \
-  X(BindRenderbuffer)                                                                             \
-  X(BindTexture)                                                                                  \
-  X(BindVertexArray)                                                                              \
-  X(BlendFuncSeparate) X(BlitFramebuffer) X(BufferData) X(CheckFramebufferStatus) X(Clear)        \
-      X(ClearColor) X(CompileShader) X(CreateProgram) X(CreateShader) X(DeleteBuffers)            \
-          X(DeleteFramebuffers) X(DeleteProgram) X(DeleteRenderbuffers) X(DeleteShader)           \
-              X(DeleteTextures) X(DeleteVertexArrays) X(Disable) X(DrawArrays) X(Enable)          \
-                  X(EnableVertexAttribArray) X(Finish) X(FramebufferRenderbuffer) X(GenBuffers)   \
-                      X(GenFramebuffers) X(GenRenderbuffers) X(GenTextures) X(GenVertexArrays)    \
-                          X(GetError) X(GetIntegerv) X(GetProgramInfoLog) X(GetProgramiv)         \
-                              X(GetShaderInfoLog) X(GetShaderiv) X(GetString)                     \
-                                  X(GetUniformLocation) X(LinkProgram) X(MinSampleShading)        \
-                                      X(PixelStorei) X(RenderbufferStorageMultisample) X(Scissor) \
-                                          X(ShaderSource) X(TexImage2D) X(TexParameteri)          \
-                                              X(TexSubImage2D) X(Uniform1f) X(Uniform1i)          \
-                                                  X(Uniform2f) X(UseProgram)                      \
-                                                      X(VertexAttribPointer) X(Viewport)
+#define SPP_GL_FUNCTIONS(X)                                                                        \
+  X(ActiveTexture)                                                                                 \
+  X(AttachShader)                                                                                  \
+  X(BindBuffer)                                                                                    \
+  X(BindFramebuffer)                                                                               \
+  X(BindRenderbuffer)                                                                              \
+  X(BindTexture)                                                                                   \
+  X(BindVertexArray)                                                                               \
+  X(BlendFuncSeparate)                                                                             \
+  X(BlitFramebuffer)                                                                               \
+  X(BufferData) X(CheckFramebufferStatus) X(Clear) X(ClearColor) X(CompileShader) X(CreateProgram) \
+      X(CreateShader) X(DeleteBuffers) X(DeleteFramebuffers) X(DeleteProgram)                      \
+          X(DeleteRenderbuffers) X(DeleteShader) X(DeleteTextures) X(DeleteVertexArrays)           \
+              X(Disable) X(DrawArrays) X(Enable) X(EnableVertexAttribArray) X(Finish)              \
+                  X(FramebufferRenderbuffer) X(GenBuffers) X(GenFramebuffers) X(GenRenderbuffers)  \
+                      X(GenTextures) X(GenVertexArrays) X(GetError) X(GetIntegerv)                 \
+                          X(GetProgramInfoLog) X(GetProgramiv) X(GetShaderInfoLog) X(GetShaderiv)  \
+                              X(GetString) X(GetUniformLocation) X(LinkProgram)                    \
+                                  X(MinSampleShading) X(PixelStorei)                               \
+                                      X(RenderbufferStorageMultisample) X(Scissor) X(ShaderSource) \
+                                          X(TexImage2D) X(TexParameteri) X(TexSubImage2D)          \
+                                              X(Uniform1f) X(Uniform1i) X(Uniform2f) X(UseProgram) \
+                                                  X(VertexAttribPointer) X(Viewport)
 
 namespace spp::render::gl {
 

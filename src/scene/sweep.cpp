@@ -1,5 +1,6 @@
 #include "scene/sweep.h"
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -79,7 +80,21 @@ Sweep loadSweep(const std::string& path, const std::vector<Override>& overrides)
     if (!root.has("sweep"))
       throw InputError(SourceLocation{path, 1, 1}, "sweep", "required table is missing");
     s.x = readAxis(sweep, "x");
-    s.y = readAxis(sweep, "y");
+    if (sweep.has("y")) {
+      s.y = readAxis(sweep, "y");
+    } else {
+      s.y = SweepAxis{};
+    }
+    if (const auto measure = sweep.string("measure")) {
+      static const char* const known[] = {"omega_over_omega0", "eta", "v_mean", "s_mean", "period"};
+      if (std::find(std::begin(known), std::end(known), *measure) == std::end(known)) {
+        sweep.fail("measure", "expected omega_over_omega0, eta, v_mean, s_mean or period, got \"" +
+                                  *measure + "\"");
+      }
+      s.measure = *measure;
+    }
+    s.continuation = sweep.boolean("continuation").value_or(s.continuation);
+    s.start = sweep.number("start");
     sweep.tableArray("initial");  // tables or an error naming the element
     if (const toml::array* list = doc["sweep"]["initial"].as_array()) {
       for (const toml::node& n : *list) s.initial.push_back(*n.as_table());
@@ -107,7 +122,7 @@ Sweep loadSweep(const std::string& path, const std::vector<Override>& overrides)
 Scene Sweep::sceneAt(int i, int k, std::size_t init) const {
   toml::table doc = base;
   setPath(doc, x.key, x.value(i));
-  setPath(doc, y.key, y.value(k));
+  if (!isScan()) setPath(doc, y.key, y.value(k));
   if (!initial.empty()) doc.insert_or_assign("initial", initial[init]);
   return sceneFromDocument(std::move(doc), basePath);
 }

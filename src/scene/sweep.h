@@ -1,5 +1,6 @@
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -23,7 +24,14 @@ struct Sweep {
   std::string path;
   std::string basePath;
   toml::table base;  // the base scene's document with the sweep's overrides
-  SweepAxis x, y;
+  SweepAxis x, y;    // y.key empty: a one-parameter scan
+  // Scans: the quantity drawn against x ("omega_over_omega0", "eta",
+  // "v_mean", "s_mean" or "period"), and whether each branch is followed by
+  // starting every run from the last state of the one before (up and down).
+  std::string measure = "omega_over_omega0";
+  bool continuation = true;
+  std::optional<double> start;  // where the branches start (default: each end)
+  bool isScan() const { return y.key.empty(); }
   std::vector<toml::table> initial;  // each an [initial] table; empty: the base's
   std::string title;
 

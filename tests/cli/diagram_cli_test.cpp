@@ -38,6 +38,29 @@ TEST(DiagramCli, WritesTheFigureAndTheSpecTable) {
   EXPECT_EQ(readFile(csv1), table);
 }
 
+TEST(DiagramCli, AScanFollowsEachBranchUpAndDownFromItsStart) {
+  TempDir dir;
+  const auto csv = dir.path() / "s.csv";
+  const ProgramResult r = runSpp("diagram " + kSweeps + "/scan.toml -o " +
+                                 (dir.path() / "s.png").string() + " --table " + csv.string());
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  const std::string table = readFile(csv);
+  EXPECT_EQ(table.substr(0, table.find('\n')),
+            "x,y,init,motion,period,omega_over_omega0,v_mean,s_mean,eta,branch");
+  // h = 0.3, 0.6, 0.9, 1.2, 1.5; start 0.6: up 0.6 .. 1.5 (4 runs), down 0.6 .. 0.3 (2).
+  std::size_t up = 0, down = 0;
+  for (std::size_t at = table.find(",up\n"); at != std::string::npos;
+       at = table.find(",up\n", at + 1))
+    ++up;
+  for (std::size_t at = table.find(",down\n"); at != std::string::npos;
+       at = table.find(",down\n", at + 1))
+    ++down;
+  EXPECT_EQ(up, 4u) << table;
+  EXPECT_EQ(down, 2u) << table;
+  EXPECT_NE(table.find("1.5,,0,straight,"), std::string::npos) << table;
+  EXPECT_NE(table.find("0.6,,0,zigzag-1,"), std::string::npos) << table;
+}
+
 TEST(DiagramCli, BadSweepsExitWithCode2AndWriteNothing) {
   TempDir dir;
   for (const char* file : {"bad_key.toml", "bad_steps.toml"}) {
