@@ -195,14 +195,15 @@ TEST(ShippedScenes, EveryShippedSceneIsCheckedAndLoads) {
   for (const auto& entry : std::filesystem::recursive_directory_iterator(kRoot)) {
     if (entry.path().extension() != ".toml") continue;
     const std::string relative = std::filesystem::relative(entry.path(), kRoot).string();
-    // scenes/paper/ holds the sweeps of the paper's figures.
-    if (relative.starts_with("paper/")) {
+    // scenes/paper/ holds the sweeps of the paper's figures (and base scenes
+    // of their own, *_base.toml).
+    if (relative.starts_with("paper/") && !relative.ends_with("_base.toml")) {
       EXPECT_NO_THROW(loadSweep(entry.path().string())) << relative;
       continue;
     }
     EXPECT_NO_THROW(loadScene(entry.path().string())) << relative;
     // Benchmark scenes only need to load; every other scene states a motion.
-    if (!relative.starts_with("bench/")) {
+    if (!relative.starts_with("bench/") && !relative.starts_with("paper/")) {
       EXPECT_TRUE(listed.count(relative)) << relative;
     }
   }
