@@ -6,18 +6,11 @@
 #include "frame/body.h"
 #include "frame/grid.h"
 #include "frame/palette.h"
+#include "frame/shapes.h"
 #include "frame/text_format.h"
 
 namespace spp::frame {
 namespace {
-
-Polyline segment(const Vec2& a, const Vec2& b, const Color& color, double widthPx) {
-  Polyline p;
-  p.points = {a, b};
-  p.colors = {color};
-  p.widthPx = widthPx;
-  return p;
-}
 
 // The trail fades linearly with age, from nearly opaque to nothing at the span.
 std::optional<Polyline> trailLine(const Trail& trail, double now, double widthPx) {
@@ -130,7 +123,7 @@ View particleView(const ParticleViewInput& in, const PixelRect& viewport) {
   const Vec2 n(std::cos(body.angle), std::sin(body.angle));
   const double reach = 1.3 * body.semiMajor;
   view.shapes.emplace_back(
-      segment(position - reach * n, position + reach * n, palette::kAxis, 1.5 * u));
+      solidLine({position - reach * n, position + reach * n}, palette::kAxis, 1.5 * u));
   // The velocity, proportional to |v|; left out when shorter than its own head.
   const Vec2 velocity(in.now.v1, in.now.v2);
   const Vec2 tip = position + r.velocityScale * velocity;

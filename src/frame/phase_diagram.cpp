@@ -6,6 +6,7 @@
 
 #include "frame/grid.h"
 #include "frame/palette.h"
+#include "frame/shapes.h"
 #include "frame/text_format.h"
 
 namespace spp::frame {
@@ -52,14 +53,6 @@ Color colorOf(DiagramSymbol s) {
       return Color::rgb(0x999999);
   }
   return {};
-}
-
-Polyline line(std::vector<Vec2> points, const Color& color, double widthPx) {
-  Polyline p;
-  p.points = std::move(points);
-  p.colors = {color};
-  p.widthPx = widthPx;
-  return p;
 }
 
 }  // namespace
@@ -135,7 +128,7 @@ void describePhaseDiagram(const PhaseDiagram& d, const PixelRect& rect, double u
   for (const DiagramLine& l : d.lines) {
     std::vector<Vec2> piece;
     auto flush = [&] {
-      if (piece.size() > 1) view.shapes.emplace_back(line(piece, l.color, l.widthPx * u));
+      if (piece.size() > 1) view.shapes.emplace_back(solidLine(piece, l.color, l.widthPx * u));
       piece.clear();
     };
     for (const Vec2& q : l.points) {
@@ -148,29 +141,26 @@ void describePhaseDiagram(const PhaseDiagram& d, const PixelRect& rect, double u
     flush();
   }
   view.shapes.emplace_back(
-      line({{0, 0}, {plot.width, 0}, {plot.width, plot.height}, {0, plot.height}, {0, 0}},
-           palette::kText, 1.5 * u));
+      solidLine({{0, 0}, {plot.width, 0}, {plot.width, plot.height}, {0, plot.height}, {0, 0}},
+                palette::kText, 1.5 * u));
   out.views.push_back(std::move(view));
 
   // Ticks and their labels.
-  View ticks;
-  ticks.camera.viewport = rect;
-  ticks.camera.pixelsPerUnit = 1;
-  ticks.camera.center = {rect.x + 0.5 * rect.width, -(rect.y + 0.5 * rect.height)};
-  auto pixel = [](const Vec2& q) { return Vec2(q.x(), -q.y()); };
+  View ticks = pixelView(rect);
+  const auto pixel = toWorld;
   const double tick = 7 * u;
   const double xStep = niceStep(d.x1 - d.x0, 8), yStep = niceStep(d.y1 - d.y0, 6);
   for (double v = std::ceil(d.x0 / xStep - 1e-9) * xStep; v <= d.x1 + 1e-9 * xStep; v += xStep) {
     const Vec2 at(plot.x + (v - d.x0) / (d.x1 - d.x0) * plot.width, plot.y + plot.height);
     ticks.shapes.emplace_back(
-        line({pixel(at), pixel(at + Vec2(0, tick))}, palette::kText, 1.5 * u));
+        solidLine({pixel(at), pixel(at + Vec2(0, tick))}, palette::kText, 1.5 * u));
     out.labels.push_back({formatNumber(std::abs(v) < 1e-12 ? 0.0 : v, 3),
                           at + Vec2(0, tick + 20 * u), 16 * u, palette::kText, Anchor::kCenter});
   }
   for (double v = std::ceil(d.y0 / yStep - 1e-9) * yStep; v <= d.y1 + 1e-9 * yStep; v += yStep) {
     const Vec2 at(plot.x, plot.y + plot.height - (v - d.y0) / (d.y1 - d.y0) * plot.height);
     ticks.shapes.emplace_back(
-        line({pixel(at), pixel(at - Vec2(tick, 0))}, palette::kText, 1.5 * u));
+        solidLine({pixel(at), pixel(at - Vec2(tick, 0))}, palette::kText, 1.5 * u));
     out.labels.push_back({formatNumber(std::abs(v) < 1e-12 ? 0.0 : v, 3),
                           at + Vec2(-tick - 6 * u, 6 * u), 16 * u, palette::kText, Anchor::kRight});
   }
@@ -207,7 +197,7 @@ void describePhaseDiagram(const PhaseDiagram& d, const PixelRect& rect, double u
   }
   for (const DiagramLine& l : d.lines) {
     ticks.shapes.emplace_back(
-        line({pixel({x, y - 5 * u}), pixel({x + 22 * u, y - 5 * u})}, l.color, l.widthPx * u));
+        solidLine({pixel({x, y - 5 * u}), pixel({x + 22 * u, y - 5 * u})}, l.color, l.widthPx * u));
     out.labels.push_back({l.label, {x + 30 * u, y}, 15 * u, palette::kText, Anchor::kLeft});
     advance(260 * u);
   }

@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "frame/palette.h"
+#include "frame/shapes.h"
 #include "model/angles.h"
 
 namespace spp::frame {
@@ -12,14 +13,6 @@ namespace {
 
 using model::kPi;
 using model::kTwoPi;
-
-Polyline line(std::vector<Vec2> points, const Color& color, double widthPx) {
-  Polyline p;
-  p.points = std::move(points);
-  p.colors = {color};
-  p.widthPx = widthPx;
-  return p;
-}
 
 const char* const kPhiTicks[] = {"0", "\u03c0/2", "\u03c0", "3\u03c0/2", "2\u03c0"};
 
@@ -79,8 +72,8 @@ void nullclines(const PhasePortrait& p, View& view, double u) {
           }
         }
         for (std::size_t s = 0; s + 1 < crossings.size(); s += 2) {
-          view.shapes.emplace_back(
-              line({crossings[s], crossings[s + 1]}, colors[static_cast<std::size_t>(c)], 1.5 * u));
+          view.shapes.emplace_back(solidLine({crossings[s], crossings[s + 1]},
+                                             colors[static_cast<std::size_t>(c)], 1.5 * u));
         }
       }
     }
@@ -162,7 +155,7 @@ void describePhasePortrait(const PhasePortrait& p, const PixelRect& rect, double
       continue;
     }
     for (const std::vector<Vec2>& piece : pieces)
-      view.shapes.emplace_back(line(piece, c.color, c.widthPx * u));
+      view.shapes.emplace_back(solidLine(piece, c.color, c.widthPx * u));
   }
   // A point on an edge of the periodic plot stands on the opposite edge too.
   for (const analysis::PhaseFixedPoint& f : p.fixedPoints) {
@@ -181,28 +174,25 @@ void describePhasePortrait(const PhasePortrait& p, const PixelRect& rect, double
   }
   // The frame, over the curves.
   view.shapes.emplace_back(
-      line({{0, 0}, {kTwoPi, 0}, {kTwoPi, kPi}, {0, kPi}, {0, 0}}, palette::kText, 1.5 * u));
+      solidLine({{0, 0}, {kTwoPi, 0}, {kTwoPi, kPi}, {0, kPi}, {0, 0}}, palette::kText, 1.5 * u));
   out.views.push_back(std::move(view));
 
   // Ticks, drawn outside the plot in a view of the whole rect (pixels as world units).
-  View ticks;
-  ticks.camera.viewport = rect;
-  ticks.camera.pixelsPerUnit = 1;
-  ticks.camera.center = {rect.x + 0.5 * rect.width, -(rect.y + 0.5 * rect.height)};
-  auto pixel = [](const Vec2& q) { return Vec2(q.x(), -q.y()); };  // y down -> this view's world
+  View ticks = pixelView(rect);
+  const auto pixel = toWorld;  // y down -> this view's world
   const double tick = 7 * u;
   const Camera& plotCamera = out.views.back().camera;
   for (int k = 0; k <= 4; ++k) {
     const Vec2 at = plotCamera.toPixels({k * kPi / 2, 0});
     ticks.shapes.emplace_back(
-        line({pixel(at), pixel(at + Vec2(0, tick))}, palette::kText, 1.5 * u));
+        solidLine({pixel(at), pixel(at + Vec2(0, tick))}, palette::kText, 1.5 * u));
     out.labels.push_back(
         {kPhiTicks[k], at + Vec2(0, tick + 20 * u), 17 * u, palette::kText, Anchor::kCenter});
   }
   for (int k = 0; k <= 2; ++k) {
     const Vec2 at = plotCamera.toPixels({0, k * kPi / 2});
     ticks.shapes.emplace_back(
-        line({pixel(at), pixel(at - Vec2(tick, 0))}, palette::kText, 1.5 * u));
+        solidLine({pixel(at), pixel(at - Vec2(tick, 0))}, palette::kText, 1.5 * u));
     out.labels.push_back(
         {kPhiTicks[k], at + Vec2(-tick - 6 * u, 6 * u), 17 * u, palette::kText, Anchor::kRight});
   }
