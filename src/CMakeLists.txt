@@ -37,8 +37,10 @@ target_link_libraries(spp_simulation PUBLIC spp_scene PRIVATE spp_warnings)
 
 add_library(spp_output STATIC
   output/atomic_file.cpp
+  output/classification_json.cpp
   output/csv_writer.cpp
   output/frame_sequence.cpp
+  output/json_writer.cpp
   output/png_writer.cpp
   output/progress.cpp
   output/video_writer.cpp

@@ -224,28 +224,4 @@ Classification classifyTrajectory(const std::vector<TrajectorySample>& samples,
   return c;
 }
 
-std::string toJson(const Classification& c) {
-  auto number = [](const std::optional<double>& x) {
-    if (!x || !std::isfinite(*x)) return std::string("null");
-    char buffer[32];
-    std::snprintf(buffer, sizeof buffer, "%.10g", *x);
-    return std::string(buffer);
-  };
-  std::string out = "{\"motion\": \"" + std::string(toString(c.motion)) + "\"";
-  out += ", \"periodic\": " + std::string(c.periodic ? "true" : "false");
-  out += ", \"period\": " + number(c.period);
-  out += ", \"omega\": " + number(c.omega);
-  out += ", \"omega0\": " + number(c.omega0);
-  const std::optional<double> ratio =
-      c.omega && c.omega0 ? std::optional(*c.omega / *c.omega0) : std::nullopt;
-  out += ", \"omega_over_omega0\": " + number(ratio);
-  out += ", \"v_mean\": " + number(c.vMean);
-  out += ", \"s_mean\": " + number(c.sMean);
-  out += ", \"eta\": " + number(c.eta);
-  out += ", \"phi\": " + number(c.phi);
-  out += ", \"psi\": " + number(c.psi);
-  out += ", \"elongation\": " + (c.elongation ? "\"" + *c.elongation + "\"" : std::string("null"));
-  return out + "}";
-}
-
 }  // namespace spp::analysis

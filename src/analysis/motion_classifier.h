@@ -42,13 +42,15 @@ struct Classification {
   std::optional<double> psi;
   std::optional<std::string> elongation;  // straight: "parallel" or "perpendicular"
   std::string reason;                     // why unclassified or not settled
+
+  // omega / omega0: the frequency against the free circular motion's.
+  std::optional<double> omegaRatio() const {
+    return omega && omega0 ? std::optional(*omega / *omega0) : std::nullopt;
+  }
 };
 
 // Samples evenly spaced in time over the analysis window.
 Classification classifyTrajectory(const std::vector<TrajectorySample>& samples,
                                   const model::Parameters& parameters);
-
-// The JSON object of `spp classify`: every field, null where it does not apply.
-std::string toJson(const Classification& c);
 
 }  // namespace spp::analysis

@@ -3,6 +3,7 @@
 #include <cstdio>
 #include <memory>
 
+#include "output/classification_json.h"
 #include "pipeline/classify_run.h"
 #include "scene/scene_loader.h"
 
@@ -18,7 +19,7 @@ struct ClassifyOptions {
 int runClassify(const ClassifyOptions& o) {
   const scene::Scene scene = scene::loadScene(o.scenePath, parseOverrides(o.sets));
   const analysis::Classification c = pipeline::classifyScene(scene);
-  std::printf("%s\n", analysis::toJson(c).c_str());
+  std::printf("%s\n", output::classificationJson(c).c_str());
   if (!c.reason.empty() && c.motion == analysis::Motion::kUnclassified) {
     std::fprintf(stderr, "spp classify: unclassified: %s\n", c.reason.c_str());
   }

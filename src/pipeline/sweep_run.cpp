@@ -52,7 +52,7 @@ std::vector<SweepPoint> runSweep(const scene::Sweep& sweep, unsigned threads,
 
 std::optional<double> measureOf(const analysis::Classification& c, const std::string& measure) {
   if (measure == "omega_over_omega0") {
-    return c.omega && c.omega0 ? std::optional(*c.omega / *c.omega0) : std::nullopt;
+    return c.omegaRatio();
   }
   if (measure == "eta") return c.eta;
   if (measure == "v_mean") return c.vMean;
@@ -157,7 +157,7 @@ void writeSweepTable(const std::vector<SweepPoint>& points, const std::string& p
           p.failure.empty() ? std::string(analysis::toString(c.motion)).c_str() : "failed");
     }
     number(c.period);
-    number(c.omega && c.omega0 ? std::optional(*c.omega / *c.omega0) : std::nullopt);
+    number(c.omegaRatio());
     number(c.vMean);
     number(c.sMean);
     number(c.eta);

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "analysis/analytic.h"
+#include "output/classification_json.h"
 #include "scene/scene_loader.h"
 
 namespace spp::pipeline {
@@ -31,7 +32,7 @@ class ShippedScene : public testing::TestWithParam<Case> {};
 
 TEST_P(ShippedScene, IsNamedAfterItsMotion) {
   const analysis::Classification c = classifyFile(GetParam().scene);
-  EXPECT_EQ(c.motion, GetParam().motion) << analysis::toJson(c) << " " << c.reason;
+  EXPECT_EQ(c.motion, GetParam().motion) << output::classificationJson(c) << " " << c.reason;
 }
 
 INSTANTIATE_TEST_SUITE_P(
@@ -141,7 +142,7 @@ TEST(Classify, SaddleHomoclinicBifurcationOfTheReducedEquations) {
 }
 
 TEST(Classify, JsonHasEveryFieldOfTheSpec) {
-  const std::string json = analysis::toJson(classifyFile("gravity/zigzag1.toml"));
+  const std::string json = output::classificationJson(classifyFile("gravity/zigzag1.toml"));
   for (const char* key : {"motion", "periodic", "period", "omega", "omega0", "omega_over_omega0",
                           "v_mean", "s_mean", "eta", "phi", "psi", "elongation"}) {
     EXPECT_NE(json.find("\"" + std::string(key) + "\": "), std::string::npos) << key;
