@@ -115,7 +115,7 @@ void BM_SimulateScene1e7(benchmark::State& state) {
     writer.header();
     spp::simulation::RunCallbacks callbacks;
     callbacks.onSample = [&](const spp::simulation::Sample& s) { writer.row(s); };
-    spp::simulation::run(scene, 0.01, callbacks);
+    spp::simulation::run(scene.run, 0.01, callbacks);
     writer.finish("/dev/null");
   }
   std::fclose(null);

@@ -7,7 +7,7 @@
 
 #include "frame/particle_view.h"
 #include "output/png_writer.h"
-#include "pipeline/render_run.h"
+#include "pipeline/render_outputs.h"
 #include "render/renderer.h"
 #include "scene/scene_loader.h"
 
@@ -29,35 +29,38 @@ spp::frame::Frame typicalFrame(const spp::scene::Scene& scene, spp::frame::Trail
   s.polar.v = std::hypot(s.v1, s.v2);
   s.polar.s = 1.2;
   s.polar.theta = 0.6;
-  return spp::frame::describeParticleFrame({s, trail, scene, std::nullopt});
+  const spp::frame::RunCaption caption{scene.displayTitle(), scene.run.parameters,
+                                       scene.run.equations};
+  return spp::frame::describeParticleFrame(
+      {s, trail, scene.render.particle, caption, 1280, 720, std::nullopt});
 }
 
-void drawFrame(benchmark::State& state, spp::scene::Antialias aa) {
+void drawFrame(benchmark::State& state, spp::render::Antialias aa) {
   mallopt(M_TRIM_THRESHOLD, 512 << 20);
   const spp::scene::Scene scene = spp::scene::loadScene(kScene);
-  spp::frame::Trail trail(scene.render.trail, 0.05);
+  spp::frame::Trail trail(scene.render.particle.trail, 0.05);
   const spp::frame::Frame f = typicalFrame(scene, trail);
   spp::render::Renderer renderer(1280, 720, aa);
   for (auto _ : state) benchmark::DoNotOptimize(renderer.draw(f).data());
 }
-void BM_DrawAnalytic(benchmark::State& s) { drawFrame(s, spp::scene::Antialias::kAnalytic); }
-void BM_DrawMsaa4(benchmark::State& s) { drawFrame(s, spp::scene::Antialias::kMsaa4); }
-void BM_DrawNoAntialias(benchmark::State& s) { drawFrame(s, spp::scene::Antialias::kNone); }
+void BM_DrawAnalytic(benchmark::State& s) { drawFrame(s, spp::render::Antialias::kAnalytic); }
+void BM_DrawMsaa4(benchmark::State& s) { drawFrame(s, spp::render::Antialias::kMsaa4); }
+void BM_DrawNoAntialias(benchmark::State& s) { drawFrame(s, spp::render::Antialias::kNone); }
 BENCHMARK(BM_DrawAnalytic)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_DrawMsaa4)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_DrawNoAntialias)->Unit(benchmark::kMillisecond);
 
 void BM_DescribeFrame(benchmark::State& state) {
   const spp::scene::Scene scene = spp::scene::loadScene(kScene);
-  spp::frame::Trail trail(scene.render.trail, 0.05);
+  spp::frame::Trail trail(scene.render.particle.trail, 0.05);
   for (auto _ : state) benchmark::DoNotOptimize(typicalFrame(scene, trail).views.size());
 }
 BENCHMARK(BM_DescribeFrame)->Unit(benchmark::kMicrosecond);
 
 void BM_PngLevel(benchmark::State& state) {
   const spp::scene::Scene scene = spp::scene::loadScene(kScene);
-  spp::frame::Trail trail(scene.render.trail, 0.05);
-  spp::render::Renderer renderer(1280, 720, spp::scene::Antialias::kAnalytic);
+  spp::frame::Trail trail(scene.render.particle.trail, 0.05);
+  spp::render::Renderer renderer(1280, 720, spp::render::Antialias::kAnalytic);
   const std::vector<std::uint8_t> pixels = renderer.draw(typicalFrame(scene, trail));
   const std::string path = (std::filesystem::temp_directory_path() / "spp_bench.png").string();
   for (auto _ : state) {
@@ -74,7 +77,7 @@ void BM_RenderScene(benchmark::State& state) {
   const spp::scene::Scene scene = spp::scene::loadScene(kScene);
   const std::string dir = (std::filesystem::temp_directory_path() / "spp_bench_frames").string();
   double fps = 0;
-  for (auto _ : state) fps = spp::pipeline::renderScene(scene, dir, {}).framesPerSecond;
+  for (auto _ : state) fps = spp::pipeline::renderToOutputs(scene, {dir, ""}, {}).framesPerSecond;
   state.counters["frames/s"] = fps;
   std::filesystem::remove_all(dir);
 }

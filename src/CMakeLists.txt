@@ -1,12 +1,21 @@
-# Layers, each a library that depends only on the ones above it:
-#   spp_physics    model, integrate, analysis  (Eigen only: no I/O, no GL)
-#   spp_scene      scene files                 (+ toml++)
-#   spp_simulation scene -> sampled trajectory
-#   spp_output     CSV, PNG (+ libpng), atomic files, progress
+# Layers, each a library that depends only on the ones above it (see
+# docs/architecture.md):
+#   spp_util       name tables, the worker pool          (threads only)
+#   spp_physics    model, integrate, analysis            (Eigen only: no I/O, no GL)
+#   spp_simulation run description -> sampled trajectory
+#   spp_output     CSV, PNG (+ libpng), JSON, frame sinks, video, atomic files, progress
 #   spp_frame      frame description: samples -> shapes, labels, camera (no GL)
-#   spp_render     OSMesa + GLSL renderer      (+ OSMesa, FreeType)
-#   spp_pipeline   scene -> frames on disk
-#   spp            the command line            (+ CLI11)
+#   spp_render     OSMesa + GLSL renderer                (+ OSMesa, FreeType)
+#   spp_scene      scene and sweep files -> run descriptions and settings (+ toml++,
+#                  the only layer that compiles it)
+#   spp_pipeline   scenes -> frames, figures, tables on disk
+#   spp            the command line                      (+ CLI11)
+
+add_library(spp_util STATIC
+  util/worker_pool.cpp
+)
+target_include_directories(spp_util PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(spp_util PUBLIC Threads::Threads PRIVATE spp_warnings)
 
 add_library(spp_physics STATIC
   model/cubic.cpp
@@ -21,19 +30,10 @@ add_library(spp_physics STATIC
 target_include_directories(spp_physics PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(spp_physics PUBLIC Eigen3::Eigen spp_fp PRIVATE spp_warnings)
 
-add_library(spp_scene STATIC
-  scene/input_error.cpp
-  scene/overrides.cpp
-  scene/scene_loader.cpp
-  scene/sweep.cpp
-  scene/table_reader.cpp
-)
-target_link_libraries(spp_scene PUBLIC spp_physics tomlplusplus::tomlplusplus PRIVATE spp_warnings)
-
 add_library(spp_simulation STATIC
   simulation/run.cpp
 )
-target_link_libraries(spp_simulation PUBLIC spp_scene PRIVATE spp_warnings)
+target_link_libraries(spp_simulation PUBLIC spp_physics PRIVATE spp_warnings)
 
 add_library(spp_output STATIC
   output/atomic_file.cpp
@@ -45,10 +45,12 @@ add_library(spp_output STATIC
   output/progress.cpp
   output/video_writer.cpp
 )
-target_link_libraries(spp_output PUBLIC spp_simulation Threads::Threads PRIVATE PNG::PNG spp_warnings)
+target_link_libraries(spp_output PUBLIC spp_simulation spp_util PRIVATE PNG::PNG spp_warnings)
 
 # The frame description: simulation samples -> plain shapes, labels, camera. No GL.
 add_library(spp_frame STATIC
+  frame/animation_frame.cpp
+  frame/captions.cpp
   frame/grid.cpp
   frame/particle_view.cpp
   frame/phase_portrait.cpp
@@ -85,15 +87,30 @@ target_link_libraries(spp_render PUBLIC spp_frame ${OSMESA_LINK_LIBRARIES} Freet
 target_compile_definitions(spp_render PRIVATE SPP_FONT_PATH="${SPP_FONT_PATH}"
                            PUBLIC GL_GLEXT_PROTOTYPES=1)
 
+# Scene and sweep files into run descriptions and the settings of each layer.
+# It names render/antialias.h, a header without GL, so it links spp_frame only.
+add_library(spp_scene STATIC
+  scene/input_error.cpp
+  scene/limits.cpp
+  scene/overrides.cpp
+  scene/scene_loader.cpp
+  scene/sweep.cpp
+  scene/table_reader.cpp
+  scene/toml_document.cpp
+)
+target_link_libraries(spp_scene PUBLIC spp_frame PRIVATE tomlplusplus::tomlplusplus spp_warnings)
+
 add_library(spp_pipeline STATIC
   pipeline/classify_run.cpp
   pipeline/diagram_figure.cpp
   pipeline/frame_timing.cpp
   pipeline/portrait_figure.cpp
+  pipeline/render_outputs.cpp
   pipeline/render_run.cpp
+  pipeline/run_report.cpp
   pipeline/sweep_run.cpp
 )
-target_link_libraries(spp_pipeline PUBLIC spp_render spp_output PRIVATE spp_warnings)
+target_link_libraries(spp_pipeline PUBLIC spp_scene spp_render spp_output PRIVATE spp_warnings)
 target_compile_definitions(spp_pipeline PRIVATE SPP_VERSION="${PROJECT_VERSION}")
 
 add_library(spp_cli STATIC

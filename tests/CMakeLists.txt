@@ -29,7 +29,7 @@ spp_test(analysis_tests
 
 spp_test(scene_tests
   SOURCES scene/scene_loader_test.cpp scene/overrides_test.cpp scene/shipped_scenes_test.cpp
-  LIBS spp_simulation LABELS scene)
+  LIBS spp_scene LABELS scene)
 
 spp_test(cli_tests
   SOURCES cli/simulate_cli_test.cpp cli/render_cli_test.cpp cli/classify_cli_test.cpp cli/diagram_cli_test.cpp

@@ -18,7 +18,7 @@ struct ClassifyOptions {
 
 int runClassify(const ClassifyOptions& o) {
   const scene::Scene scene = scene::loadScene(o.scenePath, parseOverrides(o.sets));
-  const analysis::Classification c = pipeline::classifyScene(scene);
+  const analysis::Classification c = pipeline::classifyRun(scene.run);
   std::printf("%s\n", output::classificationJson(c).c_str());
   if (!c.reason.empty() && c.motion == analysis::Motion::kUnclassified) {
     std::fprintf(stderr, "spp classify: unclassified: %s\n", c.reason.c_str());

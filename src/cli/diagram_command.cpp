@@ -7,7 +7,7 @@
 #include "output/progress.h"
 #include "pipeline/diagram_figure.h"
 #include "pipeline/sweep_run.h"
-#include "scene/input_error.h"
+#include "scene/limits.h"
 #include "scene/sweep.h"
 
 namespace spp::cli {
@@ -24,13 +24,8 @@ struct DiagramOptions {
 };
 
 int runDiagram(const DiagramOptions& o) {
-  for (const auto& [value, name] :
-       {std::pair{o.width, "--width"}, std::pair{o.height, "--height"}}) {
-    if (value < 16 || value > 16384) {
-      throw scene::InputError({name, 0, 0}, "",
-                              "must be from 16 to 16384, got " + std::to_string(value));
-    }
-  }
+  scene::checkImageSideOption("--width", o.width);
+  scene::checkImageSideOption("--height", o.height);
   const scene::Sweep sweep = scene::loadSweep(o.sweepPath, parseOverrides(o.sets));
   const auto start = std::chrono::steady_clock::now();
   output::Progress progress("diagram", 0.0, "runs");
@@ -49,7 +44,7 @@ int runDiagram(const DiagramOptions& o) {
   std::size_t failed = 0;
   for (const auto& p : points) failed += !p.failure.empty();
   std::printf("spp: %zu runs (%d x %d points x %zu initial states%s) in %.1f s; wrote %s%s%s\n",
-              points.size(), sweep.x.steps, std::max(1, sweep.y.steps), sweep.initialCount(),
+              points.size(), sweep.x.steps, sweep.rows(), sweep.initialCount(),
               sweep.isScan() && sweep.continuation ? ", followed up and down" : "", seconds,
               o.output.c_str(), o.table.empty() ? "" : " and ", o.table.c_str());
   if (failed > 0)

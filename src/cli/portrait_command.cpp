@@ -5,7 +5,7 @@
 #include <optional>
 
 #include "pipeline/portrait_figure.h"
-#include "scene/input_error.h"
+#include "scene/limits.h"
 #include "scene/scene_loader.h"
 
 namespace spp::cli {
@@ -25,10 +25,7 @@ int runPortrait(const PortraitOptions& o) {
   for (const std::string& path : o.scenePaths) scenes.push_back(scene::loadScene(path, overrides));
   auto side = [](const std::optional<int>& given, int fallback, const char* name) {
     if (!given) return fallback;
-    if (*given < 16 || *given > 16384) {
-      throw scene::InputError({name, 0, 0}, "",
-                              "must be from 16 to 16384, got " + std::to_string(*given));
-    }
+    scene::checkImageSideOption(name, *given);
     return *given;
   };
   const int width = side(o.width, scenes.front().portrait.width, "--width");

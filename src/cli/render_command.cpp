@@ -6,7 +6,7 @@
 #include <optional>
 
 #include "output/progress.h"
-#include "pipeline/render_run.h"
+#include "pipeline/render_outputs.h"
 #include "scene/input_error.h"
 #include "scene/scene_loader.h"
 
@@ -35,13 +35,11 @@ int runRender(const RenderOptions& o) {
                                     ? "out/" + std::filesystem::path(o.scenePath).stem().string()
                                     : o.directory;
   output::Progress progress("render", 0.0, "frames");
-  const pipeline::RenderReport report = pipeline::renderScene(
-      scene, directory,
-      [&](std::int64_t done, std::int64_t total) {
+  const pipeline::RenderReport report = pipeline::renderToOutputs(
+      scene, {directory, o.video}, [&](std::int64_t done, std::int64_t total) {
         progress.setTotal(static_cast<double>(total));
         progress.update(static_cast<double>(done));
-      },
-      o.video);
+      });
   progress.finish();
   std::printf("spp: wrote %lld frames and run.json to %s%s (%dx%d, %.1f frames/s)\n",
               static_cast<long long>(report.frames), directory.c_str(),

@@ -30,11 +30,12 @@ int runSimulate(const SimulateOptions& o) {
   }
   // Everything is validated before anything is opened for writing.
   const scene::Scene scene = scene::loadScene(o.scenePath, parseOverrides(o.sets));
-  if (scene.time.duration / o.every > kMaxSamples) {
+  const simulation::TimeSettings& time = scene.run.time;
+  if (time.duration / o.every > kMaxSamples) {
     char message[160];
     std::snprintf(message, sizeof message,
                   "--every %g with time.duration = %g gives %.3g rows, more than 1e9", o.every,
-                  scene.time.duration, scene.time.duration / o.every);
+                  time.duration, time.duration / o.every);
     throw scene::InputError({scene.path, 0, 0}, "time.duration", message);
   }
 
@@ -46,11 +47,11 @@ int runSimulate(const SimulateOptions& o) {
   }
   output::CsvWriter writer(out);
   writer.header();
-  output::Progress progress("simulate", simulation::endTime(scene), "t");
+  output::Progress progress("simulate", simulation::endTime(scene.run), "t");
   simulation::RunCallbacks callbacks;
   callbacks.onSample = [&](const simulation::Sample& s) { writer.row(s); };
   callbacks.onProgress = [&](double t) { progress.update(t); };
-  simulation::run(scene, o.every, callbacks);
+  simulation::run(scene.run, o.every, callbacks);
   progress.finish();
   writer.finish(file ? o.csvPath.c_str() : "standard output");
   if (file) file->commit();

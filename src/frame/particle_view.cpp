@@ -8,6 +8,7 @@
 #include "frame/palette.h"
 #include "frame/shapes.h"
 #include "frame/text_format.h"
+#include "model/forces.h"
 
 namespace spp::frame {
 namespace {
@@ -27,87 +28,89 @@ std::optional<Polyline> trailLine(const Trail& trail, double now, double widthPx
   return p;
 }
 
-// The external force in the lower right corner, in its own little view whose
-// world unit is one pixel: gravity as the arrow (0, -g); the electric-like
-// force as double-headed lines along E, since Q = h (E E - I/2) does not change
-// with the sign of E.
-std::optional<View> forceInset(const scene::Scene& scene, const PixelRect& rect, double u) {
-  const model::Parameters& p = scene.parameters;
-  if (p.g == 0.0 && p.h == 0.0) return std::nullopt;
+// The external forces in the lower right corner, in their own little view
+// whose world unit is one pixel: a force on v as an arrow along it; a tensor
+// on S as double-headed lines along its axis, since Q = h (E E - I/2) does not
+// change with the sign of E.
+std::optional<View> forceInset(const model::Parameters& p, const PixelRect& rect, double u) {
+  const std::vector<const model::ForceField*> forces = model::activeForces(p);
+  if (forces.empty()) return std::nullopt;
   const double side = 110.0 * u;
   View view;
   view.camera.viewport = {rect.x + rect.width - side - 16.0 * u,
                           rect.y + rect.height - side - 40.0 * u, side, side};
   view.camera.pixelsPerUnit = 1.0;
-  // Length grows with the force and saturates: g / (g + 1) of the inset.
-  auto length = [&](double f) {
-    return std::max(0.2, std::abs(f) / (std::abs(f) + 1.0)) * 0.8 * side;
-  };
-  if (p.g != 0.0) {
-    const double l = length(p.g) * (p.g > 0 ? 1.0 : -1.0);
-    const double x = p.h != 0.0 ? -0.3 * side : 0.0;
-    view.shapes.emplace_back(
-        Arrow{{x, 0.5 * l}, {x, -0.5 * l}, palette::kForce, 3.0 * u, 14.0 * u, 11.0 * u, false});
-  }
-  if (p.h != 0.0) {
-    const double l = 0.8 * side;
-    const float alpha = static_cast<float>(0.35 + 0.65 * std::abs(p.h) / (std::abs(p.h) + 1.0));
-    const double x = p.g != 0.0 ? 0.15 * side : 0.0;
-    for (double y : {-0.25 * side, 0.0, 0.25 * side}) {
-      view.shapes.emplace_back(Arrow{{x - 0.5 * l, y},
-                                     {x + 0.5 * l, y},
-                                     palette::kForce.withAlpha(alpha),
-                                     2.0 * u,
-                                     10.0 * u,
-                                     8.0 * u,
-                                     true});
+  // Side by side where several are on: arrows left, lines right.
+  const double slots[] = {-0.3 * side, 0.15 * side};
+  for (std::size_t i = 0; i < forces.size(); ++i) {
+    const model::ForceField& f = *forces[i];
+    const double strength = p.*(f.strength);
+    const double x = forces.size() == 1 ? 0.0 : slots[std::min<std::size_t>(i, 1)];
+    if (f.actsOnVelocity()) {
+      // Length grows with the force and saturates: F / (F + 1) of the inset.
+      const Vec2 unit = Vec2(f.force[0], f.force[1]);
+      const double magnitude = std::abs(strength) * unit.norm();
+      const double l = std::max(0.2, magnitude / (magnitude + 1.0)) * 0.8 * side;
+      const Vec2 along = unit.normalized() * (strength > 0 ? 1.0 : -1.0);
+      view.shapes.emplace_back(Arrow{Vec2(x, 0) + (-0.5 * l) * along,
+                                     Vec2(x, 0) + (0.5 * l) * along, palette::kForce, 3.0 * u,
+                                     14.0 * u, 11.0 * u, false});
+    }
+    if (f.actsOnDeformation()) {
+      // The axis of the tensor (Q11, Q12) = q (cos 2a, sin 2a) / 2 is at angle a.
+      const double angle = 0.5 * std::atan2(f.tensor[1], f.tensor[0]);
+      const Vec2 along(std::cos(angle), std::sin(angle)), across(-along.y(), along.x());
+      const double l = 0.8 * side;
+      const float alpha =
+          static_cast<float>(0.35 + 0.65 * std::abs(strength) / (std::abs(strength) + 1.0));
+      for (double y : {-0.25 * side, 0.0, 0.25 * side}) {
+        const Vec2 middle = Vec2(x, 0) + y * across;
+        view.shapes.emplace_back(Arrow{middle - 0.5 * l * along, middle + 0.5 * l * along,
+                                       palette::kForce.withAlpha(alpha), 2.0 * u, 10.0 * u, 8.0 * u,
+                                       true});
+      }
     }
   }
   return view;
 }
 
+// Under the inset: which force, and its symbol.
+std::string forceLegend(const model::Parameters& p) {
+  const std::vector<const model::ForceField*> forces = model::activeForces(p);
+  if (forces.size() == 1) return std::string(forces.front()->name);
+  std::string out = "forces: ";
+  for (std::size_t i = 0; i < forces.size(); ++i) {
+    out += (i ? ", " : "") + std::string(forces[i]->symbol) +
+           (forces[i]->actsOnVelocity() ? " (arrow)" : " (lines)");
+  }
+  return out;
+}
+
 }  // namespace
 
-std::string parameterLine(const scene::Scene& scene) {
-  const model::Parameters& p = scene.parameters;
-  std::string line =
-      "\u03b3 = " + formatNumber(p.gamma, 6) + "    \u03ba = " + formatNumber(p.kappa, 6);
-  if (p.a != -1.0 || p.b != -0.5) {
-    line += "    a = " + formatNumber(p.a) + "    b = " + formatNumber(p.b);
-  }
-  if (p.g != 0.0 || p.h == 0.0) line += "    g = " + formatNumber(p.g, 6);
-  if (p.h != 0.0) line += "    h = " + formatNumber(p.h, 6);
-  if (scene.equations != scene::Equations::kFull) {
-    line += "    (" + std::string(scene::toString(scene.equations)) + " equations)";
-  }
-  return line;
-}
+double uiScale(int width, int height) { return std::min(width / 1280.0, height / 720.0); }
 
-double uiScale(const scene::RenderSettings& render) {
-  return std::min(render.width / 1280.0, render.height / 720.0);
-}
-
-Camera particleCamera(const scene::RenderSettings& render, const Vec2& particle,
+Camera particleCamera(const ParticleStyle& style, const Vec2& particle,
                       const std::optional<PathBounds>& fitBounds, const PixelRect& viewport) {
   Camera camera;
   camera.viewport = viewport;
-  if (render.camera == scene::CameraMode::kFit && fitBounds && !fitBounds->empty()) {
+  if (style.camera == CameraMode::kFit && fitBounds && !fitBounds->empty()) {
     // The whole path, the body's reach around it, and a margin.
-    const double reach = 2.5 * render.bodyRadius;
+    const double reach = 2.5 * style.bodyRadius;
     const Vec2 lo = fitBounds->min - Vec2(reach, reach), hi = fitBounds->max + Vec2(reach, reach);
     const Vec2 size = (hi - lo) * 1.08;
     camera.center = 0.5 * (lo + hi);
     camera.pixelsPerUnit = std::min(viewport.width / size.x(), viewport.height / size.y());
   } else {
     camera.center = particle;
-    camera.pixelsPerUnit = viewport.height / render.view;
+    camera.pixelsPerUnit = viewport.height / style.view;
   }
   return camera;
 }
 
 View particleView(const ParticleViewInput& in, const PixelRect& viewport) {
-  const scene::RenderSettings& r = in.scene.render;
-  const double u = uiScale(r);
+  const ParticleStyle& r = in.style;
+  const double u = uiScale(in.frameWidth, in.frameHeight);
   const Vec2 position(in.now.x, in.now.y);
   View view;
   view.camera = particleCamera(r, position, in.fitBounds, viewport);
@@ -135,44 +138,35 @@ View particleView(const ParticleViewInput& in, const PixelRect& viewport) {
 }
 
 void appendParticleView(const ParticleViewInput& in, const PixelRect& rect, Frame& frame) {
-  const double u = uiScale(in.scene.render);
+  const double u = uiScale(in.frameWidth, in.frameHeight);
   frame.views.push_back(particleView(in, rect));
-  if (auto inset = forceInset(in.scene, rect, u)) frame.views.push_back(std::move(*inset));
-  if (!in.scene.render.labels) return;
+  const model::Parameters& p = in.caption.parameters;
+  if (auto inset = forceInset(p, rect, u)) frame.views.push_back(std::move(*inset));
+  if (!in.style.labels) return;
 
   const double margin = 16.0 * u, left = rect.x + margin, right = rect.x + rect.width - margin;
   const double top = rect.y + 30.0 * u, bottom = rect.y + rect.height - margin;
-  const std::string title = in.scene.title.empty() ? in.scene.path : in.scene.title;
+  const std::string& title = in.caption.title;
   // A half-width view (layout "both") takes a smaller title.
   const bool narrow = rect.width < 900 * u;
   frame.labels.push_back(
       {title, {left, top}, (narrow ? 14.0 : 20.0) * u, palette::kText, Anchor::kLeft});
-  frame.labels.push_back({"t = " + formatFixed(in.now.t, 2),
-                          {right, top + (narrow ? 26.0 * u : 0.0)},
-                          18.0 * u,
-                          palette::kText,
-                          Anchor::kRight});
+  frame.labels.push_back(timeLabel(in.now.t, {right, top + (narrow ? 26.0 * u : 0.0)}, 18.0 * u));
   frame.labels.push_back(
-      {parameterLine(in.scene), {left, bottom}, 16.0 * u, palette::kText, Anchor::kLeft});
-  // The inset's legend under it: which force, and its symbol.
-  const model::Parameters& p = in.scene.parameters;
-  if (p.g != 0.0 || p.h != 0.0) {
-    const std::string force = p.g != 0.0 && p.h != 0.0 ? "forces: g (arrow), E (lines)"
-                              : p.g != 0.0             ? "gravity-like force g"
-                                                       : "electric-like field E";
+      {parameterLine(in.caption), {left, bottom}, 16.0 * u, palette::kText, Anchor::kLeft});
+  if (!model::activeForces(p).empty()) {
     frame.labels.push_back(
-        {force, {right, bottom}, 14.0 * u, palette::kSubtleText, Anchor::kRight});
+        {forceLegend(p), {right, bottom}, 14.0 * u, palette::kSubtleText, Anchor::kRight});
   }
 }
 
 Frame describeParticleFrame(const ParticleViewInput& in) {
-  const scene::RenderSettings& r = in.scene.render;
   Frame frame;
-  frame.width = r.width;
-  frame.height = r.height;
+  frame.width = in.frameWidth;
+  frame.height = in.frameHeight;
   frame.background = palette::kBackground;
-  appendParticleView(in, {0, 0, static_cast<double>(r.width), static_cast<double>(r.height)},
-                     frame);
+  appendParticleView(
+      in, {0, 0, static_cast<double>(in.frameWidth), static_cast<double>(in.frameHeight)}, frame);
   return frame;
 }
 

@@ -7,6 +7,7 @@
 #include "frame/palette.h"
 #include "frame/shapes.h"
 #include "model/angles.h"
+#include "model/reduced_model.h"
 
 namespace spp::frame {
 namespace {
@@ -100,6 +101,17 @@ Color curveColor(std::size_t i) {
                                                   Color::rgb(0x009e73), Color::rgb(0xe69f00),
                                                   Color::rgb(0x56b4e9)};
   return colors[i % colors.size()];
+}
+
+PhasePortrait reducedEquationsPortrait(const model::Parameters& parameters,
+                                       const PortraitElements& show) {
+  const model::ReducedModel reduced(parameters);
+  PhasePortrait p;
+  if (show.fixedPoints) p.fixedPoints = analysis::findPhaseFixedPoints(reduced);
+  p.flow = [reduced](double phi, double psi) { return reduced.flow(phi, psi); };
+  p.directionField = show.directionField;
+  p.nullclines = show.nullclines;
+  return p;
 }
 
 std::vector<std::vector<Vec2>> foldOntoTorus(const std::vector<Vec2>& points) {

@@ -8,6 +8,7 @@
 
 #include "analysis/phase_fixed_points.h"
 #include "frame/frame.h"
+#include "model/parameters.h"
 
 namespace spp::frame {
 
@@ -18,6 +19,13 @@ struct PhaseCurve {
   Color color;
   std::string label;  // for the legend; empty: not listed
   double widthPx = 2;
+};
+
+// Which parts of the reduced equations a plot shows ([portrait] keys).
+struct PortraitElements {
+  bool directionField = true;
+  bool nullclines = false;
+  bool fixedPoints = true;
 };
 
 // What a phi-psi plot shows. The flow (F, G) of the reduced equations, where
@@ -39,6 +47,12 @@ struct PhasePortrait {
 // of its view is the (phi, psi) plane at one scale on both axes.
 void describePhasePortrait(const PhasePortrait& portrait, const PixelRect& rect, double uiScale,
                            Frame& out);
+
+// A plot of the reduced equations at these parameters: their flow (for the
+// direction field and nullclines) and their fixed points, as `show` asks; no
+// curves, no title.
+PhasePortrait reducedEquationsPortrait(const model::Parameters& parameters,
+                                       const PortraitElements& show);
 
 // Splits a curve where it wraps around the torus, so that no segment crosses the plot.
 std::vector<std::vector<Vec2>> foldOntoTorus(const std::vector<Vec2>& points);

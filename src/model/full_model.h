@@ -4,13 +4,14 @@
 #include <array>
 #include <string_view>
 
+#include "model/forces.h"
 #include "model/parameters.h"
 
 namespace spp::model {
 
 // The regular tensor form of eqs (1.1)-(1.2):
-//   dv/dt = gamma v - |v|^2 v - a S v + (0, -g)
-//   dS/dt = -kappa S + b (v v - |v|^2 I / 2) + h (E E - I / 2),  E = (1, 0)
+//   dv/dt = gamma v - |v|^2 v - a S v + F          F: the forces on v, (0, -g)
+//   dS/dt = -kappa S + b (v v - |v|^2 I / 2) + Q   Q: the tensors on S, h (E E - I / 2)
 // with S = [[S11, S12], [S12, -S11]] stored by its two free components, so that
 // S is traceless and symmetric by construction, and the position x, dx/dt = v.
 // Unlike the polar form (1.3)-(1.6), these equations are smooth at v = 0, s = 0.
@@ -24,7 +25,7 @@ class FullModel {
   using Jacobian = Eigen::Matrix4d;
   using Core = Eigen::Vector4d;
 
-  explicit FullModel(const Parameters& p) : p_(p) {}
+  explicit FullModel(const Parameters& p) : p_(p), forces_(forceTerms(p)) {}
 
   const Parameters& parameters() const { return p_; }
 
@@ -34,10 +35,10 @@ class FullModel {
     const double growth = p_.gamma - speed2;
     dydt[kX] = v1;
     dydt[kY] = v2;
-    dydt[kV1] = growth * v1 - p_.a * (s11 * v1 + s12 * v2);
-    dydt[kV2] = growth * v2 - p_.a * (s12 * v1 - s11 * v2) - p_.g;
-    dydt[kS11] = -p_.kappa * s11 + 0.5 * p_.b * (v1 * v1 - v2 * v2) + 0.5 * p_.h;
-    dydt[kS12] = -p_.kappa * s12 + p_.b * v1 * v2;
+    dydt[kV1] = growth * v1 - p_.a * (s11 * v1 + s12 * v2) + forces_.force[0];
+    dydt[kV2] = growth * v2 - p_.a * (s12 * v1 - s11 * v2) + forces_.force[1];
+    dydt[kS11] = -p_.kappa * s11 + 0.5 * p_.b * (v1 * v1 - v2 * v2) + forces_.tensor[0];
+    dydt[kS12] = -p_.kappa * s12 + p_.b * v1 * v2 + forces_.tensor[1];
   }
 
   // d(v1, v2, S11, S12)/dt at a point of (v1, v2, S11, S12).
@@ -56,6 +57,7 @@ class FullModel {
 
  private:
   Parameters p_;
+  ForceTerms forces_;
 };
 
 }  // namespace spp::model

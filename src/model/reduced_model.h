@@ -4,15 +4,19 @@
 #include <array>
 #include <string_view>
 
+#include "model/forces.h"
 #include "model/parameters.h"
 
 namespace spp::model {
 
-// The reduced equations of sections 6 and 7, written once for both forces.
+// The reduced equations of sections 6 and 7, written once for every force:
+// F on v (gravity: (0, -g)) and Q on S (electric: (Q11, Q12) = (h/2, 0)).
 // Putting dv/dt = 0 in eq (1.3) gives v as the largest non-negative root of
-//   v^3 - 3 p v + 2 q = 0,   3 p = gamma - (a/2) s cos 2psi,   2 q = g sin phi,
-// and, for the two-variable equations, ds/dt = 0 in eq (1.5) gives
-//   s = (b v^2 cos 2psi + h cos 2(phi + psi)) / kappa.
+//   v^3 - 3 p v + 2 q = 0,   3 p = gamma - (a/2) s cos 2psi,   2 q = -F.(cos phi, sin phi)
+// (g sin phi under gravity), and, for the two-variable equations, ds/dt = 0 in
+// eq (1.5) gives, with theta = phi + psi,
+//   s = (b v^2 cos 2psi + 2 (Q11 cos 2theta + Q12 sin 2theta)) / kappa
+// (h cos 2(phi + psi) under the electric-like force).
 // With h = 0 these are exactly eqs (3-1.1)-(3-1.9) and (A1.1)-(A1.7); with g = 0
 // exactly eqs (3-2.1)-(3-2.8) and (3-2.31)-(3-2.34) (tests check both against
 // the paper's own closed forms). The position follows dx/dt = v (cos phi,
@@ -48,6 +52,7 @@ class ReducedModel {
 
  private:
   Parameters p_;
+  ForceTerms forces_;
   double couplingB_;
 };
 
@@ -59,7 +64,7 @@ class ReducedSModel {
   enum Index { kX = 0, kY, kPhi, kPsi, kS };
   static constexpr std::array<std::string_view, kDim> kNames{"x", "y", "phi", "psi", "s"};
 
-  explicit ReducedSModel(const Parameters& p) : p_(p) {}
+  explicit ReducedSModel(const Parameters& p) : p_(p), forces_(forceTerms(p)) {}
   const Parameters& parameters() const { return p_; }
 
   // v from eq (3-1.23) / (3-2.34).
@@ -75,6 +80,7 @@ class ReducedSModel {
  private:
   Eigen::Vector3d flowAt(double phi, double psi, double s, double v) const;
   Parameters p_;
+  ForceTerms forces_;
 };
 
 }  // namespace spp::model

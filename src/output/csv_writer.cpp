@@ -5,6 +5,7 @@
 #include <cstring>
 #include <string>
 
+#include "output/csv_format.h"
 #include "output/io_error.h"
 
 namespace spp::output {
@@ -20,7 +21,7 @@ void CsvWriter::row(const simulation::Sample& s) {
   char* at = line;
   for (std::size_t i = 0; i < std::size(values); ++i) {
     if (i) *at++ = ',';
-    at = std::to_chars(at, line + sizeof line, values[i]).ptr;
+    at = writeCsvNumber(at, line + sizeof line, values[i]);
   }
   *at++ = '\n';
   std::fwrite(line, 1, static_cast<std::size_t>(at - line), out_);

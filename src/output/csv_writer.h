@@ -2,7 +2,6 @@
 
 #include <cstdio>
 
-#include "scene/scene.h"
 #include "simulation/run.h"
 
 namespace spp::output {

@@ -2,25 +2,41 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <filesystem>
+#include <memory>
 
+#include "output/io_error.h"
 #include "output/png_writer.h"
 
 namespace spp::output {
-FrameSequenceWriter::FrameSequenceWriter(std::string directory, int width, int height, int pngLevel)
-    : directory_(std::move(directory)), width_(width), height_(height), level_(pngLevel) {
-  const unsigned cores = std::max(1u, std::thread::hardware_concurrency());
-  const unsigned workers = std::min(cores, 4u);
-  maxQueued_ = workers;
-  for (unsigned i = 0; i < workers; ++i) workers_.emplace_back([this] { work(); });
+namespace {
+
+unsigned encoderThreads() { return std::min(util::WorkerPool::hardwareThreads(), 4u); }
+
+void makeDirectory(const std::string& directory, bool& made) {
+  std::error_code error;
+  made = std::filesystem::create_directories(directory, error);
+  if (error) throw IoError("cannot create the folder " + directory + ": " + error.message());
 }
 
-FrameSequenceWriter::~FrameSequenceWriter() {
-  {
-    std::lock_guard lock(mutex_);
-    closing_ = true;
-  }
-  changed_.notify_all();
-  for (std::thread& w : workers_) w.join();
+// frame_NNNNN.png, five digits or more, at or beyond `count`.
+bool isFrameAtOrBeyond(const std::string& file, std::int64_t count) {
+  if (!file.starts_with("frame_") || !file.ends_with(".png")) return false;
+  const std::string digits = file.substr(6, file.size() - 10);
+  if (digits.size() < 5 || digits.find_first_not_of("0123456789") != std::string::npos)
+    return false;
+  return std::stoll(digits) >= count;
+}
+
+}  // namespace
+
+FrameSequenceWriter::FrameSequenceWriter(std::string directory, int width, int height, int pngLevel)
+    : directory_(std::move(directory)),
+      width_(width),
+      height_(height),
+      level_(pngLevel),
+      encoders_(encoderThreads(), encoderThreads()) {
+  makeDirectory(directory_, madeDirectory_);
 }
 
 std::string FrameSequenceWriter::frameName(std::int64_t index) {
@@ -29,58 +45,47 @@ std::string FrameSequenceWriter::frameName(std::int64_t index) {
   return name;
 }
 
-void FrameSequenceWriter::rethrow() {
-  if (failure_) std::rethrow_exception(failure_);
+std::vector<std::uint8_t> FrameSequenceWriter::spareBuffer() {
+  std::lock_guard lock(spareMutex_);
+  if (spare_.empty()) return {};
+  std::vector<std::uint8_t> buffer = std::move(spare_.back());
+  spare_.pop_back();
+  return buffer;
 }
 
-void FrameSequenceWriter::submit(std::int64_t index, const std::vector<std::uint8_t>& pixels) {
-  std::unique_lock lock(mutex_);
-  changed_.wait(lock, [&] { return queue_.size() < maxQueued_ || failure_; });
-  rethrow();
-  std::vector<std::uint8_t> copy;
-  if (!spare_.empty()) {
-    copy = std::move(spare_.back());
-    spare_.pop_back();
-  }
+void FrameSequenceWriter::write(std::int64_t index, const std::vector<std::uint8_t>& pixels) {
+  std::vector<std::uint8_t> copy = spareBuffer();
   copy.assign(pixels.begin(), pixels.end());
-  queue_.push_back({index, std::move(copy)});
-  lock.unlock();
-  changed_.notify_all();
+  frames_ = std::max(frames_, index + 1);
+  // The task owns its pixels; they go back to the spares when it is done.
+  auto job = std::make_shared<std::vector<std::uint8_t>>(std::move(copy));
+  encoders_.submit([this, index, job] {
+    writePng(directory_ + "/" + frameName(index), job->data(), width_, height_, level_);
+    std::lock_guard lock(spareMutex_);
+    spare_.push_back(std::move(*job));
+  });
 }
 
 void FrameSequenceWriter::finish() {
-  std::unique_lock lock(mutex_);
-  changed_.wait(lock, [&] { return (queue_.empty() && busyWorkers_ == 0) || failure_; });
-  rethrow();
+  encoders_.wait();
+  // Frames a longer earlier run left in the folder would pass for part of this one.
+  for (const auto& entry : std::filesystem::directory_iterator(directory_)) {
+    if (isFrameAtOrBeyond(entry.path().filename().string(), frames_))
+      std::filesystem::remove(entry.path());
+  }
 }
 
-void FrameSequenceWriter::work() {
-  while (true) {
-    std::unique_lock lock(mutex_);
-    changed_.wait(lock, [&] { return !queue_.empty() || closing_; });
-    if (queue_.empty()) return;
-    Job job = std::move(queue_.front());
-    queue_.pop_front();
-    ++busyWorkers_;
-    const bool skip = failure_ != nullptr;
-    lock.unlock();
-    changed_.notify_all();
-    std::exception_ptr error;
-    if (!skip) {
-      try {
-        writePng(directory_ + "/" + frameName(job.index), job.pixels.data(), width_, height_,
-                 level_);
-      } catch (...) {
-        error = std::current_exception();
-      }
-    }
-    lock.lock();
-    if (error && !failure_) failure_ = error;
-    spare_.push_back(std::move(job.pixels));
-    --busyWorkers_;
-    lock.unlock();
-    changed_.notify_all();
+void FrameSequenceWriter::discard() {
+  try {
+    encoders_.wait();
+  } catch (const std::exception&) {
+    // The run has failed already; its first error is the one reported.
   }
+  std::error_code error;
+  for (std::int64_t i = 0; i < frames_; ++i)
+    std::filesystem::remove(directory_ + "/" + frameName(i), error);
+  if (madeDirectory_ && std::filesystem::is_empty(directory_, error))
+    std::filesystem::remove(directory_, error);
 }
 
 }  // namespace spp::output

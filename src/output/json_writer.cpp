@@ -50,7 +50,11 @@ std::string JsonObject::number(double x, int significantDigits) {
 }
 
 void JsonObject::key(std::string_view name) {
-  if (text_.size() > 1) text_ += ", ";
+  if (multiline_) {
+    text_ += text_.size() > 1 ? ",\n  " : "\n  ";
+  } else if (text_.size() > 1) {
+    text_ += ", ";
+  }
   text_ += quoted(name) + ": ";
 }
 

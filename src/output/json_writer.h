@@ -15,8 +15,18 @@ class JsonObject {
   // double), or with a fixed number of significant digits.
   explicit JsonObject(int significantDigits = 0) : digits_(significantDigits) {}
 
+  // One field a line, indented: for files people read (run.json).
+  static JsonObject multiline() {
+    JsonObject o;
+    o.multiline_ = true;
+    return o;
+  }
+
   JsonObject& field(std::string_view key, std::string_view text);
   JsonObject& field(std::string_view key, const char* text) {
+    return field(key, std::string_view(text));
+  }
+  JsonObject& field(std::string_view key, const std::string& text) {
     return field(key, std::string_view(text));
   }
   JsonObject& field(std::string_view key, const std::optional<std::string>& text);
@@ -30,7 +40,7 @@ class JsonObject {
   // A value that is already JSON text (a nested object or array).
   JsonObject& raw(std::string_view key, std::string_view json);
 
-  std::string str() const { return text_ + "}"; }
+  std::string str() const { return text_ + (multiline_ && text_.size() > 1 ? "\n}" : "}"); }
 
   static std::string quoted(std::string_view text);
   static std::string number(double x, int significantDigits = 0);
@@ -38,6 +48,7 @@ class JsonObject {
  private:
   void key(std::string_view name);
   int digits_;
+  bool multiline_ = false;
   std::string text_ = "{";
 };
 

@@ -43,14 +43,18 @@ VideoWriter::VideoWriter(std::string path, int width, int height, double fps)
   if (pipe_ == nullptr) throw IoError("cannot start ffmpeg for " + path_);
 }
 
-VideoWriter::~VideoWriter() {
+VideoWriter::~VideoWriter() { discard(); }
+
+void VideoWriter::discard() {
   if (pipe_ != nullptr) {
     ::pclose(pipe_);
-    std::filesystem::remove(temporary_);
+    pipe_ = nullptr;
+    std::error_code error;
+    std::filesystem::remove(temporary_, error);
   }
 }
 
-void VideoWriter::write(const std::vector<std::uint8_t>& pixels) {
+void VideoWriter::write(std::int64_t, const std::vector<std::uint8_t>& pixels) {
   if (std::fwrite(pixels.data(), 1, pixels.size(), pipe_) != pixels.size()) {
     throw IoError("cannot write " + path_ + ": ffmpeg stopped reading");
   }

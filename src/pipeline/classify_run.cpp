@@ -10,10 +10,10 @@ namespace {
 // Fine enough to place Poincare crossings to ~1e-5 by interpolation.
 constexpr double kSampling = 0.01;
 
-std::vector<analysis::TrajectorySample> window(const scene::Scene& scene,
-                                               scene::InitialConditions* endState) {
+std::vector<analysis::TrajectorySample> window(const simulation::RunSpec& run,
+                                               simulation::InitialState* endState) {
   std::vector<analysis::TrajectorySample> samples;
-  samples.reserve(static_cast<std::size_t>(scene.time.duration / kSampling) + 2);
+  samples.reserve(static_cast<std::size_t>(run.time.duration / kSampling) + 2);
   simulation::RunCallbacks callbacks;
   callbacks.onSample = [&](const simulation::Sample& s) {
     samples.push_back({s.t, s.x, s.y, s.polar.v, s.polar.phi, s.polar.psi, s.polar.s});
@@ -27,15 +27,15 @@ std::vector<analysis::TrajectorySample> window(const scene::Scene& scene,
       endState->position = {0.0, 0.0};
     }
   };
-  simulation::run(scene, kSampling, callbacks);
+  simulation::run(run, kSampling, callbacks);
   return samples;
 }
 
 }  // namespace
 
-analysis::Classification classifyScene(const scene::Scene& scene, double timeLimit,
-                                       scene::InitialConditions* endState) {
-  scene::Scene run = scene;
+analysis::Classification classifyRun(const simulation::RunSpec& spec, double timeLimit,
+                                     simulation::InitialState* endState) {
+  simulation::RunSpec run = spec;
   while (true) {
     analysis::Classification c =
         analysis::classifyTrajectory(window(run, endState), run.parameters);

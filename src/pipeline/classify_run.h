@@ -1,18 +1,23 @@
 #pragma once
 
 #include "analysis/motion_classifier.h"
-#include "scene/scene.h"
+#include "simulation/run_spec.h"
 
 namespace spp::pipeline {
 
+// How long a classification may integrate in all, transients included: near
+// a Hopf line an oscillation decays over 25 / |Re lambda| or more, and beyond
+// this a state that has not settled is not worth the wait.
+inline constexpr double kClassifyTimeLimit = 20000.0;
+
 // `spp classify`: runs the scene, samples [transient, transient + duration]
-// every 0.01 and names the attractor. While the orbit has not settled (near a
-// Hopf line an oscillation decays over 25 / |Re lambda| or more), the
+// every 0.01 and names the attractor. While the orbit has not settled, the
 // transient is doubled, up to `timeLimit` time units in all; then the motion
 // is unclassified. Throws SimulationFailure.
 // With `endState`, the state at the end of the run is stored there (to
 // continue a branch from it).
-analysis::Classification classifyScene(const scene::Scene& scene, double timeLimit = 20000.0,
-                                       scene::InitialConditions* endState = nullptr);
+analysis::Classification classifyRun(const simulation::RunSpec& run,
+                                     double timeLimit = kClassifyTimeLimit,
+                                     simulation::InitialState* endState = nullptr);
 
 }  // namespace spp::pipeline

@@ -7,18 +7,28 @@
 #include "analysis/analytic.h"
 #include "frame/palette.h"
 #include "frame/phase_diagram.h"
+#include "model/forces.h"
 #include "output/png_writer.h"
 #include "render/renderer.h"
 
 namespace spp::pipeline {
 namespace {
 
-std::string axisLabel(const std::string& key) {
-  static const std::map<std::string, std::string> names = {
-      {"model.gamma", "\u03b3"}, {"model.kappa", "\u03ba"}, {"model.g", "g"},
-      {"model.h", "h"},          {"model.a", "a"},          {"model.b", "b"}};
-  const auto it = names.find(key);
-  return it == names.end() ? key : it->second;
+bool isKey(const scene::SweepAxis& axis, double model::Parameters::*member) {
+  return axis.key.member == member;
+}
+
+// Whether straight motions are told apart by n against the field, as Fig 6's
+// triangles do (a tensor on S is on somewhere on the grid), or drawn as one
+// symbol, as Fig 1's straight-falling circles.
+bool byElongation(const scene::Sweep& sweep, const model::Parameters& base) {
+  for (const model::ForceField* f : model::kForces) {
+    if (!f->actsOnDeformation()) continue;
+    if (base.*(f->strength) != 0.0 || isKey(sweep.x, f->strength) ||
+        (sweep.y && isKey(*sweep.y, f->strength)))
+      return true;
+  }
+  return false;
 }
 
 // A closed form over gamma, sampled finely; NaN where it does not exist.
@@ -38,12 +48,20 @@ frame::DiagramLine overGamma(const scene::Sweep& sweep, const model::Parameters&
   return line;
 }
 
-std::string measureLabel(const std::string& measure) {
-  if (measure == "omega_over_omega0") return "\u03c9/\u03c90";
-  if (measure == "eta") return "\u03b7";
-  if (measure == "v_mean") return "v";
-  if (measure == "s_mean") return "s";
-  return "T";
+std::string measureLabel(analysis::Measure measure) {
+  switch (measure) {
+    case analysis::Measure::kOmegaRatio:
+      return "\u03c9/\u03c90";
+    case analysis::Measure::kEta:
+      return "\u03b7";
+    case analysis::Measure::kVMean:
+      return "v";
+    case analysis::Measure::kSMean:
+      return "s";
+    case analysis::Measure::kPeriod:
+      return "T";
+  }
+  return "?";
 }
 
 void renderFigure(const frame::PhaseDiagram& d, const std::string& path, int width, int height) {
@@ -54,7 +72,7 @@ void renderFigure(const frame::PhaseDiagram& d, const std::string& path, int wid
   const double u = std::min(width / 1400.0, height / 1000.0);
   frame::describePhaseDiagram(d, {0, 0, static_cast<double>(width), static_cast<double>(height)}, u,
                               figure);
-  render::Renderer renderer(width, height, scene::Antialias::kAnalytic);
+  render::Renderer renderer(width, height, render::Antialias::kAnalytic);
   const std::vector<std::uint8_t>& pixels = renderer.draw(figure);
   output::writePng(path, pixels.data(), width, height, 6);
 }
@@ -63,11 +81,11 @@ void renderFigure(const frame::PhaseDiagram& d, const std::string& path, int wid
 
 void writeScanFigure(const scene::Sweep& sweep, const std::vector<SweepPoint>& points,
                      const std::string& path, int width, int height) {
-  const scene::Scene base = sweep.sceneAt(0, 0, 0);
+  const model::Parameters base = sweep.runAt(0, 0, 0).parameters;
   frame::PhaseDiagram d;
-  d.electric = sweep.x.key == "model.h" || base.parameters.h != 0.0;
-  d.title = sweep.title.empty() ? sweep.path : sweep.title;
-  d.xLabel = axisLabel(sweep.x.key);
+  d.electric = byElongation(sweep, base);
+  d.title = sweep.displayTitle();
+  d.xLabel = sweep.x.key.label;
   d.yLabel = measureLabel(sweep.measure);
   double lo = INFINITY, hi = -INFINITY;
   for (const SweepPoint& p : points) {
@@ -83,20 +101,20 @@ void writeScanFigure(const scene::Sweep& sweep, const std::vector<SweepPoint>& p
     hi = 1;
   }
   const double pad = std::max(0.08 * (hi - lo), 1e-3 * std::max(1.0, std::abs(hi)));
-  const double dx = sweep.x.steps > 1 ? (sweep.x.to - sweep.x.from) / (sweep.x.steps - 1) : 1.0;
+  const double dx = sweep.x.spacing();
   d.x0 = sweep.x.from - 0.5 * dx;
   d.x1 = sweep.x.to + 0.5 * dx;
   d.y0 = lo - pad;
   d.y1 = hi + pad;
   d.cellX = dx;
   d.cellY = (d.y1 - d.y0) / 25;
-  if (sweep.x.key == "model.h" && sweep.measure == "v_mean") {
+  if (isKey(sweep.x, &model::Parameters::h) && sweep.measure == analysis::Measure::kVMean) {
     frame::DiagramLine line;
     line.color = frame::palette::kText;
     line.widthPx = 1.5;
     line.label = "v_pf (eq 3-2.20)";
     for (int i = 0; i <= 600; ++i) {
-      model::Parameters p = base.parameters;
+      model::Parameters p = base;
       p.h = d.x0 + (d.x1 - d.x0) * i / 600;
       line.points.emplace_back(p.h, analysis::pitchforkSpeed(p));
     }
@@ -107,20 +125,21 @@ void writeScanFigure(const scene::Sweep& sweep, const std::vector<SweepPoint>& p
 
 void writeDiagramFigure(const scene::Sweep& sweep, const std::vector<SweepPoint>& points,
                         const std::string& path, int width, int height) {
-  const scene::Scene base = sweep.sceneAt(0, 0, 0);
+  const model::Parameters base = sweep.runAt(0, 0, 0).parameters;
+  const scene::SweepAxis& y = *sweep.y;
   frame::PhaseDiagram d;
-  d.electric = sweep.y.key == "model.h" || (sweep.y.key != "model.g" && base.parameters.h != 0.0);
-  d.title = sweep.title.empty() ? sweep.path : sweep.title;
-  d.xLabel = axisLabel(sweep.x.key);
-  d.yLabel = axisLabel(sweep.y.key);
-  const double dx = sweep.x.steps > 1 ? (sweep.x.to - sweep.x.from) / (sweep.x.steps - 1) : 1.0;
-  const double dy = sweep.y.steps > 1 ? (sweep.y.to - sweep.y.from) / (sweep.y.steps - 1) : 1.0;
+  d.electric = byElongation(sweep, base);
+  d.title = sweep.displayTitle();
+  d.xLabel = sweep.x.key.label;
+  d.yLabel = y.key.label;
+  const double dx = sweep.x.spacing();
+  const double dy = y.spacing();
   d.cellX = dx;
   d.cellY = dy;
   d.x0 = sweep.x.from - 0.5 * dx;
   d.x1 = sweep.x.to + 0.5 * dx;
-  d.y0 = sweep.y.from - 0.5 * dy;
-  d.y1 = sweep.y.to + 0.5 * dy;
+  d.y0 = y.from - 0.5 * dy;
+  d.y1 = y.to + 0.5 * dy;
   // The distinct motions at each grid point, in a fixed order.
   std::map<std::pair<int, int>, std::vector<frame::DiagramSymbol>> found;
   for (const SweepPoint& p : points) {
@@ -131,14 +150,14 @@ void writeDiagramFigure(const scene::Sweep& sweep, const std::vector<SweepPoint>
   }
   for (auto& [at, symbols] : found) {
     std::sort(symbols.begin(), symbols.end());
-    d.points.push_back({sweep.x.value(at.first), sweep.y.value(at.second), symbols});
+    d.points.push_back({sweep.x.value(at.first), y.value(at.second), symbols});
   }
-  if (sweep.x.key == "model.gamma") {
-    const model::Parameters& p = base.parameters;
-    if (sweep.y.key == "model.g") {
+  if (isKey(sweep.x, &model::Parameters::gamma)) {
+    const model::Parameters& p = base;
+    if (isKey(y, &model::Parameters::g)) {
       d.lines.push_back(overGamma(sweep, p, analysis::hopfForceGravity, frame::palette::kText, 3.0,
                                   "g* (eq N1.5), Hopf"));
-    } else if (sweep.y.key == "model.h") {
+    } else if (isKey(y, &model::Parameters::h)) {
       d.lines.push_back(overGamma(sweep, p, analysis::hopfForceElectric, frame::palette::kText, 3.0,
                                   "h_H = |b|(\u03b3 \u2212 \u03b3c), Hopf"));
       d.lines.push_back(overGamma(sweep, p, analysis::elongationFlipForce,

@@ -26,7 +26,8 @@ FrameTiming FrameTiming::of(const scene::Scene& scene) {
   FrameTiming t;
   const scene::RenderSettings& r = scene.render;
   t.frameInterval = r.speed / r.fps;
-  const double frames = std::floor(scene.time.duration / t.frameInterval * (1 + 1e-12) + 1e-9) + 1;
+  const simulation::TimeSettings& time = scene.run.time;
+  const double frames = std::floor(time.duration / t.frameInterval * (1 + 1e-12) + 1e-9) + 1;
   if (!(frames <= kMaxFrames)) {
     throw scene::InputError(scene::SourceLocation{scene.path, 0, 0}, "time.duration",
                             "with render.fps and render.speed gives " + formatCount(frames) +
@@ -35,9 +36,9 @@ FrameTiming FrameTiming::of(const scene::Scene& scene) {
   t.frames = static_cast<std::int64_t>(frames);
   t.substeps = std::max(1, static_cast<int>(std::ceil(t.frameInterval / kMaxTrailSpacing - 1e-9)));
   const double every = t.sampleEvery();
-  t.leadIn =
-      static_cast<std::int64_t>(std::floor(std::min(scene.time.transient, r.trail) / every + 1e-9));
-  t.first = scene.time.transient - static_cast<double>(t.leadIn) * every;
+  t.leadIn = static_cast<std::int64_t>(
+      std::floor(std::min(time.transient, r.particle.trail) / every + 1e-9));
+  t.first = time.transient - static_cast<double>(t.leadIn) * every;
   return t;
 }
 

@@ -2,11 +2,9 @@
 
 #include <cmath>
 
-#include "analysis/phase_fixed_points.h"
+#include "frame/captions.h"
 #include "frame/palette.h"
-#include "frame/particle_view.h"
 #include "frame/text_format.h"
-#include "model/reduced_model.h"
 #include "output/png_writer.h"
 #include "render/renderer.h"
 #include "simulation/run.h"
@@ -17,19 +15,19 @@ namespace {
 // Fine enough that a loop of period ~10 is drawn smooth.
 constexpr double kCurveSpacing = 0.01;
 
-std::vector<frame::Vec2> attractor(const scene::Scene& scene) {
+std::vector<frame::Vec2> attractor(const simulation::RunSpec& run) {
   std::vector<frame::Vec2> points;
   simulation::RunCallbacks callbacks;
   callbacks.onSample = [&](const simulation::Sample& s) {
     points.emplace_back(s.polar.phi, s.polar.psi);
   };
-  simulation::run(scene, kCurveSpacing, callbacks);
+  simulation::run(run, kCurveSpacing, callbacks);
   return points;
 }
 
-std::string describeStart(const scene::Scene& scene, const scene::InitialConditions& init) {
+std::string describeStart(simulation::Equations equations, const simulation::InitialState& init) {
   using frame::formatNumber;
-  if (scene.equations == scene::Equations::kFull) {
+  if (equations == simulation::Equations::kFull) {
     return "v = (" + formatNumber(init.v[0], 3) + ", " + formatNumber(init.v[1], 3) + "), S = (" +
            formatNumber(init.S[0], 3) + ", " + formatNumber(init.S[1], 3) + ")";
   }
@@ -39,24 +37,20 @@ std::string describeStart(const scene::Scene& scene, const scene::InitialConditi
 }  // namespace
 
 frame::PhasePortrait scenePortrait(const scene::Scene& scene) {
-  frame::PhasePortrait p;
-  p.title = scene.title.empty() ? scene.path : scene.title;
-  std::vector<scene::InitialConditions> starts = {scene.initial};
+  frame::PhasePortrait p =
+      frame::reducedEquationsPortrait(scene.run.parameters, scene.portrait.elements);
+  p.title = scene.displayTitle();
+  std::vector<simulation::InitialState> starts = {scene.run.initial};
   starts.insert(starts.end(), scene.portrait.initial.begin(), scene.portrait.initial.end());
   for (std::size_t i = 0; i < starts.size(); ++i) {
-    scene::Scene run = scene;
+    simulation::RunSpec run = scene.run;
     run.initial = starts[i];
     frame::PhaseCurve curve;
     curve.points = attractor(run);
     curve.color = frame::curveColor(i);
-    if (starts.size() > 1) curve.label = "from " + describeStart(scene, starts[i]);
+    if (starts.size() > 1) curve.label = "from " + describeStart(run.equations, starts[i]);
     p.curves.push_back(std::move(curve));
   }
-  const model::ReducedModel reduced(scene.parameters);
-  if (scene.portrait.fixedPoints) p.fixedPoints = analysis::findPhaseFixedPoints(reduced);
-  p.flow = [reduced](double phi, double psi) { return reduced.flow(phi, psi); };
-  p.directionField = scene.portrait.directionField;
-  p.nullclines = scene.portrait.nullclines;
   return p;
 }
 
@@ -77,10 +71,11 @@ void writePortraitFigure(const std::vector<scene::Scene>& scenes, const std::str
     frame::PhasePortrait p = scenePortrait(scenes[static_cast<std::size_t>(i)]);
     if (n > 1) p.panelLabel = std::string("(") + static_cast<char>('a' + i) + ")";
     const frame::PixelRect rect{(i % cols) * panelW, (i / cols) * panelH, panelW, panelH};
-    p.subtitle = frame::parameterLine(scenes[static_cast<std::size_t>(i)]);
+    const scene::Scene& s = scenes[static_cast<std::size_t>(i)];
+    p.subtitle = frame::parameterLine({s.displayTitle(), s.run.parameters, s.run.equations});
     frame::describePhasePortrait(p, rect, u, figure);
   }
-  render::Renderer renderer(width, height, scene::Antialias::kAnalytic);
+  render::Renderer renderer(width, height, render::Antialias::kAnalytic);
   const std::vector<std::uint8_t>& pixels = renderer.draw(figure);
   // A still figure: worth the slower, smaller compression.
   output::writePng(path, pixels.data(), width, height, 6);

@@ -3,27 +3,32 @@
 #include <cstdint>
 #include <functional>
 #include <string>
+#include <vector>
 
+#include "output/frame_sink.h"
 #include "scene/scene.h"
 
 namespace spp::pipeline {
 
 struct RenderReport {
   std::int64_t frames = 0;
-  double seconds = 0;  // the whole run: simulation, drawing, PNG
+  double seconds = 0;  // the whole run: simulation, drawing, encoding
+  // Of it, the pass that simulates the run once before the first frame where
+  // the frames need the whole path (the fit camera, the portrait layouts);
+  // 0 where there was none.
+  double prepassSeconds = 0;
   double framesPerSecond = 0;
   std::string renderer;  // GL version and renderer
 };
 
-// `spp render`: simulates the scene, draws every frame of the particle view
-// and writes DIR/frame_00000.png ... and DIR/run.json. The whole run is
-// simulated once before anything is written, so that a blow-up (exit 3) leaves
-// no frames, and so that the `fit` camera knows the path. Throws InputError,
-// SimulationFailure, RenderError or IoError.
-// With `videoPath` set, the frames also go to an H.264 video through ffmpeg.
-RenderReport renderScene(
-    const scene::Scene& scene, const std::string& directory,
-    const std::function<void(std::int64_t frame, std::int64_t frames)>& onFrame,
-    const std::string& videoPath = "");
+// Called after each frame with (frames done, frames in all).
+using FrameProgress = std::function<void(std::int64_t done, std::int64_t total)>;
+
+// Simulates the scene, draws every frame of its layout and hands each, in
+// order, to every sink; finishes them at the end. A numerical blow-up
+// (SimulationFailure) makes every sink discard what it wrote. Throws
+// InputError, SimulationFailure, RenderError or IoError.
+RenderReport renderScene(const scene::Scene& scene, const std::vector<output::FrameSink*>& sinks,
+                         const FrameProgress& onFrame);
 
 }  // namespace spp::pipeline

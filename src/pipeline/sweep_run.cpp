@@ -5,64 +5,65 @@
 #include <cmath>
 #include <cstdio>
 #include <mutex>
-#include <thread>
+#include <optional>
 
 #include "output/atomic_file.h"
+#include "output/csv_format.h"
 #include "pipeline/classify_run.h"
 #include "simulation/run.h"
+#include "util/worker_pool.h"
 
 namespace spp::pipeline {
+namespace {
+
+// Progress from several threads, one report at a time.
+class ProgressCounter {
+ public:
+  ProgressCounter(const SweepProgress& report, std::int64_t total)
+      : report_(report), total_(total) {}
+  void done() {
+    const std::int64_t finished = ++done_;
+    if (!report_) return;
+    std::lock_guard lock(mutex_);
+    report_(finished, total_);
+  }
+
+ private:
+  const SweepProgress& report_;
+  std::int64_t total_;
+  std::atomic<std::int64_t> done_{0};
+  std::mutex mutex_;
+};
+
+}  // namespace
 
 std::vector<SweepPoint> runSweep(const scene::Sweep& sweep, unsigned threads,
-                                 const std::function<void(std::int64_t, std::int64_t)>& onPoint) {
+                                 const SweepProgress& onPoint) {
   std::vector<SweepPoint> points;
-  for (int k = 0; k < sweep.y.steps; ++k) {
+  for (int k = 0; k < sweep.rows(); ++k) {
     for (int i = 0; i < sweep.x.steps; ++i) {
       for (std::size_t init = 0; init < sweep.initialCount(); ++init) {
-        points.push_back({i, k, init, sweep.x.value(i), sweep.y.value(k), {}, {}});
+        points.push_back({i, k, init, sweep.x.value(i), sweep.y ? sweep.y->value(k) : NAN, {}, {}});
       }
     }
   }
-  if (threads == 0) threads = std::max(1u, std::thread::hardware_concurrency());
-  std::atomic<std::size_t> next{0};
-  std::atomic<std::int64_t> done{0};
-  std::mutex reporting;
-  auto work = [&] {
-    for (std::size_t j = next++; j < points.size(); j = next++) {
-      SweepPoint& p = points[j];
-      try {
-        p.result = classifyScene(sweep.sceneAt(p.i, p.k, p.init));
-      } catch (const simulation::SimulationFailure& e) {
-        // One diverging point does not sink the diagram; it is reported.
-        p.failure = e.what();
-      }
-      const std::int64_t finished = ++done;
-      if (onPoint) {
-        std::lock_guard lock(reporting);
-        onPoint(finished, static_cast<std::int64_t>(points.size()));
-      }
+  ProgressCounter progress(onPoint, static_cast<std::int64_t>(points.size()));
+  util::WorkerPool pool(threads);
+  util::parallelFor(pool, points.size(), [&](std::size_t j) {
+    SweepPoint& p = points[j];
+    try {
+      p.result = classifyRun(sweep.runAt(p.i, p.k, p.init));
+    } catch (const simulation::SimulationFailure& e) {
+      // One diverging point does not sink the diagram; it is reported.
+      p.failure = e.what();
     }
-  };
-  std::vector<std::thread> pool;
-  for (unsigned t = 1; t < threads; ++t) pool.emplace_back(work);
-  work();
-  for (std::thread& t : pool) t.join();
+    progress.done();
+  });
   return points;
 }
 
-std::optional<double> measureOf(const analysis::Classification& c, const std::string& measure) {
-  if (measure == "omega_over_omega0") {
-    return c.omegaRatio();
-  }
-  if (measure == "eta") return c.eta;
-  if (measure == "v_mean") return c.vMean;
-  if (measure == "s_mean") return c.sMean;
-  if (measure == "period") return c.period;
-  return std::nullopt;
-}
-
 std::vector<SweepPoint> runScan(const scene::Sweep& sweep, unsigned threads,
-                                const std::function<void(std::int64_t, std::int64_t)>& onPoint) {
+                                const SweepProgress& onPoint) {
   if (!sweep.continuation) return runSweep(sweep, threads, onPoint);
   const int n = sweep.x.steps;
   struct Branch {
@@ -87,41 +88,29 @@ std::vector<SweepPoint> runScan(const scene::Sweep& sweep, unsigned threads,
   std::vector<std::vector<SweepPoint>> results(branches.size());
   std::int64_t total = 0;
   for (const Branch& b : branches) total += countOf(b);
-  std::atomic<std::size_t> next{0};
-  std::atomic<std::int64_t> done{0};
-  std::mutex reporting;
-  auto work = [&] {
-    for (std::size_t b = next++; b < branches.size(); b = next++) {
-      const Branch& branch = branches[b];
-      std::optional<scene::InitialConditions> carried;
-      const int first = firstOf(branch), count = countOf(branch);
-      for (int step = 0; step < count; ++step) {
-        const int i = first + branch.direction * step;
-        SweepPoint p{i, 0, branch.init, sweep.x.value(i), NAN, {}, {}, branch.direction};
-        scene::Scene scene = sweep.sceneAt(i, 0, branch.init);
-        if (carried) scene.initial = *carried;
-        scene::InitialConditions end;
-        try {
-          p.result = classifyScene(scene, 20000.0, &end);
-          carried = end;
-        } catch (const simulation::SimulationFailure& e) {
-          p.failure = e.what();
-          carried.reset();  // start the branch again from its initial state
-        }
-        results[b].push_back(std::move(p));
-        const std::int64_t finished = ++done;
-        if (onPoint) {
-          std::lock_guard lock(reporting);
-          onPoint(finished, total);
-        }
+  ProgressCounter progress(onPoint, total);
+  util::WorkerPool pool(threads);
+  util::parallelFor(pool, branches.size(), [&](std::size_t b) {
+    const Branch& branch = branches[b];
+    std::optional<simulation::InitialState> carried;
+    const int first = firstOf(branch), count = countOf(branch);
+    for (int step = 0; step < count; ++step) {
+      const int i = first + branch.direction * step;
+      SweepPoint p{i, 0, branch.init, sweep.x.value(i), NAN, {}, {}, branch.direction};
+      simulation::RunSpec run = sweep.runAt(i, 0, branch.init);
+      if (carried) run.initial = *carried;
+      simulation::InitialState end;
+      try {
+        p.result = classifyRun(run, kClassifyTimeLimit, &end);
+        carried = end;
+      } catch (const simulation::SimulationFailure& e) {
+        p.failure = e.what();
+        carried.reset();  // start the branch again from its initial state
       }
+      results[b].push_back(std::move(p));
+      progress.done();
     }
-  };
-  if (threads == 0) threads = std::max(1u, std::thread::hardware_concurrency());
-  std::vector<std::thread> pool;
-  for (unsigned t = 1; t < threads; ++t) pool.emplace_back(work);
-  work();
-  for (std::thread& t : pool) t.join();
+  });
   std::vector<SweepPoint> points;
   for (auto& r : results) {
     // Each branch in increasing x, for the table.
@@ -138,29 +127,21 @@ void writeSweepTable(const std::vector<SweepPoint>& points, const std::string& p
   std::fputs(scan ? "x,y,init,motion,period,omega_over_omega0,v_mean,s_mean,eta,branch\n"
                   : "x,y,init,motion,period,omega_over_omega0,v_mean,s_mean,eta\n",
              out);
-  auto number = [&](const std::optional<double>& v) {
-    if (v) {
-      std::fprintf(out, ",%.10g", *v);
-    } else {
-      std::fputs(",", out);
-    }
+  auto cell = [&](const std::optional<double>& v) {
+    std::fputc(',', out);
+    if (v) std::fputs(output::csvNumber(*v).c_str(), out);
   };
   for (const SweepPoint& p : points) {
     const analysis::Classification& c = p.result;
-    if (scan) {
-      std::fprintf(
-          out, "%.10g,,%zu,%s", p.x, p.init,
-          p.failure.empty() ? std::string(analysis::toString(c.motion)).c_str() : "failed");
-    } else {
-      std::fprintf(
-          out, "%.10g,%.10g,%zu,%s", p.x, p.y, p.init,
-          p.failure.empty() ? std::string(analysis::toString(c.motion)).c_str() : "failed");
-    }
-    number(c.period);
-    number(c.omegaRatio());
-    number(c.vMean);
-    number(c.sMean);
-    number(c.eta);
+    std::fputs(output::csvNumber(p.x).c_str(), out);
+    cell(scan ? std::nullopt : std::optional(p.y));
+    std::fprintf(out, ",%zu,%s", p.init,
+                 p.failure.empty() ? std::string(analysis::toString(c.motion)).c_str() : "failed");
+    cell(c.period);
+    cell(c.omegaRatio());
+    cell(c.vMean);
+    cell(c.sMean);
+    cell(c.eta);
     if (scan) std::fputs(p.branch > 0 ? ",up" : p.branch < 0 ? ",down" : ",", out);
     std::fputs("\n", out);
   }

@@ -2,7 +2,6 @@
 
 #include <cstdint>
 #include <functional>
-#include <optional>
 #include <string>
 #include <vector>
 
@@ -20,24 +19,23 @@ struct SweepPoint {
   int branch = 0;       // scans with continuation: +1 followed upward in x, -1 downward
 };
 
-// The quantity a scan draws, from a classification; nullopt where it does not apply.
-std::optional<double> measureOf(const analysis::Classification& c, const std::string& measure);
+// Called after each run with (runs done, runs in all).
+using SweepProgress = std::function<void(std::int64_t done, std::int64_t total)>;
 
 // Classifies every grid point from every initial state on `threads` threads
 // (0: one a core). The result is in grid order whatever the threads did.
-std::vector<SweepPoint> runSweep(
-    const scene::Sweep& sweep, unsigned threads,
-    const std::function<void(std::int64_t done, std::int64_t total)>& onPoint);
+std::vector<SweepPoint> runSweep(const scene::Sweep& sweep, unsigned threads,
+                                 const SweepProgress& onPoint);
 
 // A one-parameter scan: each initial state's branch followed up and down in x,
 // each run starting from the last state of the one before (a branch is one
 // thread's work); without continuation, every run from its initial state.
-std::vector<SweepPoint> runScan(
-    const scene::Sweep& sweep, unsigned threads,
-    const std::function<void(std::int64_t done, std::int64_t total)>& onPoint);
+std::vector<SweepPoint> runScan(const scene::Sweep& sweep, unsigned threads,
+                                const SweepProgress& onPoint);
 
-// The table of SPEC.md: x,y,init,motion,period,omega_over_omega0,v_mean,s_mean,eta
-// (for a scan y is empty and a column `branch`, up or down, follows).
+// The table: x,y,init,motion,period,omega_over_omega0,v_mean,s_mean,eta (for a
+// scan y is empty and a column `branch`, up or down, follows); numbers in the
+// shortest form that reads back to the same double.
 void writeSweepTable(const std::vector<SweepPoint>& points, const std::string& path, bool scan);
 
 }  // namespace spp::pipeline

@@ -11,6 +11,12 @@
 namespace spp::render {
 namespace {
 
+// An overload set for std::visit.
+template <class... F>
+struct Overloaded : F... {
+  using F::operator()...;
+};
+
 struct TextVertex {
   float x, y, u, v, r, g, b, a;
 };
@@ -38,7 +44,7 @@ void upload(const Buffer& buffer, const std::vector<Vertex>& vertices) {
 
 }  // namespace
 
-Renderer::Renderer(int width, int height, scene::Antialias antialias, const std::string& fontPath)
+Renderer::Renderer(int width, int height, Antialias antialias, const std::string& fontPath)
     : context_(width, height),
       antialias_(antialias),
       stroke_{buildProgram("stroke.vert", "stroke.frag"), {}, {}},
@@ -71,7 +77,7 @@ Renderer::Renderer(int width, int height, scene::Antialias antialias, const std:
   checkError("setting up the vertex arrays");
 
   // Analytic coverage feathers over one pixel; MSAA and "none" draw hard edges.
-  const float feather = antialias == scene::Antialias::kAnalytic ? 1.0f : 0.0f;
+  const float feather = antialias == Antialias::kAnalytic ? 1.0f : 0.0f;
   setViewportUniforms(stroke_.program, width, height, feather);
   setViewportUniforms(shape_.program, width, height, feather);
   setViewportUniforms(text_.program, width, height, 0.0f);
@@ -87,7 +93,7 @@ Renderer::Renderer(int width, int height, scene::Antialias antialias, const std:
                  nullptr);
   checkError("creating the glyph atlas texture");
 
-  if (antialias == scene::Antialias::kMsaa4) {
+  if (antialias == Antialias::kMsaa4) {
     msaaFramebuffer_.emplace();
     msaaColor_.emplace();
     gl::BindRenderbuffer(GL_RENDERBUFFER, msaaColor_->id());
@@ -145,27 +151,35 @@ void Renderer::drawView(const frame::View& view) {
   // GL's scissor box counts rows from the bottom.
   gl::Scissor(static_cast<GLint>(r.x), static_cast<GLint>(height() - r.y - r.height),
               static_cast<GLsizei>(r.width), static_cast<GLsizei>(r.height));
-  // Shapes keep their order: a batch is drawn whenever the kind changes.
+  // Shapes keep their order: a batch is drawn whenever the kind changes. A
+  // shape without a case here does not compile (no silent skip).
   for (const frame::Shape& shape : view.shapes) {
-    if (const auto* line = std::get_if<frame::Polyline>(&shape)) {
-      flushShapes();
-      appendPolyline(*line, view.camera, strokes_);
-    } else if (const auto* ellipse = std::get_if<frame::Ellipse>(&shape)) {
-      flushStrokes();
-      appendEllipse(*ellipse, view.camera, shapes_);
-    } else if (const auto* marker = std::get_if<frame::Marker>(&shape)) {
-      flushShapes();
-      flushStrokes();
-      appendMarker(*marker, view.camera, strokes_, shapes_);
-      flushStrokes();
-      flushShapes();
-    } else if (const auto* arrow = std::get_if<frame::Arrow>(&shape)) {
-      flushShapes();
-      flushStrokes();
-      appendArrow(*arrow, view.camera, strokes_, shapes_);
-      flushStrokes();
-      flushShapes();
-    }
+    std::visit(Overloaded{
+                   [&](const frame::Polyline& line) {
+                     flushShapes();
+                     appendPolyline(line, view.camera, strokes_);
+                   },
+                   [&](const frame::Ellipse& ellipse) {
+                     flushStrokes();
+                     appendEllipse(ellipse, view.camera, shapes_);
+                   },
+                   // Markers and arrows mix strokes and shapes: drawn at once, in order.
+                   [&](const frame::Marker& marker) {
+                     flushShapes();
+                     flushStrokes();
+                     appendMarker(marker, view.camera, strokes_, shapes_);
+                     flushStrokes();
+                     flushShapes();
+                   },
+                   [&](const frame::Arrow& arrow) {
+                     flushShapes();
+                     flushStrokes();
+                     appendArrow(arrow, view.camera, strokes_, shapes_);
+                     flushStrokes();
+                     flushShapes();
+                   },
+               },
+               shape);
   }
   flushStrokes();
   flushShapes();

@@ -7,11 +7,11 @@
 #include <vector>
 
 #include "frame/frame.h"
+#include "render/antialias.h"
 #include "render/gl_objects.h"
 #include "render/glyph_atlas.h"
 #include "render/osmesa_context.h"
 #include "render/tessellate.h"
-#include "scene/scene.h"
 
 namespace spp::render {
 
@@ -21,7 +21,7 @@ namespace spp::render {
 // RenderError saying what failed.
 class Renderer {
  public:
-  Renderer(int width, int height, scene::Antialias antialias,
+  Renderer(int width, int height, Antialias antialias,
            const std::string& fontPath = defaultFontPath());
 
   // Draws the frame and returns its pixels: RGBA, bottom row first, valid
@@ -46,7 +46,7 @@ class Renderer {
   void checkError(const char* what) const;
 
   OsMesaContext context_;
-  scene::Antialias antialias_;
+  Antialias antialias_;
   Pipeline stroke_, shape_, text_;
   Texture atlasTexture_;
   GlyphAtlas atlas_;

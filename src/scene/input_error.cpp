@@ -31,16 +31,6 @@ std::string formatError(const SourceLocation& where, const std::string& key,
 
 }  // namespace
 
-SourceLocation SourceLocation::of(const toml::source_region& region,
-                                  const std::string& fallbackOrigin) {
-  SourceLocation loc;
-  loc.origin = region.path ? *region.path : fallbackOrigin;
-  if (loc.origin.starts_with(kOverrideOrigin)) return loc;  // one-line value: no position
-  loc.line = static_cast<int>(region.begin.line);
-  loc.column = static_cast<int>(region.begin.column);
-  return loc;
-}
-
 std::string SourceLocation::str() const {
   if (line <= 0) return origin;
   return origin + ":" + std::to_string(line) + ":" + std::to_string(column);

@@ -1,9 +1,8 @@
 #pragma once
 
-#include <toml++/toml.h>
-
 #include <stdexcept>
 #include <string>
+#include <string_view>
 
 namespace spp::scene {
 
@@ -13,7 +12,6 @@ struct SourceLocation {
   int line = 0;        // 0 when there is no position (an override, a missing file)
   int column = 0;
 
-  static SourceLocation of(const toml::source_region& region, const std::string& fallbackOrigin);
   std::string str() const;  // "file:line:col", "file" or "--set KEY"
 };
 

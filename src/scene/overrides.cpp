@@ -2,8 +2,10 @@
 
 #include <cctype>
 #include <string_view>
+#include <vector>
 
 #include "scene/input_error.h"
+#include "scene/toml_document.h"
 
 namespace spp::scene {
 namespace {

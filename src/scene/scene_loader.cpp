@@ -1,19 +1,18 @@
 #include "scene/scene_loader.h"
 
-#include <cerrno>
-#include <cstring>
-#include <filesystem>
-#include <fstream>
 #include <sstream>
 
+#include "model/forces.h"
 #include "model/polar_view.h"
 #include "scene/input_error.h"
+#include "scene/limits.h"
 #include "scene/table_reader.h"
+#include "scene/toml_document.h"
 
 namespace spp::scene {
 namespace {
 
-std::string inQuotes(std::string_view s) { return "\"" + std::string(s) + "\""; }
+using simulation::Equations;
 
 std::string show(double x) {
   std::ostringstream out;
@@ -44,36 +43,83 @@ int integerIn(TableReader& r, std::string_view key, int fallback, std::int64_t l
   return static_cast<int>(*value);
 }
 
-// The largest renderbuffer Mesa's llvmpipe offers here (GL_MAX_RENDERBUFFER_SIZE).
-constexpr int kMaxImageSide = 16384;
+int imageSide(TableReader& r, std::string_view key, int fallback) {
+  return integerIn(r, key, fallback, kMinImageSide, kMaxImageSide);
+}
 
-void readModel(TableReader r, Scene& scene) {
-  if (const auto eq = r.string("equations")) {
-    if (*eq == "full")
-      scene.equations = Equations::kFull;
-    else if (*eq == "reduced")
-      scene.equations = Equations::kReduced;
-    else if (*eq == "reduced-s")
-      scene.equations = Equations::kReducedS;
-    else
-      r.fail("equations", "expected \"full\", \"reduced\" or \"reduced-s\", got " + inQuotes(*eq));
-  }
-  model::Parameters& p = scene.parameters;
+void readModel(TableReader r, simulation::RunSpec& run) {
+  run.equations = r.enumeration("equations", simulation::kEquationNames).value_or(run.equations);
+  model::Parameters& p = run.parameters;
   p.gamma = r.requiredNumber("gamma");
   p.kappa = r.requiredNumber("kappa");
-  if (p.kappa <= 0.0)
-    r.fail("kappa", "must be > 0 (the deformation relaxes), got " + show(p.kappa));
   p.a = r.number("a").value_or(p.a);
   p.b = r.number("b").value_or(p.b);
-  p.g = r.number("g").value_or(p.g);
-  p.h = r.number("h").value_or(p.h);
+  for (const model::ForceField* f : model::kForces) {
+    p.*(f->strength) = r.number(f->key).value_or(p.*(f->strength));
+  }
+  if (const auto problem = parameterProblem(p)) r.fail(problem->key, problem->message);
   r.finish();
 }
 
-void readInitialInto(TableReader r, const Scene& scene, InitialConditions& init) {
+void readPortrait(TableReader r, Scene& scene) {
+  PortraitSettings& p = scene.portrait;
+  for (TableReader& entry : r.tableArray("initial")) {
+    // Unset keys take the defaults, not the scene's [initial].
+    p.initial.push_back(readInitialState(std::move(entry), scene.run.equations, {}));
+  }
+  frame::PortraitElements& show = p.elements;
+  show.directionField = r.boolean("direction_field").value_or(show.directionField);
+  show.nullclines = r.boolean("nullclines").value_or(show.nullclines);
+  show.fixedPoints = r.boolean("fixed_points").value_or(show.fixedPoints);
+  p.width = imageSide(r, "width", p.width);
+  p.height = imageSide(r, "height", p.height);
+  r.finish();
+}
+
+void readIntegrator(TableReader r, simulation::IntegratorSettings& in) {
+  in.method = r.enumeration("method", simulation::kMethodNames).value_or(in.method);
+  in.dt = boundedBelow(r, "dt", in.dt, false);
+  in.rtol = boundedBelow(r, "rtol", in.rtol, false);
+  // Below a few hundred ulps no step can meet the tolerance in double precision.
+  if (in.rtol < 1e-14)
+    r.fail("rtol", "must be at least 1e-14 (double precision), got " + show(in.rtol));
+  in.atol = boundedBelow(r, "atol", in.atol, false);
+  r.finish();
+}
+
+void readRender(TableReader r, RenderSettings& rs) {
+  rs.width = imageSide(r, "width", rs.width);
+  rs.height = imageSide(r, "height", rs.height);
+  rs.fps = boundedBelow(r, "fps", rs.fps, false);
+  rs.speed = boundedBelow(r, "speed", rs.speed, false);
+  rs.antialias = r.enumeration("antialias", render::kAntialiasNames).value_or(rs.antialias);
+  frame::ParticleStyle& ps = rs.particle;
+  ps.camera = r.enumeration("camera", frame::kCameraNames).value_or(ps.camera);
+  ps.view = boundedBelow(r, "view", ps.view, false);
+  ps.trail = boundedBelow(r, "trail", ps.trail, true);
+  ps.bodyRadius = boundedBelow(r, "body_radius", ps.bodyRadius, false);
+  ps.deformationScale = boundedBelow(r, "deformation_scale", ps.deformationScale, true);
+  ps.velocityScale = boundedBelow(r, "velocity_scale", ps.velocityScale, true);
+  ps.grid = r.boolean("grid").value_or(ps.grid);
+  ps.labels = r.boolean("labels").value_or(ps.labels);
+  rs.pngLevel = integerIn(r, "png_level", rs.pngLevel, 0, 9);
+  rs.layout = r.enumeration("layout", frame::kLayoutNames).value_or(rs.layout);
+  r.finish();
+}
+
+void readTime(TableReader r, simulation::TimeSettings& time) {
+  time.transient = boundedBelow(r, "transient", time.transient, true);
+  time.duration = boundedBelow(r, "duration", time.duration, true);
+  r.finish();
+}
+
+}  // namespace
+
+simulation::InitialState readInitialState(TableReader r, Equations equations,
+                                          simulation::InitialState init) {
   if (const auto position = r.pair("position")) init.position = *position;
   const bool tensorGiven = r.has("v") || r.has("S");
-  if (scene.equations == Equations::kFull) {
+  if (equations == Equations::kFull) {
     for (const char* key : {"phi", "psi", "s"}) {
       if (r.has(key)) {
         r.fail(key,
@@ -84,12 +130,12 @@ void readInitialInto(TableReader r, const Scene& scene, InitialConditions& init)
   }
   if (const auto v = r.pair("v")) init.v = *v;
   if (const auto s = r.pair("S")) init.S = *s;
-  if (scene.equations == Equations::kFull) {
+  if (equations == Equations::kFull) {
     r.finish();
-    return;
+    return init;
   }
 
-  if (scene.equations == Equations::kReduced && r.has("s")) {
+  if (equations == Equations::kReduced && r.has("s")) {
     r.fail("s",
            "applies to equations = \"reduced-s\" only; \"reduced\" computes s from phi and psi");
   }
@@ -107,7 +153,7 @@ void readInitialInto(TableReader r, const Scene& scene, InitialConditions& init)
   }
   init.phi = r.number("phi").value_or(init.phi);
   init.psi = r.number("psi").value_or(init.psi);
-  if (scene.equations == Equations::kReducedS) {
+  if (equations == Equations::kReducedS) {
     init.s = boundedBelow(r, "s", init.s, false, " (eqs A1.3 and 3-2.33 divide by s)");
     if (!(init.s > 0.0)) {
       r.fail(r.has("v") ? "v" : "S",
@@ -116,149 +162,7 @@ void readInitialInto(TableReader r, const Scene& scene, InitialConditions& init)
     }
   }
   r.finish();
-}
-
-void readInitial(TableReader r, Scene& scene) {
-  InitialConditions init = scene.initial;
-  readInitialInto(std::move(r), scene, init);
-  scene.initial = init;
-}
-
-void readPortrait(TableReader r, Scene& scene) {
-  PortraitSettings& p = scene.portrait;
-  for (TableReader& entry : r.tableArray("initial")) {
-    // Unset keys take the defaults, not the scene's [initial].
-    InitialConditions init;
-    readInitialInto(std::move(entry), scene, init);
-    p.initial.push_back(init);
-  }
-  p.directionField = r.boolean("direction_field").value_or(p.directionField);
-  p.nullclines = r.boolean("nullclines").value_or(p.nullclines);
-  p.fixedPoints = r.boolean("fixed_points").value_or(p.fixedPoints);
-  p.width = integerIn(r, "width", p.width, 16, kMaxImageSide);
-  p.height = integerIn(r, "height", p.height, 16, kMaxImageSide);
-  r.finish();
-}
-
-void readIntegrator(TableReader r, Scene& scene) {
-  IntegratorSettings& in = scene.integrator;
-  if (const auto method = r.string("method")) {
-    if (*method == "dopri5")
-      in.method = Method::kDopri5;
-    else if (*method == "rk4")
-      in.method = Method::kRk4;
-    else
-      r.fail("method", "expected \"dopri5\" or \"rk4\", got " + inQuotes(*method));
-  }
-  in.dt = boundedBelow(r, "dt", in.dt, false);
-  in.rtol = boundedBelow(r, "rtol", in.rtol, false);
-  // Below a few hundred ulps no step can meet the tolerance in double precision.
-  if (in.rtol < 1e-14)
-    r.fail("rtol", "must be at least 1e-14 (double precision), got " + show(in.rtol));
-  in.atol = boundedBelow(r, "atol", in.atol, false);
-  r.finish();
-}
-
-void readRender(TableReader r, Scene& scene) {
-  RenderSettings& rs = scene.render;
-  rs.width = integerIn(r, "width", rs.width, 16, kMaxImageSide);
-  rs.height = integerIn(r, "height", rs.height, 16, kMaxImageSide);
-  rs.fps = boundedBelow(r, "fps", rs.fps, false);
-  rs.speed = boundedBelow(r, "speed", rs.speed, false);
-  if (const auto aa = r.string("antialias")) {
-    if (*aa == "analytic")
-      rs.antialias = Antialias::kAnalytic;
-    else if (*aa == "msaa4")
-      rs.antialias = Antialias::kMsaa4;
-    else if (*aa == "none")
-      rs.antialias = Antialias::kNone;
-    else
-      r.fail("antialias", "expected \"analytic\", \"msaa4\" or \"none\", got " + inQuotes(*aa));
-  }
-  if (const auto camera = r.string("camera")) {
-    if (*camera == "follow")
-      rs.camera = CameraMode::kFollow;
-    else if (*camera == "fit")
-      rs.camera = CameraMode::kFit;
-    else
-      r.fail("camera", "expected \"follow\" or \"fit\", got " + inQuotes(*camera));
-  }
-  rs.view = boundedBelow(r, "view", rs.view, false);
-  rs.trail = boundedBelow(r, "trail", rs.trail, true);
-  rs.bodyRadius = boundedBelow(r, "body_radius", rs.bodyRadius, false);
-  rs.deformationScale = boundedBelow(r, "deformation_scale", rs.deformationScale, true);
-  rs.velocityScale = boundedBelow(r, "velocity_scale", rs.velocityScale, true);
-  rs.grid = r.boolean("grid").value_or(rs.grid);
-  rs.labels = r.boolean("labels").value_or(rs.labels);
-  rs.pngLevel = integerIn(r, "png_level", rs.pngLevel, 0, 9);
-  if (const auto layout = r.string("layout")) {
-    if (*layout == "particle")
-      rs.layout = Layout::kParticle;
-    else if (*layout == "portrait")
-      rs.layout = Layout::kPortrait;
-    else if (*layout == "both")
-      rs.layout = Layout::kBoth;
-    else
-      r.fail("layout", "expected \"particle\", \"portrait\" or \"both\", got " + inQuotes(*layout));
-  }
-  r.finish();
-}
-
-void readTime(TableReader r, Scene& scene) {
-  scene.time.transient = boundedBelow(r, "transient", scene.time.transient, true);
-  scene.time.duration = boundedBelow(r, "duration", scene.time.duration, true);
-  r.finish();
-}
-
-toml::table parseDocument(std::string_view text, const std::string& path) {
-  try {
-    return toml::parse(text, path);
-  } catch (const toml::parse_error& e) {
-    throw InputError(SourceLocation::of(e.source(), path), "",
-                     "TOML syntax: " + std::string(e.description()));
-  }
-}
-
-}  // namespace
-
-std::string_view toString(Equations e) {
-  switch (e) {
-    case Equations::kFull:
-      return "full";
-    case Equations::kReduced:
-      return "reduced";
-    case Equations::kReducedS:
-      return "reduced-s";
-  }
-  return "?";
-}
-
-std::string_view toString(Method m) { return m == Method::kRk4 ? "rk4" : "dopri5"; }
-
-std::string_view toString(Antialias a) {
-  switch (a) {
-    case Antialias::kAnalytic:
-      return "analytic";
-    case Antialias::kMsaa4:
-      return "msaa4";
-    case Antialias::kNone:
-      return "none";
-  }
-  return "?";
-}
-
-std::string_view toString(CameraMode c) { return c == CameraMode::kFit ? "fit" : "follow"; }
-
-std::string_view toString(Layout l) {
-  switch (l) {
-    case Layout::kParticle:
-      return "particle";
-    case Layout::kPortrait:
-      return "portrait";
-    case Layout::kBoth:
-      return "both";
-  }
-  return "?";
+  return init;
 }
 
 Scene sceneFromDocument(toml::table document, const std::string& path) {
@@ -268,38 +172,32 @@ Scene sceneFromDocument(toml::table document, const std::string& path) {
     TableReader root(&document, "", SourceLocation{path, 1, 1});
     scene.title = root.string("title").value_or("");
     // The model comes first: which initial keys apply depends on its equations.
-    readModel(root.table("model"), scene);
-    readInitial(root.table("initial"), scene);
-    readIntegrator(root.table("integrator"), scene);
-    readTime(root.table("time"), scene);
-    readRender(root.table("render"), scene);
+    readModel(root.table("model"), scene.run);
+    scene.run.initial =
+        readInitialState(root.table("initial"), scene.run.equations, scene.run.initial);
+    readIntegrator(root.table("integrator"), scene.run.integrator);
+    readTime(root.table("time"), scene.run.time);
+    readRender(root.table("render"), scene.render);
     readPortrait(root.table("portrait"), scene);
     root.finish();
   }
-  scene.document = std::move(document);
+  std::ostringstream json;
+  json << toml::json_formatter{document};
+  scene.documentJson = json.str();
   return scene;
 }
 
 Scene parseScene(std::string_view text, const std::string& path,
                  const std::vector<Override>& overrides) {
-  toml::table document = parseDocument(text, path);
+  toml::table document = parseToml(text, path);
   for (const Override& o : overrides) applyOverride(document, o);
   return sceneFromDocument(std::move(document), path);
 }
 
 Scene loadScene(const std::string& path, const std::vector<Override>& overrides) {
-  std::error_code error;
-  if (std::filesystem::is_directory(path, error)) {
-    throw InputError(SourceLocation{path, 0, 0}, "", "is a folder, not a scene file");
-  }
-  std::ifstream in(path, std::ios::binary);
-  if (!in) {
-    throw InputError(SourceLocation{path, 0, 0}, "",
-                     std::string("cannot read the scene file: ") + std::strerror(errno));
-  }
-  std::ostringstream text;
-  text << in.rdbuf();
-  return parseScene(text.str(), path, overrides);
+  toml::table document = readToml(path, "scene file");
+  for (const Override& o : overrides) applyOverride(document, o);
+  return sceneFromDocument(std::move(document), path);
 }
 
 }  // namespace spp::scene

@@ -18,7 +18,4 @@ Scene loadScene(const std::string& path, const std::vector<Override>& overrides 
 Scene parseScene(std::string_view text, const std::string& path,
                  const std::vector<Override>& overrides = {});
 
-// Validates an already parsed document (overrides applied).
-Scene sceneFromDocument(toml::table document, const std::string& path);
-
 }  // namespace spp::scene

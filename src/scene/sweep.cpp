@@ -1,33 +1,27 @@
 #include "scene/sweep.h"
 
-#include <algorithm>
-#include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <filesystem>
-#include <fstream>
 #include <sstream>
 
+#include "model/forces.h"
 #include "scene/input_error.h"
-#include "scene/scene_loader.h"
+#include "scene/limits.h"
 #include "scene/table_reader.h"
+#include "scene/toml_document.h"
 
 namespace spp::scene {
 namespace {
 
-toml::table parseFile(const std::string& path) {
-  std::error_code error;
-  if (std::filesystem::is_directory(path, error)) {
-    throw InputError(SourceLocation{path, 0, 0}, "", "is a folder, not a file");
+std::string keyNames() {
+  std::string out;
+  const std::vector<SweepKey>& keys = sweepKeys();
+  for (std::size_t i = 0; i < keys.size(); ++i) {
+    if (i > 0) out += i + 1 == keys.size() ? " or " : ", ";
+    out += keys[i].name;
   }
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(SourceLocation{path, 0, 0}, "", "cannot read the file");
-  std::ostringstream text;
-  text << in.rdbuf();
-  try {
-    return toml::parse(text.str(), path);
-  } catch (const toml::parse_error& e) {
-    throw InputError(SourceLocation::of(e.source(), path), "",
-                     "TOML syntax: " + std::string(e.description()));
-  }
+  return out;
 }
 
 SweepAxis readAxis(TableReader& sweep, const char* name) {
@@ -37,7 +31,14 @@ SweepAxis readAxis(TableReader& sweep, const char* name) {
   SweepAxis a;
   const auto key = axis.string("key");
   if (!key) throw InputError(sweep.locationOf(name), axis.dotted("key"), "required key is missing");
-  a.key = *key;
+  bool known = false;
+  for (const SweepKey& k : sweepKeys()) {
+    if (k.name == *key) {
+      a.key = k;
+      known = true;
+    }
+  }
+  if (!known) axis.fail("key", "expected " + keyNames() + ", got \"" + *key + "\"");
   a.from = axis.requiredNumber("from");
   a.to = axis.requiredNumber("to");
   const auto steps = axis.integer("steps");
@@ -50,21 +51,49 @@ SweepAxis readAxis(TableReader& sweep, const char* name) {
   return a;
 }
 
-void setPath(toml::table& doc, const std::string& dotted, double value) {
-  applyOverride(doc, Override{dotted, [&] {
-                                char buffer[40];
-                                std::snprintf(buffer, sizeof buffer, "%.17g", value);
-                                std::string s = buffer;
-                                // TOML needs a decimal point or exponent for a float.
-                                if (s.find_first_of(".eEn") == std::string::npos) s += ".0";
-                                return s;
-                              }()});
+// Every value of the axis in range, at the base's other parameters: each
+// parameter's range is its own, so the axes can be checked one by one.
+void checkAxis(const SweepAxis& axis, const model::Parameters& base, const TableReader& sweep,
+               const char* name) {
+  for (int i = 0; i < axis.steps; ++i) {
+    model::Parameters p = base;
+    p.*(axis.key.member) = axis.value(i);
+    if (const auto problem = parameterProblem(p)) {
+      std::ostringstream message;
+      message << axis.key.name << " = " << axis.value(i) << " at step " << i + 1 << " of "
+              << axis.steps << ": " << problem->message;
+      throw InputError(sweep.locationOf(name), sweep.dotted(name), message.str());
+    }
+  }
 }
 
 }  // namespace
 
+double SweepAxis::value(int i) const {
+  if (i <= 0 || steps == 1) return from;
+  if (i >= steps - 1) return to;
+  const double exact = (from * (steps - 1 - i) + to * i) / (steps - 1);
+  char text[32];
+  std::snprintf(text, sizeof text, "%.15g", exact);
+  return std::strtod(text, nullptr);
+}
+
+const std::vector<SweepKey>& sweepKeys() {
+  static const std::vector<SweepKey> keys = [] {
+    std::vector<SweepKey> out = {{"model.gamma", &model::Parameters::gamma, "\u03b3"},
+                                 {"model.kappa", &model::Parameters::kappa, "\u03ba"},
+                                 {"model.a", &model::Parameters::a, "a"},
+                                 {"model.b", &model::Parameters::b, "b"}};
+    for (const model::ForceField* f : model::kForces) {
+      out.push_back({"model." + std::string(f->key), f->strength, f->key});
+    }
+    return out;
+  }();
+  return keys;
+}
+
 Sweep loadSweep(const std::string& path, const std::vector<Override>& overrides) {
-  toml::table doc = parseFile(path);
+  toml::table doc = readToml(path, "sweep file");
   for (const Override& o : overrides) applyOverride(doc, o);
   Sweep s;
   s.path = path;
@@ -74,57 +103,50 @@ Sweep loadSweep(const std::string& path, const std::vector<Override>& overrides)
   s.title = root.string("title").value_or("");
   s.basePath = (std::filesystem::path(path).parent_path() / *base).lexically_normal().string();
   if (!std::filesystem::exists(s.basePath)) root.fail("base", "no scene file " + s.basePath);
-  s.base = parseFile(s.basePath);
+  toml::table baseDoc = readToml(s.basePath, "scene file");
+  // [time] and [integrator] of the sweep override the base scene's; the
+  // nodes are moved, so that their errors name the sweep file.
+  for (const char* section : {"time", "integrator"}) {
+    if (!root.has(section)) continue;
+    root.table(section);
+    toml::table* into = baseDoc[section].as_table();
+    if (!into) {
+      baseDoc.insert(section, toml::table{});
+      into = baseDoc[section].as_table();
+    }
+    for (auto&& [key, value] : *doc[section].as_table()) {
+      value.visit([&, k = key](auto&& node) { into->insert_or_assign(k, std::move(node)); });
+    }
+  }
+  s.base = sceneFromDocument(std::move(baseDoc), s.basePath);
   {
     TableReader sweep = root.table("sweep");
     if (!root.has("sweep"))
       throw InputError(SourceLocation{path, 1, 1}, "sweep", "required table is missing");
     s.x = readAxis(sweep, "x");
+    checkAxis(s.x, s.base.run.parameters, sweep, "x");
     if (sweep.has("y")) {
       s.y = readAxis(sweep, "y");
-    } else {
-      s.y = SweepAxis{};
+      checkAxis(*s.y, s.base.run.parameters, sweep, "y");
     }
-    if (const auto measure = sweep.string("measure")) {
-      static const char* const known[] = {"omega_over_omega0", "eta", "v_mean", "s_mean", "period"};
-      if (std::find(std::begin(known), std::end(known), *measure) == std::end(known)) {
-        sweep.fail("measure", "expected omega_over_omega0, eta, v_mean, s_mean or period, got \"" +
-                                  *measure + "\"");
-      }
-      s.measure = *measure;
-    }
+    s.measure = sweep.enumeration("measure", analysis::kMeasureNames).value_or(s.measure);
     s.continuation = sweep.boolean("continuation").value_or(s.continuation);
     s.start = sweep.number("start");
-    sweep.tableArray("initial");  // tables or an error naming the element
-    if (const toml::array* list = doc["sweep"]["initial"].as_array()) {
-      for (const toml::node& n : *list) s.initial.push_back(*n.as_table());
+    for (TableReader& entry : sweep.tableArray("initial")) {
+      s.initial.push_back(readInitialState(std::move(entry), s.base.run.equations, {}));
     }
     sweep.finish();
   }
-  // [time] and [integrator] of the sweep override the base scene's.
-  for (const char* section : {"time", "integrator"}) {
-    if (root.has(section)) {
-      root.table(section);
-      toml::table* into = s.base[section].as_table();
-      if (!into) {
-        s.base.insert(section, toml::table{});
-        into = s.base[section].as_table();
-      }
-      for (auto&& [key, value] : *doc[section].as_table()) into->insert_or_assign(key, value);
-    }
-  }
   root.finish();
-  // Validate the axes' keys and the initial states once, at the first point.
-  for (std::size_t init = 0; init < s.initialCount(); ++init) s.sceneAt(0, 0, init);
   return s;
 }
 
-Scene Sweep::sceneAt(int i, int k, std::size_t init) const {
-  toml::table doc = base;
-  setPath(doc, x.key, x.value(i));
-  if (!isScan()) setPath(doc, y.key, y.value(k));
-  if (!initial.empty()) doc.insert_or_assign("initial", initial[init]);
-  return sceneFromDocument(std::move(doc), basePath);
+simulation::RunSpec Sweep::runAt(int i, int k, std::size_t init) const {
+  simulation::RunSpec run = base.run;
+  run.parameters.*(x.key.member) = x.value(i);
+  if (y) run.parameters.*(y->key.member) = y->value(k);
+  if (!initial.empty()) run.initial = initial[init];
+  return run;
 }
 
 }  // namespace spp::scene

@@ -2,45 +2,66 @@
 
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
+#include "analysis/measure.h"
 #include "scene/overrides.h"
 #include "scene/scene.h"
 
 namespace spp::scene {
 
-// One axis of a sweep: `steps` values of a scene key from `from` to `to`.
+// A model parameter a sweep can vary: its scene key, where it is among the
+// parameters, and its symbol on the figure's axis.
+struct SweepKey {
+  std::string name;  // "model.gamma"
+  double model::Parameters::*member;
+  std::string_view label;  // "γ"
+};
+// gamma, kappa, a, b, then the strength of every force.
+const std::vector<SweepKey>& sweepKeys();
+
+// One axis of a sweep: `steps` values of a parameter from `from` to `to`.
 struct SweepAxis {
-  std::string key;
+  SweepKey key;
   double from = 0;
   double to = 0;
   int steps = 1;
-  double value(int i) const { return steps == 1 ? from : from + (to - from) * i / (steps - 1); }
+  // The value at step i: from and to exactly at the ends, and between them
+  // the nearest 15-digit decimal, so that a grid of decimal steps has decimal
+  // points (0.05, not 0.049999999999999996) that --set reproduces exactly.
+  double value(int i) const;
+  // The grid's spacing (1 for a single step), for symbol sizes and padding.
+  double spacing() const { return steps > 1 ? (to - from) / (steps - 1) : 1.0; }
 };
 
-// A sweep file (SPEC.md): a base scene, two axes, the initial states to run
-// from at every point; its [time] and [integrator] override the base scene's.
+// A sweep file: a base scene, one or two axes, the initial states to run from
+// at every point; its [time] and [integrator] override the base scene's.
 struct Sweep {
   std::string path;
   std::string basePath;
-  toml::table base;  // the base scene's document with the sweep's overrides
-  SweepAxis x, y;    // y.key empty: a one-parameter scan
-  // Scans: the quantity drawn against x ("omega_over_omega0", "eta",
-  // "v_mean", "s_mean" or "period"), and whether each branch is followed by
-  // starting every run from the last state of the one before (up and down).
-  std::string measure = "omega_over_omega0";
-  bool continuation = true;
-  std::optional<double> start;  // where the branches start (default: each end)
-  bool isScan() const { return y.key.empty(); }
-  std::vector<toml::table> initial;  // each an [initial] table; empty: the base's
   std::string title;
+  Scene base;  // with the sweep's [time] and [integrator]
+  SweepAxis x;
+  std::optional<SweepAxis> y;  // absent: a one-parameter scan
+  // Scans: the quantity drawn against x, and whether each branch is followed
+  // by starting every run from the last state of the one before (up and down).
+  analysis::Measure measure = analysis::Measure::kOmegaRatio;
+  bool continuation = true;
+  std::optional<double> start;                    // where the branches start (default: each end)
+  std::vector<simulation::InitialState> initial;  // empty: the base's
 
-  // The scene at grid point (i, k) from initial state `init`; validated.
-  Scene sceneAt(int i, int k, std::size_t init) const;
+  bool isScan() const { return !y.has_value(); }
+  int rows() const { return y ? y->steps : 1; }
   std::size_t initialCount() const { return initial.empty() ? 1 : initial.size(); }
+  // The run at grid point (i, k) from initial state `init`; every point was
+  // validated when the file was read.
+  simulation::RunSpec runAt(int i, int k, std::size_t init) const;
+  const std::string& displayTitle() const { return title.empty() ? path : title; }
 };
 
-// Reads and validates a sweep file; errors name file:line:col and the key (exit 2).
+// Reads and validates a sweep file, every grid point included; errors name
+// file:line:col and the key (exit 2).
 Sweep loadSweep(const std::string& path, const std::vector<Override>& overrides = {});
 
 }  // namespace spp::scene

@@ -4,6 +4,8 @@
 #include <sstream>
 #include <vector>
 
+#include "scene/toml_document.h"
+
 namespace spp::scene {
 namespace {
 
@@ -51,7 +53,7 @@ bool TableReader::has(std::string_view key) const {
 
 SourceLocation TableReader::locationOf(std::string_view key) const {
   const toml::node* node = table_ ? table_->get(key) : nullptr;
-  return node ? SourceLocation::of(node->source(), tableLocation_.origin) : tableLocation_;
+  return node ? sourceLocation(node->source(), tableLocation_.origin) : tableLocation_;
 }
 
 void TableReader::fail(std::string_view key, const std::string& message) const {
@@ -120,7 +122,7 @@ TableReader TableReader::table(std::string_view key) {
   if (!node) return TableReader(nullptr, dotted(key), tableLocation_);
   if (!node->is_table()) fail(key, "expected a table, got " + describeType(*node));
   return TableReader(node->as_table(), dotted(key),
-                     SourceLocation::of(node->source(), tableLocation_.origin));
+                     sourceLocation(node->source(), tableLocation_.origin));
 }
 
 std::vector<TableReader> TableReader::tableArray(std::string_view key) {
@@ -133,11 +135,11 @@ std::vector<TableReader> TableReader::tableArray(std::string_view key) {
     const toml::node& element = (*array)[i];
     const std::string name = dotted(key) + "[" + std::to_string(i) + "]";
     if (!element.is_table()) {
-      throw InputError(SourceLocation::of(element.source(), tableLocation_.origin), name,
+      throw InputError(sourceLocation(element.source(), tableLocation_.origin), name,
                        "expected a table, got " + describeType(element));
     }
     out.emplace_back(element.as_table(), name,
-                     SourceLocation::of(element.source(), tableLocation_.origin));
+                     sourceLocation(element.source(), tableLocation_.origin));
   }
   return out;
 }
@@ -159,7 +161,7 @@ void TableReader::finish() const {
   if (first) {
     // A key that a --set inserted has no position of its own; its value has.
     const toml::source_region& where = first->source().path ? first->source() : firstNode->source();
-    throw InputError(SourceLocation::of(where, tableLocation_.origin), dotted(first->str()),
+    throw InputError(sourceLocation(where, tableLocation_.origin), dotted(first->str()),
                      "unknown key");
   }
 }

@@ -11,10 +11,12 @@
 #include <vector>
 
 #include "scene/input_error.h"
+#include "util/enum_names.h"
 
 namespace spp::scene {
 
-// Reads typed values from one TOML table and remembers which keys it read, so
+// Reads typed values from one TOML table (for the scene layer's .cpp files:
+// it includes toml++) and remembers which keys it read, so
 // that finish() can reject every key nobody asked for: a typo must not pass
 // silently. Every error names the file position and the dotted key.
 class TableReader {
@@ -28,7 +30,15 @@ class TableReader {
   std::optional<bool> boolean(std::string_view key);
   std::optional<std::string> string(std::string_view key);
   std::optional<Eigen::Vector2d> pair(std::string_view key);  // [x, y], finite
-  TableReader table(std::string_view key);                    // a reader of nothing if absent
+  // One of the names of an enum's table; anything else is an error that lists them.
+  template <class E, std::size_t N>
+  std::optional<E> enumeration(std::string_view key, const util::NameTable<E, N>& names) {
+    const std::optional<std::string> name = string(key);
+    if (!name) return std::nullopt;
+    if (const std::optional<E> value = util::valueOf(names, *name)) return value;
+    fail(key, "expected " + util::quotedNames(names) + ", got \"" + *name + "\"");
+  }
+  TableReader table(std::string_view key);  // a reader of nothing if absent
   // An array of tables (inline or [[key]]); each reader is named "key[i]".
   std::vector<TableReader> tableArray(std::string_view key);
   bool has(std::string_view key) const;

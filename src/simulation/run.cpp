@@ -32,7 +32,7 @@ Sample observe(const FullModel&, double t, const FullModel::State& y, model::Pol
 }
 
 Sample fromReduced(double t, double x, double y, double phi, double psi, double v, double s) {
-  // (s, psi) and (-s, psi + pi/2) are the same tensor; SPEC.md has s >= 0.
+  // (s, psi) and (-s, psi + pi/2) are the same tensor; outputs have s >= 0.
   if (s < 0.0) {
     s = -s;
     psi += 0.5 * model::kPi;
@@ -96,20 +96,20 @@ std::string describeFailure(const integrate::NumericalFailure& f) {
 }
 
 template <class Model>
-RunResult integrate(const Model& model, const typename Model::State& y0, const scene::Scene& scene,
-                    const integrate::SampleClock& clock, const RunCallbacks& callbacks) {
+RunResult integrate(const Model& model, const typename Model::State& y0,
+                    const IntegratorSettings& in, const integrate::SampleClock& clock,
+                    const RunCallbacks& callbacks) {
   Sink<Model> sink{model, callbacks, {}, 0, 0};
   RunResult result;
   try {
-    const scene::IntegratorSettings& in = scene.integrator;
-    if (in.method == scene::Method::kRk4) {
+    if (in.method == Method::kRk4) {
       result.steps = integrate::integrateRk4(model, y0, 0.0, in.dt, clock, sink);
     } else {
       const integrate::Dopri5Settings settings{in.rtol, in.atol, in.dt};
       result.steps = integrate::integrateDopri5(model, y0, 0.0, settings, clock, sink);
     }
   } catch (const integrate::NumericalFailure& f) {
-    std::string hint = scene.integrator.method == scene::Method::kRk4
+    std::string hint = in.method == Method::kRk4
                            ? "; a smaller integrator.dt or method = \"dopri5\" may help"
                            : "";
     throw SimulationFailure(describeFailure<Model>(f) + hint);
@@ -120,27 +120,28 @@ RunResult integrate(const Model& model, const typename Model::State& y0, const s
 
 }  // namespace
 
-RunResult run(const scene::Scene& scene, double every, const RunCallbacks& callbacks) {
-  return run(scene, integrate::SampleClock(scene.time.transient, every, endTime(scene)), callbacks);
+RunResult run(const RunSpec& spec, double every, const RunCallbacks& callbacks) {
+  return run(spec, integrate::SampleClock(spec.time.transient, every, endTime(spec)), callbacks);
 }
 
-RunResult run(const scene::Scene& scene, const integrate::SampleClock& clock,
+RunResult run(const RunSpec& spec, const integrate::SampleClock& clock,
               const RunCallbacks& callbacks) {
-  const scene::InitialConditions& init = scene.initial;
-  switch (scene.equations) {
-    case scene::Equations::kFull: {
+  const InitialState& init = spec.initial;
+  const IntegratorSettings& in = spec.integrator;
+  switch (spec.equations) {
+    case Equations::kFull: {
       FullModel::State y0;
       y0 << init.position[0], init.position[1], init.v[0], init.v[1], init.S[0], init.S[1];
-      return integrate(FullModel(scene.parameters), y0, scene, clock, callbacks);
+      return integrate(FullModel(spec.parameters), y0, in, clock, callbacks);
     }
-    case scene::Equations::kReduced: {
+    case Equations::kReduced: {
       ReducedModel::State y0(init.position[0], init.position[1], init.phi, init.psi);
-      return integrate(ReducedModel(scene.parameters), y0, scene, clock, callbacks);
+      return integrate(ReducedModel(spec.parameters), y0, in, clock, callbacks);
     }
-    case scene::Equations::kReducedS: {
+    case Equations::kReducedS: {
       ReducedSModel::State y0;
       y0 << init.position[0], init.position[1], init.phi, init.psi, init.s;
-      return integrate(ReducedSModel(scene.parameters), y0, scene, clock, callbacks);
+      return integrate(ReducedSModel(spec.parameters), y0, in, clock, callbacks);
     }
   }
   throw std::logic_error("unknown equations");

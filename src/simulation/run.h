@@ -8,10 +8,10 @@
 #include "integrate/sample_clock.h"
 #include "integrate/step_statistics.h"
 #include "model/polar_view.h"
-#include "scene/scene.h"
+#include "simulation/run_spec.h"
 
-// Turns a validated scene into a sampled trajectory, whatever its equations
-// and integrator: the one place that knows how scene keys map onto models.
+// Turns a run description into a sampled trajectory, whatever its equations
+// and integrator: the one place that knows how a run maps onto models.
 namespace spp::simulation {
 
 // One sample in every representation: the tensor components and the polar view.
@@ -47,13 +47,10 @@ struct RunCallbacks {
 
 // Integrates from t = 0 and samples every `every` time units on
 // [transient, transient + duration] (both ends included). Throws SimulationFailure.
-RunResult run(const scene::Scene& scene, double every, const RunCallbacks& callbacks);
+RunResult run(const RunSpec& spec, double every, const RunCallbacks& callbacks);
 
 // The same with any sample times (they may start inside the transient).
-RunResult run(const scene::Scene& scene, const integrate::SampleClock& clock,
+RunResult run(const RunSpec& spec, const integrate::SampleClock& clock,
               const RunCallbacks& callbacks);
-
-// transient + duration: where run() stops.
-inline double endTime(const scene::Scene& s) { return s.time.transient + s.time.duration; }
 
 }  // namespace spp::simulation

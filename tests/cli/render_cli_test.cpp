@@ -2,6 +2,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <regex>
 #include <string>
 
 #include "support/png_io.h"
@@ -12,6 +13,11 @@ namespace {
 
 const std::string kScenes = std::string(SPP_SOURCE_DIR) + "/scenes";
 const std::string kSmall = " --set time.duration=1 --set render.width=320 --set render.height=180";
+
+// "key": value in JSON text, whatever the spacing around the colon.
+bool jsonHas(const std::string& json, const std::string& key, const std::string& value) {
+  return std::regex_search(json, std::regex("\"" + key + "\"\\s*:\\s*" + value));
+}
 
 std::vector<std::filesystem::path> frames(const std::filesystem::path& dir) {
   std::vector<std::filesystem::path> out;
@@ -40,9 +46,9 @@ TEST(RenderCli, WritesNumberedFramesOfTheSceneSizeAndRunJson) {
     EXPECT_EQ(image.height, 180);
   }
   const std::string json = readFile(out / "run.json");
-  EXPECT_NE(json.find("\"frames\" : 8"), std::string::npos) << json;
-  EXPECT_NE(json.find("\"g\" : 1.2"), std::string::npos) << json;
-  EXPECT_NE(json.find("\"duration\" : 1"), std::string::npos) << "the scene after overrides";
+  EXPECT_TRUE(jsonHas(json, "frames", "8")) << json;
+  EXPECT_TRUE(jsonHas(json, "g", "1.2")) << json;
+  EXPECT_TRUE(jsonHas(json, "duration", "1")) << "the scene after overrides";
   EXPECT_NE(json.find("frames_per_second"), std::string::npos);
   // Nothing but the frames and run.json: no temporary files left.
   EXPECT_EQ(std::distance(std::filesystem::directory_iterator(out), {}), 9);
@@ -105,7 +111,7 @@ TEST(RenderCli, LayoutBothShowsTheParticleAndItsPortraitSideBySide) {
   const ProgramResult r = runSpp("render " + kScenes + "/gravity/zigzag1.toml -o " + out.string() +
                                  kSmall + " --set render.layout='\"both\"'");
   ASSERT_EQ(r.exitCode, 0) << r.err;
-  EXPECT_NE(readFile(out / "run.json").find("\"layout\" : \"both\""), std::string::npos);
+  EXPECT_TRUE(jsonHas(readFile(out / "run.json"), "layout", "\"both\""));
   Image image;
   ASSERT_TRUE(readPng((out / "frame_00007.png").string(), image));
   // The right half holds the plot: its frame and the curve are dark.

@@ -11,18 +11,20 @@
 #include "frame/text_format.h"
 #include "model/angles.h"
 #include "support/frame_shapes.h"
+#include "support/parameters.h"
 
 namespace spp::frame {
 namespace {
 
-scene::Scene gravityScene() {
-  scene::Scene s;
-  s.title = "test scene";
-  s.parameters.gamma = 3.0;
-  s.parameters.kappa = 0.2;
-  s.parameters.g = 1.2;
-  return s;
-}
+// What a particle view is drawn from: its style and caption, a 1280x720 frame.
+struct Scene {
+  ParticleStyle style;
+  RunCaption caption{"test scene", test::params(3.0, 0.2, 1.2), simulation::Equations::kFull};
+  ParticleViewInput input(const simulation::Sample& now, const Trail& trail,
+                          std::optional<PathBounds> fit = std::nullopt) const {
+    return {now, trail, style, caption, 1280, 720, fit};
+  }
+};
 
 simulation::Sample sampleAt(double t, double x, double y) {
   simulation::Sample s;
@@ -54,24 +56,24 @@ TEST(BodyShape, KeepsTheAreaAndElongatesWithS) {
 }
 
 TEST(ParticleView, BodyAxisAndArrowStandWhereTheStateSays) {
-  scene::Scene scene = gravityScene();
-  scene.render.grid = false;
+  Scene scene;
+  scene.style.grid = false;
   Trail trail(30.0, 0.05);
   const simulation::Sample now = sampleAt(100.0, 3.0, -2.0);
   trail.push(now.t, {now.x, now.y});
-  const View view = particleView({now, trail, scene, std::nullopt}, {0, 0, 1280, 720});
+  const View view = particleView(scene.input(now, trail), {0, 0, 1280, 720});
 
   const auto ellipses = shapesOf<Ellipse>(view);
   ASSERT_EQ(ellipses.size(), 1u);
   EXPECT_EQ(ellipses[0]->center, Vec2(3.0, -2.0));
   EXPECT_NEAR(ellipses[0]->angle, 0.4, 1e-15);
-  const BodyShape b = bodyShape(1.1, 0.4, scene.render.bodyRadius, scene.render.deformationScale);
+  const BodyShape b = bodyShape(1.1, 0.4, scene.style.bodyRadius, scene.style.deformationScale);
   EXPECT_NEAR(ellipses[0]->semiMajor, b.semiMajor, 1e-15);
 
   const auto arrows = shapesOf<Arrow>(view);
   ASSERT_EQ(arrows.size(), 1u);
   EXPECT_EQ(arrows[0]->from, Vec2(3.0, -2.0)) << "the arrow starts at the centre";
-  EXPECT_NEAR((arrows[0]->to - arrows[0]->from).norm(), scene.render.velocityScale * now.polar.v,
+  EXPECT_NEAR((arrows[0]->to - arrows[0]->from).norm(), scene.style.velocityScale * now.polar.v,
               1e-12)
       << "its length is proportional to |v|";
   EXPECT_NEAR(
@@ -88,12 +90,12 @@ TEST(ParticleView, BodyAxisAndArrowStandWhereTheStateSays) {
 }
 
 TEST(ParticleView, FollowCameraCentresTheParticleAtTheSceneScale) {
-  scene::Scene scene = gravityScene();
+  Scene scene;
   Trail trail(30.0, 0.05);
   const simulation::Sample now = sampleAt(10.0, 7.0, 5.0);
-  const View view = particleView({now, trail, scene, std::nullopt}, {0, 0, 1280, 720});
+  const View view = particleView(scene.input(now, trail), {0, 0, 1280, 720});
   EXPECT_EQ(view.camera.center, Vec2(7.0, 5.0));
-  EXPECT_NEAR(view.camera.pixelsPerUnit, 720.0 / scene.render.view, 1e-12);
+  EXPECT_NEAR(view.camera.pixelsPerUnit, 720.0 / scene.style.view, 1e-12);
   EXPECT_EQ(view.camera.toPixels({7.0, 5.0}), Vec2(640.0, 360.0));
   // y up in the world, down in pixels; the same scale on both axes.
   const Vec2 up = view.camera.toPixels({7.0, 6.0}), right = view.camera.toPixels({8.0, 5.0});
@@ -101,14 +103,14 @@ TEST(ParticleView, FollowCameraCentresTheParticleAtTheSceneScale) {
 }
 
 TEST(ParticleView, FitCameraFramesTheWholePath) {
-  scene::Scene scene = gravityScene();
-  scene.render.camera = scene::CameraMode::kFit;
+  Scene scene;
+  scene.style.camera = CameraMode::kFit;
   PathBounds bounds;
   bounds.add({-10.0, -3.0});
   bounds.add({30.0, 4.0});
   Trail trail(30.0, 0.05);
   const View view =
-      particleView({sampleAt(1.0, 0.0, 0.0), trail, scene, bounds}, {0, 0, 1280, 720});
+      particleView(scene.input(sampleAt(1.0, 0.0, 0.0), trail, bounds), {0, 0, 1280, 720});
   for (const Vec2& corner : {Vec2(-10, -3), Vec2(30, 4), Vec2(-10, 4), Vec2(30, -3)}) {
     const Vec2 p = view.camera.toPixels(corner);
     EXPECT_GT(p.x(), 0.0);
@@ -119,13 +121,12 @@ TEST(ParticleView, FitCameraFramesTheWholePath) {
 }
 
 TEST(ParticleView, TrailRunsFromTheOldestKeptPointToNowAndFades) {
-  scene::Scene scene = gravityScene();
-  scene.render.grid = false;
-  scene.render.trail = 2.0;
-  Trail trail(scene.render.trail, 0.1);
+  Scene scene;
+  scene.style.grid = false;
+  scene.style.trail = 2.0;
+  Trail trail(scene.style.trail, 0.1);
   for (int i = 0; i <= 50; ++i) trail.push(0.1 * i, {0.1 * i, 0.0});  // t = 0 .. 5
-  const View view =
-      particleView({sampleAt(5.0, 5.0, 0.0), trail, scene, std::nullopt}, {0, 0, 1280, 720});
+  const View view = particleView(scene.input(sampleAt(5.0, 5.0, 0.0), trail), {0, 0, 1280, 720});
   const auto lines = shapesOf<Polyline>(view);
   ASSERT_EQ(lines.size(), 2u);  // the trail, then the axis
   const Polyline& t = *lines[0];
@@ -137,9 +138,9 @@ TEST(ParticleView, TrailRunsFromTheOldestKeptPointToNowAndFades) {
 }
 
 TEST(ParticleView, LabelsNameTheSceneTimeAndParametersWithGreekLetters) {
-  scene::Scene scene = gravityScene();
+  Scene scene;
   Trail trail(30.0, 0.05);
-  const Frame f = describeParticleFrame({sampleAt(512.25, 0, 0), trail, scene, std::nullopt});
+  const Frame f = describeParticleFrame(scene.input(sampleAt(512.25, 0, 0), trail));
   EXPECT_EQ(f.width, 1280);
   EXPECT_EQ(f.height, 720);
   std::vector<std::string> texts;
@@ -155,18 +156,18 @@ TEST(ParticleView, LabelsNameTheSceneTimeAndParametersWithGreekLetters) {
 }
 
 TEST(ParticleView, ElectricForceIsShownAsAnAxisAlongE) {
-  scene::Scene scene = gravityScene();
-  scene.parameters.g = 0.0;
-  scene.parameters.h = 0.6;
+  Scene scene;
+  scene.caption.parameters.g = 0.0;
+  scene.caption.parameters.h = 0.6;
   Trail trail(30.0, 0.05);
-  const Frame f = describeParticleFrame({sampleAt(1, 0, 0), trail, scene, std::nullopt});
+  const Frame f = describeParticleFrame(scene.input(sampleAt(1, 0, 0), trail));
   ASSERT_EQ(f.views.size(), 2u);
   for (const Arrow* a : shapesOf<Arrow>(f.views[1])) {
     EXPECT_TRUE(a->doubleHeaded) << "Q depends on E E: no sign";
     EXPECT_NEAR(a->to.y(), a->from.y(), 1e-12) << "along E = (1, 0)";
   }
-  scene.parameters.h = 0.0;
-  EXPECT_EQ(describeParticleFrame({sampleAt(1, 0, 0), trail, scene, std::nullopt}).views.size(), 1u)
+  scene.caption.parameters.h = 0.0;
+  EXPECT_EQ(describeParticleFrame(scene.input(sampleAt(1, 0, 0), trail)).views.size(), 1u)
       << "no force, no inset";
 }
 

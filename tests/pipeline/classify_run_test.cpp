@@ -19,7 +19,7 @@ analysis::Classification classifyFile(const std::string& scene,
                                       std::initializer_list<const char*> sets = {}) {
   std::vector<scene::Override> overrides;
   for (const char* s : sets) overrides.push_back(scene::parseOverride(s));
-  return classifyScene(scene::loadScene(kScenes + scene, overrides));
+  return classifyRun(scene::loadScene(kScenes + scene, overrides).run);
 }
 
 struct Case {

@@ -49,7 +49,7 @@ frame::Frame sampleFrame(int width, int height) {
 }
 
 TEST(RendererGl, BackgroundIsOpaqueWhiteAndEveryPixelOpaque) {
-  Renderer r(320, 240, scene::Antialias::kAnalytic);
+  Renderer r(320, 240, render::Antialias::kAnalytic);
   const test::Image image = test::fromBottomUp(r.draw(sampleFrame(320, 240)), 320, 240);
   const std::uint8_t* corner = image.at(319, 239);
   EXPECT_EQ(corner[0], 255);
@@ -73,7 +73,7 @@ TEST(RendererGl, ACircleStaysRoundInAWideImage) {
     view.shapes.emplace_back(
         frame::Ellipse{{0, 0}, 1, 1, 0.3, Color{0, 0, 0, 1}, Color{0, 0, 0, 0}, 0});
     f.views.push_back(view);
-    Renderer r(w, h, scene::Antialias::kAnalytic);
+    Renderer r(w, h, render::Antialias::kAnalytic);
     const test::Image image = test::fromBottomUp(r.draw(f), w, h);
     // Coverage summed along the row and the column through the centre: the
     // diameter in pixels, with sub-pixel precision from the feather.
@@ -86,18 +86,19 @@ TEST(RendererGl, ACircleStaysRoundInAWideImage) {
 }
 
 TEST(RendererGl, SameFrameSameBytesInEveryMode) {
-  for (scene::Antialias aa :
-       {scene::Antialias::kAnalytic, scene::Antialias::kMsaa4, scene::Antialias::kNone}) {
+  for (render::Antialias aa :
+       {render::Antialias::kAnalytic, render::Antialias::kMsaa4, render::Antialias::kNone}) {
     Renderer a(320, 240, aa);
     const std::vector<std::uint8_t> first = a.draw(sampleFrame(320, 240));
-    EXPECT_EQ(a.draw(sampleFrame(320, 240)), first) << scene::toString(aa);
+    EXPECT_EQ(a.draw(sampleFrame(320, 240)), first) << util::nameOf(render::kAntialiasNames, aa);
     Renderer b(320, 240, aa);
-    EXPECT_EQ(b.draw(sampleFrame(320, 240)), first) << scene::toString(aa) << ", a new context";
+    EXPECT_EQ(b.draw(sampleFrame(320, 240)), first)
+        << util::nameOf(render::kAntialiasNames, aa) << ", a new context";
   }
 }
 
 TEST(RendererGl, AntialiasingLeavesIntermediateShadesOnlyWhenOn) {
-  auto shades = [](scene::Antialias aa) {
+  auto shades = [](render::Antialias aa) {
     Renderer r(320, 240, aa);
     // Opaque shapes only: a translucent trail and FreeType's text have
     // intermediate shades in every mode.
@@ -112,9 +113,9 @@ TEST(RendererGl, AntialiasingLeavesIntermediateShadesOnlyWhenOn) {
     }
     return colours.size();
   };
-  const std::size_t none = shades(scene::Antialias::kNone);
-  EXPECT_GT(shades(scene::Antialias::kAnalytic), 3 * none);
-  EXPECT_GT(shades(scene::Antialias::kMsaa4), 2 * none);
+  const std::size_t none = shades(render::Antialias::kNone);
+  EXPECT_GT(shades(render::Antialias::kAnalytic), 3 * none);
+  EXPECT_GT(shades(render::Antialias::kMsaa4), 2 * none);
 }
 
 // Golden image: llvmpipe's output for a fixed frame. Thresholds: a pixel may
@@ -124,7 +125,7 @@ TEST(RendererGl, AntialiasingLeavesIntermediateShadesOnlyWhenOn) {
 // the difference beside the build's test binary.
 TEST(RendererGl, MatchesTheGoldenImage) {
   const std::string golden = std::string(SPP_FIXTURES_DIR) + "/golden/sample_frame.png";
-  Renderer r(320, 240, scene::Antialias::kAnalytic);
+  Renderer r(320, 240, render::Antialias::kAnalytic);
   const test::Image actual = test::fromBottomUp(r.draw(sampleFrame(320, 240)), 320, 240);
   if (std::getenv("SPP_UPDATE_GOLDEN")) {
     ASSERT_TRUE(test::writePng(golden, actual));
@@ -152,7 +153,7 @@ TEST(RendererGl, MatchesTheGoldenImage) {
 }
 
 TEST(RendererGl, AShaderThatDoesNotCompileNamesItsFile) {
-  Renderer r(64, 64, scene::Antialias::kAnalytic);  // a current context
+  Renderer r(64, 64, render::Antialias::kAnalytic);  // a current context
   try {
     buildProgramFromSource("ok.vert", "void main() { gl_Position = vec4(0.0); }", "broken.frag",
                            "out vec4 c; void main() { c = undefined_thing; }");
@@ -166,7 +167,7 @@ TEST(RendererGl, AShaderThatDoesNotCompileNamesItsFile) {
 }
 
 TEST(RendererGl, ContextIsCoreProfile) {
-  Renderer r(64, 64, scene::Antialias::kAnalytic);
+  Renderer r(64, 64, render::Antialias::kAnalytic);
   EXPECT_NE(r.description().find("Core Profile"), std::string::npos) << r.description();
 }
 

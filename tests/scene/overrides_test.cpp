@@ -19,17 +19,17 @@ Scene withOverrides(std::initializer_list<const char*> sets) {
 TEST(Overrides, ReplaceAndAddKeysAndTables) {
   const Scene s = withOverrides({"model.g=0.5", "model.gamma=2", "initial.v=[0.3,0.0]",
                                  "time.duration=7.5", "title=\"tuned\""});
-  EXPECT_EQ(s.parameters.g, 0.5);
-  EXPECT_EQ(s.parameters.gamma, 2.0);
-  EXPECT_EQ(s.initial.v, Eigen::Vector2d(0.3, 0.0));
-  EXPECT_EQ(s.time.duration, 7.5);
+  EXPECT_EQ(s.run.parameters.g, 0.5);
+  EXPECT_EQ(s.run.parameters.gamma, 2.0);
+  EXPECT_EQ(s.run.initial.v, Eigen::Vector2d(0.3, 0.0));
+  EXPECT_EQ(s.run.time.duration, 7.5);
   EXPECT_EQ(s.title, "tuned");
   // The document keeps the overridden values (run.json reports them).
-  EXPECT_EQ(s.document["model"]["g"].value<double>(), 0.5);
+  EXPECT_NE(s.documentJson.find("\"g\" : 0.5"), std::string::npos) << s.documentJson;
 }
 
 TEST(Overrides, LaterOverridesWin) {
-  EXPECT_EQ(withOverrides({"model.g=0.5", "model.g=0.7"}).parameters.g, 0.7);
+  EXPECT_EQ(withOverrides({"model.g=0.5", "model.g=0.7"}).run.parameters.g, 0.7);
 }
 
 void expectOverrideError(std::initializer_list<const char*> sets, const char* origin,

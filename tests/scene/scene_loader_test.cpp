@@ -37,31 +37,31 @@ duration = 100.0
 TEST(SceneLoader, ReadsTheSpecExample) {
   const Scene s = parseScene(kSpecExample, "spec.toml");
   EXPECT_EQ(s.title, "Zigzag-1 under a gravity-like force");
-  EXPECT_EQ(s.equations, Equations::kFull);
-  EXPECT_EQ(s.parameters.gamma, 3.0);
-  EXPECT_EQ(s.parameters.kappa, 0.2);
-  EXPECT_EQ(s.parameters.g, 0.8);
-  EXPECT_EQ(s.initial.v, Eigen::Vector2d(0.5, 0.1));
-  EXPECT_EQ(s.initial.S, Eigen::Vector2d(0.1, 0.0));
-  EXPECT_EQ(s.integrator.method, Method::kDopri5);
-  EXPECT_EQ(s.integrator.rtol, 1e-9);
-  EXPECT_EQ(s.time.transient, 500.0);
-  EXPECT_EQ(s.time.duration, 100.0);
+  EXPECT_EQ(s.run.equations, simulation::Equations::kFull);
+  EXPECT_EQ(s.run.parameters.gamma, 3.0);
+  EXPECT_EQ(s.run.parameters.kappa, 0.2);
+  EXPECT_EQ(s.run.parameters.g, 0.8);
+  EXPECT_EQ(s.run.initial.v, Eigen::Vector2d(0.5, 0.1));
+  EXPECT_EQ(s.run.initial.S, Eigen::Vector2d(0.1, 0.0));
+  EXPECT_EQ(s.run.integrator.method, simulation::Method::kDopri5);
+  EXPECT_EQ(s.run.integrator.rtol, 1e-9);
+  EXPECT_EQ(s.run.time.transient, 500.0);
+  EXPECT_EQ(s.run.time.duration, 100.0);
 }
 
 TEST(SceneLoader, FillsDefaultsAndAcceptsIntegers) {
   const Scene s = parseScene("[model]\ngamma = 3\nkappa = 1\n", "min.toml");
-  EXPECT_EQ(s.parameters.gamma, 3.0);
-  EXPECT_EQ(s.parameters.a, -1.0);
-  EXPECT_EQ(s.parameters.b, -0.5);
-  EXPECT_EQ(s.parameters.g, 0.0);
-  EXPECT_EQ(s.parameters.h, 0.0);
-  EXPECT_EQ(s.integrator.method, Method::kDopri5);
-  EXPECT_EQ(s.integrator.dt, 1e-4);
+  EXPECT_EQ(s.run.parameters.gamma, 3.0);
+  EXPECT_EQ(s.run.parameters.a, -1.0);
+  EXPECT_EQ(s.run.parameters.b, -0.5);
+  EXPECT_EQ(s.run.parameters.g, 0.0);
+  EXPECT_EQ(s.run.parameters.h, 0.0);
+  EXPECT_EQ(s.run.integrator.method, simulation::Method::kDopri5);
+  EXPECT_EQ(s.run.integrator.dt, 1e-4);
   // The default initial state lies on no symmetry axis.
-  EXPECT_NE(s.initial.v[0], 0.0);
-  EXPECT_NE(s.initial.v[1], 0.0);
-  EXPECT_NE(s.initial.S[1], 0.0);
+  EXPECT_NE(s.run.initial.v[0], 0.0);
+  EXPECT_NE(s.run.initial.v[1], 0.0);
+  EXPECT_NE(s.run.initial.S[1], 0.0);
 }
 
 TEST(SceneLoader, ReducedEquationsTakeAnglesOrThePolarViewOfATensorState) {
@@ -69,16 +69,16 @@ TEST(SceneLoader, ReducedEquationsTakeAnglesOrThePolarViewOfATensorState) {
       "[model]\nequations = \"reduced-s\"\ngamma = 3\nkappa = 0.2\n[initial]\nphi = 0.5\n"
       "psi = 1.4\ns = 0.7\n",
       "r.toml");
-  EXPECT_EQ(a.equations, Equations::kReducedS);
-  EXPECT_EQ(a.initial.phi, 0.5);
-  EXPECT_EQ(a.initial.psi, 1.4);
-  EXPECT_EQ(a.initial.s, 0.7);
+  EXPECT_EQ(a.run.equations, simulation::Equations::kReducedS);
+  EXPECT_EQ(a.run.initial.phi, 0.5);
+  EXPECT_EQ(a.run.initial.psi, 1.4);
+  EXPECT_EQ(a.run.initial.s, 0.7);
   const Scene b = parseScene(
       "[model]\nequations = \"reduced\"\ngamma = 3\nkappa = 0.2\n[initial]\nv = [0.0, 2.0]\n"
       "S = [-0.5, 0.0]\n",
       "r.toml");
-  EXPECT_NEAR(b.initial.phi, 1.5707963267948966, 1e-15);  // v along +y
-  EXPECT_NEAR(b.initial.psi, 0.0, 1e-15);                 // n along y too
+  EXPECT_NEAR(b.run.initial.phi, 1.5707963267948966, 1e-15);  // v along +y
+  EXPECT_NEAR(b.run.initial.psi, 0.0, 1e-15);                 // n along y too
 }
 
 struct BadScene {

@@ -70,7 +70,7 @@ Summary summarise(const Scene& scene) {
   std::vector<simulation::Sample> samples;
   simulation::RunCallbacks callbacks;
   callbacks.onSample = [&](const simulation::Sample& x) { samples.push_back(x); };
-  simulation::run(scene, 0.02, callbacks);
+  simulation::run(scene.run, 0.02, callbacks);
   Summary s;
   std::vector<double> phi(samples.size());
   for (std::size_t i = 0; i < samples.size(); ++i) {

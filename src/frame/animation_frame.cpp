@@ -1,0 +1,54 @@
+#include "frame/animation_frame.h"
+
+#include <algorithm>
+
+#include "frame/captions.h"
+#include "frame/palette.h"
+
+namespace spp::frame {
+
+PhasePortrait animationPortrait(const model::Parameters& parameters, const PortraitElements& show) {
+  PhasePortrait p = reducedEquationsPortrait(parameters, show);
+  p.title = "\u03c6-\u03c8 plane";
+  p.subtitle =
+      "fixed points of the reduced equations: \u25a0 stable, \u25cb unstable, \u00d7 saddle";
+  return p;
+}
+
+PhasePortrait livePortrait(const PhasePortrait& still, const std::vector<Vec2>& path,
+                           std::size_t first, std::size_t now, std::size_t recent) {
+  PhasePortrait p = still;
+  PhaseCurve faint;
+  faint.points.assign(path.begin() + static_cast<std::ptrdiff_t>(first), path.end());
+  faint.color = curveColor(0).withAlpha(0.25f);
+  faint.widthPx = 1.5;
+  p.curves.push_back(std::move(faint));
+  PhaseCurve bold;
+  bold.points.assign(path.begin() + static_cast<std::ptrdiff_t>(now - std::min(now, recent)),
+                     path.begin() + static_cast<std::ptrdiff_t>(now + 1));
+  bold.color = curveColor(0);
+  bold.widthPx = 2.5;
+  p.curves.push_back(std::move(bold));
+  p.current = path[now];
+  return p;
+}
+
+Frame describeAnimationFrame(Layout layout, const ParticleViewInput& in,
+                             const PhasePortrait* live) {
+  if (layout == Layout::kParticle || live == nullptr) return describeParticleFrame(in);
+  Frame f;
+  f.width = in.frameWidth;
+  f.height = in.frameHeight;
+  f.background = palette::kBackground;
+  const double w = in.frameWidth, h = in.frameHeight, u = uiScale(in.frameWidth, in.frameHeight);
+  if (layout == Layout::kBoth) {
+    appendParticleView(in, {0, 0, 0.5 * w, h}, f);
+    describePhasePortrait(*live, {0.5 * w, 0.0, 0.5 * w, h}, 0.8 * u, f);
+  } else {
+    describePhasePortrait(*live, {0, 0, w, h}, u, f);
+    f.labels.push_back(timeLabel(in.now.t, {w - 16 * u, 30 * u}, 18 * u));
+  }
+  return f;
+}
+
+}  // namespace spp::frame

@@ -1,0 +1,18 @@
+#pragma once
+
+#include "model/force_field.h"
+
+namespace spp::model {
+
+// The gravity-like force (0, -g) of eq (1.1), sections 3-1 and 6.
+inline constexpr ForceField kGravityForce{
+    .key = "g",
+    .strength = &Parameters::g,
+    .name = "gravity-like force g",
+    .symbol = "g",
+    .force = {0.0, -1.0},
+    .tensor = {0.0, 0.0},
+    .straightMotion = "straight-falling",
+};
+
+}  // namespace spp::model
