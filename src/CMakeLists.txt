@@ -51,6 +51,7 @@ target_link_libraries(spp_output PUBLIC spp_simulation spp_util PRIVATE PNG::PNG
 add_library(spp_frame STATIC
   frame/animation_frame.cpp
   frame/captions.cpp
+  frame/figure_axes.cpp
   frame/grid.cpp
   frame/particle_view.cpp
   frame/phase_portrait.cpp

@@ -4,7 +4,7 @@
 #include <cmath>
 #include <set>
 
-#include "frame/grid.h"
+#include "frame/figure_axes.h"
 #include "frame/palette.h"
 #include "frame/shapes.h"
 #include "frame/text_format.h"
@@ -99,9 +99,8 @@ const char* symbolMeaning(DiagramSymbol s, bool electric) {
 }
 
 void describePhaseDiagram(const PhaseDiagram& d, const PixelRect& rect, double u, Frame& out) {
-  const double left = 112 * u, right = 30 * u, top = 60 * u, bottom = 150 * u;
-  const PixelRect plot{rect.x + left, rect.y + top, rect.width - left - right,
-                       rect.height - top - bottom};
+  const AxesLayout layout;  // the default: a diagram's margins
+  const PixelRect plot = plotArea(rect, layout, u);
   // The view's world is the plot in pixels, origin at its lower left.
   View view;
   view.camera.viewport = plot;
@@ -140,68 +139,31 @@ void describePhaseDiagram(const PhaseDiagram& d, const PixelRect& rect, double u
     }
     flush();
   }
-  view.shapes.emplace_back(
-      solidLine({{0, 0}, {plot.width, 0}, {plot.width, plot.height}, {0, plot.height}, {0, 0}},
-                palette::kText, 1.5 * u));
+  view.shapes.emplace_back(plotFrame({0, 0}, {plot.width, plot.height}, layout, u));
   out.views.push_back(std::move(view));
 
-  // Ticks and their labels.
-  View ticks = pixelView(rect);
-  const auto pixel = toWorld;
-  const double tick = 7 * u;
-  const double xStep = niceStep(d.x1 - d.x0, 8), yStep = niceStep(d.y1 - d.y0, 6);
-  for (double v = std::ceil(d.x0 / xStep - 1e-9) * xStep; v <= d.x1 + 1e-9 * xStep; v += xStep) {
-    const Vec2 at(plot.x + (v - d.x0) / (d.x1 - d.x0) * plot.width, plot.y + plot.height);
-    ticks.shapes.emplace_back(
-        solidLine({pixel(at), pixel(at + Vec2(0, tick))}, palette::kText, 1.5 * u));
-    out.labels.push_back({formatNumber(std::abs(v) < 1e-12 ? 0.0 : v, 3),
-                          at + Vec2(0, tick + 20 * u), 16 * u, palette::kText, Anchor::kCenter});
-  }
-  for (double v = std::ceil(d.y0 / yStep - 1e-9) * yStep; v <= d.y1 + 1e-9 * yStep; v += yStep) {
-    const Vec2 at(plot.x, plot.y + plot.height - (v - d.y0) / (d.y1 - d.y0) * plot.height);
-    ticks.shapes.emplace_back(
-        solidLine({pixel(at), pixel(at - Vec2(tick, 0))}, palette::kText, 1.5 * u));
-    out.labels.push_back({formatNumber(std::abs(v) < 1e-12 ? 0.0 : v, 3),
-                          at + Vec2(-tick - 6 * u, 6 * u), 16 * u, palette::kText, Anchor::kRight});
-  }
-  out.labels.push_back({d.xLabel,
-                        {plot.x + 0.5 * plot.width, plot.y + plot.height + tick + 50 * u},
-                        22 * u,
-                        palette::kText,
-                        Anchor::kCenter});
-  out.labels.push_back({d.yLabel,
-                        {plot.x - tick - 74 * u, plot.y + 0.5 * plot.height + 8 * u},
-                        22 * u,
-                        palette::kText,
-                        Anchor::kCenter});
-  out.labels.push_back({d.title, {plot.x, plot.y - 18 * u}, 18 * u, palette::kText, Anchor::kLeft});
+  View marks = pixelView(rect);
+  describeAxes(plot, {d.x0, d.x1, niceTicks(d.x0, d.x1, 8), d.xLabel},
+               {d.y0, d.y1, niceTicks(d.y0, d.y1, 6), d.yLabel}, layout, u, marks, out);
+  describeTitle(d.title, plot, layout, u, out);
 
   // Legend: the symbols found, then the lines, in rows under the plot.
   std::set<DiagramSymbol> used;
   for (const DiagramPoint& p : d.points) used.insert(p.symbols.begin(), p.symbols.end());
-  double x = plot.x, y = plot.y + plot.height + tick + 90 * u;
-  auto advance = [&](double width) {
-    x += width;
-    if (x > plot.x + plot.width - 200 * u) {
-      x = plot.x;
-      y += 26 * u;
-    }
-  };
+  std::vector<LegendEntry> legend;
   for (const DiagramSymbol s : used) {
-    ticks.shapes.emplace_back(Marker{pixel({x + 8 * u, y - 5 * u}), markerOf(s),
-                                     s == DiagramSymbol::kUnclassified ? 5 * u : 13 * u, colorOf(s),
-                                     1.6 * u});
-    out.labels.push_back(
-        {symbolMeaning(s, d.electric), {x + 22 * u, y}, 15 * u, palette::kText, Anchor::kLeft});
-    advance(255 * u);
+    const Marker m{Vec2::Zero(), markerOf(s), s == DiagramSymbol::kUnclassified ? 5 * u : 13 * u,
+                   colorOf(s), 1.6 * u};
+    legend.push_back({m, {}, symbolMeaning(s, d.electric), palette::kText});
   }
   for (const DiagramLine& l : d.lines) {
-    ticks.shapes.emplace_back(
-        solidLine({pixel({x, y - 5 * u}), pixel({x + 22 * u, y - 5 * u})}, l.color, l.widthPx * u));
-    out.labels.push_back({l.label, {x + 30 * u, y}, 15 * u, palette::kText, Anchor::kLeft});
-    advance(260 * u);
+    legend.push_back({{}, solidLine({}, l.color, l.widthPx * u), l.label, palette::kText});
   }
-  out.views.push_back(std::move(ticks));
+  LegendRows rows;
+  rows.origin = {plot.x, plot.y + plot.height + layout.tickLength * u + 90 * u};
+  rows.wrapAt = plot.x + plot.width - 200 * u;
+  describeLegendRows(legend, rows, u, marks, out);
+  out.views.push_back(std::move(marks));
 }
 
 }  // namespace spp::frame

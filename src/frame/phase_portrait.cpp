@@ -4,6 +4,7 @@
 #include <array>
 #include <cmath>
 
+#include "frame/figure_axes.h"
 #include "frame/palette.h"
 #include "frame/shapes.h"
 #include "model/angles.h"
@@ -133,22 +134,43 @@ std::vector<std::vector<Vec2>> foldOntoTorus(const std::vector<Vec2>& points) {
   return pieces;
 }
 
+// The portrait's place in its panel: room for the title above, tick labels
+// and axis labels left and below, the parameters and the legend under the plot.
+AxesLayout portraitLayout() {
+  AxesLayout l;
+  l.left = 78;
+  l.right = 36;
+  l.top = 56;
+  l.bottom = 100;
+  l.tickLabelSize = 17;
+  l.yLabelShift = 50;
+  l.titleRise = 16;
+  return l;
+}
+
+AxisSpec angleAxis(double to, int quarters, const char* label) {
+  AxisSpec axis{0.0, to, {}, label};
+  for (int k = 0; k <= quarters; ++k) axis.ticks.push_back({k * kPi / 2, kPhiTicks[k]});
+  return axis;
+}
+
 void describePhasePortrait(const PhasePortrait& p, const PixelRect& rect, double u, Frame& out) {
-  // Room for the title above, tick labels and axis labels left and below.
   // The legend stands under the plot, a line a curve (and the nullclines).
-  int legendLines = 0;
-  for (const PhaseCurve& c : p.curves) legendLines += !c.label.empty();
-  if (p.flow && p.nullclines) legendLines += 2;
-  const double left = 78 * u, right = 36 * u, top = 56 * u;
-  const double bottom = 100 * u + 20 * u * std::max(0, legendLines - 1);
-  const double availableW = rect.width - left - right, availableH = rect.height - top - bottom;
-  const double scale = std::min(availableW / kTwoPi, availableH / kPi);
-  const double plotW = scale * kTwoPi, plotH = scale * kPi;
-  const PixelRect plot{rect.x + left + 0.5 * (availableW - plotW),
-                       rect.y + top + 0.5 * (availableH - plotH), plotW, plotH};
+  std::vector<LegendEntry> legend;
+  for (const PhaseCurve& c : p.curves) {
+    if (!c.label.empty()) legend.push_back({{}, {}, "\u2014 " + c.label, c.color});
+  }
+  if (p.flow && p.nullclines) {
+    legend.push_back({{}, {}, "\u2014 nullcline F = 0 (d\u03c6/dt = 0)", kNullclineF});
+    legend.push_back({{}, {}, "\u2014 nullcline G = 0 (d\u03c8/dt = 0)", kNullclineG});
+  }
+  const AxesLayout layout = portraitLayout();
+  const int extraLines = std::max(0, static_cast<int>(legend.size()) - 1);
+  // phi over [0, 2 pi), psi over [0, pi): one scale on both axes.
   View view;
+  const PixelRect plot =
+      equalScalePlot(rect, layout, u, 20 * u * extraLines, kTwoPi, kPi, view.camera.pixelsPerUnit);
   view.camera.center = {kPi, 0.5 * kPi};
-  view.camera.pixelsPerUnit = scale;
   view.camera.viewport = plot;
 
   if (p.flow && p.directionField) directionField(p, kPi / 10, view, u);
@@ -185,64 +207,21 @@ void describePhasePortrait(const PhasePortrait& p, const PixelRect& rect, double
         Marker{now, Marker::Kind::kFilledCircle, 12 * u, palette::kVelocity, 0});
   }
   // The frame, over the curves.
-  view.shapes.emplace_back(
-      solidLine({{0, 0}, {kTwoPi, 0}, {kTwoPi, kPi}, {0, kPi}, {0, 0}}, palette::kText, 1.5 * u));
+  view.shapes.emplace_back(plotFrame({0, 0}, {kTwoPi, kPi}, layout, u));
   out.views.push_back(std::move(view));
 
-  // Ticks, drawn outside the plot in a view of the whole rect (pixels as world units).
-  View ticks = pixelView(rect);
-  const auto pixel = toWorld;  // y down -> this view's world
-  const double tick = 7 * u;
-  const Camera& plotCamera = out.views.back().camera;
-  for (int k = 0; k <= 4; ++k) {
-    const Vec2 at = plotCamera.toPixels({k * kPi / 2, 0});
-    ticks.shapes.emplace_back(
-        solidLine({pixel(at), pixel(at + Vec2(0, tick))}, palette::kText, 1.5 * u));
-    out.labels.push_back(
-        {kPhiTicks[k], at + Vec2(0, tick + 20 * u), 17 * u, palette::kText, Anchor::kCenter});
-  }
-  for (int k = 0; k <= 2; ++k) {
-    const Vec2 at = plotCamera.toPixels({0, k * kPi / 2});
-    ticks.shapes.emplace_back(
-        solidLine({pixel(at), pixel(at - Vec2(tick, 0))}, palette::kText, 1.5 * u));
-    out.labels.push_back(
-        {kPhiTicks[k], at + Vec2(-tick - 6 * u, 6 * u), 17 * u, palette::kText, Anchor::kRight});
-  }
-  out.views.push_back(std::move(ticks));
-
-  // Axis labels, title, panel label, legend.
-  out.labels.push_back({"\u03c6",
-                        {plot.x + 0.5 * plot.width, plot.y + plot.height + tick + 50 * u},
-                        22 * u,
-                        palette::kText,
-                        Anchor::kCenter});
-  out.labels.push_back({"\u03c8",
-                        {plot.x - tick - 50 * u, plot.y + 0.5 * plot.height + 8 * u},
-                        22 * u,
-                        palette::kText,
-                        Anchor::kCenter});
+  View marks = pixelView(rect);
+  describeAxes(plot, angleAxis(kTwoPi, 4, "\u03c6"), angleAxis(kPi, 2, "\u03c8"), layout, u, marks,
+               out);
+  out.views.push_back(std::move(marks));
+  const double belowTicks = plot.y + plot.height + layout.tickLength * u;
   if (!p.subtitle.empty()) {
-    out.labels.push_back({p.subtitle,
-                          {plot.x, plot.y + plot.height + tick + 82 * u},
-                          15 * u,
-                          palette::kSubtleText,
-                          Anchor::kLeft});
+    out.labels.push_back(
+        {p.subtitle, {plot.x, belowTicks + 82 * u}, 15 * u, palette::kSubtleText, Anchor::kLeft});
   }
-  std::string title = p.panelLabel.empty() ? p.title : p.panelLabel + " " + p.title;
-  out.labels.push_back({title, {plot.x, plot.y - 16 * u}, 18 * u, palette::kText, Anchor::kLeft});
-  std::vector<std::pair<std::string, Color>> legend;
-  for (const PhaseCurve& c : p.curves) {
-    if (!c.label.empty()) legend.emplace_back("\u2014 " + c.label, c.color);
-  }
-  if (p.flow && p.nullclines) {
-    legend.emplace_back("\u2014 nullcline F = 0 (d\u03c6/dt = 0)", kNullclineF);
-    legend.emplace_back("\u2014 nullcline G = 0 (d\u03c8/dt = 0)", kNullclineG);
-  }
-  double legendY = plot.y + plot.height + tick + 50 * u;
-  for (const auto& [text, color] : legend) {
-    out.labels.push_back({text, {plot.x + plot.width, legendY}, 15 * u, color, Anchor::kRight});
-    legendY += 20 * u;
-  }
+  describeTitle(p.panelLabel.empty() ? p.title : p.panelLabel + " " + p.title, plot, layout, u,
+                out);
+  describeLegendColumn(legend, {plot.x + plot.width, belowTicks + 50 * u}, 20, 15, u, out);
 }
 
 }  // namespace spp::frame
