@@ -57,3 +57,9 @@ spp_test(render_gl_tests
 spp_test(pipeline_tests
   SOURCES pipeline/classify_run_test.cpp
   LIBS spp_pipeline LABELS pipeline)
+
+# The layers depend one way: every #include of src/ within its layer's reach.
+add_test(NAME architecture.Layers
+         COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}/src
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/architecture/check_layers.cmake)
+set_tests_properties(architecture.Layers PROPERTIES LABELS architecture)

@@ -8,6 +8,7 @@
 #include "analysis/analytic.h"
 #include "output/classification_json.h"
 #include "scene/scene_loader.h"
+#include "support/shipped_scenes.h"
 
 namespace spp::pipeline {
 namespace {
@@ -22,40 +23,17 @@ analysis::Classification classifyFile(const std::string& scene,
   return classifyRun(scene::loadScene(kScenes + scene, overrides).run);
 }
 
-struct Case {
-  const char* scene;
-  Motion motion;
-};
-void PrintTo(const Case& c, std::ostream* os) { *os << c.scene; }
-
-class ShippedScene : public testing::TestWithParam<Case> {};
+class ShippedScene : public testing::TestWithParam<test::ShippedScene> {};
 
 TEST_P(ShippedScene, IsNamedAfterItsMotion) {
-  const analysis::Classification c = classifyFile(GetParam().scene);
+  const analysis::Classification c = classifyFile(GetParam().path);
   EXPECT_EQ(c.motion, GetParam().motion) << output::classificationJson(c) << " " << c.reason;
 }
 
-INSTANTIATE_TEST_SUITE_P(
-    Paper, ShippedScene,
-    testing::Values(Case{"free/motionless.toml", Motion::kMotionless},
-                    Case{"free/straight.toml", Motion::kStraight},
-                    Case{"free/circular.toml", Motion::kCircular},
-                    Case{"gravity/straight_falling.toml", Motion::kStraight},
-                    Case{"gravity/zigzag1.toml", Motion::kZigzag1},
-                    Case{"gravity/zigzag2.toml", Motion::kZigzag2},
-                    Case{"gravity/circular_drift.toml", Motion::kCircularDrift},
-                    Case{"gravity/circular_drift_kappa075.toml", Motion::kCircularDrift},
-                    Case{"gravity/coexistence.toml", Motion::kCircularDrift},
-                    Case{"electric/straight.toml", Motion::kStraight},
-                    Case{"electric/zigzag1.toml", Motion::kZigzag1},
-                    Case{"electric/zigzag2.toml", Motion::kZigzag2},
-                    Case{"electric/circular.toml", Motion::kCircular}),
-    [](const testing::TestParamInfo<Case>& param) {
-      std::string name = param.param.scene;
-      name = name.substr(0, name.find('.'));
-      for (char& c : name) c = std::isalnum(static_cast<unsigned char>(c)) ? c : '_';
-      return name;
-    });
+INSTANTIATE_TEST_SUITE_P(Paper, ShippedScene, testing::ValuesIn(test::shippedScenes()),
+                         [](const testing::TestParamInfo<test::ShippedScene>& param) {
+                           return test::testNameOf(param.param.path);
+                         });
 
 // Gravity, kappa = 0.2, gamma = 3, g = 1: three attractors from three states;
 // zigzag-2 at about half the zigzag-1 frequency (the paper's Fig 4).

@@ -1,3 +1,5 @@
+#include "support/shipped_scenes.h"
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -15,47 +17,14 @@
 namespace spp::scene {
 namespace {
 
-// What a shipped scene must end in, by the criteria its title names: phi
-// winding or not, drift or not, and for the zigzags the number of psi maxima
-// per oscillation of phi (1 for zigzag-1, 3 for zigzag-2; the paper's Figs 3
-// and 8). The motion classifier will take these over.
-enum class Motion {
-  kMotionless,
-  kStraight,        // v and phi constant
-  kCircular,        // free: phi winds at constant speed
-  kCircularForced,  // phi winds, speed varies, no net drift (electric)
-  kCircularDrift,   // phi winds, the centre drifts across the force (gravity)
-  kZigzag1,
-  kZigzag2,
-};
+using analysis::Motion;
+using test::Drift;
+using test::ShippedScene;
 
-enum class Drift { kNone, kDown, kAlongE, kAcrossE, kAcrossG };
-
-struct ShippedScene {
-  const char* path;  // relative to scenes/
-  Motion motion;
-  Drift drift;
-};
-
-const std::vector<ShippedScene> kScenes = {
-    {"free/motionless.toml", Motion::kMotionless, Drift::kNone},
-    {"free/straight.toml", Motion::kStraight, Drift::kNone},
-    {"free/circular.toml", Motion::kCircular, Drift::kNone},
-    {"gravity/straight_falling.toml", Motion::kStraight, Drift::kDown},
-    {"gravity/zigzag1.toml", Motion::kZigzag1, Drift::kDown},
-    {"gravity/zigzag2.toml", Motion::kZigzag2, Drift::kDown},
-    {"gravity/circular_drift.toml", Motion::kCircularDrift, Drift::kAcrossG},
-    {"gravity/circular_drift_kappa075.toml", Motion::kCircularDrift, Drift::kAcrossG},
-    // Its [initial]; its [portrait] states land on the zigzags (the portrait test).
-    {"gravity/coexistence.toml", Motion::kCircularDrift, Drift::kAcrossG},
-    {"electric/straight.toml", Motion::kStraight, Drift::kAlongE},
-    {"electric/zigzag1.toml", Motion::kZigzag1, Drift::kAlongE},
-    {"electric/zigzag2.toml", Motion::kZigzag2, Drift::kAcrossE},
-    {"electric/circular.toml", Motion::kCircularForced, Drift::kNone},
-};
-
-void PrintTo(const ShippedScene& s, std::ostream* os) { *os << s.path; }
-
+// What a shipped scene must end in, by the criteria its title names, checked
+// here without the classifier: phi winding or not, drift or not, and for the
+// zigzags the number of psi maxima per oscillation of phi (1 for zigzag-1,
+// 3 for zigzag-2; the paper's Figs 3 and 8).
 const std::filesystem::path kRoot = std::filesystem::path(SPP_SOURCE_DIR) / "scenes";
 
 struct Summary {
@@ -134,9 +103,12 @@ TEST_P(ShippedSceneTest, EndsInItsMotion) {
       break;
     case Motion::kCircular:
       EXPECT_GT(std::abs(s.turns), 2.0);
-      EXPECT_LT(s.vMax - s.vMin, 1e-6) << "free circular motion has constant speed";
+      if (std::string(GetParam().path).starts_with("free/")) {
+        EXPECT_LT(s.vMax - s.vMin, 1e-6) << "free circular motion has constant speed";
+      } else {
+        EXPECT_GT(s.vMax - s.vMin, 1e-3) << "the force modulates the speed";
+      }
       break;
-    case Motion::kCircularForced:
     case Motion::kCircularDrift:
       EXPECT_GT(std::abs(s.turns), 2.0) << "phi winds";
       EXPECT_GT(s.vMax - s.vMin, 1e-3) << "the force modulates the speed";
@@ -150,6 +122,9 @@ TEST_P(ShippedSceneTest, EndsInItsMotion) {
       EXPECT_NEAR(s.psiMaximaPerOscillation, expected, 0.25);
       break;
     }
+    case Motion::kUnclassified:
+      ADD_FAILURE() << "a shipped scene names its motion";
+      break;
   }
   switch (GetParam().drift) {
     case Drift::kNone:
@@ -180,18 +155,14 @@ TEST_P(ShippedSceneTest, EndsInItsMotion) {
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(Scenes, ShippedSceneTest, testing::ValuesIn(kScenes),
+INSTANTIATE_TEST_SUITE_P(Scenes, ShippedSceneTest, testing::ValuesIn(test::shippedScenes()),
                          [](const testing::TestParamInfo<ShippedScene>& param) {
-                           std::string name = param.param.path;
-                           name = name.substr(0, name.find('.'));
-                           for (char& c : name)
-                             c = std::isalnum(static_cast<unsigned char>(c)) ? c : '_';
-                           return name;
+                           return test::testNameOf(param.param.path);
                          });
 
 TEST(ShippedScenes, EveryShippedSceneIsCheckedAndLoads) {
   std::set<std::string> listed;
-  for (const ShippedScene& s : kScenes) listed.insert(s.path);
+  for (const ShippedScene& s : test::shippedScenes()) listed.insert(s.path);
   for (const auto& entry : std::filesystem::recursive_directory_iterator(kRoot)) {
     if (entry.path().extension() != ".toml") continue;
     const std::string relative = std::filesystem::relative(entry.path(), kRoot).string();
