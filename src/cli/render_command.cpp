@@ -41,10 +41,16 @@ int runRender(const RenderOptions& o) {
         progress.update(static_cast<double>(done));
       });
   progress.finish();
-  std::printf("spp: wrote %lld frames and run.json to %s%s (%dx%d, %.1f frames/s)\n",
+  char prepass[64] = "";
+  if (report.prepassSeconds > 0) {
+    // The fit camera and the portrait layouts simulate the run once before drawing.
+    std::snprintf(prepass, sizeof prepass, ", of which %.2f s a first pass for the whole path",
+                  report.prepassSeconds);
+  }
+  std::printf("spp: wrote %lld frames and run.json to %s%s (%dx%d, %.1f frames/s%s)\n",
               static_cast<long long>(report.frames), directory.c_str(),
               o.video.empty() ? "" : (" and " + o.video).c_str(), scene.render.width,
-              scene.render.height, report.framesPerSecond);
+              scene.render.height, report.framesPerSecond, prepass);
   return 0;
 }
 
