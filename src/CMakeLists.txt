@@ -6,6 +6,7 @@
 #   spp_output     CSV, PNG (+ libpng), JSON, frame sinks, video, atomic files, progress
 #   spp_frame      frame description: samples -> shapes, labels, camera (no GL)
 #   spp_render     OSMesa + GLSL renderer                (+ OSMesa, FreeType)
+#   spp_compare    images compared by decoded pixels, difference images, reports
 #   spp_scene      scene and sweep files -> run descriptions and settings (+ toml++,
 #                  the only layer that compiles it)
 #   spp_pipeline   scenes -> frames, figures, tables on disk
@@ -41,6 +42,7 @@ add_library(spp_output STATIC
   output/csv_writer.cpp
   output/frame_sequence.cpp
   output/json_writer.cpp
+  output/png_reader.cpp
   output/png_writer.cpp
   output/progress.cpp
   output/video_writer.cpp
@@ -101,6 +103,14 @@ add_library(spp_scene STATIC
 )
 target_link_libraries(spp_scene PUBLIC spp_frame PRIVATE tomlplusplus::tomlplusplus spp_warnings)
 
+# Images compared by decoded pixels: spp compare and the golden tests.
+add_library(spp_compare STATIC
+  compare/compare_files.cpp
+  compare/compare_report.cpp
+  compare/image_compare.cpp
+)
+target_link_libraries(spp_compare PUBLIC spp_output PRIVATE spp_warnings)
+
 add_library(spp_pipeline STATIC
   pipeline/classify_run.cpp
   pipeline/diagram_figure.cpp
@@ -117,12 +127,13 @@ target_compile_definitions(spp_pipeline PRIVATE SPP_VERSION="${PROJECT_VERSION}"
 add_library(spp_cli STATIC
   cli/app.cpp
   cli/classify_command.cpp
+  cli/compare_command.cpp
   cli/diagram_command.cpp
   cli/portrait_command.cpp
   cli/render_command.cpp
   cli/simulate_command.cpp
 )
-target_link_libraries(spp_cli PUBLIC spp_pipeline CLI11::CLI11 PRIVATE spp_warnings)
+target_link_libraries(spp_cli PUBLIC spp_pipeline spp_compare CLI11::CLI11 PRIVATE spp_warnings)
 target_compile_definitions(spp_cli PRIVATE SPP_VERSION="${PROJECT_VERSION}")
 
 add_executable(spp cli/main.cpp)

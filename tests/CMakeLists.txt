@@ -33,6 +33,7 @@ spp_test(scene_tests
 
 spp_test(cli_tests
   SOURCES cli/simulate_cli_test.cpp cli/render_cli_test.cpp cli/classify_cli_test.cpp cli/diagram_cli_test.cpp
+          cli/compare_cli_test.cpp
   LIBS spp_physics PNG::PNG LABELS "cli;gl")
 target_compile_definitions(cli_tests PRIVATE SPP_EXECUTABLE="$<TARGET_FILE:spp>")
 add_dependencies(cli_tests spp)
@@ -54,6 +55,10 @@ spp_test(render_gl_tests
   SOURCES render/renderer_gl_test.cpp
   LIBS spp_render PNG::PNG LABELS "render;gl")
 
+spp_test(compare_tests
+  SOURCES compare/image_compare_test.cpp
+  LIBS spp_compare LABELS compare)
+
 spp_test(pipeline_tests
   SOURCES pipeline/classify_run_test.cpp
   LIBS spp_pipeline LABELS pipeline)
@@ -63,3 +68,17 @@ add_test(NAME architecture.Layers
          COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}/src
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/architecture/check_layers.cmake)
 set_tests_properties(architecture.Layers PROPERTIES LABELS architecture)
+
+# Golden images (tests/golden/): made by the spp program, compared by decoded
+# pixels. One process runs them all so that one report lists every failure;
+# scripts/update_goldens.sh takes the images it leaves in build/golden/actual/.
+add_executable(golden_tests golden/golden_test.cpp)
+target_include_directories(golden_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(golden_tests PRIVATE spp_compare spp_scene spp_render GTest::gtest spp_warnings)
+target_compile_definitions(golden_tests PRIVATE
+  SPP_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  SPP_GOLDEN_OUT="${PROJECT_BINARY_DIR}/golden"
+  SPP_EXECUTABLE="$<TARGET_FILE:spp>")
+add_dependencies(golden_tests spp)
+add_test(NAME golden COMMAND golden_tests)
+set_tests_properties(golden PROPERTIES LABELS "golden;gl;cli" TIMEOUT 600)

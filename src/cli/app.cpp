@@ -5,11 +5,13 @@
 #include <string>
 
 #include "cli/classify_command.h"
+#include "cli/compare_command.h"
 #include "cli/command.h"
 #include "cli/diagram_command.h"
 #include "cli/portrait_command.h"
 #include "cli/render_command.h"
 #include "cli/simulate_command.h"
+#include "compare/compare_files.h"
 #include "output/io_error.h"
 #include "render/render_error.h"
 #include "scene/input_error.h"
@@ -43,6 +45,7 @@ int runApp(int argc, char** argv) {
   addClassifyCommand(app, action);
   addDiagramCommand(app, action);
   addSimulateCommand(app, action);
+  addCompareCommand(app, action);
 
   try {
     app.parse(argc, argv);
@@ -61,6 +64,8 @@ int runApp(int argc, char** argv) {
     return action ? action() : kExitOk;
   } catch (const scene::InputError& e) {
     return report("", e.what(), kExitInvalidInput);
+  } catch (const compare::CompareInputError& e) {
+    return report("spp compare: error: ", e.what(), kExitInvalidInput);
   } catch (const simulation::SimulationFailure& e) {
     return report("spp: ", e.what(), kExitNumerical);
   } catch (const render::RenderError& e) {

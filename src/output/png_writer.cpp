@@ -17,15 +17,10 @@ struct PngWrite {
   ~PngWrite() { png_destroy_write_struct(&png, &info); }
 };
 
-}  // namespace
-
-void writePng(const std::string& path, const std::uint8_t* rgba, int width, int height, int level) {
+// RGBA rows, top first, as an RGB PNG (the alpha byte skipped as filler).
+void writeRows(const std::string& path, std::vector<png_bytep>& rows, int width, int height,
+               int level) {
   AtomicFile file(path);
-  std::vector<png_bytep> rows(static_cast<std::size_t>(height));
-  for (int y = 0; y < height; ++y) {
-    rows[static_cast<std::size_t>(y)] =
-        const_cast<png_bytep>(rgba + static_cast<std::size_t>(height - 1 - y) * width * 4);
-  }
   {
     PngWrite w;
     w.png = png_create_write_struct(PNG_LIBPNG_VER_STRING, nullptr, nullptr, nullptr);
@@ -47,6 +42,25 @@ void writePng(const std::string& path, const std::uint8_t* rgba, int width, int 
     png_write_end(w.png, nullptr);
   }
   file.commit();
+}
+
+}  // namespace
+
+void writePng(const std::string& path, const std::uint8_t* rgba, int width, int height, int level) {
+  std::vector<png_bytep> rows(static_cast<std::size_t>(height));
+  for (int y = 0; y < height; ++y) {
+    rows[static_cast<std::size_t>(y)] =
+        const_cast<png_bytep>(rgba + static_cast<std::size_t>(height - 1 - y) * width * 4);
+  }
+  writeRows(path, rows, width, height, level);
+}
+
+void writePng(const std::string& path, const Image& image, int level) {
+  std::vector<png_bytep> rows(static_cast<std::size_t>(image.height));
+  for (int y = 0; y < image.height; ++y) {
+    rows[static_cast<std::size_t>(y)] = const_cast<png_bytep>(image.at(0, y));
+  }
+  writeRows(path, rows, image.width, image.height, level);
 }
 
 }  // namespace spp::output

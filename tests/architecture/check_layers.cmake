@@ -11,9 +11,10 @@ set(allowed_simulation simulation analysis integrate model util)
 set(allowed_output output simulation analysis integrate model util)
 set(allowed_frame frame simulation analysis integrate model util)
 set(allowed_render render frame simulation analysis integrate model util)
+set(allowed_compare compare output simulation analysis integrate model util)
 set(allowed_scene scene render frame output simulation analysis integrate model util)
-set(allowed_pipeline pipeline scene render frame output simulation analysis integrate model util)
-set(allowed_cli cli pipeline scene render frame output simulation analysis integrate model util)
+set(allowed_pipeline pipeline compare scene render frame output simulation analysis integrate model util)
+set(allowed_cli cli pipeline compare scene render frame output simulation analysis integrate model util)
 
 # toml++ is compiled in the scene layer only, through its private headers.
 set(toml_headers "scene/table_reader.h" "scene/toml_document.h")

@@ -118,40 +118,6 @@ TEST(RendererGl, AntialiasingLeavesIntermediateShadesOnlyWhenOn) {
   EXPECT_GT(shades(render::Antialias::kMsaa4), 2 * none);
 }
 
-// Golden image: llvmpipe's output for a fixed frame. Thresholds: a pixel may
-// differ by at most 8 levels in a channel and the mean by 0.05 levels, which
-// allows a Mesa update's rounding at edges and nothing a real change would do.
-// SPP_UPDATE_GOLDEN=1 rewrites the file; a failure saves the actual image and
-// the difference beside the build's test binary.
-TEST(RendererGl, MatchesTheGoldenImage) {
-  const std::string golden = std::string(SPP_FIXTURES_DIR) + "/golden/sample_frame.png";
-  Renderer r(320, 240, render::Antialias::kAnalytic);
-  const test::Image actual = test::fromBottomUp(r.draw(sampleFrame(320, 240)), 320, 240);
-  if (std::getenv("SPP_UPDATE_GOLDEN")) {
-    ASSERT_TRUE(test::writePng(golden, actual));
-  }
-  test::Image expected;
-  ASSERT_TRUE(test::readPng(golden, expected)) << golden;
-  ASSERT_EQ(expected.width, actual.width);
-  ASSERT_EQ(expected.height, actual.height);
-  int maxDiff = 0;
-  double sum = 0;
-  test::Image diff = actual;
-  for (std::size_t i = 0; i < actual.rgba.size(); ++i) {
-    const int d = std::abs(int(actual.rgba[i]) - int(expected.rgba[i]));
-    maxDiff = std::max(maxDiff, d);
-    sum += d;
-    if (i % 4 != 3) diff.rgba[i] = static_cast<std::uint8_t>(255 - std::min(255, 8 * d));
-  }
-  const double mean = sum / static_cast<double>(actual.rgba.size());
-  if (maxDiff > 8 || mean > 0.05) {
-    test::writePng("golden_sample_frame_actual.png", actual);
-    test::writePng("golden_sample_frame_diff.png", diff);
-  }
-  EXPECT_LE(maxDiff, 8) << "saved golden_sample_frame_actual.png and _diff.png";
-  EXPECT_LE(mean, 0.05);
-}
-
 TEST(RendererGl, AShaderThatDoesNotCompileNamesItsFile) {
   Renderer r(64, 64, render::Antialias::kAnalytic);  // a current context
   try {

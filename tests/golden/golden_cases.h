@@ -1,0 +1,70 @@
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "support/shipped_scenes.h"
+
+namespace spp::test {
+
+// A golden image and the spp command that makes it: `args` run with the
+// output folder or file `OUT` substituted, and `produced` the PNG it leaves
+// there (relative to OUT, or empty when OUT is the PNG itself).
+struct GoldenCase {
+  std::string name;   // tests/golden/NAME.png
+  std::string kind;   // frame, layout, portrait, diagram, scan, text
+  std::string args;
+  std::string produced;
+};
+
+inline void PrintTo(const GoldenCase& c, std::ostream* os) { *os << c.name; }
+
+// Small sizes where the point allows (320x180 frames, 640x400 figures), so
+// that the repository stays light; PNG level 9 for the same reason.
+inline std::vector<GoldenCase> goldenCases() {
+  const std::string scenes = std::string(SPP_SOURCE_DIR) + "/scenes/";
+  const std::string here = std::string(SPP_SOURCE_DIR) + "/tests/golden/";
+  const std::string still = " --set time.duration=0 --png-level 9";
+  const std::string small = " --set render.width=320 --set render.height=180";
+  std::vector<GoldenCase> cases;
+  // One frame of every shipped motion, after its transient.
+  for (const ShippedScene& s : shippedScenes()) {
+    cases.push_back({"frame_" + testNameOf(s.path), "frame",
+                     "render " + scenes + s.path + " -o OUT" + still + small, "frame_00000.png"});
+  }
+  const std::string mid = " --set render.width=640 --set render.height=360";
+  cases.push_back({"layout_both", "layout",
+                   "render " + scenes + "gravity/zigzag2.toml -o OUT" + still + mid +
+                       " --set render.layout='\"both\"'",
+                   "frame_00000.png"});
+  cases.push_back({"layout_portrait", "layout",
+                   "render " + scenes + "electric/zigzag1.toml -o OUT" + still + mid +
+                       " --set render.layout='\"portrait\"'",
+                   "frame_00000.png"});
+  cases.push_back({"frame_msaa4", "frame",
+                   "render " + scenes + "gravity/zigzag1.toml -o OUT" + still + small +
+                       " --set render.antialias='\"msaa4\"'",
+                   "frame_00000.png"});
+  // The phase-portrait figures of Figs 3 and 8, one for each force.
+  const std::string figure = " --width 640 --height 400";
+  cases.push_back({"portrait_gravity", "portrait",
+                   "portrait " + scenes + "gravity/straight_falling.toml " + scenes +
+                       "gravity/zigzag1.toml " + scenes + "gravity/zigzag2.toml " + scenes +
+                       "gravity/circular_drift.toml -o OUT" + figure,
+                   ""});
+  cases.push_back({"portrait_electric", "portrait",
+                   "portrait " + scenes + "electric/straight.toml " + scenes +
+                       "electric/zigzag1.toml " + scenes + "electric/zigzag2.toml " + scenes +
+                       "electric/circular.toml -o OUT" + figure,
+                   ""});
+  cases.push_back({"diagram_coarse", "diagram",
+                   "diagram " + here + "sweeps/diagram_coarse.toml -o OUT" + figure, ""});
+  cases.push_back({"scan_coarse", "scan", "diagram " + here + "sweeps/scan_coarse.toml -o OUT" + figure,
+                   ""});
+  cases.push_back({"text_sample", "text",
+                   "render " + here + "scenes/text_sample.toml -o OUT --png-level 9",
+                   "frame_00000.png"});
+  return cases;
+}
+
+}  // namespace spp::test
