@@ -1,5 +1,6 @@
 #pragma once
 
+#include <map>
 #include <stdexcept>
 #include <string>
 #include <string_view>
@@ -14,6 +15,11 @@ struct SourceLocation {
 
   std::string str() const;  // "file:line:col", "file" or "--set KEY"
 };
+
+// Where every key that was read stands, by its dotted name: for checks made
+// after reading (a frame count from fps, speed and duration), which must name
+// the file position too.
+using KeyLocations = std::map<std::string, SourceLocation, std::less<>>;
 
 // Invalid input (exit code 2): one line that says where, which key, and what.
 class InputError : public std::runtime_error {

@@ -7,6 +7,7 @@
 #include "frame/particle_view.h"
 #include "frame/phase_portrait.h"
 #include "render/antialias.h"
+#include "scene/input_error.h"
 #include "simulation/run_spec.h"
 
 namespace spp::scene {
@@ -42,9 +43,16 @@ struct Scene {
   PortraitSettings portrait;
   // The file after --set overrides, as read, as JSON (run.json reports it).
   std::string documentJson;
+  // Where each key given stands (a file position or a --set).
+  KeyLocations locations;
 
   // The title, or the file's path where it has none.
   const std::string& displayTitle() const { return title.empty() ? path : title; }
+  // Where a dotted key was given; the file itself for a default.
+  SourceLocation where(std::string_view key) const {
+    const auto it = locations.find(key);
+    return it != locations.end() ? it->second : SourceLocation{path, 0, 0};
+  }
 };
 
 }  // namespace spp::scene

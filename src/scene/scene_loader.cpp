@@ -170,6 +170,10 @@ Scene sceneFromDocument(toml::table document, const std::string& path) {
   scene.path = path;
   {
     TableReader root(&document, "", SourceLocation{path, 1, 1});
+    auto locations = std::make_shared<KeyLocations>();
+    root.recordLocations(locations);
+    // A misspelled section is named first, not as its missing keys.
+    root.expectOnly({"title", "model", "initial", "integrator", "time", "render", "portrait"});
     scene.title = root.string("title").value_or("");
     // The model comes first: which initial keys apply depends on its equations.
     readModel(root.table("model"), scene.run);
@@ -180,6 +184,7 @@ Scene sceneFromDocument(toml::table document, const std::string& path) {
     readRender(root.table("render"), scene.render);
     readPortrait(root.table("portrait"), scene);
     root.finish();
+    scene.locations = std::move(*locations);
   }
   std::ostringstream json;
   json << toml::json_formatter{document};

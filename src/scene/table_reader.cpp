@@ -1,5 +1,6 @@
 #include "scene/table_reader.h"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 #include <vector>
@@ -61,10 +62,59 @@ void TableReader::fail(std::string_view key, const std::string& message) const {
 }
 
 const toml::node* TableReader::find(std::string_view key) {
+  asked_.emplace(key);
   if (table_ == nullptr) return nullptr;
   const toml::node* node = table_->get(key);
-  if (node) read_.emplace(key);
+  if (node) {
+    read_.emplace(key);
+    if (locations_) (*locations_)[dotted(key)] = locationOf(key);
+  }
   return node;
+}
+
+std::size_t editDistance(std::string_view a, std::string_view b) {
+  // Optimal string alignment: insertions, deletions, substitutions and
+  // swaps of neighbours ("widht") each count one.
+  const std::size_t n = a.size(), m = b.size();
+  std::vector<std::vector<std::size_t>> d(n + 1, std::vector<std::size_t>(m + 1));
+  for (std::size_t i = 0; i <= n; ++i) d[i][0] = i;
+  for (std::size_t j = 0; j <= m; ++j) d[0][j] = j;
+  for (std::size_t i = 1; i <= n; ++i) {
+    for (std::size_t j = 1; j <= m; ++j) {
+      d[i][j] = std::min({d[i - 1][j] + 1, d[i][j - 1] + 1,
+                          d[i - 1][j - 1] + (a[i - 1] != b[j - 1] ? 1u : 0u)});
+      if (i > 1 && j > 1 && a[i - 1] == b[j - 2] && a[i - 2] == b[j - 1])
+        d[i][j] = std::min(d[i][j], d[i - 2][j - 2] + 1);
+    }
+  }
+  return d[n][m];
+}
+
+namespace {
+// Near enough to be a typo: one edit in a short key, two in a longer one.
+bool near(std::string_view a, std::string_view b) {
+  return editDistance(a, b) <= (std::max(a.size(), b.size()) > 5 ? 2u : 1u);
+}
+}  // namespace
+
+std::optional<std::string> TableReader::suggestionFor(std::string_view unknown) const {
+  std::optional<std::string> best;
+  std::size_t bestDistance = 0;
+  for (const std::string& known : asked_) {
+    if (!near(unknown, known)) continue;
+    const std::size_t d = editDistance(unknown, known);
+    if (!best || d < bestDistance) best = known, bestDistance = d;
+  }
+  return best;
+}
+
+std::optional<std::string> TableReader::misspelling(std::string_view key) const {
+  if (table_ == nullptr) return std::nullopt;
+  for (auto&& [k, node] : *table_) {
+    if (!read_.count(k.str()) && !asked_.count(k.str()) && near(k.str(), key))
+      return std::string(k.str());
+  }
+  return std::nullopt;
 }
 
 std::optional<double> TableReader::number(std::string_view key) {
@@ -78,7 +128,13 @@ std::optional<double> TableReader::number(std::string_view key) {
 
 double TableReader::requiredNumber(std::string_view key) {
   const std::optional<double> value = number(key);
-  if (!value) throw InputError(tableLocation_, dotted(key), "required key is missing");
+  if (!value) {
+    // "kapa = 0.2" is a misspelled kappa, not a missing one: name it.
+    if (const auto typo = misspelling(key)) {
+      fail(*typo, "unknown key; did you mean \"" + std::string(key) + "\"?");
+    }
+    throw InputError(tableLocation_, dotted(key), "required key is missing");
+  }
   return *value;
 }
 
@@ -119,10 +175,12 @@ std::optional<Eigen::Vector2d> TableReader::pair(std::string_view key) {
 
 TableReader TableReader::table(std::string_view key) {
   const toml::node* node = find(key);
-  if (!node) return TableReader(nullptr, dotted(key), tableLocation_);
-  if (!node->is_table()) fail(key, "expected a table, got " + describeType(*node));
-  return TableReader(node->as_table(), dotted(key),
-                     sourceLocation(node->source(), tableLocation_.origin));
+  TableReader child = !node ? TableReader(nullptr, dotted(key), tableLocation_)
+                            : TableReader(node->as_table(), dotted(key),
+                                          sourceLocation(node->source(), tableLocation_.origin));
+  if (node && !node->is_table()) fail(key, "expected a table, got " + describeType(*node));
+  child.locations_ = locations_;
+  return child;
 }
 
 std::vector<TableReader> TableReader::tableArray(std::string_view key) {
@@ -140,6 +198,7 @@ std::vector<TableReader> TableReader::tableArray(std::string_view key) {
     }
     out.emplace_back(element.as_table(), name,
                      sourceLocation(element.source(), tableLocation_.origin));
+    out.back().locations_ = locations_;
   }
   return out;
 }
@@ -161,9 +220,25 @@ void TableReader::finish() const {
   if (first) {
     // A key that a --set inserted has no position of its own; its value has.
     const toml::source_region& where = first->source().path ? first->source() : firstNode->source();
+    const std::optional<std::string> suggestion = suggestionFor(first->str());
+    // A table at the top of a file is a section: say so, in its own syntax.
+    const bool section = prefix_.empty() && firstNode->is_table();
+    const std::string what = section ? "unknown section" : "unknown key";
+    const std::string hint =
+        !suggestion ? ""
+        : section   ? "; did you mean [" + *suggestion + "]?"
+                    : "; did you mean \"" + *suggestion + "\"?";
     throw InputError(sourceLocation(where, tableLocation_.origin), dotted(first->str()),
-                     "unknown key");
+                     what + hint);
   }
+}
+
+void TableReader::expectOnly(std::initializer_list<std::string_view> keys) {
+  for (const std::string_view k : keys) asked_.emplace(k);
+  if (table_ == nullptr) return;
+  TableReader probe = *this;
+  for (const std::string_view k : keys) probe.read_.emplace(k);
+  probe.finish();
 }
 
 }  // namespace spp::scene

@@ -4,6 +4,8 @@
 
 #include <Eigen/Core>
 #include <cstdint>
+#include <map>
+#include <memory>
 #include <optional>
 #include <set>
 #include <string>
@@ -43,8 +45,15 @@ class TableReader {
   std::vector<TableReader> tableArray(std::string_view key);
   bool has(std::string_view key) const;
 
-  // Throws InputError for the first key (in file order) that was not read.
+  // Throws InputError for the first key (in file order) that was not read,
+  // with the nearest key that was asked for ("did you mean").
   void finish() const;
+  // Throws InputError for the first key (in file order) not among `keys`:
+  // before anything is read, so that a misspelled section is named as such
+  // rather than as the section's missing keys.
+  void expectOnly(std::initializer_list<std::string_view> keys);
+  // Records the location of every key this reader and its tables read.
+  void recordLocations(std::shared_ptr<KeyLocations> into) { locations_ = std::move(into); }
 
   std::string dotted(std::string_view key) const;
   SourceLocation locationOf(std::string_view key) const;
@@ -52,12 +61,21 @@ class TableReader {
 
  private:
   const toml::node* find(std::string_view key);
+  // A key of the table not asked for that is a likely misspelling of `key`.
+  std::optional<std::string> misspelling(std::string_view key) const;
+  // The asked-for key nearest to `unknown`, if any is near.
+  std::optional<std::string> suggestionFor(std::string_view unknown) const;
 
   const toml::table* table_;
   std::string prefix_;
   SourceLocation tableLocation_;
   std::set<std::string, std::less<>> read_;
+  std::set<std::string, std::less<>> asked_;  // read or not: for suggestions
+  std::shared_ptr<KeyLocations> locations_;
 };
+
+// Levenshtein distance between two keys, for "did you mean".
+std::size_t editDistance(std::string_view a, std::string_view b);
 
 // A short description of a TOML value's type for messages ("a string", ...).
 std::string describeType(const toml::node& node);
