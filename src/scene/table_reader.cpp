@@ -131,7 +131,13 @@ double TableReader::requiredNumber(std::string_view key) {
   if (!value) {
     // "kapa = 0.2" is a misspelled kappa, not a missing one: name it.
     if (const auto typo = misspelling(key)) {
-      fail(*typo, "unknown key; did you mean \"" + std::string(key) + "\"?");
+      // At the key itself, as finish() names unknown keys.
+      SourceLocation at = locationOf(*typo);
+      for (auto&& [k, node] : *table_) {
+        if (k.str() == *typo && k.source().path) at = sourceLocation(k.source(), at.origin);
+      }
+      throw InputError(at, dotted(*typo),
+                       "unknown key; did you mean \"" + std::string(key) + "\"?");
     }
     throw InputError(tableLocation_, dotted(key), "required key is missing");
   }
