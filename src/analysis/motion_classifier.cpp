@@ -7,7 +7,9 @@
 #include <numeric>
 
 #include "analysis/analytic.h"
+#include "analysis/phase_fixed_points.h"
 #include "model/angles.h"
+#include "model/reduced_model.h"
 
 namespace spp::analysis {
 namespace {
@@ -15,30 +17,68 @@ namespace {
 using model::kPi;
 using model::kTwoPi;
 
-// Thresholds, each with its reason.
-// v below this over the whole window: the motionless state (the decay to it
-// is exponential, so a settled run is far below).
+// ---------------------------------------------------------------------------
+// Thresholds, each with its reason. "Relative" means: to the orbit's own
+// extent in that variable, or to its mean speed / mean deformation.
+
+// v below this over the whole window: the motionless state. Absolute, since
+// the state it names has no speed to be relative to: the motionless state is
+// reached exponentially (rate |gamma + h B / |b||), so a settled run is far
+// below (1e-20 or 0), and a straight motion this slow exists only within
+// 1e-12 of the pitchfork line (v_pf^2 is linear in h - h_p).
 constexpr double kStillSpeed = 1e-6;
-// phi, psi and v constant to this: a fixed point (straight motion).
-constexpr double kFixedTolerance = 1e-6;
-// Two returns to the Poincare section agree to this in (psi, v, s): the
-// orbit repeats (sampling at 0.01 puts crossings within ~1e-5 of each other).
+
+// The amplitude floor: radians for phi and psi, a fraction of the mean for v
+// and s. The integrator keeps the state to rtol = 1e-9, and a settled fixed
+// point wobbles by about 1e-10; 1e-6 is four decades above that noise and
+// far below any oscillation a grid resolves (near a Hopf line the amplitude
+// grows as the square root of the distance to it: 1e-6 rad is 1e-12 away).
+// Whatever stays below the floor in both phi and psi is never periodic.
+constexpr double kFloor = 1e-6;
+
+// s below this: the body is round (b = 0, or the line h = h*) and psi is
+// undefined. The integrator keeps S to about 1e-12 absolute, so the axis n is
+// known to 1e-12 / s rad: at s = 1e-6 no better than the angle floor.
+constexpr double kRoundShape = 1e-6;
+
+// Two returns to the Poincare section agree to this fraction of the orbit's
+// extent in each of psi, v and s (plus the floor): sampling every 0.01 puts
+// the crossings, by linear interpolation, within about 1e-5 of the orbit's
+// size, while a quasi-periodic orbit misses by a sizeable part of it.
 constexpr double kReturnTolerance = 1e-3;
-// The orbit's extent in psi over the two halves of the window agrees to this
-// fraction: a slowly decaying oscillation near a Hopf line does not.
-constexpr double kHalvesTolerance = 0.01;
-// Net drift below this fraction of the mean speed over whole periods: no drift.
+
+// The oscillation's amplitude changing by more than this fraction between the
+// window's first and last quarters, monotonically through all four: still
+// decaying (or growing), not settled. A settled orbit's extremes are sampled
+// to (omega dt)^2 / 8, below 1e-5; on a Hopf or pitchfork line the amplitude
+// falls as t^(-1/2): by 25 % over [1500, 2000], by 1.5 % still over
+// [12000, 12500]. Also the least change of v that counts as a decay to rest.
+constexpr double kDecayTolerance = 1e-3;
+
+// No period, but the distance between returns of the best period falls below
+// this fraction from the window's first third to its last: still converging
+// onto a closed orbit (quasi-periodic orbits keep their misses).
+constexpr double kConverging = 0.5;
+
+// Net drift below this fraction of the mean speed, over whole periods: no
+// drift (circular, eta null). The position after whole periods is known to
+// about 1e-8 of the path; the paper's smallest drifts (g = 0.1) are 1e-2.
 constexpr double kDriftFraction = 1e-3;
 
-double mean(const std::vector<double>& x) {
-  return std::accumulate(x.begin(), x.end(), 0.0) / static_cast<double>(x.size());
-}
+// A count (windings, psi maxima a period) is the whole number within this.
+constexpr double kCountTolerance = 0.25;
 
-std::pair<double, double> range(const std::vector<double>& x, std::size_t from, std::size_t to) {
-  const auto [lo, hi] = std::minmax_element(x.begin() + static_cast<std::ptrdiff_t>(from),
-                                            x.begin() + static_cast<std::ptrdiff_t>(to));
-  return {*lo, *hi};
-}
+// ---------------------------------------------------------------------------
+// The samples as series, phi unwrapped over 2 pi and psi over pi.
+
+struct Series {
+  std::vector<double> t, x, y, v, s, phi, psi;
+  std::size_t n = 0;
+  double dt = 0;
+  // Sample index of the quarter boundaries: quarter q is [at(q), at(q + 1)].
+  std::size_t at(int q) const { return static_cast<std::size_t>(q) * (n - 1) / 4; }
+  double quarterDuration() const { return t[at(1)] - t[at(0)]; }
+};
 
 std::vector<double> unwrap(const std::vector<double>& angle, double period) {
   std::vector<double> out(angle.size());
@@ -48,20 +88,419 @@ std::vector<double> unwrap(const std::vector<double>& angle, double period) {
   return out;
 }
 
-// Upward crossings of a level, as fractional sample indices.
-std::vector<double> crossings(const std::vector<double>& x, auto&& level) {
-  std::vector<double> out;
-  for (std::size_t i = 1; i < x.size(); ++i) {
-    const double a = x[i - 1] - level(i - 1), b = x[i] - level(i);
-    if (a < 0 && b >= 0) out.push_back(static_cast<double>(i - 1) + a / (a - b));
+Series toSeries(const std::vector<TrajectorySample>& samples) {
+  Series s;
+  s.n = samples.size();
+  std::vector<double> phi, psi;
+  for (auto* x : {&s.t, &s.x, &s.y, &s.v, &s.s, &phi, &psi}) x->reserve(s.n);
+  for (const TrajectorySample& p : samples) {
+    s.t.push_back(p.t);
+    s.x.push_back(p.x);
+    s.y.push_back(p.y);
+    s.v.push_back(p.v);
+    s.s.push_back(p.s);
+    phi.push_back(p.phi);
+    psi.push_back(p.psi);
   }
-  return out;
+  s.phi = unwrap(phi, kTwoPi);
+  s.psi = unwrap(psi, kPi);
+  s.dt = s.t[1] - s.t[0];
+  return s;
+}
+
+struct Range {
+  double lo = 0, hi = 0;
+  double size() const { return hi - lo; }
+};
+
+Range rangeOf(const std::vector<double>& x, std::size_t from, std::size_t to) {
+  const auto [lo, hi] = std::minmax_element(x.begin() + static_cast<std::ptrdiff_t>(from),
+                                            x.begin() + static_cast<std::ptrdiff_t>(to) + 1);
+  return {*lo, *hi};
+}
+
+double meanOf(const std::vector<double>& x, std::size_t from, std::size_t to) {
+  return std::accumulate(x.begin() + static_cast<std::ptrdiff_t>(from),
+                         x.begin() + static_cast<std::ptrdiff_t>(to) + 1, 0.0) /
+         static_cast<double>(to - from + 1);
 }
 
 double interpolate(const std::vector<double>& x, double at) {
   const auto i = static_cast<std::size_t>(at);
   if (i + 1 >= x.size()) return x.back();
   return x[i] + (at - static_cast<double>(i)) * (x[i + 1] - x[i]);
+}
+
+// The orbit's own sizes over the window, and what counts as constant.
+struct Orbit {
+  double vMean = 0, sMean = 0;
+  bool round = false;  // s ~ 0: psi undefined
+  Range phi, psi, v, s;
+  bool phiStill() const { return phi.size() < kFloor; }
+  bool psiStill() const { return round || psi.size() < kFloor; }
+  bool vStill() const { return v.size() < kFloor * vMean; }
+  bool sStill() const { return round || s.size() < kFloor * sMean; }
+};
+
+Orbit measure(const Series& s) {
+  Orbit o;
+  o.vMean = meanOf(s.v, 0, s.n - 1);
+  o.sMean = meanOf(s.s, 0, s.n - 1);
+  o.phi = rangeOf(s.phi, 0, s.n - 1);
+  o.psi = rangeOf(s.psi, 0, s.n - 1);
+  o.v = rangeOf(s.v, 0, s.n - 1);
+  o.s = rangeOf(s.s, 0, s.n - 1);
+  o.round = o.s.hi < kRoundShape;
+  return o;
+}
+
+// ---------------------------------------------------------------------------
+// Decay: a quantity measured in each quarter of the window.
+
+using Quarters = std::array<double, 4>;
+
+bool falls(const Quarters& d) { return d[0] > d[1] && d[1] > d[2] && d[2] > d[3]; }
+bool rises(const Quarters& d) { return d[0] < d[1] && d[1] < d[2] && d[2] < d[3]; }
+
+// Whether d (a distance to a fixed point, or an oscillation's amplitude),
+// falling through the quarters by more than kDecayTolerance, is on its way to
+// 0 rather than to a finite value. Fits the normal form of the bifurcations
+// met here (pitchfork with d = v, Hopf with d = amplitude),
+//   d ln d / dt = sigma - c d^2,
+// to the three quarter-to-quarter rates: sigma < 0 decays exponentially,
+// sigma = 0 as t^(-1/2) (on the line), sigma > 0 settles at d^2 = sigma / c.
+// Near a finite limit sigma is many times the rate itself; decays to 0 have
+// sigma <= 0 (up to the fit's error, hence half the rate).
+bool headsToZero(const Quarters& d, double quarter) {
+  if (!falls(d) || d[0] - d[3] <= kDecayTolerance * d[0]) return false;
+  if (d[3] <= 0.0) return true;
+  std::array<double, 3> x{}, y{};
+  for (int k = 0; k < 3; ++k) {
+    x[k] = d[k] * d[k + 1];
+    y[k] = std::log(d[k + 1] / d[k]) / quarter;
+  }
+  const double xMean = (x[0] + x[1] + x[2]) / 3, yMean = (y[0] + y[1] + y[2]) / 3;
+  double sxx = 0, sxy = 0;
+  for (int k = 0; k < 3; ++k) {
+    sxx += (x[k] - xMean) * (x[k] - xMean);
+    sxy += (x[k] - xMean) * (y[k] - yMean);
+  }
+  const double sigma = sxx > 0 ? yMean - sxy / sxx * xMean : yMean;
+  return sigma <= 0.5 * std::abs(yMean);
+}
+
+// The oscillation's amplitude in each quarter: the largest of psi's, v's and
+// s's (and phi's when it swings), each relative to its scale (radians, the
+// mean speed, the mean deformation), counting only those above the floor.
+Quarters quarterAmplitudes(const Series& s, const Orbit& o, bool withPhi) {
+  Quarters a{};
+  for (int q = 0; q < 4; ++q) {
+    const std::size_t from = s.at(q), to = s.at(q + 1);
+    if (withPhi && !o.phiStill()) a[q] = std::max(a[q], rangeOf(s.phi, from, to).size());
+    if (!o.psiStill()) a[q] = std::max(a[q], rangeOf(s.psi, from, to).size());
+    if (!o.vStill()) a[q] = std::max(a[q], rangeOf(s.v, from, to).size() / o.vMean);
+    if (!o.sStill()) a[q] = std::max(a[q], rangeOf(s.s, from, to).size() / o.sMean);
+  }
+  return a;
+}
+
+enum class Trend { kSteady, kDecaying, kGrowing };
+
+Trend trendOf(const Quarters& a) {
+  if (falls(a) && a[0] - a[3] > kDecayTolerance * a[0]) return Trend::kDecaying;
+  if (rises(a) && a[3] - a[0] > kDecayTolerance * a[3]) return Trend::kGrowing;
+  return Trend::kSteady;
+}
+
+// Straight at (phi, psi): psi and the elongation only where the body has an
+// axis.
+void setStraight(Classification& c, double phi, double psi, const Orbit& o) {
+  c.motion = Motion::kStraight;
+  c.phi = model::wrap(phi, kTwoPi);
+  if (o.round) return;
+  c.psi = model::wrap(psi, kPi);
+  // n against v: psi near 0 (or pi) parallel, near pi/2 perpendicular.
+  c.elongation = std::cos(2.0 * *c.psi) > 0.0 ? "parallel" : "perpendicular";
+}
+
+// ---------------------------------------------------------------------------
+// The criteria.
+
+// phi and psi constant (below the angle floor): the direction of motion and
+// the body's axis are fixed. Straight when v and s are constant too;
+// otherwise v is still on its way to a fixed point, which is named (the
+// motionless state when v heads to 0, else a straight motion) with
+// settled = false.
+Classification fixedDirection(const Series& s, const Orbit& o, Classification c) {
+  if (o.vStill() && o.sStill()) {
+    setStraight(c, s.phi.back(), s.psi.back(), o);
+    c.settled = true;
+    return c;
+  }
+  // The distance still to go: in v when it moves (to rest, or to a speed),
+  // else in s alone (the shape still relaxing at a constant speed).
+  const std::vector<double>& moving = o.vStill() ? s.s : s.v;
+  Quarters d{};
+  for (int q = 0; q < 4; ++q) d[q] = meanOf(moving, s.at(q), s.at(q + 1));
+  if (!falls(d) && !rises(d)) {
+    c.reason = "v or s varies, not monotonically, while the direction stays fixed";
+    return c;
+  }
+  char why[160];
+  if (!o.vStill() && headsToZero(d, s.quarterDuration())) {
+    c.motion = Motion::kMotionless;
+    std::snprintf(why, sizeof why,
+                  "still decaying to rest: v falls from %.3g to %.3g over the window", s.v.front(),
+                  s.v.back());
+  } else {
+    setStraight(c, s.phi.back(), s.psi.back(), o);
+    std::snprintf(why, sizeof why,
+                  "still settling on a straight motion: %s goes from %.6g to %.6g over the window",
+                  o.vStill() ? "s" : "v", moving.front(), moving.back());
+  }
+  c.reason = why;
+  return c;
+}
+
+// psi, v and s constant while phi turns at a constant rate: uniform circular
+// motion (the free particle), a fixed point of (psi, v, s). Its rate is the
+// frequency; no Poincare section is needed, which matters just above gamma_c
+// where it turns only a few times a window. The quarters' advances agree to
+// kDecayTolerance (a phi still relaxing to a fixed value does not).
+std::optional<double> uniformRotation(const Series& s, const Orbit& o) {
+  if (o.phiStill() || !o.psiStill() || !o.vStill() || !o.sStill()) return std::nullopt;
+  Quarters advance{};
+  for (int q = 0; q < 4; ++q) advance[q] = s.phi[s.at(q + 1)] - s.phi[s.at(q)];
+  const auto [lo, hi] = std::minmax_element(advance.begin(), advance.end());
+  if (*lo * *hi <= 0.0 || *hi - *lo > kDecayTolerance * std::max(std::abs(*lo), std::abs(*hi))) {
+    return std::nullopt;
+  }
+  return (s.phi.back() - s.phi.front()) / (s.t.back() - s.t.front());
+}
+
+// Upward crossings of a level, as fractional sample indices.
+std::vector<double> crossings(const std::vector<double>& x, double level) {
+  std::vector<double> out;
+  for (std::size_t i = 1; i < x.size(); ++i) {
+    const double a = x[i - 1] - level, b = x[i] - level;
+    if (a < 0 && b >= 0) out.push_back(static_cast<double>(i - 1) + a / (a - b));
+  }
+  return out;
+}
+
+// phi winds: at least about two net turns in the window (a loop that swings
+// back has none).
+bool winds(const Series& s, const Orbit& o) {
+  const double turns = (s.phi.back() - s.phi.front()) / kTwoPi;
+  return std::abs(turns) > 1.5 && o.phi.size() > 3 * kTwoPi;
+}
+
+// The Poincare section: for a winding phi, each full turn (its first crossing
+// of each multiple of 2 pi); otherwise each upward crossing of phi's
+// mid-range.
+std::vector<double> poincareSection(const Series& s, const Orbit& o, bool winding) {
+  if (!winding) return crossings(s.phi, 0.5 * (o.phi.lo + o.phi.hi));
+  const double sign = s.phi.back() >= s.phi.front() ? 1.0 : -1.0;
+  std::vector<double> signedPhi(s.n);
+  for (std::size_t i = 0; i < s.n; ++i) signedPhi[i] = sign * (s.phi[i] - s.phi[0]);
+  std::vector<double> section;
+  for (double level = kTwoPi; level < signedPhi.back(); level += kTwoPi) {
+    const auto found = crossings(signedPhi, level);
+    if (!found.empty()) section.push_back(found.front());
+  }
+  return section;
+}
+
+// How far two returns are apart in (psi, v, s), in units of the tolerance:
+// below 1 they repeat.
+struct ReturnMetric {
+  const Series& s;
+  const Orbit& o;
+  double psiTolerance, vTolerance, sTolerance;
+
+  ReturnMetric(const Series& series, const Orbit& orbit)
+      : s(series),
+        o(orbit),
+        psiTolerance(kReturnTolerance * orbit.psi.size() + kFloor),
+        vTolerance(kReturnTolerance * orbit.v.size() + kFloor * orbit.vMean),
+        sTolerance(kReturnTolerance * orbit.s.size() + kFloor * orbit.sMean) {}
+
+  double operator()(double a, double b) const {
+    double d = std::max(std::abs(interpolate(s.v, a) - interpolate(s.v, b)) / vTolerance,
+                        std::abs(interpolate(s.s, a) - interpolate(s.s, b)) / sTolerance);
+    if (!o.round) {
+      d = std::max(d, std::abs(std::remainder(interpolate(s.psi, a) - interpolate(s.psi, b), kPi)) /
+                          psiTolerance);
+    }
+    return d;
+  }
+};
+
+struct Returns {
+  std::optional<std::size_t> k;  // returns a period
+  bool drifting = false;         // successive periods agree, the window's ends do not
+  bool converging = false;       // no period, but the misses shrink
+};
+
+// The period: the fewest returns k after which (psi, v, s) repeats, at every
+// return of the window; and the first return against the last one a whole
+// number of periods later (a slow drift passes the first test, not this).
+Returns returnMap(const std::vector<double>& section, const ReturnMetric& distance) {
+  Returns r;
+  double bestMiss = INFINITY;
+  std::size_t best = 1;
+  for (std::size_t k = 1; k + 1 < section.size(); ++k) {
+    double miss = 0;
+    for (std::size_t i = 0; i + k < section.size(); ++i) {
+      miss = std::max(miss, distance(section[i], section[i + k]));
+    }
+    if (miss < 1.0) {
+      r.k = k;
+      const std::size_t last = (section.size() - 1) / k * k;
+      r.drifting = distance(section.front(), section[last]) >= 1.0;
+      return r;
+    }
+    if (miss < bestMiss) {
+      bestMiss = miss;
+      best = k;
+    }
+  }
+  // No period: converging when the best candidate's misses shrink.
+  std::vector<double> misses;
+  for (std::size_t i = 0; i + best < section.size(); ++i) {
+    misses.push_back(distance(section[i], section[i + best]));
+  }
+  const std::size_t third = std::max<std::size_t>(1, misses.size() / 3);
+  const double early = *std::max_element(misses.begin(), misses.begin() + third);
+  const double late = *std::max_element(misses.end() - third, misses.end());
+  r.converging = late < kConverging * early;
+  return r;
+}
+
+// Winding number of the stretch [from, to] (fractional sample indices) of the
+// (phi, psi) curve around a point.
+double windingAround(const Series& s, double from, double to, double phi0, double psi0) {
+  auto angle = [&](double at) {
+    return std::atan2(interpolate(s.psi, at) - psi0, interpolate(s.phi, at) - phi0);
+  };
+  double total = 0, previous = angle(from);
+  for (auto i = static_cast<std::size_t>(std::ceil(from)); static_cast<double>(i) < to; ++i) {
+    const double a = angle(static_cast<double>(i));
+    total += std::remainder(a - previous, kTwoPi);
+    previous = a;
+  }
+  total += std::remainder(angle(to) - previous, kTwoPi);
+  return total / kTwoPi;
+}
+
+// Whether the loop over one period [from, to] goes once around a straight
+// fixed point: a fixed point of the reduced equations (the same (phi, psi) as
+// the full model's, where dv/dt = ds/dt = 0) that is not a saddle, in its
+// copy nearest the loop's centre.
+bool aroundStraightFixedPoint(const Series& s, double from, double to,
+                              const model::Parameters& parameters) {
+  const auto i0 = static_cast<std::size_t>(from), i1 = static_cast<std::size_t>(to);
+  const double phiCentre = meanOf(s.phi, i0, i1), psiCentre = meanOf(s.psi, i0, i1);
+  for (const PhaseFixedPoint& p : findPhaseFixedPoints(model::ReducedModel(parameters), 16, 8)) {
+    if (p.stability == Stability::kSaddle) continue;
+    const double phi0 = p.phi + kTwoPi * std::round((phiCentre - p.phi) / kTwoPi);
+    const double psi0 = p.psi + kPi * std::round((psiCentre - p.psi) / kPi);
+    const double w = windingAround(s, from, to, phi0, psi0);
+    if (std::abs(std::abs(w) - 1.0) < kCountTolerance) return true;
+  }
+  return false;
+}
+
+// Maxima of psi a period, over whole periods [from, to]: turning points that
+// stand out by more than the loop's return tolerance (smaller wiggles are
+// not resolved by the criteria that made it periodic). Counted with
+// hysteresis on the closed loop, run twice so the count does not depend on
+// where the section cut it.
+double psiMaximaPerPeriod(const Series& s, double from, double to, std::size_t periods,
+                          const Orbit& o) {
+  const double hysteresis = std::max(kFloor, kReturnTolerance * o.psi.size());
+  const auto i0 = static_cast<std::size_t>(std::ceil(from));
+  const auto i1 = static_cast<std::size_t>(std::floor(to));
+  int maxima = 0;
+  bool rising = true;
+  double extreme = s.psi[i0];
+  for (int pass = 0; pass < 2; ++pass) {
+    for (std::size_t i = i0; i <= i1; ++i) {
+      const double p = s.psi[i];
+      if (rising) {
+        if (p > extreme) {
+          extreme = p;
+        } else if (p < extreme - hysteresis) {
+          maxima += pass;  // a maximum, counted on the second pass
+          rising = false;
+          extreme = p;
+        }
+      } else if (p < extreme) {
+        extreme = p;
+      } else if (p > extreme + hysteresis) {
+        rising = true;
+        extreme = p;
+      }
+    }
+  }
+  return static_cast<double>(maxima) / static_cast<double>(periods);
+}
+
+// A periodic orbit named: circular or circular-drift when it winds once a
+// period; zigzag-1 or zigzag-2 when it is a loop with phi in a range
+// narrower than 2 pi around a straight fixed point, with one or three psi
+// maxima a period; otherwise unclassified (periodic, with its period).
+void nameOrbit(Classification& c, const Series& s, const Orbit& o, bool winding, double from,
+               double to, std::size_t periods, std::size_t k, const model::Parameters& parameters) {
+  char why[160];
+  if (winding) {
+    if (k != 1) {
+      std::snprintf(why, sizeof why, "a winding orbit that repeats only after %zu turns", k);
+      c.reason = why;
+      return;
+    }
+    const double driftX = interpolate(s.x, to) - interpolate(s.x, from);
+    const double driftY = interpolate(s.y, to) - interpolate(s.y, from);
+    const double driftSpeed = std::hypot(driftX, driftY) / ((to - from) * s.dt);
+    if (driftSpeed < kDriftFraction * o.vMean) {
+      c.motion = Motion::kCircular;
+    } else {
+      c.motion = Motion::kCircularDrift;
+      // Folded by the left-right mirror into (-pi/2, pi/2).
+      c.eta = std::atan2(driftY, std::abs(driftX));
+    }
+    return;
+  }
+  // A zigzag is a loop: phi swings back within less than a turn (a wider
+  // swing, 4 maxima of v a period, is a mixture of circling and zigzag), and
+  // psi closes too (a psi that turns over is no loop in the phi-psi plane).
+  if (o.phi.size() >= kTwoPi) {
+    std::snprintf(why, sizeof why,
+                  "a closed orbit whose phi swings over %.2f rad (more than 2 pi) without winding",
+                  o.phi.size());
+    c.reason = why;
+    return;
+  }
+  if (std::abs(interpolate(s.psi, to) - interpolate(s.psi, from)) > 0.5 * kPi) {
+    c.reason = "a closed orbit along which psi turns over";
+    return;
+  }
+  const double onePeriod = from + (to - from) / static_cast<double>(periods);
+  if (o.round || !aroundStraightFixedPoint(s, from, onePeriod, parameters)) {
+    c.reason = "a closed loop that does not go once around a straight fixed point";
+    return;
+  }
+  // Zigzags: psi maxima per period, 1 for zigzag-1 and 3 for zigzag-2 (phi
+  // maxima do not separate them: one a period for both).
+  const double maxima = psiMaximaPerPeriod(s, from, to, periods, o);
+  if (std::abs(maxima - 1.0) < kCountTolerance) {
+    c.motion = Motion::kZigzag1;
+  } else if (std::abs(maxima - 3.0) < kCountTolerance) {
+    c.motion = Motion::kZigzag2;
+  } else {
+    std::snprintf(why, sizeof why, "a closed loop with %.2f psi maxima a period", maxima);
+    c.reason = why;
+  }
 }
 
 }  // namespace
@@ -94,133 +533,99 @@ Classification classifyTrajectory(const std::vector<TrajectorySample>& samples,
     c.reason = "too few samples";
     return c;
   }
-  const std::size_t n = samples.size();
-  std::vector<double> t(n), x(n), y(n), v(n), s(n), phiRaw(n), psiRaw(n);
-  for (std::size_t i = 0; i < n; ++i) {
-    t[i] = samples[i].t;
-    x[i] = samples[i].x;
-    y[i] = samples[i].y;
-    v[i] = samples[i].v;
-    s[i] = samples[i].s;
-    phiRaw[i] = samples[i].phi;
-    psiRaw[i] = samples[i].psi;
-  }
-  c.vMean = mean(v);
-  c.sMean = mean(s);
-  const auto [vLo, vHi] = range(v, 0, n);
-  if (vHi < kStillSpeed) {
+  const Series s = toSeries(samples);
+  const Orbit o = measure(s);
+  c.vMean = o.vMean;
+  c.sMean = o.sMean;
+
+  // 1. Still.
+  if (o.v.hi < kStillSpeed) {
     c.motion = Motion::kMotionless;
     c.settled = true;
     return c;
   }
-  const std::vector<double> phi = unwrap(phiRaw, kTwoPi), psi = unwrap(psiRaw, kPi);
-  const auto [phiLo, phiHi] = range(phi, 0, n);
-  const auto [psiLo, psiHi] = range(psi, 0, n);
-  // psi is undefined where s = 0 (on the line h = h*, the body is round).
-  const bool round = *c.sMean < kStillSpeed;
-  if (phiHi - phiLo < kFixedTolerance && (round || psiHi - psiLo < kFixedTolerance) &&
-      vHi - vLo < kFixedTolerance) {
-    c.motion = Motion::kStraight;
+  // 2. A fixed direction and axis: straight, or on the way to a fixed point.
+  if (o.phiStill() && o.psiStill()) return fixedDirection(s, o, c);
+  // 3. Uniform rotation: free circular motion.
+  if (const auto rate = uniformRotation(s, o)) {
+    c.motion = Motion::kCircular;
+    c.periodic = true;
     c.settled = true;
-    c.phi = model::wrap(phi.back(), kTwoPi);
-    c.psi = model::wrap(psi.back(), kPi);
-    // n against v: psi near 0 (or pi) parallel, near pi/2 perpendicular.
-    c.elongation = std::cos(2.0 * *c.psi) > 0.0 ? "parallel" : "perpendicular";
+    c.omega = std::abs(*rate);
+    c.period = kTwoPi / *c.omega;
     return c;
   }
 
-  // Not settled while the orbit's size differs between the two halves.
-  const auto [aLo, aHi] = range(psi, 0, n / 2);
-  const auto [bLo, bHi] = range(psi, n / 2, n);
-  const double sizeA = aHi - aLo, sizeB = bHi - bLo;
-  if (std::abs(sizeA - sizeB) > kHalvesTolerance * std::max(sizeA, sizeB) + kFixedTolerance) {
-    c.reason = "the orbit still changes size";
+  // psi, v and s fixed while phi turns at a changing rate: a rotation still
+  // slowing down or speeding up (the uniform one was caught above).
+  if (o.psiStill() && o.vStill() && o.sStill()) {
+    c.reason = "phi turns at a changing rate while psi, v and s stay fixed";
     return c;
   }
 
-  // The Poincare section: for a winding phi, each full turn; otherwise each
-  // upward crossing of phi's mid-range.
-  const double turns = (phi.back() - phi.front()) / kTwoPi;
-  const bool winds = std::abs(turns) > 1.5 && (phiHi - phiLo) > 3 * kTwoPi;
-  const double sign = turns >= 0 ? 1.0 : -1.0;
-  std::vector<double> section;
-  if (winds) {
-    std::vector<double> signedPhi(n);
-    for (std::size_t i = 0; i < n; ++i) signedPhi[i] = sign * (phi[i] - phi[0]);
-    for (double level = kTwoPi; level < signedPhi.back(); level += kTwoPi) {
-      const auto found = crossings(signedPhi, [&](std::size_t) { return level; });
-      if (!found.empty()) section.push_back(found.front());
+  // 4. An oscillation: returns to the Poincare section.
+  const bool winding = winds(s, o);
+  const std::vector<double> section = poincareSection(s, o, winding);
+  const Quarters amplitude = quarterAmplitudes(s, o, !winding);
+  const Trend trend = trendOf(amplitude);
+  char why[200];
+  auto decayingVerdict = [&] {
+    // A decay to zero amplitude is the approach to the fixed point the loop
+    // swings around: straight. Anything else still changing is unclassified.
+    if (trend == Trend::kDecaying && !winding && headsToZero(amplitude, s.quarterDuration())) {
+      // The fixed point: the centre the last quarter swings around.
+      setStraight(c, meanOf(s.phi, s.at(3), s.at(4)), meanOf(s.psi, s.at(3), s.at(4)), o);
+      std::snprintf(why, sizeof why,
+                    "an oscillation still decaying towards a straight motion: amplitude %.3g, "
+                    "%.3g, %.3g, %.3g in the window's quarters",
+                    amplitude[0], amplitude[1], amplitude[2], amplitude[3]);
+    } else {
+      std::snprintf(why, sizeof why,
+                    "the orbit still %s: amplitude %.6g, %.6g, %.6g, %.6g in the window's quarters",
+                    trend == Trend::kGrowing ? "grows" : "changes size", amplitude[0], amplitude[1],
+                    amplitude[2], amplitude[3]);
     }
-  } else {
-    const double mid = 0.5 * (phiLo + phiHi);
-    section = crossings(phi, [&](std::size_t) { return mid; });
-  }
+    c.reason = why;
+    return c;
+  };
   if (section.size() < 4) {
+    if (trend != Trend::kSteady) return decayingVerdict();
     c.reason = "fewer than four returns to the Poincare section in the window";
     return c;
   }
-  // The period: the fewest returns after which (psi, v, s) repeats.
-  auto stateAt = [&](double at) {
-    return std::array<double, 3>{model::wrap(interpolate(psi, at), kPi), interpolate(v, at),
-                                 interpolate(s, at)};
-  };
-  std::optional<std::size_t> returns;
-  for (std::size_t k = 1; k + 1 < section.size() && !returns; ++k) {
-    bool repeats = true;
-    for (std::size_t i = 0; i + k < section.size() && repeats; ++i) {
-      const auto a = stateAt(section[i]), b = stateAt(section[i + k]);
-      const double dpsi = std::abs(std::remainder(a[0] - b[0], kPi));
-      repeats = dpsi < kReturnTolerance && std::abs(a[1] - b[1]) < kReturnTolerance &&
-                std::abs(a[2] - b[2]) < kReturnTolerance;
+  const ReturnMetric distance(s, o);
+  const Returns returns = returnMap(section, distance);
+  // The quarters' amplitudes say something only when a quarter holds a whole
+  // period (or, without one, a whole return).
+  const double quarter = s.quarterDuration();
+  const double longest = returns.k ? (section[*returns.k] - section[0]) * s.dt
+                                   : (section.back() - section.front()) * s.dt /
+                                         static_cast<double>(section.size() - 1);
+  if (trend != Trend::kSteady && longest <= quarter) return decayingVerdict();
+  if (!returns.k) {
+    if (returns.converging) {
+      c.reason = "still converging onto a closed orbit";
+    } else {
+      c.reason = "the orbit does not repeat (quasi-periodic or chaotic)";
+      c.settled = true;  // its size is steady: longer runs are unlikely to help
     }
-    if (repeats) returns = k;
-  }
-  if (!returns) {
-    c.reason = "the orbit does not repeat (quasi-periodic, chaotic or not settled)";
-    c.settled = true;  // sizes agree: longer runs are unlikely to help
     return c;
   }
-  const std::size_t k = *returns;
+  if (returns.drifting) {
+    c.reason = "successive periods agree but the orbit still drifts across the window";
+    return c;
+  }
   // Whole periods only, from the first return to the last one a whole number
   // of periods later.
+  const std::size_t k = *returns.k;
   const std::size_t periods = (section.size() - 1) / k;
   const double from = section.front(), to = section[periods * k];
-  const double dt = t[1] - t[0];
   c.periodic = true;
   c.settled = true;
-  c.period = (to - from) * dt / static_cast<double>(periods);
+  c.period = (to - from) * s.dt / static_cast<double>(periods);
   c.omega = kTwoPi / *c.period;
-  const double driftX = interpolate(x, to) - interpolate(x, from);
-  const double driftY = interpolate(y, to) - interpolate(y, from);
-  const double driftSpeed = std::hypot(driftX, driftY) / ((to - from) * dt);
-
-  if (winds) {
-    if (driftSpeed < kDriftFraction * *c.vMean) {
-      c.motion = Motion::kCircular;
-    } else {
-      c.motion = Motion::kCircularDrift;
-      // Folded by the left-right mirror into (-pi/2, pi/2).
-      c.eta = std::atan2(driftY, std::abs(driftX));
-    }
-    return c;
-  }
-  // Zigzags: psi maxima per period, 1 for zigzag-1 and 3 for zigzag-2 (the
-  // independent check found a wide margin; phi maxima do not separate them).
-  int maxima = 0;
-  for (auto i = static_cast<std::size_t>(std::ceil(from)); i + 1 < n && static_cast<double>(i) < to;
-       ++i) {
-    maxima += psi[i] > psi[i - 1] && psi[i] >= psi[i + 1];
-  }
-  const double perPeriod = static_cast<double>(maxima) / static_cast<double>(periods);
-  if (std::abs(perPeriod - 1.0) < 0.25) {
-    c.motion = Motion::kZigzag1;
-  } else if (std::abs(perPeriod - 3.0) < 0.25) {
-    c.motion = Motion::kZigzag2;
-  } else {
-    char why[96];
-    std::snprintf(why, sizeof why, "a closed loop with %.2f psi maxima a period", perPeriod);
-    c.reason = why;
-  }
+  // 5. Its type.
+  nameOrbit(c, s, o, winding, from, to, periods, k, parameters);
   return c;
 }
 
