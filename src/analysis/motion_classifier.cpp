@@ -204,6 +204,19 @@ Quarters quarterAmplitudes(const Series& s, const Orbit& o, bool withPhi) {
   return a;
 }
 
+// Whether the oscillation in every variable above the floor (phi, psi, v,
+// s) shrinks through the four quarters: a loop contracting onto its centre,
+// not an irregular orbit whose largest excursion happens to fall.
+bool everyAmplitudeFalls(const Series& s, const Orbit& o) {
+  auto fallsIn = [&](const std::vector<double>& x) {
+    Quarters a{};
+    for (int q = 0; q < 4; ++q) a[q] = rangeOf(x, s.at(q), s.at(q + 1)).size();
+    return falls(a);
+  };
+  return (o.phiStill() || fallsIn(s.phi)) && (o.psiStill() || fallsIn(s.psi)) &&
+         (o.vStill() || fallsIn(s.v)) && (o.sStill() || fallsIn(s.s));
+}
+
 enum class Trend { kSteady, kDecaying, kGrowing };
 
 Trend trendOf(const Quarters& a) {
@@ -570,9 +583,11 @@ Classification classifyTrajectory(const std::vector<TrajectorySample>& samples,
   const Trend trend = trendOf(amplitude);
   char why[200];
   auto decayingVerdict = [&] {
-    // A decay to zero amplitude is the approach to the fixed point the loop
-    // swings around: straight. Anything else still changing is unclassified.
-    if (trend == Trend::kDecaying && !winding && headsToZero(amplitude, s.quarterDuration())) {
+    // A loop (phi within less than a turn) contracting in every variable,
+    // its amplitude heading to 0, approaches the fixed point it swings
+    // around: straight. Anything else still changing is unclassified.
+    if (trend == Trend::kDecaying && !winding && o.phi.size() < kTwoPi &&
+        everyAmplitudeFalls(s, o) && headsToZero(amplitude, s.quarterDuration())) {
       // The fixed point: the centre the last quarter swings around.
       setStraight(c, meanOf(s.phi, s.at(3), s.at(4)), meanOf(s.psi, s.at(3), s.at(4)), o);
       std::snprintf(why, sizeof why,

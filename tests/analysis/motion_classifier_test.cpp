@@ -234,6 +234,25 @@ TEST(MotionClassifier, OscillationSettlingOnAFiniteLoopIsUnclassifiedNotSettled)
   EXPECT_FALSE(growing.periodic);
 }
 
+// A loop whose phi swing shrinks while its psi swing grows is not contracting
+// onto the straight point, though its largest excursion falls.
+TEST(MotionClassifier, LoopShrinkingInOneVariableOnlyIsUnclassifiedNotSettled) {
+  const auto c = classifyTrajectory(sample([](double t) {
+                                      const double th = kTwoPi * t / 8.0;
+                                      const double k = std::sqrt(kStart / t);
+                                      State s;
+                                      s.phi = 1.5 * kPi + 1.2 * k * std::cos(th);
+                                      s.psi = 0.5 * kPi + 0.3 / k * std::sin(th);
+                                      s.v = 1.7 + 0.1 * std::cos(2 * th);
+                                      s.s = 2.0 + 0.2 * std::sin(th);
+                                      return s;
+                                    }),
+                                    gravity());
+  EXPECT_EQ(c.motion, Motion::kUnclassified) << describe(c);
+  EXPECT_FALSE(c.settled);
+  EXPECT_FALSE(c.periodic);
+}
+
 // ---------------------------------------------------------------------------
 // Loops around the straight point.
 
