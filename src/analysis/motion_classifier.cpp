@@ -51,8 +51,9 @@ constexpr double kReturnTolerance = 1e-3;
 // window's first and last quarters, monotonically through all four: still
 // decaying (or growing), not settled. A settled orbit's extremes are sampled
 // to (omega dt)^2 / 8, below 1e-5; on a Hopf or pitchfork line the amplitude
-// falls as t^(-1/2): by 25 % over [1500, 2000], by 1.5 % still over
-// [12000, 12500]. Also the least change of v that counts as a decay to rest.
+// falls as t^(-1/2): by 10 % between the quarters of [1500, 2000], by 1.5 %
+// still in [12000, 12500]. Also the least fall of v that counts as a decay to
+// rest.
 constexpr double kDecayTolerance = 1e-3;
 
 // No period, but the distance between returns of the best period falls below
@@ -62,7 +63,8 @@ constexpr double kConverging = 0.5;
 
 // Net drift below this fraction of the mean speed, over whole periods: no
 // drift (circular, eta null). The position after whole periods is known to
-// about 1e-8 of the path; the paper's smallest drifts (g = 0.1) are 1e-2.
+// about 1e-8 of the path, and the drift grows with g: at gamma = 3,
+// kappa = 0.75 it is 4e-2 of the speed at g = 0.1 and 7e-3 at g = 0.02.
 constexpr double kDriftFraction = 1e-3;
 
 // A count (windings, psi maxima a period) is the whole number within this.
