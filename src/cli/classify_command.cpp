@@ -20,8 +20,10 @@ int runClassify(const ClassifyOptions& o) {
   const scene::Scene scene = scene::loadScene(o.scenePath, parseOverrides(o.sets));
   const analysis::Classification c = pipeline::classifyRun(scene.run);
   std::printf("%s\n", output::classificationJson(c).c_str());
-  if (!c.reason.empty() && c.motion == analysis::Motion::kUnclassified) {
-    std::fprintf(stderr, "spp classify: unclassified: %s\n", c.reason.c_str());
+  if (!c.reason.empty() && (c.motion == analysis::Motion::kUnclassified || !c.settled)) {
+    std::fprintf(stderr, "spp classify: %s%s: %s\n",
+                 std::string(analysis::toString(c.motion)).c_str(),
+                 c.settled ? "" : ", not settled", c.reason.c_str());
   }
   return 0;
 }

@@ -18,7 +18,9 @@ std::string classificationJson(const analysis::Classification& c) {
       .field("eta", c.eta)
       .field("phi", c.phi)
       .field("psi", c.psi)
-      .field("elongation", c.elongation);
+      .field("elongation", c.elongation)
+      .field("settled", c.settled)
+      .field("reason", c.reason.empty() ? std::nullopt : std::optional<std::string>(c.reason));
   return json.str();
 }
 

@@ -41,11 +41,11 @@ analysis::Classification classifyRun(const simulation::RunSpec& spec, double tim
         analysis::classifyTrajectory(window(run, endState), run.parameters);
     if (c.settled) return c;
     const double next = std::max(2.0 * run.time.transient, run.time.transient + run.time.duration);
-    if (next + run.time.duration > timeLimit) {
-      c.motion = analysis::Motion::kUnclassified;
-      c.periodic = false;
-      return c;
-    }
+    // At the time limit the last verdict stands, with settled = false: a
+    // state still on its way to a fixed point keeps that fixed point's name
+    // (motionless or straight), anything else still changing is already
+    // unclassified. The classifier never reports an unsettled periodic motion.
+    if (next + run.time.duration > timeLimit) return c;
     run.time.transient = next;
   }
 }

@@ -12,8 +12,9 @@ inline constexpr double kClassifyTimeLimit = 20000.0;
 
 // `spp classify`: runs the scene, samples [transient, transient + duration]
 // every 0.01 and names the attractor. While the orbit has not settled, the
-// transient is doubled, up to `timeLimit` time units in all; then the motion
-// is unclassified. Throws SimulationFailure.
+// transient is doubled, up to `timeLimit` time units in all; then the last
+// verdict is returned with settled = false (the fixed point a decaying state
+// approaches, or unclassified). Throws SimulationFailure.
 // With `endState`, the state at the end of the run is stored there (to
 // continue a branch from it).
 analysis::Classification classifyRun(const simulation::RunSpec& run,
