@@ -118,6 +118,7 @@ add_library(spp_pipeline STATIC
   pipeline/portrait_figure.cpp
   pipeline/render_outputs.cpp
   pipeline/render_run.cpp
+  pipeline/run_limits.cpp
   pipeline/run_report.cpp
   pipeline/sweep_run.cpp
 )

@@ -5,8 +5,8 @@
 #include <string>
 
 #include "cli/classify_command.h"
-#include "cli/compare_command.h"
 #include "cli/command.h"
+#include "cli/compare_command.h"
 #include "cli/diagram_command.h"
 #include "cli/portrait_command.h"
 #include "cli/render_command.h"

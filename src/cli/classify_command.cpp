@@ -5,6 +5,7 @@
 
 #include "output/classification_json.h"
 #include "pipeline/classify_run.h"
+#include "pipeline/run_limits.h"
 #include "scene/scene_loader.h"
 
 namespace spp::cli {
@@ -18,6 +19,7 @@ struct ClassifyOptions {
 
 int runClassify(const ClassifyOptions& o) {
   const scene::Scene scene = scene::loadScene(o.scenePath, parseOverrides(o.sets));
+  pipeline::checkClassifiable(scene);
   const analysis::Classification c = pipeline::classifyRun(scene.run);
   std::printf("%s\n", output::classificationJson(c).c_str());
   if (!c.reason.empty() && (c.motion == analysis::Motion::kUnclassified || !c.settled)) {

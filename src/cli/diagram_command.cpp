@@ -6,6 +6,7 @@
 
 #include "output/progress.h"
 #include "pipeline/diagram_figure.h"
+#include "pipeline/run_limits.h"
 #include "pipeline/sweep_run.h"
 #include "scene/limits.h"
 #include "scene/sweep.h"
@@ -26,7 +27,13 @@ struct DiagramOptions {
 int runDiagram(const DiagramOptions& o) {
   scene::checkImageSideOption("--width", o.width);
   scene::checkImageSideOption("--height", o.height);
+  if (o.threads > scene::kMaxThreads) {
+    throw scene::InputError({"--threads", 0, 0}, "",
+                            "must be at most " + std::to_string(scene::kMaxThreads) + ", got " +
+                                std::to_string(o.threads));
+  }
   const scene::Sweep sweep = scene::loadSweep(o.sweepPath, parseOverrides(o.sets));
+  pipeline::checkClassifiable(sweep.base);
   const auto start = std::chrono::steady_clock::now();
   output::Progress progress("diagram", 0.0, "runs");
   const std::vector<pipeline::SweepPoint> points =

@@ -5,6 +5,7 @@
 #include <optional>
 
 #include "pipeline/portrait_figure.h"
+#include "pipeline/run_limits.h"
 #include "scene/limits.h"
 #include "scene/scene_loader.h"
 
@@ -22,7 +23,10 @@ struct PortraitOptions {
 int runPortrait(const PortraitOptions& o) {
   const std::vector<scene::Override> overrides = parseOverrides(o.sets);
   std::vector<scene::Scene> scenes;
-  for (const std::string& path : o.scenePaths) scenes.push_back(scene::loadScene(path, overrides));
+  for (const std::string& path : o.scenePaths) {
+    scenes.push_back(scene::loadScene(path, overrides));
+    pipeline::checkPortrait(scenes.back());
+  }
   auto side = [](const std::optional<int>& given, int fallback, const char* name) {
     if (!given) return fallback;
     scene::checkImageSideOption(name, *given);

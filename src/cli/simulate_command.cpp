@@ -8,6 +8,7 @@
 #include "output/csv_writer.h"
 #include "output/progress.h"
 #include "scene/input_error.h"
+#include "scene/limits.h"
 #include "scene/scene_loader.h"
 #include "simulation/run.h"
 
@@ -21,9 +22,6 @@ struct SimulateOptions {
   std::vector<std::string> sets;
 };
 
-// More rows than this is a mistyped --every, not a wish.
-constexpr double kMaxSamples = 1e9;
-
 int runSimulate(const SimulateOptions& o) {
   if (!(o.every > 0.0) || !std::isfinite(o.every)) {
     throw scene::InputError({"--every", 0, 0}, "", "must be a finite number > 0");
@@ -31,12 +29,12 @@ int runSimulate(const SimulateOptions& o) {
   // Everything is validated before anything is opened for writing.
   const scene::Scene scene = scene::loadScene(o.scenePath, parseOverrides(o.sets));
   const simulation::TimeSettings& time = scene.run.time;
-  if (time.duration / o.every > kMaxSamples) {
+  if (!(time.duration / o.every <= scene::kMaxCsvRows)) {
     char message[160];
     std::snprintf(message, sizeof message,
                   "--every %g with time.duration = %g gives %.3g rows, more than 1e9", o.every,
                   time.duration, time.duration / o.every);
-    throw scene::InputError({scene.path, 0, 0}, "time.duration", message);
+    throw scene::InputError(scene.where("time.duration"), "time.duration", message);
   }
 
   std::unique_ptr<output::AtomicFile> file;

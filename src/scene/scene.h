@@ -1,5 +1,6 @@
 #pragma once
 
+#include <initializer_list>
 #include <string>
 #include <vector>
 
@@ -52,6 +53,14 @@ struct Scene {
   SourceLocation where(std::string_view key) const {
     const auto it = locations.find(key);
     return it != locations.end() ? it->second : SourceLocation{path, 0, 0};
+  }
+  // Of several keys that together make a value too large, the first one the
+  // scene gives (the first one named where it gives none): the one to blame.
+  std::string blame(std::initializer_list<std::string_view> keys) const {
+    for (const std::string_view key : keys) {
+      if (locations.count(key)) return std::string(key);
+    }
+    return std::string(*keys.begin());
   }
 };
 

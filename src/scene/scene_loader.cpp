@@ -8,6 +8,7 @@
 #include "scene/limits.h"
 #include "scene/table_reader.h"
 #include "scene/toml_document.h"
+#include "simulation/run_spec.h"
 
 namespace spp::scene {
 namespace {
@@ -20,15 +21,12 @@ std::string show(double x) {
   return out.str();
 }
 
-// A number that must be > 0 (or >= 0 with allowZero), with its default.
-double boundedBelow(TableReader& r, std::string_view key, double fallback, bool allowZero,
-                    const std::string& why = "") {
+// A number in its documented range (scene/limits.h), with its default.
+double inRange(TableReader& r, std::string_view key, double fallback, const Range& range,
+               const std::string& why = "") {
   const std::optional<double> value = r.number(key);
   if (!value) return fallback;
-  if (allowZero ? *value < 0.0 : *value <= 0.0) {
-    r.fail(key,
-           std::string("must be ") + (allowZero ? ">= 0" : "> 0") + ", got " + show(*value) + why);
-  }
+  if (const auto problem = rangeProblem(*value, range)) r.fail(key, *problem + why);
   return *value;
 }
 
@@ -78,28 +76,28 @@ void readPortrait(TableReader r, Scene& scene) {
 
 void readIntegrator(TableReader r, simulation::IntegratorSettings& in) {
   in.method = r.enumeration("method", simulation::kMethodNames).value_or(in.method);
-  in.dt = boundedBelow(r, "dt", in.dt, false);
-  in.rtol = boundedBelow(r, "rtol", in.rtol, false);
+  in.dt = inRange(r, "dt", in.dt, kStep);
+  in.rtol = inRange(r, "rtol", in.rtol, {0.0, kRelativeTolerance.hi, true, kRelativeTolerance.why});
   // Below a few hundred ulps no step can meet the tolerance in double precision.
-  if (in.rtol < 1e-14)
+  if (in.rtol < kRelativeTolerance.lo)
     r.fail("rtol", "must be at least 1e-14 (double precision), got " + show(in.rtol));
-  in.atol = boundedBelow(r, "atol", in.atol, false);
+  in.atol = inRange(r, "atol", in.atol, kAbsoluteTolerance);
   r.finish();
 }
 
 void readRender(TableReader r, RenderSettings& rs) {
   rs.width = imageSide(r, "width", rs.width);
   rs.height = imageSide(r, "height", rs.height);
-  rs.fps = boundedBelow(r, "fps", rs.fps, false);
-  rs.speed = boundedBelow(r, "speed", rs.speed, false);
+  rs.fps = inRange(r, "fps", rs.fps, kFps);
+  rs.speed = inRange(r, "speed", rs.speed, kSpeed);
   rs.antialias = r.enumeration("antialias", render::kAntialiasNames).value_or(rs.antialias);
   frame::ParticleStyle& ps = rs.particle;
   ps.camera = r.enumeration("camera", frame::kCameraNames).value_or(ps.camera);
-  ps.view = boundedBelow(r, "view", ps.view, false);
-  ps.trail = boundedBelow(r, "trail", ps.trail, true);
-  ps.bodyRadius = boundedBelow(r, "body_radius", ps.bodyRadius, false);
-  ps.deformationScale = boundedBelow(r, "deformation_scale", ps.deformationScale, true);
-  ps.velocityScale = boundedBelow(r, "velocity_scale", ps.velocityScale, true);
+  ps.view = inRange(r, "view", ps.view, kView);
+  ps.trail = inRange(r, "trail", ps.trail, kTrail);
+  ps.bodyRadius = inRange(r, "body_radius", ps.bodyRadius, kBodyRadius);
+  ps.deformationScale = inRange(r, "deformation_scale", ps.deformationScale, kDeformationScale);
+  ps.velocityScale = inRange(r, "velocity_scale", ps.velocityScale, kVelocityScale);
   ps.grid = r.boolean("grid").value_or(ps.grid);
   ps.labels = r.boolean("labels").value_or(ps.labels);
   rs.pngLevel = integerIn(r, "png_level", rs.pngLevel, 0, 9);
@@ -107,9 +105,24 @@ void readRender(TableReader r, RenderSettings& rs) {
   r.finish();
 }
 
+// A fixed step over the whole run: the count in floating point, before any
+// loop counts it.
+void checkRk4Steps(const Scene& scene, const std::shared_ptr<KeyLocations>& locations) {
+  const simulation::RunSpec& run = scene.run;
+  if (run.integrator.method != simulation::Method::kRk4) return;
+  const double steps = simulation::endTime(run) / run.integrator.dt;
+  if (steps <= kMaxRk4Steps) return;
+  const auto at = locations->find("integrator.dt");
+  throw InputError(at != locations->end() ? at->second : SourceLocation{scene.path, 0, 0},
+                   "integrator.dt",
+                   "with transient + duration = " + show(simulation::endTime(run)) + " gives " +
+                       formatCount(steps) + " rk4 steps, more than " + formatCount(kMaxRk4Steps) +
+                       " (half a day); use method = \"dopri5\" or a larger dt");
+}
+
 void readTime(TableReader r, simulation::TimeSettings& time) {
-  time.transient = boundedBelow(r, "transient", time.transient, true);
-  time.duration = boundedBelow(r, "duration", time.duration, true);
+  time.transient = inRange(r, "transient", time.transient, kTimeSpan);
+  time.duration = inRange(r, "duration", time.duration, kTimeSpan);
   r.finish();
 }
 
@@ -154,7 +167,8 @@ simulation::InitialState readInitialState(TableReader r, Equations equations,
   init.phi = r.number("phi").value_or(init.phi);
   init.psi = r.number("psi").value_or(init.psi);
   if (equations == Equations::kReducedS) {
-    init.s = boundedBelow(r, "s", init.s, false, " (eqs A1.3 and 3-2.33 divide by s)");
+    init.s = inRange(r, "s", init.s, {0.0, 1e6, true, "a deformation of order one"},
+                     " (eqs A1.3 and 3-2.33 divide by s)");
     if (!(init.s > 0.0)) {
       r.fail(r.has("v") ? "v" : "S",
              "the polar view of this state has s = 0, where the "
@@ -181,6 +195,7 @@ Scene sceneFromDocument(toml::table document, const std::string& path) {
         readInitialState(root.table("initial"), scene.run.equations, scene.run.initial);
     readIntegrator(root.table("integrator"), scene.run.integrator);
     readTime(root.table("time"), scene.run.time);
+    checkRk4Steps(scene, locations);
     readRender(root.table("render"), scene.render);
     readPortrait(root.table("portrait"), scene);
     root.finish();

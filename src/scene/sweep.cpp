@@ -135,6 +135,15 @@ Sweep loadSweep(const std::string& path, const std::vector<Override>& overrides)
     for (TableReader& entry : sweep.tableArray("initial")) {
       s.initial.push_back(readInitialState(std::move(entry), s.base.run.equations, {}));
     }
+    // Every run's classification is held until the table is written.
+    const double runs = static_cast<double>(s.x.steps) * s.rows() * s.initialCount();
+    if (!(runs <= kMaxSweepRuns)) {
+      const char* key = s.y ? "y" : "x";
+      throw InputError(sweep.locationOf(key), sweep.dotted(key),
+                       "the grid has " + formatCount(runs) +
+                           " runs (points times initial states), more than " +
+                           formatCount(kMaxSweepRuns));
+    }
     sweep.finish();
   }
   root.finish();

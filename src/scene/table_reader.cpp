@@ -81,8 +81,8 @@ std::size_t editDistance(std::string_view a, std::string_view b) {
   for (std::size_t j = 0; j <= m; ++j) d[0][j] = j;
   for (std::size_t i = 1; i <= n; ++i) {
     for (std::size_t j = 1; j <= m; ++j) {
-      d[i][j] = std::min({d[i - 1][j] + 1, d[i][j - 1] + 1,
-                          d[i - 1][j - 1] + (a[i - 1] != b[j - 1] ? 1u : 0u)});
+      d[i][j] = std::min(
+          {d[i - 1][j] + 1, d[i][j - 1] + 1, d[i - 1][j - 1] + (a[i - 1] != b[j - 1] ? 1u : 0u)});
       if (i > 1 && j > 1 && a[i - 1] == b[j - 2] && a[i - 2] == b[j - 1])
         d[i][j] = std::min(d[i][j], d[i - 2][j - 2] + 1);
     }
@@ -230,10 +230,9 @@ void TableReader::finish() const {
     // A table at the top of a file is a section: say so, in its own syntax.
     const bool section = prefix_.empty() && firstNode->is_table();
     const std::string what = section ? "unknown section" : "unknown key";
-    const std::string hint =
-        !suggestion ? ""
-        : section   ? "; did you mean [" + *suggestion + "]?"
-                    : "; did you mean \"" + *suggestion + "\"?";
+    const std::string hint = !suggestion ? ""
+                             : section   ? "; did you mean [" + *suggestion + "]?"
+                                         : "; did you mean \"" + *suggestion + "\"?";
     throw InputError(sourceLocation(where, tableLocation_.origin), dotted(first->str()),
                      what + hint);
   }

@@ -82,6 +82,7 @@ TEST(RenderCli, InvalidInputWritesNothing) {
         runSpp("render " + kScenes + "/free/circular.toml -o " + out.string() + bad);
     EXPECT_EQ(r.exitCode, 2) << bad << ": " << r.err;
     EXPECT_TRUE(r.err.find("render.") != std::string::npos ||
+                r.err.find("time.duration") != std::string::npos ||
                 r.err.find("--png-level") != std::string::npos)
         << r.err;
     EXPECT_FALSE(std::filesystem::exists(out)) << bad;
