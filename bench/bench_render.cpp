@@ -77,7 +77,7 @@ void BM_RenderScene(benchmark::State& state) {
   const spp::scene::Scene scene = spp::scene::loadScene(kScene);
   const std::string dir = (std::filesystem::temp_directory_path() / "spp_bench_frames").string();
   double fps = 0;
-  for (auto _ : state) fps = spp::pipeline::renderToOutputs(scene, {dir, ""}, {}).framesPerSecond;
+  for (auto _ : state) fps = spp::pipeline::renderToOutputs(scene, {dir, "", spp::pipeline::FolderPolicy::kForce, ""}, {}).framesPerSecond;
   state.counters["frames/s"] = fps;
   std::filesystem::remove_all(dir);
 }

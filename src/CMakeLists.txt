@@ -13,6 +13,7 @@
 #   spp            the command line                      (+ CLI11)
 
 add_library(spp_util STATIC
+  util/stop.cpp
   util/worker_pool.cpp
 )
 target_include_directories(spp_util PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
@@ -34,7 +35,7 @@ target_link_libraries(spp_physics PUBLIC Eigen3::Eigen spp_fp PRIVATE spp_warnin
 add_library(spp_simulation STATIC
   simulation/run.cpp
 )
-target_link_libraries(spp_simulation PUBLIC spp_physics PRIVATE spp_warnings)
+target_link_libraries(spp_simulation PUBLIC spp_physics spp_util PRIVATE spp_warnings)
 
 add_library(spp_output STATIC
   output/atomic_file.cpp
@@ -42,6 +43,7 @@ add_library(spp_output STATIC
   output/csv_writer.cpp
   output/frame_sequence.cpp
   output/json_writer.cpp
+  output/output_paths.cpp
   output/png_reader.cpp
   output/png_writer.cpp
   output/progress.cpp
@@ -96,12 +98,13 @@ add_library(spp_scene STATIC
   scene/input_error.cpp
   scene/limits.cpp
   scene/overrides.cpp
+  scene/resolved_scene.cpp
   scene/scene_loader.cpp
   scene/sweep.cpp
   scene/table_reader.cpp
   scene/toml_document.cpp
 )
-target_link_libraries(spp_scene PUBLIC spp_frame PRIVATE tomlplusplus::tomlplusplus spp_warnings)
+target_link_libraries(spp_scene PUBLIC spp_frame spp_output PRIVATE tomlplusplus::tomlplusplus spp_warnings)
 
 # Images compared by decoded pixels: spp compare and the golden tests.
 add_library(spp_compare STATIC
@@ -118,6 +121,7 @@ add_library(spp_pipeline STATIC
   pipeline/portrait_figure.cpp
   pipeline/render_outputs.cpp
   pipeline/render_run.cpp
+  pipeline/run_folder.cpp
   pipeline/run_limits.cpp
   pipeline/run_report.cpp
   pipeline/sweep_run.cpp

@@ -1,5 +1,6 @@
 #include "cli/app.h"
 
+#include <cerrno>
 #include <cstdio>
 #include <exception>
 #include <string>
@@ -16,6 +17,7 @@
 #include "render/render_error.h"
 #include "scene/input_error.h"
 #include "simulation/run.h"
+#include "util/stop.h"
 
 namespace spp::cli {
 namespace {
@@ -24,13 +26,65 @@ constexpr int kExitOk = 0;
 constexpr int kExitFailure = 1;
 constexpr int kExitInvalidInput = 2;
 constexpr int kExitNumerical = 3;
+// 128 + SIGPIPE: what a shell expects of a program whose reader went away.
+constexpr int kExitBrokenPipe = 141;
 
 int report(const std::string& prefix, const char* message, int code) {
   std::fprintf(stderr, "%s%s\n", prefix.c_str(), message);
   return code;
 }
 
+std::string& storedCommandLine() {
+  static std::string line;
+  return line;
+}
+
+// A signal's conventional exit code: 130 for SIGINT, 143 for SIGTERM.
+int exitCodeOf(int signal) { return 128 + signal; }
+
+// The exit code and the one line for the failure being handled.
+int reportFailure() {
+  try {
+    throw;
+  } catch (const scene::InputError& e) {
+    return report("", e.what(), kExitInvalidInput);
+  } catch (const compare::CompareInputError& e) {
+    return report("spp compare: error: ", e.what(), kExitInvalidInput);
+  } catch (const simulation::SimulationFailure& e) {
+    return report("spp: ", e.what(), kExitNumerical);
+  } catch (const render::RenderError& e) {
+    return report("spp: render error: ", e.what(), kExitFailure);
+  } catch (const output::BrokenPipe&) {
+    return kExitBrokenPipe;
+  } catch (const output::OutputConflict& e) {
+    return report("spp: error: ", e.what(), kExitInvalidInput);
+  } catch (const output::IoError& e) {
+    return report("spp: error: ", e.what(), kExitFailure);
+  } catch (const std::exception& e) {
+    return report("spp: internal error: ", e.what(), kExitFailure);
+  }
+}
+
 }  // namespace
+
+const std::string& commandLine() { return storedCommandLine(); }
+
+void setCommandLine(int argc, char** argv) {
+  std::string& line = storedCommandLine();
+  line.clear();
+  for (int i = 0; i < argc; ++i) {
+    std::string arg = argv[i];
+    const bool plain = !arg.empty() && arg.find_first_not_of(
+                                           "abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ"
+                                           "0123456789_-+=.,/:@%") == std::string::npos;
+    if (!plain) {
+      std::string quoted = "'";
+      for (const char c : arg) quoted += c == '\'' ? std::string("'\\''") : std::string(1, c);
+      arg = quoted + "'";
+    }
+    line += (i ? " " : "") + arg;
+  }
+}
 
 int runApp(int argc, char** argv) {
   CLI::App app(
@@ -60,20 +114,20 @@ int runApp(int argc, char** argv) {
                   kExitInvalidInput);
   }
 
+  setCommandLine(argc, argv);
   try {
-    return action ? action() : kExitOk;
-  } catch (const scene::InputError& e) {
-    return report("", e.what(), kExitInvalidInput);
-  } catch (const compare::CompareInputError& e) {
-    return report("spp compare: error: ", e.what(), kExitInvalidInput);
-  } catch (const simulation::SimulationFailure& e) {
-    return report("spp: ", e.what(), kExitNumerical);
-  } catch (const render::RenderError& e) {
-    return report("spp: render error: ", e.what(), kExitFailure);
-  } catch (const output::IoError& e) {
-    return report("spp: error: ", e.what(), kExitFailure);
+    const int code = action ? action() : kExitOk;
+    // What is still buffered for a reader that has gone: stop quietly.
+    if (std::fflush(stdout) != 0 && errno == EPIPE) return kExitBrokenPipe;
+    return code;
+  } catch (const util::Stopped& e) {
+    return report("spp: ", e.what(), exitCodeOf(e.signal()));
   } catch (const std::exception& e) {
-    return report("spp: internal error: ", e.what(), kExitFailure);
+    // Whatever failed after a stop was asked for (a pipe to ffmpeg that the
+    // same Ctrl-C closed) is the stop's doing.
+    if (const int signal = util::stopSignal())
+      return report("spp: ", util::Stopped(signal).what(), exitCodeOf(signal));
+    return reportFailure();
   }
 }
 

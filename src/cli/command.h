@@ -12,6 +12,10 @@ namespace spp::cli {
 // What a subcommand does once its options are parsed; returns the exit code.
 using Action = std::function<int()>;
 
+// The command line spp was started with, quoted where needed (run.json keeps it).
+const std::string& commandLine();
+void setCommandLine(int argc, char** argv);
+
 // The --set KEY=VALUE option that every command takes.
 inline void addOverrideOption(CLI::App& command, std::vector<std::string>& sets) {
   command

@@ -5,10 +5,12 @@
 #include <memory>
 #include <optional>
 
+#include "output/io_error.h"
 #include "output/progress.h"
 #include "pipeline/render_outputs.h"
 #include "scene/input_error.h"
 #include "scene/scene_loader.h"
+#include "util/stop.h"
 
 namespace spp::cli {
 namespace {
@@ -18,8 +20,16 @@ struct RenderOptions {
   std::string directory;
   std::optional<int> pngLevel;
   std::string video;
+  bool force = false;
+  bool resume = false;
   std::vector<std::string> sets;
 };
+
+std::string stoppedAt(std::int64_t done, std::int64_t total, const std::string& directory,
+                      const std::string& resume) {
+  return "after " + std::to_string(done) + " of " + std::to_string(total) + " frames; " +
+         directory + " holds whole frames only; continue with: " + resume;
+}
 
 int runRender(const RenderOptions& o) {
   std::vector<scene::Override> overrides = parseOverrides(o.sets);
@@ -34,12 +44,41 @@ int runRender(const RenderOptions& o) {
   const std::string directory = o.directory.empty()
                                     ? "out/" + std::filesystem::path(o.scenePath).stem().string()
                                     : o.directory;
+  const pipeline::FolderPolicy policy = o.force    ? pipeline::FolderPolicy::kForce
+                                        : o.resume ? pipeline::FolderPolicy::kResume
+                                                   : pipeline::FolderPolicy::kRefuseOthers;
   output::Progress progress("render", 0.0, "frames");
-  const pipeline::RenderReport report = pipeline::renderToOutputs(
-      scene, {directory, o.video}, [&](std::int64_t done, std::int64_t total) {
-        progress.setTotal(static_cast<double>(total));
-        progress.update(static_cast<double>(done));
-      });
+  std::int64_t done = 0, total = 0;
+  bool writing = false;
+  const std::string resume = "spp render " + o.scenePath + " -o " + directory + " --resume";
+  pipeline::RenderReport report;
+  try {
+    report = pipeline::renderToOutputs(
+        scene, {directory, o.video, policy, commandLine()},
+        [&](std::int64_t k, std::int64_t n) {
+          done = k, total = n;
+          progress.setTotal(static_cast<double>(n));
+          progress.update(static_cast<double>(k));
+        },
+        [&](const pipeline::RenderStart& start) {
+          writing = true;
+          if (start.resumedAt > 0) {
+            std::fprintf(stderr, "spp: resuming at frame %lld (the frames before it are kept)\n",
+                         static_cast<long long>(start.resumedAt));
+          }
+        });
+  } catch (const util::Stopped& e) {
+    progress.finish();
+    throw util::Stopped(e.signal(), stoppedAt(done, total, directory, resume));
+  } catch (const output::IoError& e) {
+    progress.finish();
+    // ffmpeg, in the same process group, took the same Ctrl-C and closed its pipe.
+    if (const int signal = util::stopSignal())
+      throw util::Stopped(signal, stoppedAt(done, total, directory, resume));
+    if (!writing) throw;
+    throw output::IoError(std::string(e.what()) + "; " + directory +
+                          " holds whole frames only; once that is fixed, continue with: " + resume);
+  }
   progress.finish();
   char prepass[64] = "";
   if (report.prepassSeconds > 0) {
@@ -47,8 +86,9 @@ int runRender(const RenderOptions& o) {
     std::snprintf(prepass, sizeof prepass, ", of which %.2f s a first pass for the whole path",
                   report.prepassSeconds);
   }
-  std::printf("spp: wrote %lld frames and run.json to %s%s (%dx%d, %.1f frames/s%s)\n",
-              static_cast<long long>(report.frames), directory.c_str(),
+  std::printf("spp: wrote %lld frame%s and run.json to %s%s (%dx%d, %.1f frames/s%s)\n",
+              static_cast<long long>(report.frames - report.resumedAt),
+              report.frames - report.resumedAt == 1 ? "" : "s", directory.c_str(),
               o.video.empty() ? "" : (" and " + o.video).c_str(), scene.render.width,
               scene.render.height, report.framesPerSecond, prepass);
   return 0;
@@ -73,6 +113,14 @@ void addRenderCommand(CLI::App& app, Action& action) {
       ->add_option("--video", options->video,
                    "Also encode the frames as an H.264 video (needs the ffmpeg program)")
       ->type_name("FILE.mp4");
+  auto* force = command->add_flag(
+      "--force", options->force,
+      "Start over in a folder that holds another scene's run or an incomplete one");
+  command
+      ->add_flag("--resume", options->resume,
+                 "Continue an interrupted render of the same scene and settings: keep its whole "
+                 "frames, check the last by drawing it again, render the rest")
+      ->excludes(force);
   addOverrideOption(*command, options->sets);
   command->footer(
       "Frames show t = transient + k * speed / fps up to transient + duration ([render] keys "

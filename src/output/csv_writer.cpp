@@ -24,13 +24,18 @@ void CsvWriter::row(const simulation::Sample& s) {
     at = writeCsvNumber(at, line + sizeof line, values[i]);
   }
   *at++ = '\n';
-  std::fwrite(line, 1, static_cast<std::size_t>(at - line), out_);
+  const auto length = static_cast<std::size_t>(at - line);
+  if (std::fwrite(line, 1, length, out_) != length) fail("the CSV");
+}
+
+void CsvWriter::fail(const char* name) {
+  // A reader that stopped reading (`| head`) is not an error to report.
+  if (errno == EPIPE) throw BrokenPipe();
+  throw IoError(std::string("cannot write ") + name + ": " + std::strerror(errno));
 }
 
 void CsvWriter::finish(const char* name) {
-  if (std::fflush(out_) != 0 || std::ferror(out_)) {
-    throw IoError(std::string("cannot write ") + name + ": " + std::strerror(errno));
-  }
+  if (std::fflush(out_) != 0 || std::ferror(out_)) fail(name);
 }
 
 }  // namespace spp::output

@@ -15,10 +15,12 @@ class CsvWriter {
   explicit CsvWriter(std::FILE* out);
   void header();
   void row(const simulation::Sample& s);
-  // Throws IoError if any write failed (a full disk, a closed pipe).
+  // Throws IoError if any write failed (a full disk), BrokenPipe when the
+  // reader closed the pipe.
   void finish(const char* name);
 
  private:
+  [[noreturn]] static void fail(const char* name);
   std::FILE* out_;
 };
 

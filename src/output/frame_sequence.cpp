@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <memory>
 
 #include "output/io_error.h"
@@ -10,6 +12,11 @@
 
 namespace spp::output {
 namespace {
+
+std::vector<std::uint8_t> readBytes(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  return std::vector<std::uint8_t>(std::istreambuf_iterator<char>(in), {});
+}
 
 unsigned encoderThreads() { return std::min(util::WorkerPool::hardwareThreads(), 4u); }
 
@@ -30,11 +37,13 @@ bool isFrameAtOrBeyond(const std::string& file, std::int64_t count) {
 
 }  // namespace
 
-FrameSequenceWriter::FrameSequenceWriter(std::string directory, int width, int height, int pngLevel)
+FrameSequenceWriter::FrameSequenceWriter(std::string directory, int width, int height, int pngLevel,
+                                         std::int64_t resumeAt)
     : directory_(std::move(directory)),
       width_(width),
       height_(height),
       level_(pngLevel),
+      resumeAt_(resumeAt),
       encoders_(encoderThreads(), encoderThreads()) {
   makeDirectory(directory_, madeDirectory_);
 }
@@ -54,6 +63,16 @@ std::vector<std::uint8_t> FrameSequenceWriter::spareBuffer() {
 }
 
 void FrameSequenceWriter::write(std::int64_t index, const std::vector<std::uint8_t>& pixels) {
+  if (index + 1 == resumeAt_) {
+    // The last frame kept: the same scene draws it to the same bytes.
+    const std::string path = directory_ + "/" + frameName(index);
+    if (encodePng(pixels.data(), width_, height_, level_) != readBytes(path)) {
+      throw OutputConflict(path + " is not this scene's frame " + std::to_string(index) +
+                           ": the folder's frames are another run's (render again with --force)");
+    }
+    return;
+  }
+  if (index < resumeAt_) return;
   std::vector<std::uint8_t> copy = spareBuffer();
   copy.assign(pixels.begin(), pixels.end());
   frames_ = std::max(frames_, index + 1);
@@ -69,9 +88,11 @@ void FrameSequenceWriter::write(std::int64_t index, const std::vector<std::uint8
 void FrameSequenceWriter::finish() {
   encoders_.wait();
   // Frames a longer earlier run left in the folder would pass for part of this one.
-  for (const auto& entry : std::filesystem::directory_iterator(directory_)) {
-    if (isFrameAtOrBeyond(entry.path().filename().string(), frames_))
-      std::filesystem::remove(entry.path());
+  const std::int64_t count = total_ >= 0 ? total_ : frames_;
+  std::error_code error;
+  for (const auto& entry : std::filesystem::directory_iterator(directory_, error)) {
+    if (isFrameAtOrBeyond(entry.path().filename().string(), count))
+      std::filesystem::remove(entry.path(), error);
   }
 }
 
@@ -82,7 +103,7 @@ void FrameSequenceWriter::discard() {
     // The run has failed already; its first error is the one reported.
   }
   std::error_code error;
-  for (std::int64_t i = 0; i < frames_; ++i)
+  for (std::int64_t i = resumeAt_; i < frames_; ++i)
     std::filesystem::remove(directory_ + "/" + frameName(i), error);
   if (madeDirectory_ && std::filesystem::is_empty(directory_, error))
     std::filesystem::remove(directory_, error);

@@ -17,8 +17,15 @@ namespace spp::output {
 // finish() frames a longer earlier run left there are removed.
 class FrameSequenceWriter : public FrameSink {
  public:
-  FrameSequenceWriter(std::string directory, int width, int height, int pngLevel);
+  // With `resumeAt` > 0 the frames before it are already in the folder, from
+  // an interrupted run of the same scene: the last of them is drawn again and
+  // must be byte-identical to the file (else OutputConflict), and the writer
+  // takes the frames from `resumeAt` on.
+  FrameSequenceWriter(std::string directory, int width, int height, int pngLevel,
+                      std::int64_t resumeAt = 0);
 
+  void begin(std::int64_t frames) override { total_ = frames; }
+  bool wants(std::int64_t index) const override { return index + 1 >= resumeAt_; }
   // Copies the pixels and queues the frame; rethrows a failure of an earlier one.
   void write(std::int64_t index, const std::vector<std::uint8_t>& rgbaBottomUp) override;
   // Waits for every queued frame; rethrows the first failure (IoError).
@@ -35,6 +42,8 @@ class FrameSequenceWriter : public FrameSink {
   std::string directory_;
   int width_, height_, level_;
   bool madeDirectory_ = false;
+  std::int64_t resumeAt_ = 0;
+  std::int64_t total_ = -1;  // the run's frames, once begin() says
   std::int64_t frames_ = 0;  // the highest index written, plus one
   std::mutex spareMutex_;
   std::vector<std::vector<std::uint8_t>> spare_;

@@ -13,6 +13,11 @@ namespace spp::output {
 class FrameSink {
  public:
   virtual ~FrameSink() = default;
+  // Before the first frame: how many the run has.
+  virtual void begin(std::int64_t /*frames*/) {}
+  // Whether the sink takes frame `index`: a resumed PNG sequence has the
+  // frames before it already. The loop draws a frame only if some sink takes it.
+  virtual bool wants(std::int64_t /*index*/) const { return true; }
   // Frame `index` (0, 1, ...): RGBA, bottom row first, as the renderer leaves
   // it; valid only during the call. Throws IoError.
   virtual void write(std::int64_t index, const std::vector<std::uint8_t>& rgbaBottomUp) = 0;

@@ -1,31 +1,113 @@
 #include "pipeline/render_outputs.h"
 
 #include <filesystem>
-#include <memory>
 #include <optional>
 
+#include "output/atomic_file.h"
 #include "output/frame_sequence.h"
+#include "output/io_error.h"
+#include "output/output_paths.h"
 #include "output/video_writer.h"
 #include "pipeline/frame_timing.h"
 #include "pipeline/run_report.h"
+#include "scene/resolved_scene.h"
 
 namespace spp::pipeline {
+namespace {
+
+namespace fs = std::filesystem;
+
+// The incomplete mark's text: a scene file of the run, with a line that says why it is there.
+std::string markText(const std::string& sceneToml) {
+  return "# An incomplete spp render of this scene: continue with spp render --resume.\n" +
+         sceneToml;
+}
+
+void writeText(const std::string& path, const std::string& text) {
+  output::AtomicFile file(path);
+  std::fwrite(text.data(), 1, text.size(), file.handle());
+  file.commit();
+}
+
+// What the folder allows, by the policy: the frame to resume at (0: all).
+std::int64_t planFor(const RunFolder& folder, const std::string& sceneToml,
+                     const std::string& sceneJson, FolderPolicy policy) {
+  const std::string& dir = folder.path;
+  if (policy == FolderPolicy::kForce) return 0;
+  if (policy == FolderPolicy::kResume) {
+    if (folder.complete && !folder.interrupted) {
+      if (folder.completeScene != sceneJson)
+        throw output::OutputConflict(dir +
+                                     " holds a complete run of another scene: nothing to "
+                                     "resume (render again with --force)");
+      return 0;  // complete already: rendered again, to the same bytes
+    }
+    if (!folder.interrupted) {
+      if (!folder.hasFrames) return 0;
+      throw output::OutputConflict(dir +
+                                   " holds frames but no record of their scene: nothing to "
+                                   "resume (render again with --force)");
+    }
+    if (folder.interruptedScene != markText(sceneToml))
+      throw output::OutputConflict(dir +
+                                   " holds an interrupted run of another scene or settings "
+                                   "(render again with --force)");
+    return folder.firstMissingFrame;
+  }
+  if (folder.interrupted || (folder.hasFrames && !folder.complete)) {
+    throw output::OutputConflict(dir +
+                                 " holds an incomplete run: continue it with --resume or "
+                                 "start over with --force");
+  }
+  if (folder.complete && folder.completeScene != sceneJson) {
+    throw output::OutputConflict(dir +
+                                 " holds a complete run of another scene (its run.json "
+                                 "differs): replace it with --force, or choose another -o");
+  }
+  return 0;
+}
+
+}  // namespace
 
 RenderReport renderToOutputs(const scene::Scene& scene, const RenderOutputs& outputs,
-                             const FrameProgress& onFrame) {
+                             const FrameProgress& onFrame,
+                             const std::function<void(const RenderStart&)>& started) {
   const FrameTiming timing = FrameTiming::of(scene);  // refuses a mistyped duration first
+  if (!outputs.videoPath.empty()) output::checkOutputFile(outputs.videoPath);
+  const std::string sceneToml = scene::resolvedSceneToml(scene);
+  const std::string sceneJson = scene::resolvedSceneJson(scene);
+  const RunFolder folder = RunFolder::inspect(outputs.directory);
+  RenderStart start;
+  start.resumedAt = std::min(planFor(folder, sceneToml, sceneJson, outputs.policy), timing.frames);
+
   const scene::RenderSettings& r = scene.render;
-  output::FrameSequenceWriter frames(outputs.directory, r.width, r.height, r.pngLevel);
-  // An old run.json would vouch for a folder this run is rewriting.
-  std::filesystem::remove(outputs.directory + "/run.json");
+  output::FrameSequenceWriter frames(outputs.directory, r.width, r.height, r.pngLevel,
+                                     start.resumedAt);
+  start.staleTemporaries = removeStaleTemporaries(outputs.directory);
+  if (outputs.policy == FolderPolicy::kForce) clearRun(outputs.directory);
+  // From here until run.json the folder holds an incomplete run of this scene.
+  std::error_code error;
+  fs::remove(fs::path(outputs.directory) / "run.json", error);
+  writeText(outputs.directory + "/" + kIncompleteMark, markText(sceneToml));
   std::vector<output::FrameSink*> sinks = {&frames};
   std::optional<output::VideoWriter> video;
   if (!outputs.videoPath.empty()) {
     video.emplace(outputs.videoPath, r.width, r.height, r.fps);
     sinks.push_back(&*video);
   }
-  const RenderReport report = renderScene(scene, sinks, onFrame);
-  writeRunReport(scene, outputs.directory, timing, report);
+  if (started) started(start);
+  RenderReport report;
+  try {
+    report = renderScene(scene, sinks, onFrame);
+  } catch (const simulation::SimulationFailure&) {
+    // The sinks removed their frames: nothing of this run is worth resuming.
+    if (start.resumedAt == 0) fs::remove(fs::path(outputs.directory) / kIncompleteMark, error);
+    if (fs::is_empty(outputs.directory, error)) fs::remove(outputs.directory, error);
+    throw;
+  }
+  report.resumedAt = start.resumedAt;
+  writeRunReport(scene, outputs.directory, timing, report, sceneJson, outputs.commandLine);
+  fs::remove(fs::path(outputs.directory) / kIncompleteMark, error);
   return report;
 }
 

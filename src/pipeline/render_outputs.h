@@ -3,6 +3,7 @@
 #include <string>
 
 #include "pipeline/render_run.h"
+#include "pipeline/run_folder.h"
 #include "scene/scene.h"
 
 namespace spp::pipeline {
@@ -11,11 +12,24 @@ namespace spp::pipeline {
 struct RenderOutputs {
   std::string directory;  // frame_00000.png ... and run.json
   std::string videoPath;  // also an H.264 video through ffmpeg, where not empty
+  FolderPolicy policy = FolderPolicy::kRefuseOthers;
+  std::string commandLine;  // for run.json
+};
+
+// What a render found in its folder and did with it.
+struct RenderStart {
+  std::int64_t resumedAt = 0;  // frames kept from an interrupted run
+  int staleTemporaries = 0;    // left by a killed process, removed
 };
 
 // `spp render`: the scene's frames into the folder (and the video), then
-// run.json. Nothing is made before the scene's frame count is checked.
+// run.json, the mark of a complete run. Before any work: the frame count is
+// checked, the folder is inspected (another scene's run or an interrupted one
+// is refused, as the policy says: OutputConflict), temporary files of a killed
+// process are removed, and the video's path is checked. `started` is told
+// what was found before the first frame.
 RenderReport renderToOutputs(const scene::Scene& scene, const RenderOutputs& outputs,
-                             const FrameProgress& onFrame);
+                             const FrameProgress& onFrame,
+                             const std::function<void(const RenderStart&)>& started = {});
 
 }  // namespace spp::pipeline

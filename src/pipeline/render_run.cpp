@@ -11,6 +11,7 @@
 #include "pipeline/frame_timing.h"
 #include "render/renderer.h"
 #include "simulation/run.h"
+#include "util/stop.h"
 
 namespace spp::pipeline {
 namespace {
@@ -85,12 +86,21 @@ RenderReport renderScene(const scene::Scene& scene, const std::vector<output::Fr
     // The trail never holds more than the run samples.
     frame::Trail trail(std::min(r.particle.trail, simulation::endTime(scene.run)),
                        timing.sampleEvery());
+    for (output::FrameSink* sink : sinks) sink->begin(timing.frames);
     std::int64_t j = 0;
     simulation::RunCallbacks callbacks;
     callbacks.onSample = [&](const simulation::Sample& s) {
       trail.push(s.t, positionOf(s));
       const std::int64_t k = timing.frameOfSample(j++);
       if (k < 0) return;
+      util::throwIfStopped();
+      // A resumed run draws only the frames some sink still takes.
+      bool wanted = false;
+      for (const output::FrameSink* sink : sinks) wanted = wanted || sink->wants(k);
+      if (!wanted) {
+        if (onFrame) onFrame(k + 1, timing.frames);
+        return;
+      }
       const frame::ParticleViewInput in{s, trail, r.particle, caption, r.width, r.height, fit};
       std::optional<frame::PhasePortrait> live;
       if (pre && frame::showsPortrait(r.layout)) {
@@ -99,7 +109,9 @@ RenderReport renderScene(const scene::Scene& scene, const std::vector<output::Fr
       }
       const frame::Frame f = frame::describeAnimationFrame(r.layout, in, live ? &*live : nullptr);
       const std::vector<std::uint8_t>& pixels = renderer.draw(f);
-      for (output::FrameSink* sink : sinks) sink->write(k, pixels);
+      for (output::FrameSink* sink : sinks) {
+        if (sink->wants(k)) sink->write(k, pixels);
+      }
       if (onFrame) onFrame(k + 1, timing.frames);
     };
     simulation::run(scene.run, timing.clock(), callbacks);

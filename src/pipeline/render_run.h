@@ -18,7 +18,8 @@ struct RenderReport {
   // 0 where there was none.
   double prepassSeconds = 0;
   double framesPerSecond = 0;
-  std::string renderer;  // GL version and renderer
+  std::int64_t resumedAt = 0;  // frames kept from an interrupted run
+  std::string renderer;        // GL version and renderer
 };
 
 // Called after each frame with (frames done, frames in all).

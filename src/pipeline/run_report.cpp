@@ -9,7 +9,8 @@
 namespace spp::pipeline {
 
 void writeRunReport(const scene::Scene& scene, const std::string& directory,
-                    const FrameTiming& timing, const RenderReport& report) {
+                    const FrameTiming& timing, const RenderReport& report,
+                    const std::string& sceneJson, const std::string& commandLine) {
   const model::Parameters& p = scene.run.parameters;
   const scene::RenderSettings& r = scene.render;
   output::JsonObject parameters;
@@ -22,8 +23,9 @@ void writeRunReport(const scene::Scene& scene, const std::string& directory,
 
   output::JsonObject json = output::JsonObject::multiline();
   json.field("spp_version", SPP_VERSION)
+      .field("command_line", commandLine)
       .field("scene_file", scene.path)
-      .raw("scene", scene.documentJson)
+      .raw("scene", sceneJson)
       .field("title", scene.title)
       .field("equations", util::nameOf(simulation::kEquationNames, scene.run.equations))
       .raw("parameters", parameters.str())
@@ -41,6 +43,7 @@ void writeRunReport(const scene::Scene& scene, const std::string& directory,
       .field("camera", util::nameOf(frame::kCameraNames, r.particle.camera))
       .field("layout", util::nameOf(frame::kLayoutNames, r.layout))
       .field("renderer", report.renderer)
+      .field("resumed_at_frame", static_cast<long long>(report.resumedAt))
       .raw("timing", seconds.str());
   output::AtomicFile file(directory + "/run.json");
   const std::string text = json.str() + "\n";

@@ -8,9 +8,11 @@
 
 namespace spp::pipeline {
 
-// DIR/run.json: the scene as read (after --set), the parameters, the frames
-// and their times, the renderer and the timing. Written atomically.
+// DIR/run.json, the mark of a complete run: every resolved scene value
+// (`sceneJson`), the spp version and the command line, the frames and their
+// times, the renderer and the timing. Written atomically, last.
 void writeRunReport(const scene::Scene& scene, const std::string& directory,
-                    const FrameTiming& timing, const RenderReport& report);
+                    const FrameTiming& timing, const RenderReport& report,
+                    const std::string& sceneJson, const std::string& commandLine);
 
 }  // namespace spp::pipeline

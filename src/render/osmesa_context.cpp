@@ -52,12 +52,21 @@ OsMesaContext::OsMesaContext(int width, int height)
   if (context_ == nullptr) {
     throw RenderError("OSMesaCreateContextAttribs could not create an OpenGL 3.3+ core context");
   }
-  if (!OSMesaMakeCurrent(context_, pixels_.data(), GL_UNSIGNED_BYTE, width, height)) {
+  try {
+    makeCurrent();
+  } catch (...) {
     OSMesaDestroyContext(context_);
-    throw RenderError("OSMesaMakeCurrent failed for a " + std::to_string(width) + "x" +
-                      std::to_string(height) + " buffer");
+    throw;
   }
   gl::load();
+}
+
+void OsMesaContext::makeCurrent() {
+  if (OSMesaGetCurrentContext() == context_) return;
+  if (!OSMesaMakeCurrent(context_, pixels_.data(), GL_UNSIGNED_BYTE, width_, height_)) {
+    throw RenderError("OSMesaMakeCurrent failed for a " + std::to_string(width_) + "x" +
+                      std::to_string(height_) + " buffer");
+  }
 }
 
 OsMesaContext::~OsMesaContext() {

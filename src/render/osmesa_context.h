@@ -20,6 +20,11 @@ class OsMesaContext {
   OsMesaContext(OsMesaContext&& other) noexcept;
   OsMesaContext& operator=(OsMesaContext&&) = delete;
 
+  // Makes this context the thread's current one, drawing into its buffer:
+  // every GL call goes to the current context, so each user of a context
+  // makes it current before drawing into it or deleting its objects.
+  void makeCurrent();
+
   int width() const { return width_; }
   int height() const { return height_; }
   const std::vector<std::uint8_t>& pixels() const { return pixels_; }  // bottom-up RGBA

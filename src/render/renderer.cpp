@@ -121,6 +121,14 @@ Renderer::Renderer(int width, int height, Antialias antialias, const std::string
   checkError("setting the blend state");
 }
 
+Renderer::~Renderer() {
+  try {
+    context_.makeCurrent();
+  } catch (const RenderError&) {
+    // Nothing to delete into: the members' names go with the context.
+  }
+}
+
 void Renderer::checkError(const char* what) const {
   const GLenum error = gl::GetError();
   if (error != GL_NO_ERROR) {
@@ -213,6 +221,7 @@ void Renderer::drawLabels(const std::vector<frame::Label>& labels) {
 }
 
 const std::vector<std::uint8_t>& Renderer::draw(const frame::Frame& frame) {
+  context_.makeCurrent();
   if (frame.width != width() || frame.height != height()) {
     throw RenderError("a " + std::to_string(frame.width) + "x" + std::to_string(frame.height) +
                       " frame given to a " + std::to_string(width()) + "x" +

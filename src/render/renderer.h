@@ -23,6 +23,11 @@ class Renderer {
  public:
   Renderer(int width, int height, Antialias antialias,
            const std::string& fontPath = defaultFontPath());
+  // Makes its context current, so that its GL objects are deleted there and
+  // not in whichever context another renderer left current.
+  ~Renderer();
+  Renderer(const Renderer&) = delete;
+  Renderer& operator=(const Renderer&) = delete;
 
   // Draws the frame and returns its pixels: RGBA, bottom row first, valid
   // until the next draw.

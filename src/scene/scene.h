@@ -42,8 +42,6 @@ struct Scene {
   simulation::RunSpec run;
   RenderSettings render;
   PortraitSettings portrait;
-  // The file after --set overrides, as read, as JSON (run.json reports it).
-  std::string documentJson;
   // Where each key given stands (a file position or a --set).
   KeyLocations locations;
 

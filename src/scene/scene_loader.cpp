@@ -201,9 +201,6 @@ Scene sceneFromDocument(toml::table document, const std::string& path) {
     root.finish();
     scene.locations = std::move(*locations);
   }
-  std::ostringstream json;
-  json << toml::json_formatter{document};
-  scene.documentJson = json.str();
   return scene;
 }
 

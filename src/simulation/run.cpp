@@ -9,6 +9,7 @@
 #include "model/angles.h"
 #include "model/full_model.h"
 #include "model/reduced_model.h"
+#include "util/stop.h"
 
 namespace spp::simulation {
 namespace {
@@ -79,7 +80,11 @@ struct Sink {
     if (callbacks.onSample) callbacks.onSample(observe(model, t, y, view));
   }
   void stepped(double t) {
-    if ((++steps & 0x3fff) == 0 && callbacks.onProgress) callbacks.onProgress(t);
+    // Every 16384 steps (well under a millisecond): a stop request and progress.
+    if ((++steps & 0x3fff) == 0) {
+      util::throwIfStopped();
+      if (callbacks.onProgress) callbacks.onProgress(t);
+    }
   }
 };
 

@@ -70,9 +70,8 @@ TEST(CompareCli, BadInputExitsWithCode2) {
   image.height -= 1;
   image.rgba.resize(static_cast<std::size_t>(image.width) * image.height * 4);
   ASSERT_TRUE(writePng((dir.path() / "short.png").string(), image));
-  for (const std::string& other :
-       {q(dir.path() / "not.png"), q(dir.path() / "short.png"), q(dir.path() / "missing.png"),
-        q(dir.path())}) {
+  for (const std::string& other : {q(dir.path() / "not.png"), q(dir.path() / "short.png"),
+                                   q(dir.path() / "missing.png"), q(dir.path())}) {
     const ProgramResult r = runSpp("compare " + q(kFrame) + " " + other);
     EXPECT_EQ(r.exitCode, 2) << other << ": " << r.err;
     EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << "one line: " << r.err;

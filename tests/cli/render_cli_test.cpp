@@ -145,16 +145,37 @@ TEST(PortraitCli, WritesOneFigureWithAPanelPerScene) {
   EXPECT_FALSE(std::filesystem::exists(dir.path() / "c.png"));
 }
 
-TEST(RenderCli, FramesOfALongerEarlierRunAreRemoved) {
+TEST(RenderCli, AFolderWithAnIncompleteRunIsRefusedUnlessForced) {
   TempDir dir;
   const auto out = dir.path() / "frames";
   std::filesystem::create_directories(out);
   std::ofstream(out / "frame_00099.png") << "stale";
   std::ofstream(out / "notes.txt") << "mine";
-  ASSERT_EQ(
-      runSpp("render " + kScenes + "/free/circular.toml -o " + out.string() + kSmall).exitCode, 0);
+  const std::string args = "render " + kScenes + "/free/circular.toml -o " + out.string() + kSmall;
+  const ProgramResult refused = runSpp(args);
+  EXPECT_EQ(refused.exitCode, 2) << refused.err;
+  EXPECT_NE(refused.err.find("--force"), std::string::npos) << refused.err;
+  EXPECT_TRUE(std::filesystem::exists(out / "frame_00099.png")) << "nothing touched";
+  ASSERT_EQ(runSpp(args + " --force").exitCode, 0);
   EXPECT_FALSE(std::filesystem::exists(out / "frame_00099.png"));
   EXPECT_TRUE(std::filesystem::exists(out / "notes.txt")) << "other files are left alone";
+  EXPECT_TRUE(std::filesystem::exists(out / "run.json"));
+}
+
+TEST(RenderCli, AnotherScenesCompleteRunIsRefusedAndTheSameSceneRendersAgain) {
+  TempDir dir;
+  const auto out = dir.path() / "frames";
+  const std::string args = "render " + kScenes + "/free/circular.toml -o " + out.string() + kSmall;
+  ASSERT_EQ(runSpp(args + " --set time.duration=2").exitCode, 0);
+  EXPECT_TRUE(std::filesystem::exists(out / "frame_00015.png"));
+  EXPECT_EQ(runSpp(args + " --set time.duration=2").exitCode, 0) << "the same scene: again";
+  const ProgramResult other = runSpp(args);
+  EXPECT_EQ(other.exitCode, 2) << other.err;
+  EXPECT_NE(other.err.find("another scene"), std::string::npos) << other.err;
+  ASSERT_EQ(runSpp(args + " --force").exitCode, 0);
+  EXPECT_FALSE(std::filesystem::exists(out / "frame_00015.png"))
+      << "frames of the longer run are gone";
+  EXPECT_EQ(frames(out).size(), 8u);
 }
 
 }  // namespace

@@ -11,8 +11,8 @@ namespace spp::test {
 // output folder or file `OUT` substituted, and `produced` the PNG it leaves
 // there (relative to OUT, or empty when OUT is the PNG itself).
 struct GoldenCase {
-  std::string name;   // tests/golden/NAME.png
-  std::string kind;   // frame, layout, portrait, diagram, scan, text
+  std::string name;  // tests/golden/NAME.png
+  std::string kind;  // frame, layout, portrait, diagram, scan, text
   std::string args;
   std::string produced;
 };
@@ -59,8 +59,8 @@ inline std::vector<GoldenCase> goldenCases() {
                    ""});
   cases.push_back({"diagram_coarse", "diagram",
                    "diagram " + here + "sweeps/diagram_coarse.toml -o OUT" + figure, ""});
-  cases.push_back({"scan_coarse", "scan", "diagram " + here + "sweeps/scan_coarse.toml -o OUT" + figure,
-                   ""});
+  cases.push_back(
+      {"scan_coarse", "scan", "diagram " + here + "sweeps/scan_coarse.toml -o OUT" + figure, ""});
   cases.push_back({"text_sample", "text",
                    "render " + here + "scenes/text_sample.toml -o OUT --png-level 9",
                    "frame_00000.png"});

@@ -1,6 +1,8 @@
 // Golden images of everything spp draws, made by the spp program itself
 // (the same code path as the commands) and compared by decoded pixels; and
 // tests that the comparison cannot be vacuous. CTest label "golden".
+#include "support/golden.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -11,7 +13,6 @@
 #include "render/renderer.h"
 #include "scene/scene_loader.h"
 #include "scene/sweep.h"
-#include "support/golden.h"
 #include "support/run_program.h"
 
 namespace spp::test {

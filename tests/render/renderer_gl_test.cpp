@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
+#include <memory>
 #include <set>
 
 #include "render/render_error.h"
@@ -116,6 +117,37 @@ TEST(RendererGl, AntialiasingLeavesIntermediateShadesOnlyWhenOn) {
   const std::size_t none = shades(render::Antialias::kNone);
   EXPECT_GT(shades(render::Antialias::kAnalytic), 3 * none);
   EXPECT_GT(shades(render::Antialias::kMsaa4), 2 * none);
+}
+
+// Each renderer draws into its own context: alternating two (of different
+// sizes and antialiasing) gives each its own image, and destroying either
+// first leaves the other drawing as before.
+TEST(RendererGl, TwoRenderersInOneProcessKeepToTheirOwnContexts) {
+  const frame::Frame small = sampleFrame(160, 120), large = sampleFrame(320, 240);
+  std::vector<std::uint8_t> aloneSmall, aloneLarge;
+  {
+    Renderer r(160, 120, render::Antialias::kAnalytic);
+    aloneSmall = r.draw(small);
+  }
+  {
+    Renderer r(320, 240, render::Antialias::kMsaa4);
+    aloneLarge = r.draw(large);
+  }
+  for (const bool firstGoesFirst : {true, false}) {
+    auto a = std::make_unique<Renderer>(160, 120, render::Antialias::kAnalytic);
+    auto b = std::make_unique<Renderer>(320, 240, render::Antialias::kMsaa4);
+    for (int round = 0; round < 3; ++round) {
+      EXPECT_EQ(a->draw(small), aloneSmall) << "round " << round;
+      EXPECT_EQ(b->draw(large), aloneLarge) << "round " << round;
+    }
+    if (firstGoesFirst) {
+      a.reset();
+      EXPECT_EQ(b->draw(large), aloneLarge) << "after the other was destroyed";
+    } else {
+      b.reset();
+      EXPECT_EQ(a->draw(small), aloneSmall) << "after the other was destroyed";
+    }
+  }
 }
 
 TEST(RendererGl, AShaderThatDoesNotCompileNamesItsFile) {

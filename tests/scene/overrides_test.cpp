@@ -24,8 +24,8 @@ TEST(Overrides, ReplaceAndAddKeysAndTables) {
   EXPECT_EQ(s.run.initial.v, Eigen::Vector2d(0.3, 0.0));
   EXPECT_EQ(s.run.time.duration, 7.5);
   EXPECT_EQ(s.title, "tuned");
-  // The document keeps the overridden values (run.json reports them).
-  EXPECT_NE(s.documentJson.find("\"g\" : 0.5"), std::string::npos) << s.documentJson;
+  // Where the values came from stays known, for errors found later.
+  EXPECT_EQ(s.where("model.g").origin, "--set model.g") << "overridden keys name the override";
 }
 
 TEST(Overrides, LaterOverridesWin) {

@@ -55,9 +55,9 @@ inline testing::AssertionResult matchesGolden(const std::string& name,
   output::writePng(actualPath.string(), actual, 9);
   const fs::path goldenPath = goldenDir() / (name + ".png");
   if (!fs::exists(goldenPath)) {
-    return testing::AssertionFailure() << "no golden " << goldenPath.string() << " (the image "
-                                       << actualPath.string()
-                                       << " is made; bash scripts/update_goldens.sh adds it)";
+    return testing::AssertionFailure()
+           << "no golden " << goldenPath.string() << " (the image " << actualPath.string()
+           << " is made; bash scripts/update_goldens.sh adds it)";
   }
   const output::Image expected = output::readPng(goldenPath.string());
   const fs::path failures = goldenOut() / "failures";
@@ -80,10 +80,9 @@ inline testing::AssertionResult matchesGolden(const std::string& name,
     std::lock_guard guard(lock);
     goldenFailures().push_back(r);
   }
-  return testing::AssertionFailure()
-         << name << " differs from its golden: " << r.metrics.summary()
-         << "; expected " << expectedCopy.string() << ", actual " << actualCopy.string()
-         << ", difference " << r.diffPath;
+  return testing::AssertionFailure() << name << " differs from its golden: " << r.metrics.summary()
+                                     << "; expected " << expectedCopy.string() << ", actual "
+                                     << actualCopy.string() << ", difference " << r.diffPath;
 }
 
 }  // namespace spp::test
