@@ -14,6 +14,10 @@ function(spp_test name)
   gtest_discover_tests(${name} PROPERTIES LABELS "${ARG_LABELS}" DISCOVERY_TIMEOUT 60)
 endfunction()
 
+spp_test(util_tests
+  SOURCES util/worker_pool_test.cpp
+  LIBS spp_util LABELS util)
+
 spp_test(model_tests
   SOURCES model/cubic_test.cpp model/full_model_test.cpp model/polar_view_test.cpp
           model/polar_model_test.cpp model/reduced_model_test.cpp
@@ -35,6 +39,7 @@ spp_test(scene_tests
 spp_test(cli_tests
   SOURCES cli/simulate_cli_test.cpp cli/render_cli_test.cpp cli/classify_cli_test.cpp cli/diagram_cli_test.cpp
           cli/compare_cli_test.cpp cli/reliability_cli_test.cpp
+          cli/bad_input_test.cpp
   LIBS spp_physics PNG::PNG LABELS "cli;gl")
 target_compile_definitions(cli_tests PRIVATE SPP_EXECUTABLE="$<TARGET_FILE:spp>")
 add_dependencies(cli_tests spp)

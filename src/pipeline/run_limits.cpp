@@ -9,7 +9,9 @@ namespace spp::pipeline {
 void checkClassifiable(const scene::Scene& scene) {
   const double total = simulation::endTime(scene.run);
   if (total <= kClassifyTimeLimit) return;
-  const std::string key = scene.blame({"time.duration", "time.transient"});
+  // The larger of the two is the one to blame.
+  const std::string key =
+      scene.run.time.transient > scene.run.time.duration ? "time.transient" : "time.duration";
   throw scene::InputError(scene.where(key), key,
                           "transient + duration = " + scene::formatCount(total) +
                               " is beyond what a classification integrates (" +

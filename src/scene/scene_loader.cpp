@@ -190,6 +190,10 @@ Scene sceneFromDocument(toml::table document, const std::string& path) {
     root.expectOnly({"title", "model", "initial", "integrator", "time", "render", "portrait"});
     scene.title = root.string("title").value_or("");
     // The model comes first: which initial keys apply depends on its equations.
+    if (!root.has("model")) {
+      throw InputError(SourceLocation{path, 1, 1}, "model",
+                       "required section is missing: [model] with gamma and kappa");
+    }
     readModel(root.table("model"), scene.run);
     scene.run.initial =
         readInitialState(root.table("initial"), scene.run.equations, scene.run.initial);

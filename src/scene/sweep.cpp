@@ -38,7 +38,13 @@ SweepAxis readAxis(TableReader& sweep, const char* name) {
       known = true;
     }
   }
-  if (!known) axis.fail("key", "expected " + keyNames() + ", got \"" + *key + "\"");
+  if (!known) {
+    std::string hint;
+    for (const SweepKey& k : sweepKeys()) {
+      if (editDistance(k.name, *key) <= 2) hint = "; did you mean \"" + k.name + "\"?";
+    }
+    axis.fail("key", "expected " + keyNames() + ", got \"" + *key + "\"" + hint);
+  }
   a.from = axis.requiredNumber("from");
   a.to = axis.requiredNumber("to");
   const auto steps = axis.integer("steps");
@@ -98,6 +104,7 @@ Sweep loadSweep(const std::string& path, const std::vector<Override>& overrides)
   Sweep s;
   s.path = path;
   TableReader root(&doc, "", SourceLocation{path, 1, 1});
+  root.expectOnly({"base", "title", "sweep", "time", "integrator"});
   const auto base = root.string("base");
   if (!base) throw InputError(SourceLocation{path, 1, 1}, "base", "required key is missing");
   s.title = root.string("title").value_or("");

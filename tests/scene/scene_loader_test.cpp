@@ -121,7 +121,7 @@ INSTANTIATE_TEST_SUITE_P(
         BadScene{"[model]\ngamma = nan\nkappa = 1\n", 2, 9, "model.gamma", "finite"},
         BadScene{"[model]\ngamma = 3\nkappa = 1\ng = inf\n", 4, 5, "model.g", "finite"},
         BadScene{"[model]\ngamma = 3\n", 1, 1, "model.kappa", "required key is missing"},
-        BadScene{"title = \"x\"\n", 1, 1, "model.gamma", "required key is missing"},
+        BadScene{"title = \"x\"\n", 1, 1, "model", "required section is missing"},
         BadScene{"[model]\ngamma = 3\nkappa = 1\n[integrator]\ndt = 0.0\n", 5, 6, "integrator.dt",
                  "must be > 0"},
         BadScene{"[model]\ngamma = 3\nkappa = 1\n[integrator]\nmethod = \"euler\"\n", 5, 10,
