@@ -17,6 +17,7 @@ option(SPP_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(SPP_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
 option(SPP_WARNINGS_AS_ERRORS "Treat compiler warnings as errors" OFF)
 option(SPP_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(SPP_BUILD_FUZZERS "Build the libFuzzer target over scene input (clang only)" OFF)
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(tomlplusplus 3 REQUIRED)
@@ -41,8 +42,16 @@ target_compile_options(spp_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow
 add_library(spp_fp INTERFACE)
 target_compile_options(spp_fp INTERFACE -ffp-contract=off)
 if(SPP_SANITIZE)
-  target_compile_options(spp_warnings INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer)
-  target_link_options(spp_warnings INTERFACE -fsanitize=address,undefined)
+  # float-cast-overflow is not part of GCC's "undefined": a double beyond an
+  # int's range cast to it is exactly the bug that unchecked counts make.
+  set(SPP_SANITIZERS address,undefined,float-cast-overflow)
+  target_compile_options(spp_warnings INTERFACE -fsanitize=${SPP_SANITIZERS}
+                         -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  target_link_options(spp_warnings INTERFACE -fsanitize=${SPP_SANITIZERS})
+  # GCC 12 with the sanitizers' instrumentation reports std::optional and
+  # std::function members as maybe uninitialized where they are not (its
+  # bugs 105562, 107919); the Release build keeps the warning.
+  target_compile_options(spp_warnings INTERFACE $<$<CXX_COMPILER_ID:GNU>:-Wno-maybe-uninitialized>)
 endif()
 
 add_subdirectory(src)
@@ -53,6 +62,11 @@ if(SPP_BUILD_TESTS)
 endif()
 if(SPP_BUILD_BENCHMARKS)
   add_subdirectory(bench)
+endif()
+if(SPP_BUILD_FUZZERS)
+  # Every library is instrumented for coverage; only the target links libFuzzer's main.
+  target_compile_options(spp_warnings INTERFACE -fsanitize=fuzzer-no-link)
+  add_subdirectory(tests/fuzz)
 endif()
 
 install(TARGETS spp RUNTIME DESTINATION bin)

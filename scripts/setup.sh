@@ -2,7 +2,9 @@
 # spp's whole set-up on a fresh Debian 12, then one job:
 #
 #   bash scripts/setup.sh demo    set up, build, and run the main job
-#   bash scripts/setup.sh test    set up, build, and run the whole test suite
+#   bash scripts/setup.sh test    set up, build, and run the whole test suite, then
+#                                 the unit tests under ASan + UBSan and a minute of
+#                                 fuzzing (what CI runs)
 #   bash scripts/setup.sh build   set up and build only
 #
 # "Set up" installs, with apt-get (as root, or through sudo), every Debian
@@ -34,6 +36,10 @@ packages=(
   libosmesa6-dev libpng-dev libfreetype-dev fonts-dejavu-core
   libgtest-dev libgmock-dev libbenchmark-dev ffmpeg
 )
+# The test job also fuzzes scene input, which needs clang's libFuzzer.
+if [[ "$job" == test ]]; then
+  packages+=(clang-14 libclang-rt-14-dev)
+fi
 
 missing=()
 for package in "${packages[@]}"; do
@@ -68,6 +74,14 @@ case "$job" in
     ;;
   test)
     ctest --test-dir build --output-on-failure -j "$(nproc)"
+    # The unit tests again under ASan + UBSan (with float-cast-overflow),
+    # leaks checked; the GL tests stay out (Mesa's allocations are Mesa's).
+    cmake --preset sanitize >/dev/null
+    cmake --build build-sanitize -j "$(nproc)"
+    ASAN_OPTIONS=detect_leaks=1 ctest --test-dir build-sanitize -LE gl --output-on-failure \
+      -j "$(nproc)"
+    # A minute of libFuzzer over scene, sweep and --set input.
+    bash scripts/fuzz.sh 60
     ;;
   build) ;;
 esac

@@ -11,12 +11,21 @@ function(spp_test name)
   target_compile_definitions(${name} PRIVATE
     SPP_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     SPP_FIXTURES_DIR="${CMAKE_CURRENT_SOURCE_DIR}/fixtures")
-  gtest_discover_tests(${name} PROPERTIES LABELS "${ARG_LABELS}" DISCOVERY_TIMEOUT 60)
+  # One label a test: the discovered tests' properties pass through a script
+  # that splits lists ("render;gl" would label "render" only). Labels are
+  # matched as regular expressions, so "render-gl" answers both -L render and
+  # -L gl (and -LE gl leaves it out).
+  gtest_discover_tests(${name} PROPERTIES LABELS ${ARG_LABELS} DISCOVERY_TIMEOUT 60)
 endfunction()
 
 spp_test(util_tests
   SOURCES util/worker_pool_test.cpp
   LIBS spp_util LABELS util)
+
+# The fuzzer's findings, replayed with every build.
+spp_test(fuzz_replay_tests
+  SOURCES fuzz/fuzz_replay_test.cpp
+  LIBS spp_scene LABELS scene)
 
 spp_test(model_tests
   SOURCES model/cubic_test.cpp model/full_model_test.cpp model/polar_view_test.cpp
@@ -40,7 +49,7 @@ spp_test(cli_tests
   SOURCES cli/simulate_cli_test.cpp cli/render_cli_test.cpp cli/classify_cli_test.cpp cli/diagram_cli_test.cpp
           cli/compare_cli_test.cpp cli/reliability_cli_test.cpp
           cli/bad_input_test.cpp
-  LIBS spp_physics PNG::PNG LABELS "cli;gl")
+  LIBS spp_physics PNG::PNG LABELS cli-gl)
 target_compile_definitions(cli_tests PRIVATE SPP_EXECUTABLE="$<TARGET_FILE:spp>")
 add_dependencies(cli_tests spp)
 
@@ -59,7 +68,7 @@ spp_test(render_tests
 # Needs a GL context (OSMesa's llvmpipe, no display or GPU): label "gl".
 spp_test(render_gl_tests
   SOURCES render/renderer_gl_test.cpp
-  LIBS spp_render PNG::PNG LABELS "render;gl")
+  LIBS spp_render PNG::PNG LABELS render-gl)
 
 spp_test(compare_tests
   SOURCES compare/image_compare_test.cpp

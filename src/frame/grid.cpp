@@ -16,7 +16,9 @@ double niceStep(double span, double targetCount) {
 }
 
 std::vector<Shape> worldGrid(const Camera& camera, double lineWidthPx) {
-  const auto [lo, hi] = camera.visibleWorld();
+  // Named, not structured bindings: clang 14 (the fuzzer's) cannot capture those.
+  const std::pair<Vec2, Vec2> world = camera.visibleWorld();
+  const Vec2 lo = world.first, hi = world.second;
   const double step = niceStep(hi.y() - lo.y(), 7.0);
   std::vector<Shape> lines;
   auto line = [&](const Vec2& a, const Vec2& b, bool axis) {

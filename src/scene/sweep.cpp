@@ -98,8 +98,23 @@ const std::vector<SweepKey>& sweepKeys() {
   return keys;
 }
 
+namespace {
+Sweep sweepFromDocument(toml::table doc, const std::string& path,
+                        const std::vector<Override>& overrides);
+}  // namespace
+
 Sweep loadSweep(const std::string& path, const std::vector<Override>& overrides) {
-  toml::table doc = readToml(path, "sweep file");
+  return sweepFromDocument(readToml(path, "sweep file"), path, overrides);
+}
+
+Sweep parseSweep(std::string_view text, const std::string& path,
+                 const std::vector<Override>& overrides) {
+  return sweepFromDocument(parseToml(text, path), path, overrides);
+}
+
+namespace {
+Sweep sweepFromDocument(toml::table doc, const std::string& path,
+                        const std::vector<Override>& overrides) {
   for (const Override& o : overrides) applyOverride(doc, o);
   Sweep s;
   s.path = path;
@@ -156,6 +171,7 @@ Sweep loadSweep(const std::string& path, const std::vector<Override>& overrides)
   root.finish();
   return s;
 }
+}  // namespace
 
 simulation::RunSpec Sweep::runAt(int i, int k, std::size_t init) const {
   simulation::RunSpec run = base.run;

@@ -64,4 +64,9 @@ struct Sweep {
 // file:line:col and the key (exit 2).
 Sweep loadSweep(const std::string& path, const std::vector<Override>& overrides = {});
 
+// The same from text in memory; `path` names it and is where `base` is
+// looked up from.
+Sweep parseSweep(std::string_view text, const std::string& path,
+                 const std::vector<Override>& overrides = {});
+
 }  // namespace spp::scene

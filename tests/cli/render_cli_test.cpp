@@ -2,7 +2,6 @@
 
 #include <filesystem>
 #include <fstream>
-#include <regex>
 #include <string>
 
 #include "support/png_io.h"
@@ -16,7 +15,17 @@ const std::string kSmall = " --set time.duration=1 --set render.width=320 --set 
 
 // "key": value in JSON text, whatever the spacing around the colon.
 bool jsonHas(const std::string& json, const std::string& key, const std::string& value) {
-  return std::regex_search(json, std::regex("\"" + key + "\"\\s*:\\s*" + value));
+  const std::string quoted = "\"" + key + "\"";
+  for (std::size_t at = json.find(quoted); at != std::string::npos;
+       at = json.find(quoted, at + 1)) {
+    std::size_t i = at + quoted.size();
+    while (i < json.size() && json[i] == ' ') ++i;
+    if (i >= json.size() || json[i] != ':') continue;
+    ++i;
+    while (i < json.size() && json[i] == ' ') ++i;
+    if (json.compare(i, value.size(), value) == 0) return true;
+  }
+  return false;
 }
 
 std::vector<std::filesystem::path> frames(const std::filesystem::path& dir) {
