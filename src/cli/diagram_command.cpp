@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <memory>
 
+#include "output/output_paths.h"
 #include "output/progress.h"
 #include "pipeline/diagram_figure.h"
 #include "pipeline/run_limits.h"
@@ -34,6 +35,9 @@ int runDiagram(const DiagramOptions& o) {
   }
   const scene::Sweep sweep = scene::loadSweep(o.sweepPath, parseOverrides(o.sets));
   pipeline::checkClassifiable(sweep.base);
+  // Where the results go is checked before the runs, not after them.
+  output::checkOutputFile(o.output);
+  if (!o.table.empty()) output::checkOutputFile(o.table);
   const auto start = std::chrono::steady_clock::now();
   output::Progress progress("diagram", 0.0, "runs");
   const std::vector<pipeline::SweepPoint> points =

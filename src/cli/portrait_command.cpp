@@ -4,6 +4,7 @@
 #include <memory>
 #include <optional>
 
+#include "output/output_paths.h"
 #include "pipeline/portrait_figure.h"
 #include "pipeline/run_limits.h"
 #include "scene/limits.h"
@@ -32,6 +33,7 @@ int runPortrait(const PortraitOptions& o) {
     scene::checkImageSideOption(name, *given);
     return *given;
   };
+  output::checkOutputFile(o.output);
   const int width = side(o.width, scenes.front().portrait.width, "--width");
   const int height = side(o.height, scenes.front().portrait.height, "--height");
   pipeline::writePortraitFigure(scenes, o.output, width, height);

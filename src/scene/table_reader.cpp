@@ -16,6 +16,14 @@ std::string show(const toml::node& node) {
   return out.str();
 }
 
+// A TOML number as a double. toml++'s own conversion refuses integers that
+// a double cannot hold exactly (beyond 2^53); a scene's number is a double,
+// so such an integer is taken as the nearest one.
+double numberOf(const toml::node& node) {
+  if (const auto* i = node.as_integer()) return static_cast<double>(i->get());
+  return node.as_floating_point()->get();
+}
+
 }  // namespace
 
 std::string describeType(const toml::node& node) {
@@ -121,7 +129,7 @@ std::optional<double> TableReader::number(std::string_view key) {
   const toml::node* node = find(key);
   if (!node) return std::nullopt;
   if (!node->is_number()) fail(key, "expected a number, got " + describeType(*node));
-  const double value = node->value<double>().value();
+  const double value = numberOf(*node);
   if (!std::isfinite(value)) fail(key, "expected a finite number, got " + show(*node));
   return value;
 }
@@ -173,8 +181,7 @@ std::optional<Eigen::Vector2d> TableReader::pair(std::string_view key) {
     fail(key, "expected an array of two numbers, [x, y], got " +
                   (array ? show(*node) : describeType(*node)));
   }
-  const Eigen::Vector2d value((*array)[0].value<double>().value(),
-                              (*array)[1].value<double>().value());
+  const Eigen::Vector2d value(numberOf((*array)[0]), numberOf((*array)[1]));
   if (!value.allFinite()) fail(key, "expected finite numbers, got " + show(*node));
   return value;
 }

@@ -154,6 +154,22 @@ TEST(Reliability, AnUnwritableVideoTargetIsFoundBeforeAnyWork) {
   EXPECT_EQ(readFile(readOnly), "keep");
 }
 
+TEST(Reliability, FigureAndTablePathsAreCheckedBeforeTheRuns) {
+  TempDir dir;
+  const std::string sweep =
+      std::string(SPP_SOURCE_DIR) + "/tests/golden/sweeps/diagram_coarse.toml";
+  for (const std::string& args :
+       {"diagram " + sweep + " -o " + (dir.path() / "no/d.png").string(),
+        "diagram " + sweep + " -o " + (dir.path() / "d.png").string() + " --table " +
+            dir.path().string(),
+        "portrait " + kScene + " -o " + (dir.path() / "no/p.png").string()}) {
+    const ProgramResult r = runSpp(args);
+    EXPECT_EQ(r.exitCode, 1) << args << ": " << r.err;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+  }
+  EXPECT_TRUE(fs::is_empty(dir.path()));
+}
+
 TEST(Reliability, TemporariesOfAKilledProcessAreRemovedByTheNextRun) {
   TempDir dir;
   const fs::path out = dir.path() / "frames";
