@@ -33,6 +33,7 @@ target_include_directories(spp_physics PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(spp_physics PUBLIC Eigen3::Eigen spp_fp PRIVATE spp_warnings)
 
 add_library(spp_simulation STATIC
+  simulation/initial_box.cpp
   simulation/run.cpp
 )
 target_link_libraries(spp_simulation PUBLIC spp_physics spp_util PRIVATE spp_warnings)
@@ -115,6 +116,7 @@ add_library(spp_compare STATIC
 target_link_libraries(spp_compare PUBLIC spp_output PRIVATE spp_warnings)
 
 add_library(spp_pipeline STATIC
+  pipeline/basins.cpp
   pipeline/classify_run.cpp
   pipeline/diagram_figure.cpp
   pipeline/frame_timing.cpp
@@ -131,6 +133,7 @@ target_compile_definitions(spp_pipeline PRIVATE SPP_VERSION="${PROJECT_VERSION}"
 
 add_library(spp_cli STATIC
   cli/app.cpp
+  cli/basins_command.cpp
   cli/classify_command.cpp
   cli/compare_command.cpp
   cli/diagram_command.cpp

@@ -5,6 +5,7 @@
 #include <exception>
 #include <string>
 
+#include "cli/basins_command.h"
 #include "cli/classify_command.h"
 #include "cli/command.h"
 #include "cli/compare_command.h"
@@ -98,6 +99,7 @@ int runApp(int argc, char** argv) {
   addPortraitCommand(app, action);
   addClassifyCommand(app, action);
   addDiagramCommand(app, action);
+  addBasinsCommand(app, action);
   addSimulateCommand(app, action);
   addCompareCommand(app, action);
 

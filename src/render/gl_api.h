@@ -19,19 +19,19 @@
   X(BlendFuncSeparate)                                                                             \
   X(BlitFramebuffer)                                                                               \
   X(BufferData)                                                                                    \
-  X(CheckFramebufferStatus) X(Clear) X(ClearColor) X(CompileShader) X(CreateProgram)               \
-      X(CreateShader) X(DeleteBuffers) X(DeleteFramebuffers) X(DeleteProgram)                      \
-          X(DeleteRenderbuffers) X(DeleteShader) X(DeleteTextures) X(DeleteVertexArrays)           \
-              X(Disable) X(DrawArrays) X(Enable) X(EnableVertexAttribArray) X(Finish)              \
-                  X(FramebufferRenderbuffer) X(GenBuffers) X(GenFramebuffers) X(GenRenderbuffers)  \
-                      X(GenTextures) X(GenVertexArrays) X(GetError) X(GetIntegerv)                 \
-                          X(GetProgramInfoLog) X(GetProgramiv) X(GetShaderInfoLog) X(GetShaderiv)  \
-                              X(GetString) X(GetUniformLocation) X(LinkProgram)                    \
-                                  X(MinSampleShading) X(PixelStorei)                               \
-                                      X(RenderbufferStorageMultisample) X(Scissor) X(ShaderSource) \
-                                          X(TexImage2D) X(TexParameteri) X(TexSubImage2D)          \
-                                              X(Uniform1f) X(Uniform1i) X(Uniform2f) X(UseProgram) \
-                                                  X(VertexAttribPointer) X(Viewport)
+  X(CheckFramebufferStatus)                                                                        \
+  X(Clear) X(ClearColor) X(CompileShader) X(CreateProgram) X(CreateShader) X(DeleteBuffers)        \
+      X(DeleteFramebuffers) X(DeleteProgram) X(DeleteRenderbuffers) X(DeleteShader)                \
+          X(DeleteTextures) X(DeleteVertexArrays) X(Disable) X(DrawArrays) X(Enable)               \
+              X(EnableVertexAttribArray) X(Finish) X(FramebufferRenderbuffer) X(GenBuffers)        \
+                  X(GenFramebuffers) X(GenRenderbuffers) X(GenTextures) X(GenVertexArrays)         \
+                      X(GetError) X(GetIntegerv) X(GetProgramInfoLog) X(GetProgramiv)              \
+                          X(GetShaderInfoLog) X(GetShaderiv) X(GetString) X(GetUniformLocation)    \
+                              X(LinkProgram) X(MinSampleShading) X(PixelStorei)                    \
+                                  X(RenderbufferStorageMultisample) X(Scissor) X(ShaderSource)     \
+                                      X(TexImage2D) X(TexParameteri) X(TexSubImage2D) X(Uniform1f) \
+                                          X(Uniform1i) X(Uniform2f) X(UseProgram)                  \
+                                              X(VertexAttribPointer) X(Viewport)
 
 namespace spp::render::gl {
 

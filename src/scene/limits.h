@@ -61,6 +61,8 @@ inline constexpr double kMaxStoredSamples = 2e7;
 inline constexpr double kMaxSweepRuns = 1e7;
 // Rows of one `spp simulate` CSV: more is a mistyped --every.
 inline constexpr double kMaxCsvRows = 1e9;
+// Initial states of one `spp basins`.
+inline constexpr double kMaxBasinSamples = 1e6;
 // Worker threads: more than any machine has cores.
 inline constexpr unsigned kMaxThreads = 1024;
 

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <cstdint>
 #include <initializer_list>
 #include <string>
 #include <vector>
@@ -9,6 +10,7 @@
 #include "frame/phase_portrait.h"
 #include "render/antialias.h"
 #include "scene/input_error.h"
+#include "simulation/initial_box.h"
 #include "simulation/run_spec.h"
 
 namespace spp::scene {
@@ -35,6 +37,13 @@ struct PortraitSettings {
   int height = 1200;
 };
 
+// [basins]: the initial states `spp basins` draws and classifies.
+struct BasinSettings {
+  std::int64_t samples = 64;
+  std::int64_t seed = 1;
+  simulation::InitialBox box;
+};
+
 // A validated scene: every value present, in range, with its defaults filled.
 struct Scene {
   std::string path;
@@ -42,6 +51,7 @@ struct Scene {
   simulation::RunSpec run;
   RenderSettings render;
   PortraitSettings portrait;
+  BasinSettings basins;
   // Where each key given stands (a file position or a --set).
   KeyLocations locations;
 

@@ -1,5 +1,6 @@
 #include "scene/scene_loader.h"
 
+#include <cmath>
 #include <sstream>
 
 #include "model/forces.h"
@@ -71,6 +72,40 @@ void readPortrait(TableReader r, Scene& scene) {
   show.fixedPoints = r.boolean("fixed_points").value_or(show.fixedPoints);
   p.width = imageSide(r, "width", p.width);
   p.height = imageSide(r, "height", p.height);
+  r.finish();
+}
+
+// A [lo, hi] range of a box's coordinate, lo < hi, within the scene's ranges.
+Eigen::Vector2d rangeIn(TableReader& r, std::string_view key, const Eigen::Vector2d& fallback,
+                        double limit) {
+  const std::optional<Eigen::Vector2d> value = r.pair(key);
+  if (!value) return fallback;
+  if (!((*value)[0] < (*value)[1]))
+    r.fail(key, "expected [lo, hi] with lo < hi, got [" + show((*value)[0]) + ", " +
+                    show((*value)[1]) + "]");
+  if (std::abs((*value)[0]) > limit || std::abs((*value)[1]) > limit)
+    r.fail(key, "must lie within [-" + show(limit) + ", " + show(limit) + "]");
+  return *value;
+}
+
+void readBasins(TableReader r, BasinSettings& b) {
+  if (const auto n = r.integer("samples")) {
+    if (*n < 1 || *n > kMaxBasinSamples)
+      r.fail("samples",
+             "must be from 1 to " + formatCount(kMaxBasinSamples) + ", got " + std::to_string(*n));
+    b.samples = *n;
+  }
+  if (const auto seed = r.integer("seed")) {
+    if (*seed < 0) r.fail("seed", "must be >= 0, got " + std::to_string(*seed));
+    b.seed = *seed;
+  }
+  simulation::InitialBox& box = b.box;
+  box.v = rangeIn(r, "v", box.v, 100.0);
+  box.S = rangeIn(r, "S", box.S, 100.0);
+  box.phi = rangeIn(r, "phi", box.phi, 1e3);
+  box.psi = rangeIn(r, "psi", box.psi, 1e3);
+  box.s = rangeIn(r, "s", box.s, 100.0);
+  if (!(box.s[0] > 0.0)) r.fail("s", "must be > 0 (eqs A1.3 and 3-2.33 divide by s)");
   r.finish();
 }
 
@@ -187,7 +222,8 @@ Scene sceneFromDocument(toml::table document, const std::string& path) {
     auto locations = std::make_shared<KeyLocations>();
     root.recordLocations(locations);
     // A misspelled section is named first, not as its missing keys.
-    root.expectOnly({"title", "model", "initial", "integrator", "time", "render", "portrait"});
+    root.expectOnly(
+        {"title", "model", "initial", "integrator", "time", "render", "portrait", "basins"});
     scene.title = root.string("title").value_or("");
     // The model comes first: which initial keys apply depends on its equations.
     if (!root.has("model")) {
@@ -202,6 +238,7 @@ Scene sceneFromDocument(toml::table document, const std::string& path) {
     checkRk4Steps(scene, locations);
     readRender(root.table("render"), scene.render);
     readPortrait(root.table("portrait"), scene);
+    readBasins(root.table("basins"), scene.basins);
     root.finish();
     scene.locations = std::move(*locations);
   }

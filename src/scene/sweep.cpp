@@ -119,16 +119,16 @@ Sweep sweepFromDocument(toml::table doc, const std::string& path,
   Sweep s;
   s.path = path;
   TableReader root(&doc, "", SourceLocation{path, 1, 1});
-  root.expectOnly({"base", "title", "sweep", "time", "integrator"});
+  root.expectOnly({"base", "title", "sweep", "time", "integrator", "basins"});
   const auto base = root.string("base");
   if (!base) throw InputError(SourceLocation{path, 1, 1}, "base", "required key is missing");
   s.title = root.string("title").value_or("");
   s.basePath = (std::filesystem::path(path).parent_path() / *base).lexically_normal().string();
   if (!std::filesystem::exists(s.basePath)) root.fail("base", "no scene file " + s.basePath);
   toml::table baseDoc = readToml(s.basePath, "scene file");
-  // [time] and [integrator] of the sweep override the base scene's; the
-  // nodes are moved, so that their errors name the sweep file.
-  for (const char* section : {"time", "integrator"}) {
+  // [time], [integrator] and [basins] of the sweep override the base scene's;
+  // the nodes are moved, so that their errors name the sweep file.
+  for (const char* section : {"time", "integrator", "basins"}) {
     if (!root.has(section)) continue;
     root.table(section);
     toml::table* into = baseDoc[section].as_table();
@@ -154,8 +154,24 @@ Sweep sweepFromDocument(toml::table doc, const std::string& path,
     s.measure = sweep.enumeration("measure", analysis::kMeasureNames).value_or(s.measure);
     s.continuation = sweep.boolean("continuation").value_or(s.continuation);
     s.start = sweep.number("start");
-    for (TableReader& entry : sweep.tableArray("initial")) {
-      s.initial.push_back(readInitialState(std::move(entry), s.base.run.equations, {}));
+    if (sweep.isTable("initial")) {
+      // { random = N, seed = S }: N states drawn from the base's [basins] box.
+      TableReader draw = sweep.table("initial");
+      const auto n = draw.integer("random");
+      if (!n)
+        throw InputError(sweep.locationOf("initial"), "sweep.initial.random",
+                         "required key is missing");
+      if (*n < 1 || *n > 10000)
+        draw.fail("random", "must be from 1 to 10000, got " + std::to_string(*n));
+      const std::int64_t seed = draw.integer("seed").value_or(1);
+      if (seed < 0) draw.fail("seed", "must be >= 0, got " + std::to_string(seed));
+      draw.finish();
+      s.initial = simulation::drawInitialStates(s.base.basins.box, s.base.run.equations, *n,
+                                                static_cast<std::uint64_t>(seed));
+    } else {
+      for (TableReader& entry : sweep.tableArray("initial")) {
+        s.initial.push_back(readInitialState(std::move(entry), s.base.run.equations, {}));
+      }
     }
     // Every run's classification is held until the table is written.
     const double runs = static_cast<double>(s.x.steps) * s.rows() * s.initialCount();

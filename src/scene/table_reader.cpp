@@ -60,6 +60,10 @@ bool TableReader::has(std::string_view key) const {
   return table_ != nullptr && table_->get(key) != nullptr;
 }
 
+bool TableReader::isTable(std::string_view key) const {
+  return table_ != nullptr && table_->get(key) != nullptr && table_->get(key)->is_table();
+}
+
 SourceLocation TableReader::locationOf(std::string_view key) const {
   const toml::node* node = table_ ? table_->get(key) : nullptr;
   return node ? sourceLocation(node->source(), tableLocation_.origin) : tableLocation_;

@@ -44,6 +44,7 @@ class TableReader {
   // An array of tables (inline or [[key]]); each reader is named "key[i]".
   std::vector<TableReader> tableArray(std::string_view key);
   bool has(std::string_view key) const;
+  bool isTable(std::string_view key) const;  // present and a table
 
   // Throws InputError for the first key (in file order) that was not read,
   // with the nearest key that was asked for ("did you mean").

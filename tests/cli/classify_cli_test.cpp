@@ -30,5 +30,19 @@ TEST(ClassifyCli, BadInputAndBlowUpsHaveTheirExitCodes) {
   EXPECT_EQ(blowUp.out, "") << "no JSON for a failed run";
 }
 
+TEST(BasinsCli, PrintsOneEntryPerAttractorAndIsReproducible) {
+  const std::string args = "basins " + std::string(SPP_SOURCE_DIR) +
+                           "/scenes/gravity/zigzag1.toml --set model.gamma=0.7 --set model.g=0.15 "
+                           "--set time.transient=1500 --set time.duration=500 --samples 16";
+  const ProgramResult r = runSpp(args);
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  EXPECT_EQ(r.out.front(), '[');
+  for (const char* key : {"\"motion\": ", "\"period\": ", "\"fraction\": ", "\"initial\": "})
+    EXPECT_NE(r.out.find(key), std::string::npos) << key << " in " << r.out;
+  EXPECT_NE(r.out.find("\"zigzag-1\""), std::string::npos) << r.out;
+  EXPECT_EQ(runSpp(args).out, r.out) << "the same seed, the same answer";
+  EXPECT_NE(runSpp(args + " --seed 9").out, r.out) << "another seed, other states";
+}
+
 }  // namespace
 }  // namespace spp::test

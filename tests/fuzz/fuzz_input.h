@@ -6,9 +6,9 @@
 // the rest is the text. Any input may be refused with an InputError naming
 // where; nothing may crash, hang, leak, or throw anything else.
 #include <algorithm>
-#include <stdexcept>
 #include <cstddef>
 #include <cstdint>
+#include <stdexcept>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -55,8 +55,6 @@ inline void applyOverrides(std::string_view text) {
   }
   spp::scene::parseScene(kScene, "base.toml", overrides);
 }
-
-
 
 inline void runInput(const std::uint8_t* data, std::size_t size) {
   if (size == 0) return;

@@ -1,0 +1,109 @@
+#include "cli/basins_command.h"
+
+#include <cstdio>
+#include <memory>
+#include <optional>
+
+#include "output/json_writer.h"
+#include "output/progress.h"
+#include "pipeline/basins.h"
+#include "pipeline/run_limits.h"
+#include "scene/input_error.h"
+#include "scene/limits.h"
+#include "scene/scene_loader.h"
+
+namespace spp::cli {
+namespace {
+
+struct BasinsOptions {
+  std::string scenePath;
+  std::optional<std::int64_t> samples;
+  std::optional<std::int64_t> seed;
+  unsigned threads = 0;
+  std::vector<std::string> sets;
+};
+
+std::string pairJson(const Eigen::Vector2d& v) {
+  return "[" + output::JsonObject::number(v[0]) + ", " + output::JsonObject::number(v[1]) + "]";
+}
+
+std::string initialJson(const simulation::InitialState& s, simulation::Equations equations) {
+  output::JsonObject o;
+  if (equations == simulation::Equations::kFull) {
+    o.raw("v", pairJson(s.v)).raw("S", pairJson(s.S));
+  } else {
+    o.field("phi", s.phi).field("psi", s.psi);
+    if (equations == simulation::Equations::kReducedS) o.field("s", s.s);
+  }
+  return o.str();
+}
+
+int runBasins(const BasinsOptions& o) {
+  std::vector<scene::Override> overrides = parseOverrides(o.sets);
+  if (o.samples) overrides.push_back({"basins.samples", std::to_string(*o.samples)});
+  if (o.seed) overrides.push_back({"basins.seed", std::to_string(*o.seed)});
+  if (o.threads > scene::kMaxThreads) {
+    throw scene::InputError({"--threads", 0, 0}, "",
+                            "must be at most " + std::to_string(scene::kMaxThreads));
+  }
+  const scene::Scene scene = scene::loadScene(o.scenePath, overrides);
+  pipeline::checkClassifiable(scene);
+  const scene::BasinSettings& b = scene.basins;
+  const std::vector<simulation::InitialState> starts = simulation::drawInitialStates(
+      b.box, scene.run.equations, b.samples, static_cast<std::uint64_t>(b.seed));
+  output::Progress progress("basins", static_cast<double>(b.samples), "runs");
+  const pipeline::Basins basins = pipeline::findBasins(
+      scene.run, starts, o.threads,
+      [&](std::int64_t done, std::int64_t) { progress.update(static_cast<double>(done)); });
+  progress.finish();
+  // One entry a line: an array a script reads whole and a person reads by eye.
+  std::printf("[\n");
+  for (std::size_t i = 0; i < basins.attractors.size(); ++i) {
+    const pipeline::Attractor& a = basins.attractors[i];
+    output::JsonObject entry(10);
+    entry.field("motion", analysis::toString(a.motion.motion))
+        .field("period", a.motion.period)
+        .field("fraction", a.fraction)
+        .field("count", static_cast<long long>(a.count))
+        .field("omega_over_omega0", a.motion.omegaRatio())
+        .field("v_mean", a.motion.vMean)
+        .field("eta", a.motion.eta)
+        .field("elongation", a.motion.elongation)
+        .field("settled", a.motion.settled)
+        .raw("initial", initialJson(a.initial, scene.run.equations));
+    std::printf("  %s%s\n", entry.str().c_str(), i + 1 < basins.attractors.size() ? "," : "");
+  }
+  std::printf("]\n");
+  std::fprintf(stderr, "spp basins: %lld states (seed %lld), %zu attractor%s%s\n",
+               static_cast<long long>(basins.samples), static_cast<long long>(b.seed),
+               basins.attractors.size(), basins.attractors.size() == 1 ? "" : "s",
+               basins.failed > 0
+                   ? (", " + std::to_string(basins.failed) + " failed numerically").c_str()
+                   : "");
+  return 0;
+}
+
+}  // namespace
+
+void addBasinsCommand(CLI::App& app, Action& action) {
+  auto options = std::make_shared<BasinsOptions>();
+  CLI::App* command = app.add_subcommand(
+      "basins", "Classify initial states drawn from a box and group them by attractor (JSON)");
+  command->add_option("SCENE", options->scenePath, "Scene file (TOML)")->required();
+  command
+      ->add_option("--samples", options->samples,
+                   "Initial states to draw (basins.samples, default 64)")
+      ->type_name("N");
+  command->add_option("--seed", options->seed, "Seed of the draw (basins.seed, default 1)")
+      ->type_name("S");
+  command->add_option("--threads", options->threads, "Worker threads (default: one a core)");
+  addOverrideOption(*command, options->sets);
+  command->footer(
+      "The box: [basins] v and S (full model; default [-1.2, 1.2] and [-0.8, 0.8] for each "
+      "component), phi, psi, s (reduced equations). Prints a JSON array, one entry per "
+      "attractor: motion, period, fraction, count, initial (its first state). Exit codes: 0 ok, "
+      "2 invalid input, 1 I/O error. See docs/commands.md.");
+  command->callback([&action, options] { action = [options] { return runBasins(*options); }; });
+}
+
+}  // namespace spp::cli
