@@ -117,6 +117,7 @@ target_link_libraries(spp_compare PUBLIC spp_output PRIVATE spp_warnings)
 
 add_library(spp_pipeline STATIC
   pipeline/basins.cpp
+  pipeline/boundary_refinement.cpp
   pipeline/classify_run.cpp
   pipeline/diagram_figure.cpp
   pipeline/frame_timing.cpp

@@ -6,6 +6,7 @@
 
 #include "output/output_paths.h"
 #include "output/progress.h"
+#include "pipeline/boundary_refinement.h"
 #include "pipeline/diagram_figure.h"
 #include "pipeline/run_limits.h"
 #include "pipeline/sweep_run.h"
@@ -19,6 +20,8 @@ struct DiagramOptions {
   std::string sweepPath;
   std::string output;
   std::string table;
+  std::string lines;
+  int refine = 0;
   unsigned threads = 0;
   int width = 1400;
   int height = 1000;
@@ -33,11 +36,21 @@ int runDiagram(const DiagramOptions& o) {
                             "must be at most " + std::to_string(scene::kMaxThreads) + ", got " +
                                 std::to_string(o.threads));
   }
+  if (o.refine < 0 || o.refine > 12) {
+    throw scene::InputError({"--refine", 0, 0}, "",
+                            "must be from 0 to 12 bisections, got " + std::to_string(o.refine));
+  }
   const scene::Sweep sweep = scene::loadSweep(o.sweepPath, parseOverrides(o.sets));
   pipeline::checkClassifiable(sweep.base);
+  if (o.refine > 0 && sweep.isScan()) {
+    throw scene::InputError(
+        {"--refine", 0, 0}, "",
+        "refines the region boundaries of a two-parameter diagram; " + sweep.path + " is a scan");
+  }
   // Where the results go is checked before the runs, not after them.
   output::checkOutputFile(o.output);
   if (!o.table.empty()) output::checkOutputFile(o.table);
+  if (!o.lines.empty()) output::checkOutputFile(o.lines);
   const auto start = std::chrono::steady_clock::now();
   output::Progress progress("diagram", 0.0, "runs");
   const std::vector<pipeline::SweepPoint> points =
@@ -50,14 +63,43 @@ int runDiagram(const DiagramOptions& o) {
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   if (!o.table.empty()) pipeline::writeSweepTable(points, o.table, sweep.isScan());
-  (sweep.isScan() ? pipeline::writeScanFigure : pipeline::writeDiagramFigure)(
-      sweep, points, o.output, o.width, o.height);
+  std::vector<frame::DiagramLine> lines;
+  std::string refinement;
+  if (sweep.isScan()) {
+    lines = pipeline::writeScanFigure(sweep, points, o.output, o.width, o.height);
+  } else {
+    lines = pipeline::analyticLines(sweep);
+    const frame::PhaseDiagram grid = pipeline::describeDiagram(sweep, points, lines);
+    if (o.refine > 0) {
+      output::Progress refining("refine", 0.0, "runs");
+      const pipeline::Refinement r =
+          pipeline::refineBoundaries(sweep, points, o.refine, grid.electric, o.threads,
+                                     [&](std::int64_t done, std::int64_t total) {
+                                       refining.setTotal(static_cast<double>(total));
+                                       refining.update(static_cast<double>(done));
+                                     });
+      refining.finish();
+      lines.push_back(r.boundaries);
+      char text[200];
+      std::snprintf(text, sizeof text,
+                    "; %d bisections at %lld boundary edges: %lld runs more (a grid placing the "
+                    "boundaries as finely: %.3g runs)",
+                    o.refine, static_cast<long long>(r.edges), static_cast<long long>(r.runs),
+                    r.equivalentGridRuns);
+      refinement = text;
+    }
+    pipeline::writeDiagramFigure(pipeline::describeDiagram(sweep, points, lines), o.output, o.width,
+                                 o.height);
+  }
+  if (!o.lines.empty()) pipeline::writeLinesTable(lines, o.lines);
   std::size_t failed = 0;
   for (const auto& p : points) failed += !p.failure.empty();
-  std::printf("spp: %zu runs (%d x %d points x %zu initial states%s) in %.1f s; wrote %s%s%s\n",
-              points.size(), sweep.x.steps, sweep.rows(), sweep.initialCount(),
-              sweep.isScan() && sweep.continuation ? ", followed up and down" : "", seconds,
-              o.output.c_str(), o.table.empty() ? "" : " and ", o.table.c_str());
+  std::printf(
+      "spp: %zu runs (%d x %d points x %zu initial states%s) in %.1f s%s; wrote %s%s%s%s%s\n",
+      points.size(), sweep.x.steps, sweep.rows(), sweep.initialCount(),
+      sweep.isScan() && sweep.continuation ? ", followed up and down" : "", seconds,
+      refinement.c_str(), o.output.c_str(), o.table.empty() ? "" : ", ", o.table.c_str(),
+      o.lines.empty() ? "" : ", ", o.lines.c_str());
   if (failed > 0)
     std::fprintf(stderr, "spp diagram: %zu runs failed numerically (\"failed\" in the table)\n",
                  failed);
@@ -78,6 +120,15 @@ void addDiagramCommand(CLI::App& app, Action& action) {
       ->add_option("--table", options->table,
                    "Also write x,y,init,motion,period,omega_over_omega0,v_mean,s_mean,eta")
       ->type_name("FILE.csv");
+  command
+      ->add_option("--lines", options->lines,
+                   "Also write every line drawn (analytic, computed, refined), name,x,y")
+      ->type_name("FILE.csv");
+  command
+      ->add_option("--refine", options->refine,
+                   "Bisect K times between neighbouring points whose motions differ and draw the "
+                   "region boundaries found (0: none)")
+      ->type_name("K");
   command->add_option("--threads", options->threads, "Worker threads (default: one a core)");
   command->add_option("--width", options->width, "Figure width in pixels")->default_val(1400);
   command->add_option("--height", options->height, "Figure height in pixels")->default_val(1000);

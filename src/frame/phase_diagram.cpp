@@ -127,15 +127,21 @@ void describePhaseDiagram(const PhaseDiagram& d, const PixelRect& rect, double u
   for (const DiagramLine& l : d.lines) {
     std::vector<Vec2> piece;
     auto flush = [&] {
-      if (piece.size() > 1) view.shapes.emplace_back(solidLine(piece, l.color, l.widthPx * u));
+      if (piece.size() > 1) {
+        for (Polyline& p : l.dotted ? dottedLine(piece, l.color, l.widthPx * u, 2.5 * l.widthPx * u)
+                                    : std::vector{solidLine(piece, l.color, l.widthPx * u)})
+          view.shapes.emplace_back(std::move(p));
+      }
       piece.clear();
     };
-    for (const Vec2& q : l.points) {
-      if (!q.allFinite() || q.y() < d.y0 || q.y() > d.y1) {
+    for (std::size_t i = 0; i < l.points.size(); ++i) {
+      const Vec2& q = l.points[i];
+      if (!q.allFinite() || q.y() < d.y0 || q.y() > d.y1 || q.x() < d.x0 || q.x() > d.x1) {
         flush();
         continue;
       }
       piece.push_back(toPlot(q.x(), q.y()));
+      if (l.segments && piece.size() == 2) flush();
     }
     flush();
   }
@@ -157,6 +163,7 @@ void describePhaseDiagram(const PhaseDiagram& d, const PixelRect& rect, double u
     legend.push_back({m, {}, symbolMeaning(s, d.electric), palette::kText});
   }
   for (const DiagramLine& l : d.lines) {
+    if (l.label.empty()) continue;
     legend.push_back({{}, solidLine({}, l.color, l.widthPx * u), l.label, palette::kText});
   }
   LegendRows rows;

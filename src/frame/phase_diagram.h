@@ -31,7 +31,12 @@ struct DiagramLine {
   std::vector<Vec2> points;
   Color color;
   double widthPx = 2;
-  std::string label;
+  std::string label;  // in the legend; empty: not listed
+  std::string name;   // in the table of lines (spp diagram --lines): "g*", "saddle-homoclinic"
+  bool dotted = false;
+  // Points without a break between pairs: line segments (the refined region
+  // boundaries), not one polyline.
+  bool segments = false;
 };
 
 struct PhaseDiagram {

@@ -8,6 +8,8 @@
 #include "frame/palette.h"
 #include "frame/phase_diagram.h"
 #include "model/forces.h"
+#include "output/atomic_file.h"
+#include "output/csv_format.h"
 #include "output/png_writer.h"
 #include "render/renderer.h"
 
@@ -34,11 +36,12 @@ bool byElongation(const scene::Sweep& sweep, const model::Parameters& base) {
 // A closed form over gamma, sampled finely; NaN where it does not exist.
 frame::DiagramLine overGamma(const scene::Sweep& sweep, const model::Parameters& base,
                              double (*f)(const model::Parameters&), frame::Color color,
-                             double width, std::string label) {
+                             double width, std::string label, std::string name) {
   frame::DiagramLine line;
   line.color = color;
   line.widthPx = width;
   line.label = std::move(label);
+  line.name = std::move(name);
   const int n = 600;
   for (int i = 0; i <= n; ++i) {
     model::Parameters p = base;
@@ -79,8 +82,9 @@ void renderFigure(const frame::PhaseDiagram& d, const std::string& path, int wid
 
 }  // namespace
 
-void writeScanFigure(const scene::Sweep& sweep, const std::vector<SweepPoint>& points,
-                     const std::string& path, int width, int height) {
+std::vector<frame::DiagramLine> writeScanFigure(const scene::Sweep& sweep,
+                                                const std::vector<SweepPoint>& points,
+                                                const std::string& path, int width, int height) {
   const model::Parameters base = sweep.runAt(0, 0, 0).parameters;
   frame::PhaseDiagram d;
   d.electric = byElongation(sweep, base);
@@ -113,6 +117,7 @@ void writeScanFigure(const scene::Sweep& sweep, const std::vector<SweepPoint>& p
     line.color = frame::palette::kText;
     line.widthPx = 1.5;
     line.label = "v_pf (eq 3-2.20)";
+    line.name = "v_pf";
     for (int i = 0; i <= 600; ++i) {
       model::Parameters p = base;
       p.h = d.x0 + (d.x1 - d.x0) * i / 600;
@@ -121,10 +126,30 @@ void writeScanFigure(const scene::Sweep& sweep, const std::vector<SweepPoint>& p
     d.lines.push_back(std::move(line));
   }
   renderFigure(d, path, width, height);
+  return d.lines;
 }
 
-void writeDiagramFigure(const scene::Sweep& sweep, const std::vector<SweepPoint>& points,
-                        const std::string& path, int width, int height) {
+std::vector<frame::DiagramLine> analyticLines(const scene::Sweep& sweep) {
+  std::vector<frame::DiagramLine> lines;
+  if (!sweep.y || !isKey(sweep.x, &model::Parameters::gamma)) return lines;
+  const model::Parameters p = sweep.runAt(0, 0, 0).parameters;
+  if (isKey(*sweep.y, &model::Parameters::g)) {
+    lines.push_back(overGamma(sweep, p, analysis::hopfForceGravity, frame::palette::kText, 3.0,
+                              "g* (eq N1.5), Hopf", "g*"));
+  } else if (isKey(*sweep.y, &model::Parameters::h)) {
+    lines.push_back(overGamma(sweep, p, analysis::hopfForceElectric, frame::palette::kText, 3.0,
+                              "h_H = |b|(\u03b3 \u2212 \u03b3c), Hopf", "h_H"));
+    lines.push_back(overGamma(sweep, p, analysis::elongationFlipForce, frame::Color::rgb(0x888888),
+                              3.0, "h* = |b|\u03b3 (eq 3-2.100)", "h*"));
+    lines.push_back(overGamma(sweep, p, analysis::pitchforkForce, frame::palette::kText, 1.2,
+                              "h_p (eq 3-2.19), pitchfork", "h_p"));
+  }
+  return lines;
+}
+
+frame::PhaseDiagram describeDiagram(const scene::Sweep& sweep,
+                                    const std::vector<SweepPoint>& points,
+                                    const std::vector<frame::DiagramLine>& lines) {
   const model::Parameters base = sweep.runAt(0, 0, 0).parameters;
   const scene::SweepAxis& y = *sweep.y;
   frame::PhaseDiagram d;
@@ -140,33 +165,57 @@ void writeDiagramFigure(const scene::Sweep& sweep, const std::vector<SweepPoint>
   d.x1 = sweep.x.to + 0.5 * dx;
   d.y0 = y.from - 0.5 * dy;
   d.y1 = y.to + 0.5 * dy;
+  for (const auto& [at, symbols] : symbolsAtPoints(points, d.electric)) {
+    d.points.push_back({sweep.x.value(at.first), y.value(at.second), symbols});
+  }
+  d.lines = lines;
+  return d;
+}
+
+std::map<std::pair<int, int>, std::vector<frame::DiagramSymbol>> symbolsAtPoints(
+    const std::vector<SweepPoint>& points, bool electric) {
   // The distinct motions at each grid point, in a fixed order.
   std::map<std::pair<int, int>, std::vector<frame::DiagramSymbol>> found;
   for (const SweepPoint& p : points) {
     auto& list = found[{p.i, p.k}];
-    const frame::DiagramSymbol s = p.failure.empty() ? frame::symbolOf(p.result, d.electric)
+    const frame::DiagramSymbol s = p.failure.empty() ? frame::symbolOf(p.result, electric)
                                                      : frame::DiagramSymbol::kUnclassified;
     if (std::find(list.begin(), list.end(), s) == list.end()) list.push_back(s);
   }
-  for (auto& [at, symbols] : found) {
-    std::sort(symbols.begin(), symbols.end());
-    d.points.push_back({sweep.x.value(at.first), y.value(at.second), symbols});
-  }
-  if (isKey(sweep.x, &model::Parameters::gamma)) {
-    const model::Parameters& p = base;
-    if (isKey(y, &model::Parameters::g)) {
-      d.lines.push_back(overGamma(sweep, p, analysis::hopfForceGravity, frame::palette::kText, 3.0,
-                                  "g* (eq N1.5), Hopf"));
-    } else if (isKey(y, &model::Parameters::h)) {
-      d.lines.push_back(overGamma(sweep, p, analysis::hopfForceElectric, frame::palette::kText, 3.0,
-                                  "h_H = |b|(\u03b3 \u2212 \u03b3c), Hopf"));
-      d.lines.push_back(overGamma(sweep, p, analysis::elongationFlipForce,
-                                  frame::Color::rgb(0x888888), 3.0, "h* = |b|\u03b3 (eq 3-2.100)"));
-      d.lines.push_back(overGamma(sweep, p, analysis::pitchforkForce, frame::palette::kText, 1.2,
-                                  "h_p (eq 3-2.19), pitchfork"));
+  for (auto& [at, symbols] : found) std::sort(symbols.begin(), symbols.end());
+  return found;
+}
+
+void writeDiagramFigure(const frame::PhaseDiagram& diagram, const std::string& path, int width,
+                        int height) {
+  renderFigure(diagram, path, width, height);
+}
+
+void writeLinesTable(const std::vector<frame::DiagramLine>& lines, const std::string& path) {
+  output::AtomicFile file(path);
+  std::FILE* out = file.handle();
+  std::fputs("name,x,y\n", out);
+  for (const frame::DiagramLine& l : lines) {
+    // A break in a line is a row without numbers, so that plotting tools
+    // (NaN) break it there too.
+    bool broken = true;
+    for (std::size_t i = 0; i < l.points.size(); ++i) {
+      const frame::Vec2& q = l.points[i];
+      if (!q.allFinite()) {
+        if (!broken) std::fprintf(out, "%s,,\n", l.name.c_str());
+        broken = true;
+        continue;
+      }
+      std::fprintf(out, "%s,%s,%s\n", l.name.c_str(), output::csvNumber(q.x()).c_str(),
+                   output::csvNumber(q.y()).c_str());
+      broken = false;
+      if (l.segments && i % 2 == 1 && i + 1 < l.points.size()) {
+        std::fprintf(out, "%s,,\n", l.name.c_str());
+        broken = true;
+      }
     }
   }
-  renderFigure(d, path, width, height);
+  file.commit();
 }
 
 }  // namespace spp::pipeline

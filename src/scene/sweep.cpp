@@ -4,6 +4,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <sstream>
+#include <stdexcept>
 
 #include "model/forces.h"
 #include "scene/input_error.h"
@@ -188,6 +189,18 @@ Sweep sweepFromDocument(toml::table doc, const std::string& path,
   return s;
 }
 }  // namespace
+
+simulation::RunSpec Sweep::runAtValues(double xValue, double yValue, std::size_t init) const {
+  simulation::RunSpec run = base.run;
+  run.parameters.*(x.key.member) = xValue;
+  if (y) run.parameters.*(y->key.member) = yValue;
+  if (!initial.empty()) run.initial = initial[init];
+  if (const auto problem = parameterProblem(run.parameters)) {
+    throw std::invalid_argument("a point between valid grid points is out of range: " +
+                                problem->message);
+  }
+  return run;
+}
 
 simulation::RunSpec Sweep::runAt(int i, int k, std::size_t init) const {
   simulation::RunSpec run = base.run;

@@ -57,6 +57,9 @@ struct Sweep {
   // The run at grid point (i, k) from initial state `init`; every point was
   // validated when the file was read.
   simulation::RunSpec runAt(int i, int k, std::size_t init) const;
+  // The same anywhere in the plane (between grid points, for refinement):
+  // the axes' values themselves, checked as the grid's were.
+  simulation::RunSpec runAtValues(double x, double y, std::size_t init) const;
   const std::string& displayTitle() const { return title.empty() ? path : title; }
 };
 
