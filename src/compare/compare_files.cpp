@@ -23,7 +23,8 @@ output::Image load(const std::string& path) {
 
 std::set<std::string> pngNames(const fs::path& folder) {
   std::set<std::string> names;
-  for (const auto& entry : fs::directory_iterator(folder)) {
+  std::error_code error;
+  for (const auto& entry : fs::directory_iterator(folder, error)) {
     if (entry.is_regular_file() && entry.path().extension() == ".png")
       names.insert(entry.path().filename().string());
   }
@@ -84,11 +85,12 @@ FileComparison compareImagePair(const std::string& name, const output::Image& ex
 
 std::vector<FileComparison> comparePaths(const std::string& expected, const std::string& actual,
                                          const CompareOptions& options) {
+  std::error_code error;
   for (const std::string& p : {expected, actual}) {
-    if (!fs::exists(p)) throw CompareInputError(p + ": no such file or folder");
+    if (!fs::exists(p, error)) throw CompareInputError(p + ": no such file or folder");
   }
-  const bool folders = fs::is_directory(expected);
-  if (folders != fs::is_directory(actual)) {
+  const bool folders = fs::is_directory(expected, error);
+  if (folders != fs::is_directory(actual, error)) {
     throw CompareInputError("cannot compare a file with a folder: " + expected + ", " + actual);
   }
   if (!folders) {

@@ -36,8 +36,8 @@ std::string escaped(const std::string& text) {
 
 // Copies an image into the page's folder; returns its path relative to the page.
 std::string copied(const std::string& source, const fs::path& folder, const std::string& name) {
-  if (source.empty() || !fs::exists(source)) return "";
   std::error_code error;
+  if (source.empty() || !fs::exists(source, error)) return "";
   fs::create_directories(folder, error);
   fs::copy_file(source, folder / name, fs::copy_options::overwrite_existing, error);
   if (error) throw output::IoError("cannot copy " + source + " for the report: " + error.message());

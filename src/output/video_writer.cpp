@@ -26,7 +26,8 @@ VideoWriter::VideoWriter(std::string path, int width, int height, double fps)
   }
   const std::filesystem::path p(path_);
   const std::filesystem::path folder = p.parent_path().empty() ? "." : p.parent_path();
-  if (!std::filesystem::is_directory(folder)) {
+  std::error_code error;
+  if (!std::filesystem::is_directory(folder, error)) {
     throw IoError("cannot write " + path_ + ": no folder " + folder.string());
   }
   temporary_ =
@@ -61,18 +62,19 @@ void VideoWriter::write(std::int64_t, const std::vector<std::uint8_t>& pixels) {
 }
 
 void VideoWriter::finish() {
+  std::error_code error;
   const int status = ::pclose(pipe_);
   pipe_ = nullptr;
   if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) {
-    std::filesystem::remove(temporary_);
+    std::filesystem::remove(temporary_, error);
     throw IoError("cannot write " + path_ + ": ffmpeg failed (exit status " +
                   std::to_string(WIFEXITED(status) ? WEXITSTATUS(status) : -1) + ")");
   }
-  std::error_code error;
   std::filesystem::rename(temporary_, path_, error);
   if (error) {
-    std::filesystem::remove(temporary_);
-    throw IoError("cannot write " + path_ + ": " + error.message());
+    const std::string why = error.message();
+    std::filesystem::remove(temporary_, error);
+    throw IoError("cannot write " + path_ + ": " + why);
   }
 }
 

@@ -16,9 +16,10 @@ GlyphAtlas::GlyphAtlas(const std::string& fontPath, int side)
     : side_(side), pixels_(static_cast<std::size_t>(side) * side, 0) {
   if (FT_Init_FreeType(&library_) != 0) throw RenderError("FreeType could not start");
   if (FT_New_Face(library_, fontPath.c_str(), 0, &face_) != 0) {
+    std::error_code missing;
     FT_Done_FreeType(library_);
     throw RenderError("cannot load the font " + fontPath +
-                      (std::filesystem::exists(fontPath) ? "" : " (install fonts-dejavu-core)"));
+                      (std::filesystem::exists(fontPath, missing) ? "" : " (install fonts-dejavu-core)"));
   }
 }
 

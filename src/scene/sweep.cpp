@@ -125,7 +125,10 @@ Sweep sweepFromDocument(toml::table doc, const std::string& path,
   if (!base) throw InputError(SourceLocation{path, 1, 1}, "base", "required key is missing");
   s.title = root.string("title").value_or("");
   s.basePath = (std::filesystem::path(path).parent_path() / *base).lexically_normal().string();
-  if (!std::filesystem::exists(s.basePath)) root.fail("base", "no scene file " + s.basePath);
+  std::error_code error;
+  if (!std::filesystem::exists(s.basePath, error)) {
+    root.fail("base", "no scene file " + s.basePath + (error ? " (" + error.message() + ")" : ""));
+  }
   toml::table baseDoc = readToml(s.basePath, "scene file");
   // [time], [integrator] and [basins] of the sweep override the base scene's;
   // the nodes are moved, so that their errors name the sweep file.
