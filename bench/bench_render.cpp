@@ -77,7 +77,10 @@ void BM_RenderScene(benchmark::State& state) {
   const spp::scene::Scene scene = spp::scene::loadScene(kScene);
   const std::string dir = (std::filesystem::temp_directory_path() / "spp_bench_frames").string();
   double fps = 0;
-  for (auto _ : state) fps = spp::pipeline::renderToOutputs(scene, {dir, "", spp::pipeline::FolderPolicy::kForce, ""}, {}).framesPerSecond;
+  spp::pipeline::RenderOutputs outputs;
+  outputs.directory = dir;
+  outputs.policy = spp::pipeline::FolderPolicy::kForce;
+  for (auto _ : state) fps = spp::pipeline::renderToOutputs(scene, outputs, {}).framesPerSecond;
   state.counters["frames/s"] = fps;
   std::filesystem::remove_all(dir);
 }

@@ -48,6 +48,7 @@ add_library(spp_output STATIC
   output/png_reader.cpp
   output/png_writer.cpp
   output/progress.cpp
+  output/still_image.cpp
   output/video_writer.cpp
 )
 target_link_libraries(spp_output PUBLIC spp_simulation spp_util PRIVATE PNG::PNG spp_warnings)
@@ -135,6 +136,8 @@ target_compile_definitions(spp_pipeline PRIVATE SPP_VERSION="${PROJECT_VERSION}"
 add_library(spp_cli STATIC
   cli/app.cpp
   cli/basins_command.cpp
+  cli/command.cpp
+  cli/output_paths.cpp
   cli/classify_command.cpp
   cli/compare_command.cpp
   cli/diagram_command.cpp

@@ -7,7 +7,7 @@
 
 #include "model/parameters.h"
 
-// Names the attractor of a sampled trajectory as the paper does (SPEC.md,
+// Names the attractor of a sampled trajectory as the paper does (docs/outputs.md,
 // `spp classify`) and measures it. Pure analysis of samples: running the
 // scene, and running it longer when the orbit has not settled, is the caller's.
 //

@@ -15,7 +15,12 @@
 #include "cli/simulate_command.h"
 #include "compare/compare_files.h"
 #include "output/io_error.h"
+#include "output/png_writer.h"
+#include "output/video_writer.h"
+#include "render/glyph_atlas.h"
+#include "render/osmesa_context.h"
 #include "render/render_error.h"
+#include "scene/edit_distance.h"
 #include "scene/input_error.h"
 #include "simulation/run.h"
 #include "util/stop.h"
@@ -92,8 +97,17 @@ int runApp(int argc, char** argv) {
       "spp: a deformable self-propelled particle under external forcing\n"
       "(Tarama & Ohta, eqs 1.1-1.2): simulate and render its motion from a scene file.",
       "spp");
-  app.set_version_flag("--version", std::string(SPP_VERSION));
+  // The versions of what draws and writes spp's output: what a bug report needs.
+  app.set_version_flag("--version", [] {
+    return "spp " + std::string(SPP_VERSION) + "\n  OpenGL " + render::glVersion() + "\n  libpng " +
+           output::pngVersion() + "\n  FreeType " + render::freetypeVersion() + " (font " +
+           render::defaultFontPath() + ")\n  ffmpeg " + output::ffmpegVersion();
+  });
   app.require_subcommand(1);
+  app.footer(
+      "Exit codes: 0 success; 2 invalid input; 3 numerical failure; 1 other failure; 130 and 143 "
+      "stopped by SIGINT and SIGTERM.\nDocumentation: docs/commands.md, docs/scene-format.md, "
+      "docs/sweep-format.md, docs/outputs.md.");
   Action action;
   addRenderCommand(app, action);
   addPortraitCommand(app, action);
@@ -103,6 +117,24 @@ int runApp(int argc, char** argv) {
   addSimulateCommand(app, action);
   addCompareCommand(app, action);
 
+  // A mistyped command is named, with the nearest one.
+  if (argc > 1 && argv[1][0] != '-') {
+    const std::string given = argv[1];
+    bool known = false;
+    std::string nearest;
+    std::size_t best = 3;
+    for (const CLI::App* sub : app.get_subcommands({})) {
+      known = known || sub->get_name() == given;
+      const std::size_t d = scene::editDistance(sub->get_name(), given);
+      if (d < best) best = d, nearest = sub->get_name();
+    }
+    if (!known) {
+      const std::string message = "unknown command \"" + given + "\"" +
+                                  (nearest.empty() ? "" : "; did you mean \"" + nearest + "\"?") +
+                                  " (see spp --help)";
+      return report("spp: error: ", message.c_str(), kExitInvalidInput);
+    }
+  }
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

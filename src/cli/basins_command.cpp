@@ -74,12 +74,13 @@ int runBasins(const BasinsOptions& o) {
     std::printf("  %s%s\n", entry.str().c_str(), i + 1 < basins.attractors.size() ? "," : "");
   }
   std::printf("]\n");
-  std::fprintf(stderr, "spp basins: %lld states (seed %lld), %zu attractor%s%s\n",
-               static_cast<long long>(basins.samples), static_cast<long long>(b.seed),
-               basins.attractors.size(), basins.attractors.size() == 1 ? "" : "s",
-               basins.failed > 0
-                   ? (", " + std::to_string(basins.failed) + " failed numerically").c_str()
-                   : "");
+  if (!output::Progress::quiet())
+    std::fprintf(stderr, "spp basins: %lld states (seed %lld), %zu attractor%s%s\n",
+                 static_cast<long long>(basins.samples), static_cast<long long>(b.seed),
+                 basins.attractors.size(), basins.attractors.size() == 1 ? "" : "s",
+                 basins.failed > 0
+                     ? (", " + std::to_string(basins.failed) + " failed numerically").c_str()
+                     : "");
   return 0;
 }
 
@@ -98,11 +99,12 @@ void addBasinsCommand(CLI::App& app, Action& action) {
       ->type_name("S");
   command->add_option("--threads", options->threads, "Worker threads (default: one a core)");
   addOverrideOption(*command, options->sets);
-  command->footer(
+  addQuietOption(*command);
+  command->footer(helpFooter(
       "The box: [basins] v and S (full model; default [-1.2, 1.2] and [-0.8, 0.8] for each "
       "component), phi, psi, s (reduced equations). Prints a JSON array, one entry per "
-      "attractor: motion, period, fraction, count, initial (its first state). Exit codes: 0 ok, "
-      "2 invalid input, 1 I/O error. See docs/commands.md.");
+      "attractor: motion, period, fraction, count, initial (its first state).",
+      "outputs.md#basins"));
   command->callback([&action, options] { action = [options] { return runBasins(*options); }; });
 }
 

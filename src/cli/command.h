@@ -3,6 +3,7 @@
 #include <CLI/CLI.hpp>
 #include <functional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "scene/overrides.h"
@@ -16,7 +17,7 @@ using Action = std::function<int()>;
 const std::string& commandLine();
 void setCommandLine(int argc, char** argv);
 
-// The --set KEY=VALUE option that every command takes.
+// The --set KEY=VALUE option that every command reading a scene takes.
 inline void addOverrideOption(CLI::App& command, std::vector<std::string>& sets) {
   command
       .add_option("--set", sets,
@@ -26,6 +27,20 @@ inline void addOverrideOption(CLI::App& command, std::vector<std::string>& sets)
       ->take_all()
       ->expected(1);
 }
+
+// --quiet, which every command takes: no progress line, no summary line.
+void addQuietOption(CLI::App& command);
+
+// The end of every command's --help: its own notes, the exit codes, and
+// where the documentation is.
+std::string helpFooter(const std::string& notes, const std::string& doc);
+
+// "WxH" (--size): the two sides, each from 16 to 16384; InputError naming
+// the option otherwise.
+std::pair<int, int> parseSize(const std::string& text, const char* option);
+
+// A figure's -o: a PNG (InputError naming -o for any other extension).
+void checkFigurePath(const std::string& path);
 
 inline std::vector<scene::Override> parseOverrides(const std::vector<std::string>& sets) {
   std::vector<scene::Override> out;

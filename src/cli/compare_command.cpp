@@ -5,6 +5,7 @@
 
 #include "compare/compare_files.h"
 #include "compare/compare_report.h"
+#include "output/progress.h"
 #include "scene/input_error.h"
 
 namespace spp::cli {
@@ -37,7 +38,9 @@ int runCompare(const CompareOptions& o) {
   if (!o.report.empty()) {
     compare::writeHtmlReport(o.report, results, t, "spp compare " + o.expected + " " + o.actual);
   }
-  if (results.size() == 1) {
+  if (output::Progress::quiet()) {
+    // Only the differing images' lines.
+  } else if (results.size() == 1) {
     if (differing == 0) std::printf("spp compare: %s\n", results.front().describe().c_str());
   } else {
     std::printf("spp compare: %zu of %zu images differ\n", differing, results.size());
@@ -72,10 +75,11 @@ void addCompareCommand(CLI::App& app, Action& action) {
   command
       ->add_option("--rms", options->thresholds.rms, "The largest rms difference, in levels of 255")
       ->default_val(options->thresholds.rms);
+  addQuietOption(*command);
   command->footer(
-      "Folders are matched by file name: a PNG in only one of them is a difference. Exit codes: 0 "
-      "the images match, 1 they differ, 2 invalid input (a file that is not a PNG, sizes that "
-      "differ, a file against a folder). See docs/golden-images.md.");
+      "Folders are matched by file name: a PNG in only one of them is a difference.\n\nExit "
+      "codes: 0 the images match, 1 they differ, 2 invalid input (a file that is not a PNG, "
+      "sizes that differ, a file against a folder).\nDocumentation: docs/golden-images.md.");
   command->callback([&action, options] { action = [options] { return runCompare(*options); }; });
 }
 

@@ -3,6 +3,8 @@
 #include <chrono>
 #include <cstdio>
 #include <memory>
+#include <optional>
+#include <tuple>
 
 #include "output/output_paths.h"
 #include "output/progress.h"
@@ -23,14 +25,18 @@ struct DiagramOptions {
   std::string lines;
   int refine = 0;
   unsigned threads = 0;
-  int width = 1400;
-  int height = 1000;
+  std::optional<int> width;
+  std::optional<int> height;
+  std::string size;
   std::vector<std::string> sets;
 };
 
 int runDiagram(const DiagramOptions& o) {
-  scene::checkImageSideOption("--width", o.width);
-  scene::checkImageSideOption("--height", o.height);
+  int width = o.width.value_or(1400), height = o.height.value_or(1000);
+  scene::checkImageSideOption("--width", width);
+  scene::checkImageSideOption("--height", height);
+  if (!o.size.empty()) std::tie(width, height) = parseSize(o.size, "--size");
+  checkFigurePath(o.output);
   if (o.threads > scene::kMaxThreads) {
     throw scene::InputError({"--threads", 0, 0}, "",
                             "must be at most " + std::to_string(scene::kMaxThreads) + ", got " +
@@ -66,7 +72,7 @@ int runDiagram(const DiagramOptions& o) {
   std::vector<frame::DiagramLine> lines;
   std::string refinement;
   if (sweep.isScan()) {
-    lines = pipeline::writeScanFigure(sweep, points, o.output, o.width, o.height);
+    lines = pipeline::writeScanFigure(sweep, points, o.output, width, height);
   } else {
     lines = pipeline::analyticLines(sweep);
     const frame::PhaseDiagram grid = pipeline::describeDiagram(sweep, points, lines);
@@ -88,8 +94,8 @@ int runDiagram(const DiagramOptions& o) {
                     r.equivalentGridRuns);
       refinement = text;
     }
-    pipeline::writeDiagramFigure(pipeline::describeDiagram(sweep, points, lines), o.output, o.width,
-                                 o.height);
+    pipeline::writeDiagramFigure(pipeline::describeDiagram(sweep, points, lines), o.output, width,
+                                 height);
   }
   if (!o.lines.empty()) pipeline::writeLinesTable(lines, o.lines);
   std::size_t failed = 0;
@@ -112,7 +118,8 @@ void addDiagramCommand(CLI::App& app, Action& action) {
   auto options = std::make_shared<DiagramOptions>();
   CLI::App* command = app.add_subcommand(
       "diagram", "Classify a grid of scenes and draw the dynamical phase diagram");
-  command->add_option("SWEEP", options->sweepPath, "Sweep file (TOML, see SPEC.md)")->required();
+  command->add_option("SWEEP", options->sweepPath, "Sweep file (TOML; docs/sweep-format.md)")
+      ->required();
   command->add_option("-o,--output", options->output, "The figure (PNG)")
       ->required()
       ->type_name("FILE.png");
@@ -130,9 +137,15 @@ void addDiagramCommand(CLI::App& app, Action& action) {
                    "region boundaries found (0: none)")
       ->type_name("K");
   command->add_option("--threads", options->threads, "Worker threads (default: one a core)");
-  command->add_option("--width", options->width, "Figure width in pixels")->default_val(1400);
-  command->add_option("--height", options->height, "Figure height in pixels")->default_val(1000);
+  command->add_option("--size", options->size, "Figure size (1400x1000)")->type_name("WxH");
+  command->add_option("--width", options->width, "Figure width alone")->type_name("W");
+  command->add_option("--height", options->height, "Figure height alone")->type_name("H");
   addOverrideOption(*command, options->sets);
+  addQuietOption(*command);
+  command->footer(
+      helpFooter("A sweep file without y is a one-parameter scan. The table's columns: "
+                 "x,y,init,motion,period,omega_over_omega0,v_mean,s_mean,eta (a scan adds branch).",
+                 "sweep-format.md"));
   command->callback([&action, options] { action = [options] { return runDiagram(*options); }; });
 }
 

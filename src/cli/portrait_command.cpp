@@ -3,8 +3,10 @@
 #include <cstdio>
 #include <memory>
 #include <optional>
+#include <tuple>
 
 #include "output/output_paths.h"
+#include "output/progress.h"
 #include "pipeline/portrait_figure.h"
 #include "pipeline/run_limits.h"
 #include "scene/limits.h"
@@ -18,6 +20,7 @@ struct PortraitOptions {
   std::string output;
   std::optional<int> width;
   std::optional<int> height;
+  std::string size;
   std::vector<std::string> sets;
 };
 
@@ -33,12 +36,16 @@ int runPortrait(const PortraitOptions& o) {
     scene::checkImageSideOption(name, *given);
     return *given;
   };
+  checkFigurePath(o.output);
   output::checkOutputFile(o.output);
-  const int width = side(o.width, scenes.front().portrait.width, "--width");
-  const int height = side(o.height, scenes.front().portrait.height, "--height");
+  int width = side(o.width, scenes.front().portrait.width, "--width");
+  int height = side(o.height, scenes.front().portrait.height, "--height");
+  if (!o.size.empty()) std::tie(width, height) = parseSize(o.size, "--size");
   pipeline::writePortraitFigure(scenes, o.output, width, height);
-  std::printf("spp: wrote %s (%dx%d, %zu panel%s)\n", o.output.c_str(), width, height,
-              scenes.size(), scenes.size() == 1 ? "" : "s");
+  if (!output::Progress::quiet()) {
+    std::printf("spp: wrote %s (%dx%d, %zu panel%s)\n", o.output.c_str(), width, height,
+                scenes.size(), scenes.size() == 1 ? "" : "s");
+  }
   return 0;
 }
 
@@ -55,15 +62,21 @@ void addPortraitCommand(CLI::App& app, Action& action) {
   command->add_option("-o,--output", options->output, "The figure (PNG)")
       ->required()
       ->type_name("FILE.png");
-  command->add_option("--width", options->width,
-                      "Figure width in pixels (portrait.width, default 1600)");
-  command->add_option("--height", options->height,
-                      "Figure height in pixels (portrait.height, default 1200)");
+  command
+      ->add_option("--size", options->size,
+                   "Figure size (portrait.width, portrait.height; 1600x1200)")
+      ->type_name("WxH");
+  command->add_option("--width", options->width, "Figure width alone (portrait.width)")
+      ->type_name("W");
+  command->add_option("--height", options->height, "Figure height alone (portrait.height)")
+      ->type_name("H");
   addOverrideOption(*command, options->sets);
-  command->footer(
+  addQuietOption(*command);
+  command->footer(helpFooter(
       "Fixed points of the reduced equations: filled square stable, open circle unstable, cross "
       "saddle. [portrait] keys: initial (more starting states), direction_field, nullclines, "
-      "fixed_points, width, height.");
+      "fixed_points, width, height.",
+      "commands.md#portrait"));
   command->callback([&action, options] { action = [options] { return runPortrait(*options); }; });
 }
 

@@ -5,25 +5,46 @@
 #include <memory>
 #include <optional>
 
+#include "cli/output_paths.h"
 #include "output/io_error.h"
 #include "output/progress.h"
+#include "output/video_writer.h"
 #include "pipeline/render_outputs.h"
+#include "pipeline/run_folder.h"
 #include "scene/input_error.h"
+#include "scene/limits.h"
 #include "scene/scene_loader.h"
 #include "util/stop.h"
 
 namespace spp::cli {
 namespace {
 
+namespace fs = std::filesystem;
+
 struct RenderOptions {
   std::string scenePath;
-  std::string directory;
+  std::string output;
   std::optional<int> pngLevel;
   std::string video;
+  bool noFrames = false;
+  std::optional<double> still;
+  std::optional<double> from;
+  std::optional<double> to;
+  std::string size;
+  std::optional<double> fps;
+  bool preview = false;
   bool force = false;
   bool resume = false;
   std::vector<std::string> sets;
 };
+
+std::string number(double x) {
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, "%.17g", x);
+  std::string s = buffer;
+  if (s.find_first_of(".en") == std::string::npos) s += ".0";  // a TOML float
+  return s;
+}
 
 std::string stoppedAt(std::int64_t done, std::int64_t total, const std::string& directory,
                       const std::string& resume) {
@@ -31,7 +52,15 @@ std::string stoppedAt(std::int64_t done, std::int64_t total, const std::string& 
          directory + " holds whole frames only; continue with: " + resume;
 }
 
-int runRender(const RenderOptions& o) {
+// A time given as an option, checked as a scene's times are.
+double timeOption(const char* option, double t) {
+  if (const auto problem = scene::rangeProblem(t, scene::kTimeSpan))
+    throw scene::InputError({option, 0, 0}, "", *problem);
+  return t;
+}
+
+// The options that stand for scene keys, as overrides after the --set ones.
+std::vector<scene::Override> overridesOf(const RenderOptions& o) {
   std::vector<scene::Override> overrides = parseOverrides(o.sets);
   if (o.pngLevel) {
     if (*o.pngLevel < 0 || *o.pngLevel > 9) {
@@ -40,57 +69,148 @@ int runRender(const RenderOptions& o) {
     }
     overrides.push_back({"render.png_level", std::to_string(*o.pngLevel)});
   }
-  const scene::Scene scene = scene::loadScene(o.scenePath, overrides);
-  const std::string directory = o.directory.empty()
-                                    ? "out/" + std::filesystem::path(o.scenePath).stem().string()
-                                    : o.directory;
-  const pipeline::FolderPolicy policy = o.force    ? pipeline::FolderPolicy::kForce
-                                        : o.resume ? pipeline::FolderPolicy::kResume
-                                                   : pipeline::FolderPolicy::kRefuseOthers;
+  if (!o.size.empty()) {
+    const auto [w, h] = parseSize(o.size, "--size");
+    overrides.push_back({"render.width", std::to_string(w)});
+    overrides.push_back({"render.height", std::to_string(h)});
+  }
+  if (o.fps) {
+    if (const auto problem = scene::rangeProblem(*o.fps, scene::kFps))
+      throw scene::InputError({"--fps", 0, 0}, "", *problem);
+    overrides.push_back({"render.fps", number(*o.fps)});
+  }
+  if (o.still) {
+    // One frame at T: the transient ends at T and nothing follows it.
+    overrides.push_back({"time.transient", number(timeOption("--still", *o.still))});
+    overrides.push_back({"time.duration", "0.0"});
+  }
+  if (o.from || o.to) {
+    if (!o.from || !o.to)
+      throw scene::InputError({o.from ? "--from" : "--to", 0, 0}, "",
+                              "a time window needs both --from and --to");
+    const double from = timeOption("--from", *o.from), to = timeOption("--to", *o.to);
+    if (!(to >= from)) {
+      throw scene::InputError({"--to", 0, 0}, "",
+                              "must be at least --from (" + number(from) + "), got " + number(to));
+    }
+    overrides.push_back({"time.transient", number(from)});
+    overrides.push_back({"time.duration", number(to - from)});
+  }
+  return overrides;
+}
+
+// A render folder's run.json stands for the scene.toml beside it.
+std::string scenePathOf(const std::string& given) {
+  const fs::path p(given);
+  if (p.filename() == "run.json") return (p.parent_path() / pipeline::kRunScene).string();
+  return given;
+}
+
+int runRender(const RenderOptions& o) {
+  if (o.still && (o.from || o.to || !o.video.empty() || o.noFrames || o.resume || o.force)) {
+    throw scene::InputError({"--still", 0, 0}, "",
+                            "renders one frame to one PNG: it takes none of --from, --to, "
+                            "--video, --no-frames, --resume, --force");
+  }
+  if (o.noFrames && o.video.empty())
+    throw scene::InputError({"--no-frames", 0, 0}, "", "writes only the video: give --video FILE");
+  if (!o.video.empty() && !output::videoFormatOf(o.video)) {
+    throw scene::InputError(
+        {"--video", 0, 0}, "",
+        "writes .mp4 (H.264), .webm (VP9) or .gif, by the extension; got " + o.video);
+  }
+  if (o.still && !o.output.empty() && fs::path(o.output).extension() != ".png") {
+    throw scene::InputError({"-o", 0, 0}, "", "a still is a PNG: FILE.png, got " + o.output);
+  }
+  std::vector<scene::Override> overrides = overridesOf(o);
+  const std::string scenePath = scenePathOf(o.scenePath);
+  scene::Scene scene = scene::loadScene(scenePath, overrides);
+  if (o.preview) {
+    // A fast look: half the sides (a quarter of the pixels), no antialiasing.
+    scene.render.width = std::max(scene::kMinImageSide, scene.render.width / 2);
+    scene.render.height = std::max(scene::kMinImageSide, scene.render.height / 2);
+    scene.render.antialias = render::Antialias::kNone;
+  }
+  const std::string folder = o.output.empty() ? defaultOutputFolder(scenePath) : o.output;
+  pipeline::RenderOutputs outputs;
+  if (o.still) {
+    outputs.stillPath = o.output.empty() ? folder + "-t" + number(*o.still) + ".png" : o.output;
+    fs::create_directories(fs::path(outputs.stillPath).parent_path().empty()
+                               ? fs::path(".")
+                               : fs::path(outputs.stillPath).parent_path());
+  } else {
+    outputs.directory = o.noFrames ? "" : folder;
+    outputs.videoPath = o.video;
+  }
+  outputs.policy = o.force    ? pipeline::FolderPolicy::kForce
+                   : o.resume ? pipeline::FolderPolicy::kResume
+                              : pipeline::FolderPolicy::kRefuseOthers;
+  outputs.commandLine = commandLine();
+
   output::Progress progress("render", 0.0, "frames");
+  output::Progress transient("render (before the first frame)", 0.0, "t");
   std::int64_t done = 0, total = 0;
   bool writing = false;
-  const std::string resume = "spp render " + o.scenePath + " -o " + directory + " --resume";
+  const std::string resume = "spp render " + o.scenePath + " -o " + folder + " --resume";
   pipeline::RenderReport report;
   try {
     report = pipeline::renderToOutputs(
-        scene, {directory, o.video, policy, commandLine()},
+        scene, outputs,
         [&](std::int64_t k, std::int64_t n) {
+          if (done == 0) transient.finish();
           done = k, total = n;
           progress.setTotal(static_cast<double>(n));
           progress.update(static_cast<double>(k));
         },
         [&](const pipeline::RenderStart& start) {
           writing = true;
-          if (start.resumedAt > 0) {
+          if (start.resumedAt > 0 && !output::Progress::quiet()) {
             std::fprintf(stderr, "spp: resuming at frame %lld (the frames before it are kept)\n",
                          static_cast<long long>(start.resumedAt));
           }
+        },
+        [&](double t, double until) {
+          transient.setTotal(until);
+          transient.update(t);
         });
   } catch (const util::Stopped& e) {
     progress.finish();
-    throw util::Stopped(e.signal(), stoppedAt(done, total, directory, resume));
+    throw util::Stopped(e.signal(), stoppedAt(done, total, folder, resume));
   } catch (const output::IoError& e) {
     progress.finish();
     // ffmpeg, in the same process group, took the same Ctrl-C and closed its pipe.
     if (const int signal = util::stopSignal())
-      throw util::Stopped(signal, stoppedAt(done, total, directory, resume));
-    if (!writing) throw;
-    throw output::IoError(std::string(e.what()) + "; " + directory +
+      throw util::Stopped(signal, stoppedAt(done, total, folder, resume));
+    if (!writing || outputs.directory.empty()) throw;
+    throw output::IoError(std::string(e.what()) + "; " + folder +
                           " holds whole frames only; once that is fixed, continue with: " + resume);
   }
   progress.finish();
-  char prepass[64] = "";
-  if (report.prepassSeconds > 0) {
-    // The fit camera and the portrait layouts simulate the run once before drawing.
-    std::snprintf(prepass, sizeof prepass, ", of which %.2f s a first pass for the whole path",
-                  report.prepassSeconds);
+  if (output::Progress::quiet()) return 0;
+  const std::int64_t made = report.frames - report.resumedAt;
+  std::string wrote;
+  if (!outputs.stillPath.empty()) {
+    wrote = outputs.stillPath;
+  } else {
+    if (!outputs.directory.empty())
+      wrote = std::to_string(made) + (made == 1 ? " frame" : " frames") +
+              ", scene.toml and run.json to " + outputs.directory;
+    if (!outputs.videoPath.empty()) wrote += (wrote.empty() ? "" : " and ") + outputs.videoPath;
   }
-  std::printf("spp: wrote %lld frame%s and run.json to %s%s (%dx%d, %.1f frames/s%s)\n",
-              static_cast<long long>(report.frames - report.resumedAt),
-              report.frames - report.resumedAt == 1 ? "" : "s", directory.c_str(),
-              o.video.empty() ? "" : (" and " + o.video).c_str(), scene.render.width,
-              scene.render.height, report.framesPerSecond, prepass);
+  std::string rate;
+  if (made > 1) {
+    char text[96];
+    std::snprintf(text, sizeof text, ", %.1f frames/s", report.framesPerSecond);
+    rate = text;
+    if (report.prepassSeconds > 0) {
+      // The fit camera and the portrait layouts simulate the run once before drawing.
+      std::snprintf(text, sizeof text, ", of which %.2f s a first pass for the whole path",
+                    report.prepassSeconds);
+      rate += text;
+    }
+  }
+  std::printf("spp: wrote %s (%dx%d%s)\n", wrote.c_str(), scene.render.width, scene.render.height,
+              rate.c_str());
   return 0;
 }
 
@@ -99,20 +219,36 @@ int runRender(const RenderOptions& o) {
 void addRenderCommand(CLI::App& app, Action& action) {
   auto options = std::make_shared<RenderOptions>();
   CLI::App* command = app.add_subcommand(
-      "render", "Simulate a scene and render it as a PNG frame sequence (offscreen, OSMesa)");
-  command->add_option("SCENE", options->scenePath, "Scene file (TOML)")->required();
+      "render", "Simulate a scene and render it: PNG frames, a video, or one still");
   command
-      ->add_option("-o,--output", options->directory,
-                   "Folder for frame_00000.png ... and run.json (default out/SCENE-NAME)")
+      ->add_option("SCENE", options->scenePath,
+                   "Scene file (TOML), or a render folder's run.json to render it again")
+      ->required();
+  command
+      ->add_option("-o,--output", options->output,
+                   "Folder for frame_00000.png ..., scene.toml and run.json (default: out/ and "
+                   "the scene's path below scenes/); with --still, the PNG")
       ->type_name("DIR");
   command
-      ->add_option("--png-level", options->pngLevel,
-                   "zlib compression level of the PNGs, 0-9 (render.png_level; default 1)")
-      ->type_name("N");
-  command
       ->add_option("--video", options->video,
-                   "Also encode the frames as an H.264 video (needs the ffmpeg program)")
-      ->type_name("FILE.mp4");
+                   "Also a video through ffmpeg: .mp4 (H.264), .webm (VP9) or .gif, by extension")
+      ->type_name("FILE");
+  command->add_flag("--no-frames", options->noFrames, "Only the video: no PNG frames, no folder");
+  command->add_option("--still", options->still, "Only the frame at time T, as -o FILE.png")
+      ->type_name("T");
+  command->add_option("--from", options->from, "The first frame's time (with --to)")
+      ->type_name("T");
+  command->add_option("--to", options->to, "The last frame's time (with --from)")->type_name("T");
+  command->add_option("--size", options->size, "Frame size (render.width, render.height; 1280x720)")
+      ->type_name("WxH");
+  command->add_option("--fps", options->fps, "Frames per second of video (render.fps; 30)")
+      ->type_name("N");
+  command->add_flag("--preview", options->preview,
+                    "A fast look: half the width and height, no antialiasing");
+  command
+      ->add_option("--png-level", options->pngLevel,
+                   "zlib compression level of the PNGs, 0-9 (render.png_level; 1)")
+      ->type_name("N");
   auto* force = command->add_flag(
       "--force", options->force,
       "Start over in a folder that holds another scene's run or an incomplete one");
@@ -122,9 +258,11 @@ void addRenderCommand(CLI::App& app, Action& action) {
                  "frames, check the last by drawing it again, render the rest")
       ->excludes(force);
   addOverrideOption(*command, options->sets);
-  command->footer(
-      "Frames show t = transient + k * speed / fps up to transient + duration ([render] keys "
-      "fps, speed). Exit codes: 0 ok, 2 invalid input, 3 numerical failure, 1 I/O or GL failure.");
+  addQuietOption(*command);
+  command->footer(helpFooter(
+      "Frame k shows t = transient + k * speed / fps, up to transient + duration. run.json is "
+      "written last, and only for a complete run.",
+      "commands.md#render"));
   command->callback([&action, options] { action = [options] { return runRender(*options); }; });
 }
 

@@ -72,9 +72,11 @@ void addSimulateCommand(CLI::App& app, Action& action) {
       ->type_name("DT")
       ->default_val(0.01);
   addOverrideOption(*command, options->sets);
-  command->footer(
-      "Columns: t,x,y,v1,v2,S11,S12,v,phi,s,theta,psi (see SPEC.md). Exit codes: 0 ok, "
-      "2 invalid input, 3 numerical failure, 1 I/O error.");
+  addQuietOption(*command);
+  command->footer(helpFooter(
+      "Columns: t,x,y,v1,v2,S11,S12,v,phi,s,theta,psi; numbers in the shortest form that reads "
+      "back to the same double. A reader that stops reading (| head) ends spp quietly.",
+      "outputs.md#simulate"));
   command->callback([&action, options] { action = [options] { return runSimulate(*options); }; });
 }
 

@@ -4,7 +4,7 @@ namespace spp::model {
 
 // The polar variables of the paper, derived from the tensor state:
 // v = v (cos phi, sin phi), S = s (n n - I/2), n = (cos theta, sin theta),
-// psi = theta - phi. Ranges (SPEC.md): phi in [0, 2 pi), theta and psi in [0, pi).
+// psi = theta - phi. Ranges (docs/outputs.md): phi in [0, 2 pi), theta and psi in [0, pi).
 struct PolarState {
   double v = 0.0;
   double phi = 0.0;
@@ -13,7 +13,7 @@ struct PolarState {
   double psi = 0.0;
 };
 
-// Where v or s is exactly 0 its angle is undefined; SPEC.md asks for the last
+// Where v or s is exactly 0 its angle is undefined; the outputs give the last
 // non-zero value, so the view remembers the angles it has seen.
 class PolarView {
  public:

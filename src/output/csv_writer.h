@@ -6,7 +6,7 @@
 
 namespace spp::output {
 
-// The CSV of `spp simulate` (SPEC.md): header
+// The CSV of `spp simulate` (docs/outputs.md): header
 //   t,x,y,v1,v2,S11,S12,v,phi,s,theta,psi
 // then one row per sample. Numbers are written in the shortest form that reads
 // back to the same double, so that the text is exact and deterministic.

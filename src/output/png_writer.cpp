@@ -61,6 +61,8 @@ std::vector<std::uint8_t> encodePng(const std::uint8_t* rgba, int width, int hei
   return encodeRows(rows, width, height, level);
 }
 
+std::string pngVersion() { return png_get_libpng_ver(nullptr); }
+
 void writeBytes(const std::string& path, const std::vector<std::uint8_t>& bytes) {
   AtomicFile file(path);
   std::fwrite(bytes.data(), 1, bytes.size(), file.handle());

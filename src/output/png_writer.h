@@ -22,6 +22,9 @@ void writePng(const std::string& path, const std::uint8_t* rgbaBottomUp, int wid
 // The same from an image (top row first).
 void writePng(const std::string& path, const Image& image, int level);
 
+// The libpng spp runs with ("1.6.39").
+std::string pngVersion();
+
 // Bytes to a file, atomically. Throws IoError.
 void writeBytes(const std::string& path, const std::vector<std::uint8_t>& bytes);
 

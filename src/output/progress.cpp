@@ -7,11 +7,18 @@
 
 namespace spp::output {
 
+namespace {
+bool g_quiet = false;
+}  // namespace
+
+void Progress::setQuiet(bool quiet) { g_quiet = quiet; }
+bool Progress::quiet() { return g_quiet; }
+
 Progress::Progress(std::string label, double total, std::string unit)
     : label_(std::move(label)),
       total_(total),
       unit_(std::move(unit)),
-      enabled_(::isatty(STDERR_FILENO) == 1),
+      enabled_(!g_quiet && ::isatty(STDERR_FILENO) == 1),
       start_(std::chrono::steady_clock::now()),
       last_(start_) {}
 

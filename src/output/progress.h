@@ -10,6 +10,10 @@ namespace spp::output {
 // when stderr is a terminal: logs and pipes stay clean.
 class Progress {
  public:
+  // --quiet: no progress line at all, terminal or not.
+  static void setQuiet(bool quiet);
+  static bool quiet();
+
   Progress(std::string label, double total, std::string unit);
   ~Progress();
   void update(double done);

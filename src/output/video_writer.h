@@ -2,20 +2,47 @@
 
 #include <cstdint>
 #include <cstdio>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "output/frame_sink.h"
+#include "util/enum_names.h"
 
 namespace spp::output {
 
-// An H.264 video made by the ffmpeg program from raw frames piped to it as
-// they are drawn (no PNG round trip). Written to a temporary name and renamed
-// by finish(); destroyed unfinished, it leaves nothing. Throws IoError, also
-// when ffmpeg is not installed or fails.
+// The videos spp makes, chosen by the file's extension.
+enum class VideoFormat {
+  kMp4,   // H.264, yuv420p: what every player plays
+  kWebm,  // VP9, yuv420p: for the web
+  kGif,   // a palette made from the frames themselves, dithered, looping
+};
+inline constexpr util::NameTable<VideoFormat, 3> kVideoExtensions{{
+    {".mp4", VideoFormat::kMp4},
+    {".webm", VideoFormat::kWebm},
+    {".gif", VideoFormat::kGif},
+}};
+
+// The format of a path by its extension (any case), or nothing.
+std::optional<VideoFormat> videoFormatOf(const std::string& path);
+
+// The ffmpeg program's version ("5.1.9-0+deb12u1"), or "not installed".
+std::string ffmpegVersion();
+
+// Before any work: ffmpeg is installed and the path can be written. Throws
+// IoError (exit code 1).
+void checkVideoTarget(const std::string& path);
+
+// A video made by the ffmpeg program from raw frames piped to it as they are
+// drawn (no PNG round trip). Written under a temporary name beside the target
+// and renamed by finish(); destroyed unfinished or discarded, it leaves
+// nothing. A GIF takes two more passes at finish(): its frames are kept in a
+// lossless intermediate file meanwhile, so that the palette is made from all
+// of them without holding them in memory. Throws IoError, also when ffmpeg
+// fails.
 class VideoWriter : public FrameSink {
  public:
-  VideoWriter(std::string path, int width, int height, double fps);
+  VideoWriter(std::string path, VideoFormat format, int width, int height, double fps);
   ~VideoWriter() override;
   VideoWriter(const VideoWriter&) = delete;
   VideoWriter& operator=(const VideoWriter&) = delete;
@@ -26,8 +53,12 @@ class VideoWriter : public FrameSink {
   void discard() override;
 
  private:
+  void removeTemporaries();
+
   std::string path_;
-  std::string temporary_;
+  VideoFormat format_;
+  std::string temporary_;  // the video before it is complete
+  std::string stage_;      // a GIF's lossless frames and palette, before its passes
   std::FILE* pipe_ = nullptr;
 };
 

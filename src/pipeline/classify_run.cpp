@@ -11,7 +11,9 @@ namespace {
 constexpr double kSampling = 0.01;
 
 std::vector<analysis::TrajectorySample> window(const simulation::RunSpec& run,
-                                               simulation::InitialState* endState) {
+                                               simulation::InitialState* endState,
+                                               const std::function<void(double)>& onTime,
+                                               double integratedBefore) {
   std::vector<analysis::TrajectorySample> samples;
   samples.reserve(static_cast<std::size_t>(run.time.duration / kSampling) + 2);
   simulation::RunCallbacks callbacks;
@@ -27,6 +29,7 @@ std::vector<analysis::TrajectorySample> window(const simulation::RunSpec& run,
       endState->position = {0.0, 0.0};
     }
   };
+  if (onTime) callbacks.onProgress = [&](double t) { onTime(integratedBefore + t); };
   simulation::run(run, kSampling, callbacks);
   return samples;
 }
@@ -34,11 +37,14 @@ std::vector<analysis::TrajectorySample> window(const simulation::RunSpec& run,
 }  // namespace
 
 analysis::Classification classifyRun(const simulation::RunSpec& spec, double timeLimit,
-                                     simulation::InitialState* endState) {
+                                     simulation::InitialState* endState,
+                                     const std::function<void(double)>& onTime) {
   simulation::RunSpec run = spec;
+  double integrated = 0;  // by the runs before this one
   while (true) {
     analysis::Classification c =
-        analysis::classifyTrajectory(window(run, endState), run.parameters);
+        analysis::classifyTrajectory(window(run, endState, onTime, integrated), run.parameters);
+    integrated += simulation::endTime(run);
     if (c.settled) return c;
     const double next = std::max(2.0 * run.time.transient, run.time.transient + run.time.duration);
     // At the time limit the last verdict stands, with settled = false: a

@@ -1,5 +1,7 @@
 #pragma once
 
+#include <functional>
+
 #include "analysis/motion_classifier.h"
 #include "simulation/run_spec.h"
 
@@ -17,8 +19,10 @@ inline constexpr double kClassifyTimeLimit = 20000.0;
 // approaches, or unclassified). Throws SimulationFailure.
 // With `endState`, the state at the end of the run is stored there (to
 // continue a branch from it).
+// `onTime` is told the time integrated so far, transients included.
 analysis::Classification classifyRun(const simulation::RunSpec& run,
                                      double timeLimit = kClassifyTimeLimit,
-                                     simulation::InitialState* endState = nullptr);
+                                     simulation::InitialState* endState = nullptr,
+                                     const std::function<void(double)>& onTime = {});
 
 }  // namespace spp::pipeline

@@ -7,6 +7,7 @@
 #include "output/frame_sequence.h"
 #include "output/io_error.h"
 #include "output/output_paths.h"
+#include "output/still_image.h"
 #include "output/video_writer.h"
 #include "pipeline/frame_timing.h"
 #include "pipeline/run_report.h"
@@ -16,6 +17,13 @@ namespace spp::pipeline {
 namespace {
 
 namespace fs = std::filesystem;
+
+// scene.toml's text: the run's scene, resolved.
+std::string sceneFile(const std::string& sceneToml) {
+  return "# The scene of the run in this folder, every value resolved: spp render on this file\n"
+         "# (or on the run.json beside it) renders the same frames.\n" +
+         sceneToml;
+}
 
 // The incomplete mark's text: a scene file of the run, with a line that says why it is there.
 std::string markText(const std::string& sceneToml) {
@@ -71,43 +79,65 @@ std::int64_t planFor(const RunFolder& folder, const std::string& sceneToml,
 
 RenderReport renderToOutputs(const scene::Scene& scene, const RenderOutputs& outputs,
                              const FrameProgress& onFrame,
-                             const std::function<void(const RenderStart&)>& started) {
+                             const std::function<void(const RenderStart&)>& started,
+                             const TimeProgress& onTime) {
   const FrameTiming timing = FrameTiming::of(scene);  // refuses a mistyped duration first
-  if (!outputs.videoPath.empty()) output::checkOutputFile(outputs.videoPath);
+  const scene::RenderSettings& r = scene.render;
+  std::optional<output::VideoFormat> format;
+  if (!outputs.videoPath.empty()) {
+    format = output::videoFormatOf(outputs.videoPath);
+    output::checkVideoTarget(outputs.videoPath);
+  }
+  if (!outputs.stillPath.empty()) {
+    output::checkOutputFile(outputs.stillPath);
+    output::StillImageWriter still(outputs.stillPath, r.width, r.height, r.pngLevel);
+    if (started) started({});
+    return renderScene(scene, {&still}, onFrame, onTime);
+  }
   const std::string sceneToml = scene::resolvedSceneToml(scene);
   const std::string sceneJson = scene::resolvedSceneJson(scene);
-  const RunFolder folder = RunFolder::inspect(outputs.directory);
+  const bool frames = !outputs.directory.empty();
   RenderStart start;
-  start.resumedAt = std::min(planFor(folder, sceneToml, sceneJson, outputs.policy), timing.frames);
-
-  const scene::RenderSettings& r = scene.render;
-  output::FrameSequenceWriter frames(outputs.directory, r.width, r.height, r.pngLevel,
-                                     start.resumedAt);
-  start.staleTemporaries = removeStaleTemporaries(outputs.directory);
-  if (outputs.policy == FolderPolicy::kForce) clearRun(outputs.directory);
-  // From here until run.json the folder holds an incomplete run of this scene.
+  std::optional<output::FrameSequenceWriter> sequence;
   std::error_code error;
-  fs::remove(fs::path(outputs.directory) / "run.json", error);
-  writeText(outputs.directory + "/" + kIncompleteMark, markText(sceneToml));
-  std::vector<output::FrameSink*> sinks = {&frames};
+  if (frames) {
+    const RunFolder folder = RunFolder::inspect(outputs.directory);
+    start.resumedAt =
+        std::min(planFor(folder, sceneToml, sceneJson, outputs.policy), timing.frames);
+    sequence.emplace(outputs.directory, r.width, r.height, r.pngLevel, start.resumedAt);
+    start.staleTemporaries = removeStaleTemporaries(outputs.directory);
+    if (outputs.policy == FolderPolicy::kForce) clearRun(outputs.directory);
+    // From here until run.json the folder holds an incomplete run of this scene.
+    fs::remove(fs::path(outputs.directory) / "run.json", error);
+    writeText(outputs.directory + "/" + kIncompleteMark, markText(sceneToml));
+  }
+  std::vector<output::FrameSink*> sinks;
+  if (sequence) sinks.push_back(&*sequence);
   std::optional<output::VideoWriter> video;
-  if (!outputs.videoPath.empty()) {
-    video.emplace(outputs.videoPath, r.width, r.height, r.fps);
+  if (format) {
+    video.emplace(outputs.videoPath, *format, r.width, r.height, r.fps);
     sinks.push_back(&*video);
   }
   if (started) started(start);
   RenderReport report;
   try {
-    report = renderScene(scene, sinks, onFrame);
+    report = renderScene(scene, sinks, onFrame, onTime);
   } catch (const simulation::SimulationFailure&) {
     // The sinks removed their frames: nothing of this run is worth resuming.
-    if (start.resumedAt == 0) fs::remove(fs::path(outputs.directory) / kIncompleteMark, error);
-    if (fs::is_empty(outputs.directory, error)) fs::remove(outputs.directory, error);
+    if (frames) {
+      if (start.resumedAt == 0) fs::remove(fs::path(outputs.directory) / kIncompleteMark, error);
+      if (fs::is_empty(outputs.directory, error)) fs::remove(outputs.directory, error);
+    }
     throw;
   }
   report.resumedAt = start.resumedAt;
-  writeRunReport(scene, outputs.directory, timing, report, sceneJson, outputs.commandLine);
-  fs::remove(fs::path(outputs.directory) / kIncompleteMark, error);
+  if (frames) {
+    // The scene, every value resolved, as a scene file beside the frames:
+    // spp render DIR/run.json (or DIR/scene.toml) renders the same frames.
+    writeText(outputs.directory + "/" + kRunScene, sceneFile(sceneToml));
+    writeRunReport(scene, outputs.directory, timing, report, sceneJson, outputs.commandLine);
+    fs::remove(fs::path(outputs.directory) / kIncompleteMark, error);
+  }
   return report;
 }
 

@@ -10,8 +10,9 @@ namespace spp::pipeline {
 
 // Where `spp render` puts a run.
 struct RenderOutputs {
-  std::string directory;  // frame_00000.png ... and run.json
-  std::string videoPath;  // also an H.264 video through ffmpeg, where not empty
+  std::string directory;  // frame_00000.png ..., scene.toml and run.json; empty: no frames
+  std::string videoPath;  // also a video through ffmpeg (MP4, WebM or GIF by extension)
+  std::string stillPath;  // instead: the first frame alone, as this PNG
   FolderPolicy policy = FolderPolicy::kRefuseOthers;
   std::string commandLine;  // for run.json
 };
@@ -30,6 +31,7 @@ struct RenderStart {
 // what was found before the first frame.
 RenderReport renderToOutputs(const scene::Scene& scene, const RenderOutputs& outputs,
                              const FrameProgress& onFrame,
-                             const std::function<void(const RenderStart&)>& started = {});
+                             const std::function<void(const RenderStart&)>& started = {},
+                             const TimeProgress& onTime = {});
 
 }  // namespace spp::pipeline

@@ -37,7 +37,7 @@ bool needsPrepass(const scene::Scene& scene) {
          frame::showsPortrait(scene.render.layout);
 }
 
-Prepass prepass(const scene::Scene& scene, const FrameTiming& timing) {
+Prepass prepass(const scene::Scene& scene, const FrameTiming& timing, const TimeProgress& onTime) {
   Prepass out;
   const bool portrait = frame::showsPortrait(scene.render.layout);
   std::int64_t j = 0;
@@ -46,6 +46,8 @@ Prepass prepass(const scene::Scene& scene, const FrameTiming& timing) {
     if (j++ >= timing.leadIn) out.bounds.add(positionOf(s));
     if (portrait) out.phasePath.emplace_back(s.polar.phi, s.polar.psi);
   };
+  const double end = simulation::endTime(scene.run);
+  if (onTime) callbacks.onProgress = [&](double t) { onTime(t, end); };
   simulation::run(scene.run, timing.clock(), callbacks);
   return out;
 }
@@ -57,7 +59,7 @@ void discardAll(const std::vector<output::FrameSink*>& sinks) {
 }  // namespace
 
 RenderReport renderScene(const scene::Scene& scene, const std::vector<output::FrameSink*>& sinks,
-                         const FrameProgress& onFrame) {
+                         const FrameProgress& onFrame, const TimeProgress& onTime) {
   // glibc hands freed heap back to the OS after each frame and llvmpipe faults
   // it in again: keeping it made rendering about 3x faster here.
   mallopt(M_TRIM_THRESHOLD, 512 << 20);
@@ -68,7 +70,7 @@ RenderReport renderScene(const scene::Scene& scene, const std::vector<output::Fr
   try {
     std::optional<Prepass> pre;
     if (needsPrepass(scene)) {
-      pre = prepass(scene, timing);
+      pre = prepass(scene, timing, onTime);
       report.prepassSeconds = secondsSince(start);
     }
     std::optional<frame::PathBounds> fit;
@@ -87,12 +89,14 @@ RenderReport renderScene(const scene::Scene& scene, const std::vector<output::Fr
     frame::Trail trail(std::min(r.particle.trail, simulation::endTime(scene.run)),
                        timing.sampleEvery());
     for (output::FrameSink* sink : sinks) sink->begin(timing.frames);
+    bool drawing = false;  // past the transient
     std::int64_t j = 0;
     simulation::RunCallbacks callbacks;
     callbacks.onSample = [&](const simulation::Sample& s) {
       trail.push(s.t, positionOf(s));
       const std::int64_t k = timing.frameOfSample(j++);
       if (k < 0) return;
+      drawing = true;
       util::throwIfStopped();
       // A resumed run draws only the frames some sink still takes.
       bool wanted = false;
@@ -114,6 +118,11 @@ RenderReport renderScene(const scene::Scene& scene, const std::vector<output::Fr
       }
       if (onFrame) onFrame(k + 1, timing.frames);
     };
+    if (onTime) {
+      callbacks.onProgress = [&](double t) {
+        if (!drawing && t < scene.run.time.transient) onTime(t, scene.run.time.transient);
+      };
+    }
     simulation::run(scene.run, timing.clock(), callbacks);
   } catch (const simulation::SimulationFailure&) {
     discardAll(sinks);

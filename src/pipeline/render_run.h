@@ -24,12 +24,15 @@ struct RenderReport {
 
 // Called after each frame with (frames done, frames in all).
 using FrameProgress = std::function<void(std::int64_t done, std::int64_t total)>;
+// Called while no frame is drawn yet (the transient, the first pass) with the
+// time reached and the time it runs to.
+using TimeProgress = std::function<void(double t, double until)>;
 
 // Simulates the scene, draws every frame of its layout and hands each, in
 // order, to every sink; finishes them at the end. A numerical blow-up
 // (SimulationFailure) makes every sink discard what it wrote. Throws
 // InputError, SimulationFailure, RenderError or IoError.
 RenderReport renderScene(const scene::Scene& scene, const std::vector<output::FrameSink*>& sinks,
-                         const FrameProgress& onFrame);
+                         const FrameProgress& onFrame, const TimeProgress& onTime = {});
 
 }  // namespace spp::pipeline

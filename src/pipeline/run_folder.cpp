@@ -89,7 +89,7 @@ void clearRun(const std::string& directory) {
   std::error_code error;
   for (const auto& entry : fs::directory_iterator(directory, error)) {
     const std::string name = entry.path().filename().string();
-    if (frameIndex(name) >= 0 || name == "run.json" || name == kIncompleteMark)
+    if (frameIndex(name) >= 0 || name == "run.json" || name == kIncompleteMark || name == kRunScene)
       fs::remove(entry.path(), error);
   }
 }

@@ -11,6 +11,8 @@
 namespace spp::pipeline {
 
 inline constexpr const char* kIncompleteMark = ".spp-incomplete.toml";
+// Written with run.json: the run's scene, resolved, as a scene file.
+inline constexpr const char* kRunScene = "scene.toml";
 
 struct RunFolder {
   std::string path;

@@ -20,7 +20,8 @@
   X(BlitFramebuffer)                                                                               \
   X(BufferData)                                                                                    \
   X(CheckFramebufferStatus)                                                                        \
-  X(Clear) X(ClearColor) X(CompileShader) X(CreateProgram) X(CreateShader) X(DeleteBuffers)        \
+  X(Clear)                                                                                         \
+  X(ClearColor) X(CompileShader) X(CreateProgram) X(CreateShader) X(DeleteBuffers)                 \
       X(DeleteFramebuffers) X(DeleteProgram) X(DeleteRenderbuffers) X(DeleteShader)                \
           X(DeleteTextures) X(DeleteVertexArrays) X(Disable) X(DrawArrays) X(Enable)               \
               X(EnableVertexAttribArray) X(Finish) X(FramebufferRenderbuffer) X(GenBuffers)        \

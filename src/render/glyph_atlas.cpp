@@ -4,13 +4,40 @@
 #include FT_FREETYPE_H
 
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 
 #include "render/render_error.h"
 
 namespace spp::render {
 
-std::string defaultFontPath() { return SPP_FONT_PATH; }
+std::string defaultFontPath() {
+  if (const char* given = std::getenv("SPP_FONT"); given != nullptr && *given != '\0') return given;
+  static const std::string found = [] {
+    // fontconfig knows where the font is on this machine, wherever spp was installed.
+    std::string path;
+    if (std::FILE* pipe = ::popen("fc-match -f '%{file}' 'DejaVu Sans' 2>/dev/null", "r")) {
+      char buffer[4096];
+      const std::size_t n = std::fread(buffer, 1, sizeof buffer - 1, pipe);
+      ::pclose(pipe);
+      path.assign(buffer, n);
+    }
+    std::error_code error;
+    return !path.empty() && std::filesystem::exists(path, error) ? path
+                                                                 : std::string(SPP_FONT_PATH);
+  }();
+  return found;
+}
+
+std::string freetypeVersion() {
+  FT_Library library = nullptr;
+  if (FT_Init_FreeType(&library) != 0) return "?";
+  FT_Int major = 0, minor = 0, patch = 0;
+  FT_Library_Version(library, &major, &minor, &patch);
+  FT_Done_FreeType(library);
+  return std::to_string(major) + "." + std::to_string(minor) + "." + std::to_string(patch);
+}
 
 GlyphAtlas::GlyphAtlas(const std::string& fontPath, int side)
     : side_(side), pixels_(static_cast<std::size_t>(side) * side, 0) {
@@ -18,8 +45,9 @@ GlyphAtlas::GlyphAtlas(const std::string& fontPath, int side)
   if (FT_New_Face(library_, fontPath.c_str(), 0, &face_) != 0) {
     std::error_code missing;
     FT_Done_FreeType(library_);
-    throw RenderError("cannot load the font " + fontPath +
-                      (std::filesystem::exists(fontPath, missing) ? "" : " (install fonts-dejavu-core)"));
+    throw RenderError(
+        "cannot load the font " + fontPath +
+        (std::filesystem::exists(fontPath, missing) ? "" : " (install fonts-dejavu-core)"));
   }
 }
 

@@ -67,7 +67,11 @@ std::vector<PlacedGlyph> layoutLabel(GlyphAtlas& atlas, const frame::Label& labe
 // The label's advance width in pixels.
 double labelWidth(GlyphAtlas& atlas, const std::string& text, double sizePx);
 
-// DejaVu Sans as Debian's fonts-dejavu-core installs it.
+// The font labels are set in: $SPP_FONT if set, else the DejaVu Sans file
+// fontconfig finds (fc-match), else where Debian's fonts-dejavu-core puts it.
 std::string defaultFontPath();
+
+// "2.12.1"
+std::string freetypeVersion();
 
 }  // namespace spp::render

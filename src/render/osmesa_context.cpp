@@ -79,6 +79,11 @@ OsMesaContext::OsMesaContext(OsMesaContext&& other) noexcept
       height_(other.height_),
       pixels_(std::move(other.pixels_)) {}
 
+std::string glVersion() {
+  const OsMesaContext context(16, 16);
+  return context.description();
+}
+
 std::string OsMesaContext::description() const {
   auto text = [](GLenum name) {
     const GLubyte* s = gl::GetString(name);

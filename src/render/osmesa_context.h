@@ -37,4 +37,8 @@ class OsMesaContext {
   std::vector<std::uint8_t> pixels_;
 };
 
+// The GL version and renderer of a context made for the question
+// ("4.5 (Core Profile) Mesa 22.3.6, llvmpipe (LLVM 15.0.6, 256 bits)").
+std::string glVersion();
+
 }  // namespace spp::render

@@ -12,6 +12,7 @@
 #include <string_view>
 #include <vector>
 
+#include "scene/edit_distance.h"
 #include "scene/input_error.h"
 #include "util/enum_names.h"
 
@@ -74,9 +75,6 @@ class TableReader {
   std::set<std::string, std::less<>> asked_;  // read or not: for suggestions
   std::shared_ptr<KeyLocations> locations_;
 };
-
-// Levenshtein distance between two keys, for "did you mean".
-std::size_t editDistance(std::string_view a, std::string_view b);
 
 // A short description of a TOML value's type for messages ("a string", ...).
 std::string describeType(const toml::node& node);

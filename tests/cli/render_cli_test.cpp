@@ -59,8 +59,8 @@ TEST(RenderCli, WritesNumberedFramesOfTheSceneSizeAndRunJson) {
   EXPECT_TRUE(jsonHas(json, "g", "1.2")) << json;
   EXPECT_TRUE(jsonHas(json, "duration", "1")) << "the scene after overrides";
   EXPECT_NE(json.find("frames_per_second"), std::string::npos);
-  // Nothing but the frames and run.json: no temporary files left.
-  EXPECT_EQ(std::distance(std::filesystem::directory_iterator(out), {}), 9);
+  // Nothing but the frames, scene.toml and run.json: no temporary files left.
+  EXPECT_EQ(std::distance(std::filesystem::directory_iterator(out), {}), 10);
 }
 
 TEST(RenderCli, TheSameSceneGivesTheSameBytes) {

@@ -55,7 +55,7 @@ TEST(SimulateCli, ReducedEquationsFillEveryColumn) {
     const std::string row = r.out.substr(r.out.find('\n') + 1);
     EXPECT_EQ(row.find(",,"), std::string::npos) << row;
     EXPECT_EQ(row.find("nan"), std::string::npos) << row;
-    // s >= 0 (SPEC.md), whatever sign the slaved s of the reduced model has.
+    // s >= 0 (docs/outputs.md), whatever sign the slaved s of the reduced model has.
     std::vector<std::string> cells;
     for (std::size_t at = 0, next; at != std::string::npos;
          at = next == std::string::npos ? next : next + 1) {

@@ -1,0 +1,51 @@
+#include "cli/command.h"
+
+#include <cstdlib>
+#include <filesystem>
+
+#include "output/progress.h"
+#include "scene/input_error.h"
+#include "scene/limits.h"
+
+namespace spp::cli {
+
+void addQuietOption(CLI::App& command) {
+  command.add_flag_callback(
+      "-q,--quiet", [] { output::Progress::setQuiet(true); },
+      "No progress line and no summary line (errors still show)");
+}
+
+std::string helpFooter(const std::string& notes, const std::string& doc) {
+  return (notes.empty() ? "" : notes + "\n\n") +
+         "Exit codes: 0 success; 2 invalid input (scene, sweep, option, override), nothing "
+         "written; 3 numerical failure; 1 other failure (I/O, GL); 130 and 143 stopped by "
+         "SIGINT and SIGTERM, whole files only.\nDocumentation: docs/" +
+         doc + " (docs/commands.md for every command).";
+}
+
+void checkFigurePath(const std::string& path) {
+  const std::string extension = std::filesystem::path(path).extension().string();
+  if (extension != ".png") {
+    throw scene::InputError({"-o", 0, 0}, "", "figures are written as PNG (FILE.png), got " + path);
+  }
+}
+
+std::pair<int, int> parseSize(const std::string& text, const char* option) {
+  const std::size_t x = text.find('x');
+  const auto bad = [&](const std::string& why) {
+    throw scene::InputError({option, 0, 0}, "", why + ", got \"" + text + "\"");
+  };
+  if (x == std::string::npos || x == 0 || x + 1 >= text.size() ||
+      text.find_first_not_of("0123456789x") != std::string::npos ||
+      text.find('x', x + 1) != std::string::npos) {
+    bad("expected WIDTHxHEIGHT in pixels, for instance 640x360");
+  }
+  const std::string w = text.substr(0, x), h = text.substr(x + 1);
+  if (w.size() > 6 || h.size() > 6) bad("must be from 16 to 16384 on each side");
+  const int width = std::atoi(w.c_str()), height = std::atoi(h.c_str());
+  scene::checkImageSideOption(option, width);
+  scene::checkImageSideOption(option, height);
+  return {width, height};
+}
+
+}  // namespace spp::cli
