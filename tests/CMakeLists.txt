@@ -98,3 +98,11 @@ target_compile_definitions(golden_tests PRIVATE
 add_dependencies(golden_tests spp)
 add_test(NAME golden COMMAND golden_tests)
 set_tests_properties(golden PROPERTIES LABELS "golden;gl;cli" TIMEOUT 600)
+
+# An installed spp renders from any folder.
+add_test(NAME install.RendersFromAnotherFolder
+         COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR}
+                 -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/install_test
+                 -DSCENE=${PROJECT_SOURCE_DIR}/scenes/gravity/zigzag1.toml
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/install/install_test.cmake)
+set_tests_properties(install.RendersFromAnotherFolder PROPERTIES LABELS "cli-gl")
