@@ -36,9 +36,11 @@ packages=(
   libosmesa6-dev libpng-dev libfreetype-dev fonts-dejavu-core
   libgtest-dev libgmock-dev libbenchmark-dev ffmpeg
 )
-# The test job also fuzzes scene input, which needs clang's libFuzzer.
+# The test job also fuzzes scene input, which needs clang's libFuzzer, and
+# checks the SVG figures: parsed by xmllint (libxml2-utils), drawn back by
+# rsvg-convert (librsvg2-bin) to compare with the PNG.
 if [[ "$job" == test ]]; then
-  packages+=(clang-14 libclang-rt-14-dev)
+  packages+=(clang-14 libclang-rt-14-dev libxml2-utils librsvg2-bin)
 fi
 
 missing=()

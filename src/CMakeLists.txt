@@ -59,6 +59,7 @@ add_library(spp_frame STATIC
   frame/captions.cpp
   frame/figure_axes.cpp
   frame/grid.cpp
+  frame/math_text.cpp
   frame/particle_view.cpp
   frame/phase_portrait.cpp
   frame/phase_diagram.cpp
@@ -82,6 +83,7 @@ add_custom_command(
 add_library(spp_render STATIC
   render/gl_api.cpp
   render/glyph_atlas.cpp
+  render/svg_document.cpp
   render/osmesa_context.cpp
   render/renderer.cpp
   render/shader_program.cpp
@@ -121,6 +123,7 @@ add_library(spp_pipeline STATIC
   pipeline/boundary_refinement.cpp
   pipeline/classify_run.cpp
   pipeline/diagram_figure.cpp
+  pipeline/figure_output.cpp
   pipeline/frame_timing.cpp
   pipeline/portrait_figure.cpp
   pipeline/render_outputs.cpp

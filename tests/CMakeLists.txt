@@ -58,17 +58,17 @@ spp_test(output_tests
   LIBS spp_output LABELS output)
 
 spp_test(frame_tests
-  SOURCES frame/particle_view_test.cpp frame/phase_portrait_test.cpp
+  SOURCES frame/particle_view_test.cpp frame/phase_portrait_test.cpp frame/math_text_test.cpp
   LIBS spp_frame LABELS frame)
 
 spp_test(render_tests
-  SOURCES render/tessellate_test.cpp render/glyph_atlas_test.cpp
+  SOURCES render/tessellate_test.cpp render/glyph_atlas_test.cpp render/svg_document_test.cpp
   LIBS spp_render LABELS render)
 
 # Needs a GL context (OSMesa's llvmpipe, no display or GPU): label "gl".
 spp_test(render_gl_tests
-  SOURCES render/renderer_gl_test.cpp
-  LIBS spp_render PNG::PNG LABELS render-gl)
+  SOURCES render/renderer_gl_test.cpp render/svg_roundtrip_gl_test.cpp
+  LIBS spp_render spp_compare PNG::PNG LABELS render-gl)
 
 spp_test(compare_tests
   SOURCES compare/image_compare_test.cpp

@@ -25,8 +25,23 @@ std::string helpFooter(const std::string& notes, const std::string& doc) {
 
 void checkFigurePath(const std::string& path) {
   const std::string extension = std::filesystem::path(path).extension().string();
-  if (extension != ".png") {
-    throw scene::InputError({"-o", 0, 0}, "", "figures are written as PNG (FILE.png), got " + path);
+  if (extension != ".png" && extension != ".svg") {
+    throw scene::InputError({"-o", 0, 0}, "",
+                            "figures are written as PNG or SVG (FILE.png, FILE.svg), got " + path);
+  }
+}
+
+void addScaleOption(CLI::App& command, double& scale) {
+  command
+      .add_option("--scale", scale,
+                  "Text, lines and markers this many times their size (1); with a size this many "
+                  "times larger, the same figure sharper")
+      ->type_name("S");
+}
+
+void checkFigureScale(double scale) {
+  if (const auto problem = scene::rangeProblem(scale, scene::kFigureScale)) {
+    throw scene::InputError({"--scale", 0, 0}, "", *problem);
   }
 }
 

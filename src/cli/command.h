@@ -39,8 +39,13 @@ std::string helpFooter(const std::string& notes, const std::string& doc);
 // the option otherwise.
 std::pair<int, int> parseSize(const std::string& text, const char* option);
 
-// A figure's -o: a PNG (InputError naming -o for any other extension).
+// A figure's -o: a PNG or an SVG (InputError naming -o for any other extension).
 void checkFigurePath(const std::string& path);
+
+// --scale S, a figure's typographic scale (text, lines and markers; 1 by
+// default), and its check (from 0.25 to 8; InputError naming --scale).
+void addScaleOption(CLI::App& command, double& scale);
+void checkFigureScale(double scale);
 
 inline std::vector<scene::Override> parseOverrides(const std::vector<std::string>& sets) {
   std::vector<scene::Override> out;

@@ -28,6 +28,7 @@ struct DiagramOptions {
   std::optional<int> width;
   std::optional<int> height;
   std::string size;
+  double scale = 1;
   std::vector<std::string> sets;
 };
 
@@ -37,6 +38,8 @@ int runDiagram(const DiagramOptions& o) {
   scene::checkImageSideOption("--height", height);
   if (!o.size.empty()) std::tie(width, height) = parseSize(o.size, "--size");
   checkFigurePath(o.output);
+  checkFigureScale(o.scale);
+  const pipeline::FigureSize size{width, height, o.scale};
   if (o.threads > scene::kMaxThreads) {
     throw scene::InputError({"--threads", 0, 0}, "",
                             "must be at most " + std::to_string(scene::kMaxThreads) + ", got " +
@@ -72,7 +75,7 @@ int runDiagram(const DiagramOptions& o) {
   std::vector<frame::DiagramLine> lines;
   std::string refinement;
   if (sweep.isScan()) {
-    lines = pipeline::writeScanFigure(sweep, points, o.output, width, height);
+    lines = pipeline::writeScanFigure(sweep, points, o.output, size);
   } else {
     lines = pipeline::analyticLines(sweep);
     const frame::PhaseDiagram grid = pipeline::describeDiagram(sweep, points, lines);
@@ -94,8 +97,7 @@ int runDiagram(const DiagramOptions& o) {
                     r.equivalentGridRuns);
       refinement = text;
     }
-    pipeline::writeDiagramFigure(pipeline::describeDiagram(sweep, points, lines), o.output, width,
-                                 height);
+    pipeline::writeDiagramFigure(pipeline::describeDiagram(sweep, points, lines), o.output, size);
   }
   if (!o.lines.empty()) pipeline::writeLinesTable(lines, o.lines);
   std::size_t failed = 0;
@@ -120,9 +122,9 @@ void addDiagramCommand(CLI::App& app, Action& action) {
       "diagram", "Classify a grid of scenes and draw the dynamical phase diagram");
   command->add_option("SWEEP", options->sweepPath, "Sweep file (TOML; docs/sweep-format.md)")
       ->required();
-  command->add_option("-o,--output", options->output, "The figure (PNG)")
+  command->add_option("-o,--output", options->output, "The figure (PNG, or SVG for FILE.svg)")
       ->required()
-      ->type_name("FILE.png");
+      ->type_name("FILE.png|FILE.svg");
   command
       ->add_option("--table", options->table,
                    "Also write x,y,init,motion,period,omega_over_omega0,v_mean,s_mean,eta")
@@ -140,6 +142,7 @@ void addDiagramCommand(CLI::App& app, Action& action) {
   command->add_option("--size", options->size, "Figure size (1400x1000)")->type_name("WxH");
   command->add_option("--width", options->width, "Figure width alone")->type_name("W");
   command->add_option("--height", options->height, "Figure height alone")->type_name("H");
+  addScaleOption(*command, options->scale);
   addOverrideOption(*command, options->sets);
   addQuietOption(*command);
   command->footer(

@@ -21,6 +21,7 @@ struct PortraitOptions {
   std::optional<int> width;
   std::optional<int> height;
   std::string size;
+  double scale = 1;
   std::vector<std::string> sets;
 };
 
@@ -37,11 +38,12 @@ int runPortrait(const PortraitOptions& o) {
     return *given;
   };
   checkFigurePath(o.output);
+  checkFigureScale(o.scale);
   output::checkOutputFile(o.output);
   int width = side(o.width, scenes.front().portrait.width, "--width");
   int height = side(o.height, scenes.front().portrait.height, "--height");
   if (!o.size.empty()) std::tie(width, height) = parseSize(o.size, "--size");
-  pipeline::writePortraitFigure(scenes, o.output, width, height);
+  pipeline::writePortraitFigure(scenes, o.output, {width, height, o.scale});
   if (!output::Progress::quiet()) {
     std::printf("spp: wrote %s (%dx%d, %zu panel%s)\n", o.output.c_str(), width, height,
                 scenes.size(), scenes.size() == 1 ? "" : "s");
@@ -59,9 +61,9 @@ void addPortraitCommand(CLI::App& app, Action& action) {
       ->add_option("SCENE", options->scenePaths,
                    "Scene files (TOML); several give panels (a), (b), ...")
       ->required();
-  command->add_option("-o,--output", options->output, "The figure (PNG)")
+  command->add_option("-o,--output", options->output, "The figure (PNG, or SVG for FILE.svg)")
       ->required()
-      ->type_name("FILE.png");
+      ->type_name("FILE.png|FILE.svg");
   command
       ->add_option("--size", options->size,
                    "Figure size (portrait.width, portrait.height; 1600x1200)")
@@ -70,6 +72,7 @@ void addPortraitCommand(CLI::App& app, Action& action) {
       ->type_name("W");
   command->add_option("--height", options->height, "Figure height alone (portrait.height)")
       ->type_name("H");
+  addScaleOption(*command, options->scale);
   addOverrideOption(*command, options->sets);
   addQuietOption(*command);
   command->footer(helpFooter(

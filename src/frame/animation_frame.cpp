@@ -10,8 +10,6 @@ namespace spp::frame {
 PhasePortrait animationPortrait(const model::Parameters& parameters, const PortraitElements& show) {
   PhasePortrait p = reducedEquationsPortrait(parameters, show);
   p.title = "\u03c6-\u03c8 plane";
-  p.subtitle =
-      "fixed points of the reduced equations: \u25a0 stable, \u25cb unstable, \u00d7 saddle";
   return p;
 }
 
@@ -45,8 +43,12 @@ Frame describeAnimationFrame(Layout layout, const ParticleViewInput& in,
     appendParticleView(in, {0, 0, 0.5 * w, h}, f);
     describePhasePortrait(*live, {0.5 * w, 0.0, 0.5 * w, h}, 0.8 * u, f);
   } else {
-    describePhasePortrait(*live, {0, 0, w, h}, u, f);
-    f.labels.push_back(timeLabel(in.now.t, {w - 16 * u, 30 * u}, 18 * u));
+    // The portrait alone keeps the run's title and parameters; the time leads
+    // the parameter line, where shortening a long line never cuts it.
+    PhasePortrait p = *live;
+    p.title = in.caption.title;
+    p.subtitle = timeLabel(in.now.t, {0, 0}, 0).text + "    " + parameterLine(in.caption);
+    describePhasePortrait(p, {0, 0, w, h}, u, f);
   }
   return f;
 }

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "frame/grid.h"
+#include "frame/math_text.h"
 #include "frame/palette.h"
 #include "frame/shapes.h"
 #include "frame/text_format.h"
@@ -13,6 +14,18 @@ namespace {
 
 double across(double value, const AxisSpec& axis, double length) {
   return (value - axis.from) / (axis.to - axis.from) * length;
+}
+
+// The space before an entry's text: its symbol, and a gap after it.
+double symbolWidth(const LegendEntry& e, double u) {
+  if (e.line) return 30 * u;
+  if (e.marker || e.box) return 22 * u;
+  return 0;
+}
+
+// An entry's whole width in a row: symbol, text, and the gap to the next.
+double entryWidth(const LegendEntry& e, const AxesLayout& l, double u) {
+  return symbolWidth(e, u) + estimatedTextWidth(e.text, l.legendSize * u) + 28 * u;
 }
 
 }  // namespace
@@ -30,7 +43,8 @@ std::vector<Tick> niceTicks(double from, double to, double targetCount, int digi
 PixelRect plotArea(const PixelRect& rect, const AxesLayout& l, double u, double extraBottom) {
   const double left = l.left * u, right = l.right * u, top = l.top * u;
   const double bottom = l.bottom * u + extraBottom;
-  return {rect.x + left, rect.y + top, rect.width - left - right, rect.height - top - bottom};
+  return {rect.x + left, rect.y + top, std::max(1.0, rect.width - left - right),
+          std::max(1.0, rect.height - top - bottom)};
 }
 
 PixelRect equalScalePlot(const PixelRect& rect, const AxesLayout& l, double u, double extraBottom,
@@ -60,7 +74,9 @@ void describeAxes(const PixelRect& plot, const AxisSpec& x, const AxisSpec& y, c
     const Vec2 at(plot.x, plot.y + plot.height - across(t.at, y, plot.height));
     marks.shapes.emplace_back(
         solidLine({toWorld(at), toWorld(at - Vec2(tick, 0))}, palette::kText, l.lineWidth * u));
-    out.labels.push_back({t.label, at + Vec2(-tick - l.tickLabelGap * u, 6 * u),
+    // The baseline a third of the size below the tick: the digits' middle on it.
+    out.labels.push_back({t.label,
+                          at + Vec2(-tick - l.tickLabelGap * u, 0.36 * l.tickLabelSize * u),
                           l.tickLabelSize * u, palette::kText, Anchor::kRight});
   }
   out.labels.push_back({x.label,
@@ -68,55 +84,80 @@ void describeAxes(const PixelRect& plot, const AxisSpec& x, const AxisSpec& y, c
                         l.axisLabelSize * u,
                         palette::kText,
                         Anchor::kCenter});
-  out.labels.push_back({y.label,
-                        {plot.x - tick - l.yLabelShift * u, plot.y + 0.5 * plot.height + 8 * u},
-                        l.axisLabelSize * u,
-                        palette::kText,
-                        Anchor::kCenter});
+  out.labels.push_back(
+      {y.label,
+       {plot.x - tick - l.yLabelShift * u, plot.y + 0.5 * plot.height + 0.36 * l.axisLabelSize * u},
+       l.axisLabelSize * u,
+       palette::kText,
+       Anchor::kCenter});
 }
 
 void describeTitle(const std::string& title, const PixelRect& plot, const AxesLayout& l, double u,
                    Frame& out) {
-  out.labels.push_back(
-      {title, {plot.x, plot.y - l.titleRise * u}, l.titleSize * u, palette::kText, Anchor::kLeft});
+  Label label{
+      title, {plot.x, plot.y - l.titleRise * u}, l.titleSize * u, palette::kText, Anchor::kLeft};
+  label.maxWidthPx = plot.width;
+  out.labels.push_back(std::move(label));
 }
 
-void describeLegendRows(const std::vector<LegendEntry>& entries, const LegendRows& rows, double u,
-                        View& marks, Frame& out) {
-  double x = rows.origin.x(), y = rows.origin.y();
+double estimatedTextWidth(const std::string& text, double sizePx) {
+  // Characters, not bytes; sub- and superscripts are smaller.
+  double width = 0;
+  for (const TextRun& r : parseMathText(text)) {
+    std::size_t characters = 0;
+    for (const char c : r.text) characters += (static_cast<unsigned char>(c) & 0xc0) != 0x80;
+    width += static_cast<double>(characters) * (r.script == Script::kNormal ? 1.0 : kScriptSize);
+  }
+  return 0.56 * sizePx * width;
+}
+
+int legendRows(const std::vector<LegendEntry>& entries, double width, const AxesLayout& l,
+               double u) {
+  if (entries.empty()) return 0;
+  int rows = 1;
+  double x = 0;
   for (const LegendEntry& e : entries) {
-    double advance = rows.markerAdvance;
+    const double w = entryWidth(e, l, u);
+    if (x > 0 && x + w > width) {
+      ++rows;
+      x = 0;
+    }
+    x += w;
+  }
+  return rows;
+}
+
+int describeLegendRows(const std::vector<LegendEntry>& entries, const Vec2& origin, double wrapAt,
+                       const AxesLayout& l, double u, View& marks, Frame& out) {
+  if (entries.empty()) return 0;
+  double x = origin.x(), y = origin.y();
+  int rows = 1;
+  const double size = l.legendSize * u;
+  for (const LegendEntry& e : entries) {
+    const double w = entryWidth(e, l, u);
+    if (x > origin.x() && x + w > wrapAt) {
+      x = origin.x();
+      y += l.legendRowHeight * u;
+      ++rows;
+    }
+    // The symbol's centre at the middle of the text's x-height.
+    const double middle = y - 0.33 * size;
     if (e.marker) {
       Marker m = *e.marker;
-      m.center = toWorld({x + 8 * u, y - 5 * u});
+      m.center = toWorld({x + 8 * u, middle});
       marks.shapes.emplace_back(m);
-      out.labels.push_back(
-          {e.text, {x + 22 * u, y}, rows.textSize * u, e.textColor, Anchor::kLeft});
     } else if (e.line) {
       Polyline line = *e.line;
-      line.points = {toWorld({x, y - 5 * u}), toWorld({x + 22 * u, y - 5 * u})};
+      line.points = {toWorld({x, middle}), toWorld({x + 22 * u, middle})};
       marks.shapes.emplace_back(std::move(line));
-      out.labels.push_back(
-          {e.text, {x + 30 * u, y}, rows.textSize * u, e.textColor, Anchor::kLeft});
-      advance = rows.lineAdvance;
-    } else {
-      out.labels.push_back({e.text, {x, y}, rows.textSize * u, e.textColor, Anchor::kLeft});
+    } else if (e.box) {
+      marks.shapes.emplace_back(
+          Box{toWorld({x, middle + 6 * u}), toWorld({x + 16 * u, middle - 6 * u}), *e.box});
     }
-    x += advance * u;
-    if (x > rows.wrapAt) {
-      x = rows.origin.x();
-      y += rows.rowHeight * u;
-    }
+    out.labels.push_back({e.text, {x + symbolWidth(e, u), y}, size, e.textColor, Anchor::kLeft});
+    x += w;
   }
-}
-
-void describeLegendColumn(const std::vector<LegendEntry>& entries, const Vec2& origin,
-                          double lineHeight, double textSize, double u, Frame& out) {
-  double y = origin.y();
-  for (const LegendEntry& e : entries) {
-    out.labels.push_back({e.text, {origin.x(), y}, textSize * u, e.textColor, Anchor::kRight});
-    y += lineHeight * u;
-  }
+  return rows;
 }
 
 }  // namespace spp::frame

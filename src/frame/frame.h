@@ -29,21 +29,37 @@ struct PixelRect {
 };
 
 // Maps world coordinates (y up) into a viewport: the world point `center` lands
-// at the viewport's centre, one world unit is `pixelsPerUnit` pixels on both
-// axes, so that circles stay round at any image size.
+// at the viewport's centre, one world unit is `pixelsPerUnit` pixels along x
+// and `yScale` times that along y: 1 (the particle view) keeps circles round
+// at any image size; a plot may stretch one axis to fill its space.
 struct Camera {
   Vec2 center{0, 0};
   double pixelsPerUnit = 1.0;
   PixelRect viewport;
+  double yScale = 1.0;
 
   Vec2 toPixels(const Vec2& world) const {
     return {viewport.x + 0.5 * viewport.width + (world.x() - center.x()) * pixelsPerUnit,
-            viewport.y + 0.5 * viewport.height - (world.y() - center.y()) * pixelsPerUnit};
+            viewport.y + 0.5 * viewport.height - (world.y() - center.y()) * pixelsPerUnit * yScale};
+  }
+  Vec2 toWorld(const Vec2& pixel) const {
+    return {
+        center.x() + (pixel.x() - viewport.x - 0.5 * viewport.width) / pixelsPerUnit,
+        center.y() - (pixel.y() - viewport.y - 0.5 * viewport.height) / (pixelsPerUnit * yScale)};
   }
   // The world rectangle the viewport shows: (min corner, max corner).
   std::pair<Vec2, Vec2> visibleWorld() const {
-    const Vec2 half(0.5 * viewport.width / pixelsPerUnit, 0.5 * viewport.height / pixelsPerUnit);
+    const Vec2 half(0.5 * viewport.width / pixelsPerUnit,
+                    0.5 * viewport.height / (pixelsPerUnit * yScale));
     return {center - half, center + half};
+  }
+  // The same map of the world over another viewport: for what may cross a
+  // plot's edge (a marker on it) and must not be cut by it.
+  Camera over(const PixelRect& bigger) const {
+    Camera c = *this;
+    c.viewport = bigger;
+    c.center = toWorld({bigger.x + 0.5 * bigger.width, bigger.y + 0.5 * bigger.height});
+    return c;
   }
 };
 
@@ -96,7 +112,15 @@ struct Marker {
   double strokePx = 2;
 };
 
-using Shape = std::variant<Ellipse, Polyline, Arrow, Marker>;
+// A filled rectangle between two world corners (a shaded region, a panel
+// behind labels).
+struct Box {
+  Vec2 min;
+  Vec2 max;
+  Color fill;
+};
+
+using Shape = std::variant<Ellipse, Polyline, Arrow, Marker, Box>;
 
 // A part of the image with its own camera; shapes are clipped to its viewport.
 struct View {
@@ -108,11 +132,14 @@ enum class Anchor { kLeft, kCenter, kRight };
 
 // Text in pixels: `position` is the start (or centre, or end) of the baseline.
 struct Label {
-  std::string text;  // UTF-8; Greek letters as themselves
+  std::string
+      text;  // UTF-8, Greek letters as themselves; sub- and superscripts as math_text.h says
   Vec2 position;
   double sizePx = 16;
   Color color;
   Anchor anchor = Anchor::kLeft;
+  // Wider than this (pixels), the text is cut short with an ellipsis; 0: no limit.
+  double maxWidthPx = 0;
 };
 
 struct Frame {

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "frame/body.h"
+#include "frame/figure_axes.h"
 #include "frame/grid.h"
 #include "frame/palette.h"
 #include "frame/shapes.h"
@@ -28,43 +29,56 @@ std::optional<Polyline> trailLine(const Trail& trail, double now, double widthPx
   return p;
 }
 
+// The inset's side per force, and the strip each band of labels takes.
+constexpr double kInsetSide = 110.0;
+constexpr double kTopBand = 44.0;
+constexpr double kBottomBand = 36.0;
+// Labels stand on panels the trail and the grid show through only faintly.
+constexpr Color kPanel = Color::rgb(0xffffff, 0.85f);
+
+Box pixelBox(const PixelRect& r, const Color& fill) {
+  return {toWorld({r.x, r.y + r.height}), toWorld({r.x + r.width, r.y}), fill};
+}
+
 // The external forces in the lower right corner, in their own little view
-// whose world unit is one pixel: a force on v as an arrow along it; a tensor
-// on S as double-headed lines along its axis, since Q = h (E E - I/2) does not
-// change with the sign of E.
+// whose world unit is one pixel, one square cell per force so that no
+// indicator reaches into another or out of the inset: a force on v as an
+// arrow along it; a tensor on S as double-headed lines along its axis, since
+// Q = h (E E - I/2) does not change with the sign of E.
 std::optional<View> forceInset(const model::Parameters& p, const PixelRect& rect, double u) {
   const std::vector<const model::ForceField*> forces = model::activeForces(p);
   if (forces.empty()) return std::nullopt;
-  const double side = 110.0 * u;
-  View view;
-  view.camera.viewport = {rect.x + rect.width - side - 16.0 * u,
-                          rect.y + rect.height - side - 40.0 * u, side, side};
-  view.camera.pixelsPerUnit = 1.0;
-  // Side by side where several are on: arrows left, lines right.
-  const double slots[] = {-0.3 * side, 0.15 * side};
+  const double side = kInsetSide * u;
+  const double width = side * static_cast<double>(forces.size());
+  const PixelRect inset{rect.x + rect.width - width - 16.0 * u,
+                        rect.y + rect.height - side - (kBottomBand + 4.0) * u, width, side};
+  View view = pixelView(inset);
+  view.shapes.emplace_back(pixelBox(inset, kPanel));
   for (std::size_t i = 0; i < forces.size(); ++i) {
     const model::ForceField& f = *forces[i];
     const double strength = p.*(f.strength);
-    const double x = forces.size() == 1 ? 0.0 : slots[std::min<std::size_t>(i, 1)];
+    const Vec2 centre =
+        toWorld({inset.x + (static_cast<double>(i) + 0.5) * side, inset.y + 0.5 * side});
     if (f.actsOnVelocity()) {
-      // Length grows with the force and saturates: F / (F + 1) of the inset.
+      // Length grows with the force and saturates: F / (F + 1) of the cell.
       const Vec2 unit = Vec2(f.force[0], f.force[1]);
       const double magnitude = std::abs(strength) * unit.norm();
       const double l = std::max(0.2, magnitude / (magnitude + 1.0)) * 0.8 * side;
       const Vec2 along = unit.normalized() * (strength > 0 ? 1.0 : -1.0);
-      view.shapes.emplace_back(Arrow{Vec2(x, 0) + (-0.5 * l) * along,
-                                     Vec2(x, 0) + (0.5 * l) * along, palette::kForce, 3.0 * u,
-                                     14.0 * u, 11.0 * u, false});
+      view.shapes.emplace_back(Arrow{centre + (-0.5 * l) * along, centre + (0.5 * l) * along,
+                                     palette::kForce, 3.0 * u, 14.0 * u, 11.0 * u, false});
     }
     if (f.actsOnDeformation()) {
       // The axis of the tensor (Q11, Q12) = q (cos 2a, sin 2a) / 2 is at angle a.
+      // Three lines 0.7 of the cell long, 0.22 of it apart: their far corners
+      // stay within 0.42 of the centre, inside the cell at every angle.
       const double angle = 0.5 * std::atan2(f.tensor[1], f.tensor[0]);
       const Vec2 along(std::cos(angle), std::sin(angle)), across(-along.y(), along.x());
-      const double l = 0.8 * side;
+      const double l = 0.7 * side;
       const float alpha =
           static_cast<float>(0.35 + 0.65 * std::abs(strength) / (std::abs(strength) + 1.0));
-      for (double y : {-0.25 * side, 0.0, 0.25 * side}) {
-        const Vec2 middle = Vec2(x, 0) + y * across;
+      for (double y : {-0.22 * side, 0.0, 0.22 * side}) {
+        const Vec2 middle = centre + y * across;
         view.shapes.emplace_back(Arrow{middle - 0.5 * l * along, middle + 0.5 * l * along,
                                        palette::kForce.withAlpha(alpha), 2.0 * u, 10.0 * u, 8.0 * u,
                                        true});
@@ -88,7 +102,11 @@ std::string forceLegend(const model::Parameters& p) {
 
 }  // namespace
 
-double uiScale(int width, int height) { return std::min(width / 1280.0, height / 720.0); }
+double uiScale(int width, int height) {
+  // Not below 0.7: on a small image, text of 14 px and a shortened title
+  // rather than text no one can read.
+  return std::max(0.7, std::min(width / 1280.0, height / 720.0));
+}
 
 Camera particleCamera(const ParticleStyle& style, const Vec2& particle,
                       const std::optional<PathBounds>& fitBounds, const PixelRect& viewport) {
@@ -145,18 +163,34 @@ void appendParticleView(const ParticleViewInput& in, const PixelRect& rect, Fram
   if (!in.style.labels) return;
 
   const double margin = 16.0 * u, left = rect.x + margin, right = rect.x + rect.width - margin;
-  const double top = rect.y + 30.0 * u, bottom = rect.y + rect.height - margin;
-  const std::string& title = in.caption.title;
-  // A half-width view (layout "both") takes a smaller title.
+  const double top = rect.y + 30.0 * u, bottom = rect.y + rect.height - 12.0 * u;
+  // A half-width view (layout "both") takes a smaller title, the time under it.
   const bool narrow = rect.width < 900 * u;
-  frame.labels.push_back(
-      {title, {left, top}, (narrow ? 14.0 : 20.0) * u, palette::kText, Anchor::kLeft});
-  frame.labels.push_back(timeLabel(in.now.t, {right, top + (narrow ? 26.0 * u : 0.0)}, 18.0 * u));
-  frame.labels.push_back(
-      {parameterLine(in.caption), {left, bottom}, 16.0 * u, palette::kText, Anchor::kLeft});
-  if (!model::activeForces(p).empty()) {
+  const double titleSize = (narrow ? 15.0 : 20.0) * u, timeSize = (narrow ? 15.0 : 18.0) * u;
+  const double topBand = (narrow ? kTopBand + 22.0 : kTopBand) * u;
+  View panels = pixelView(rect);
+  panels.shapes.emplace_back(pixelBox({rect.x, rect.y, rect.width, topBand}, kPanel));
+  panels.shapes.emplace_back(pixelBox(
+      {rect.x, rect.y + rect.height - kBottomBand * u, rect.width, kBottomBand * u}, kPanel));
+  frame.views.push_back(std::move(panels));
+
+  const Label time = timeLabel(in.now.t, {right, top + (narrow ? 24.0 * u : 0.0)}, timeSize);
+  Label title{in.caption.title, {left, top}, titleSize, palette::kText, Anchor::kLeft};
+  title.maxWidthPx =
+      right - left - (narrow ? 0.0 : estimatedTextWidth(time.text, timeSize) + margin);
+  frame.labels.push_back(std::move(title));
+  frame.labels.push_back(time);
+  const bool forces = !model::activeForces(p).empty();
+  const std::string legend = forces ? forceLegend(p) : std::string();
+  const double legendSize = 14.0 * u;
+  Label parameters{
+      parameterLine(in.caption), {left, bottom}, 16.0 * u, palette::kText, Anchor::kLeft};
+  parameters.maxWidthPx =
+      right - left - (forces ? estimatedTextWidth(legend, legendSize) + margin : 0.0);
+  frame.labels.push_back(std::move(parameters));
+  if (forces) {
     frame.labels.push_back(
-        {forceLegend(p), {right, bottom}, 14.0 * u, palette::kSubtleText, Anchor::kRight});
+        {legend, {right, bottom}, legendSize, palette::kSubtleText, Anchor::kRight});
   }
 }
 

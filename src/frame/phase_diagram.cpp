@@ -99,8 +99,22 @@ const char* symbolMeaning(DiagramSymbol s, bool electric) {
 }
 
 void describePhaseDiagram(const PhaseDiagram& d, const PixelRect& rect, double u, Frame& out) {
-  const AxesLayout layout;  // the default: a diagram's margins
-  const PixelRect plot = plotArea(rect, layout, u);
+  AxesLayout layout;  // the default: a diagram's margins
+  // Legend: the symbols found, then the lines, in rows under the plot.
+  std::set<DiagramSymbol> used;
+  for (const DiagramPoint& p : d.points) used.insert(p.symbols.begin(), p.symbols.end());
+  std::vector<LegendEntry> legend;
+  for (const DiagramSymbol s : used) {
+    const Marker m{Vec2::Zero(), markerOf(s), s == DiagramSymbol::kUnclassified ? 5 * u : 12 * u,
+                   colorOf(s), 1.6 * u};
+    legend.push_back(markerEntry(m, symbolMeaning(s, d.electric)));
+  }
+  for (const DiagramLine& l : d.lines) {
+    if (l.label.empty()) continue;
+    legend.push_back(lineEntry(solidLine({}, l.color, l.widthPx * u), l.label));
+  }
+  const int rows = legendRows(legend, rect.width - (layout.left + layout.right) * u, layout, u);
+  const PixelRect plot = plotArea(rect, layout, u, (rows + 0.6) * layout.legendRowHeight * u);
   // The view's world is the plot in pixels, origin at its lower left.
   View view;
   view.camera.viewport = plot;
@@ -109,6 +123,9 @@ void describePhaseDiagram(const PhaseDiagram& d, const PixelRect& rect, double u
   auto toPlot = [&](double x, double y) {
     return Vec2((x - d.x0) / (d.x1 - d.x0) * plot.width, (y - d.y0) / (d.y1 - d.y0) * plot.height);
   };
+  // Symbols are drawn whole at the plot's edges: in a view of the same map
+  // over the whole figure.
+  View symbols{view.camera.over(rect), {}};
   const double cellPx =
       std::min(d.cellX / (d.x1 - d.x0) * plot.width, d.cellY / (d.y1 - d.y0) * plot.height);
   const double symbolPx = std::clamp(0.62 * cellPx, 4.0 * u, 16.0 * u);
@@ -119,9 +136,9 @@ void describePhaseDiagram(const PhaseDiagram& d, const PixelRect& rect, double u
       const double shift = n > 1 ? (static_cast<double>(j) - 0.5 * (n - 1)) * 0.45 * cellPx : 0.0;
       const double size = n > 1 ? 0.7 * symbolPx : symbolPx;
       const DiagramSymbol s = p.symbols[j];
-      view.shapes.emplace_back(Marker{toPlot(p.x, p.y) + Vec2(shift, 0), markerOf(s),
-                                      s == DiagramSymbol::kUnclassified ? 0.4 * size : size,
-                                      colorOf(s), 1.4 * u});
+      symbols.shapes.emplace_back(Marker{toPlot(p.x, p.y) + Vec2(shift, 0), markerOf(s),
+                                         s == DiagramSymbol::kUnclassified ? 0.4 * size : size,
+                                         colorOf(s), 1.4 * u});
     }
   }
   for (const DiagramLine& l : d.lines) {
@@ -147,29 +164,16 @@ void describePhaseDiagram(const PhaseDiagram& d, const PixelRect& rect, double u
   }
   view.shapes.emplace_back(plotFrame({0, 0}, {plot.width, plot.height}, layout, u));
   out.views.push_back(std::move(view));
+  out.views.push_back(std::move(symbols));
 
   View marks = pixelView(rect);
   describeAxes(plot, {d.x0, d.x1, niceTicks(d.x0, d.x1, 8), d.xLabel},
                {d.y0, d.y1, niceTicks(d.y0, d.y1, 6), d.yLabel}, layout, u, marks, out);
   describeTitle(d.title, plot, layout, u, out);
-
-  // Legend: the symbols found, then the lines, in rows under the plot.
-  std::set<DiagramSymbol> used;
-  for (const DiagramPoint& p : d.points) used.insert(p.symbols.begin(), p.symbols.end());
-  std::vector<LegendEntry> legend;
-  for (const DiagramSymbol s : used) {
-    const Marker m{Vec2::Zero(), markerOf(s), s == DiagramSymbol::kUnclassified ? 5 * u : 13 * u,
-                   colorOf(s), 1.6 * u};
-    legend.push_back({m, {}, symbolMeaning(s, d.electric), palette::kText});
-  }
-  for (const DiagramLine& l : d.lines) {
-    if (l.label.empty()) continue;
-    legend.push_back({{}, solidLine({}, l.color, l.widthPx * u), l.label, palette::kText});
-  }
-  LegendRows rows;
-  rows.origin = {plot.x, plot.y + plot.height + layout.tickLength * u + 90 * u};
-  rows.wrapAt = plot.x + plot.width - 200 * u;
-  describeLegendRows(legend, rows, u, marks, out);
+  describeLegendRows(legend,
+                     {plot.x, plot.y + plot.height + (layout.tickLength + layout.xLabelDrop) * u +
+                                  layout.legendRowHeight * u},
+                     plot.x + plot.width, layout, u, marks, out);
   out.views.push_back(std::move(marks));
 }
 

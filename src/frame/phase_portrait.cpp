@@ -21,19 +21,65 @@ const char* const kPhiTicks[] = {"0", "\u03c0/2", "\u03c0", "3\u03c0/2", "2\u03c
 // Not among the curves' colours.
 constexpr Color kNullclineF = Color::rgb(0x8c8c8c);
 constexpr Color kNullclineG = Color::rgb(0xcc79a7);
+// Opaque: drawn first, under everything, so that neighbouring boxes show no seam.
+constexpr Color kUndefinedShade = Color::rgb(0xe3e3e3);
 
-// Arrows of the normalised flow on a grid: where the motion goes, not how fast.
-void directionField(const PhasePortrait& p, double cell, View& view, double u) {
-  const int nx = static_cast<int>(std::round(kTwoPi / cell)),
-            ny = static_cast<int>(std::round(kPi / cell));
-  const Color gray = Color::rgb(0xb0b0b0);
+// Where the reduced equations have no real solution (no non-negative speed
+// solves the cubic): shaded, on a grid fine enough to show the region's
+// shape, as one box per run of cells in a column (phi index, first and end
+// psi index).
+struct UndefinedRun {
+  int column, from, to;
+};
+constexpr int kShadeColumns = 256, kShadeRows = 128;
+
+std::vector<UndefinedRun> undefinedRuns(const PhasePortrait& p) {
+  std::vector<UndefinedRun> runs;
+  if (!p.flow) return runs;
+  for (int i = 0; i < kShadeColumns; ++i) {
+    int runStart = -1;
+    for (int k = 0; k <= kShadeRows; ++k) {
+      const double phi = (i + 0.5) * kTwoPi / kShadeColumns, psi = (k + 0.5) * kPi / kShadeRows;
+      const bool undefined = k < kShadeRows && !p.flow(phi, psi).allFinite();
+      if (undefined && runStart < 0) runStart = k;
+      if (!undefined && runStart >= 0) {
+        runs.push_back({i, runStart, k});
+        runStart = -1;
+      }
+    }
+  }
+  return runs;
+}
+
+// Each box half a pixel wider on every side: neighbours overlap where their
+// feathered edges would otherwise leave a lighter seam (and in SVG viewers).
+void shadeUndefined(const std::vector<UndefinedRun>& runs, const Camera& camera, View& view) {
+  const Vec2 pad(0.5 / camera.pixelsPerUnit, 0.5 / (camera.pixelsPerUnit * camera.yScale));
+  for (const UndefinedRun& r : runs) {
+    view.shapes.emplace_back(
+        Box{Vec2(r.column * kTwoPi / kShadeColumns, r.from * kPi / kShadeRows) - pad,
+            Vec2((r.column + 1) * kTwoPi / kShadeColumns, r.to * kPi / kShadeRows) + pad,
+            kUndefinedShade});
+  }
+}
+
+// Arrows of the normalised flow on a grid: where the motion goes, not how
+// fast, in the plot's own pixels (its axes may have different scales).
+void directionField(const PhasePortrait& p, const Camera& camera, View& view, double u) {
+  const int nx = 20, ny = 10;
+  const double sx = camera.pixelsPerUnit, sy = camera.pixelsPerUnit * camera.yScale;
+  const double cellPx = std::min(kTwoPi / nx * sx, kPi / ny * sy);
+  const Color gray = Color::rgb(0xa8a8a8);
   for (int i = 0; i < nx; ++i) {
     for (int k = 0; k < ny; ++k) {
       const Vec2 at((i + 0.5) * kTwoPi / nx, (k + 0.5) * kPi / ny);
       const Eigen::Vector2d f = p.flow(at.x(), at.y());
-      if (!f.allFinite() || f.norm() < 1e-12) continue;
-      const Vec2 d = 0.35 * cell * f.normalized();
-      view.shapes.emplace_back(Arrow{at - d, at + d, gray, 1.2 * u, 6.0 * u, 5.0 * u, false});
+      if (!f.allFinite()) continue;
+      Vec2 d(f.x() * sx, f.y() * sy);
+      if (d.norm() < 1e-12) continue;
+      d = d.normalized() * (0.32 * cellPx);  // half the arrow, pixels
+      const Vec2 half(d.x() / sx, d.y() / sy);
+      view.shapes.emplace_back(Arrow{at - half, at + half, gray, 1.2 * u, 7.0 * u, 6.0 * u, false});
     }
   }
 }
@@ -134,17 +180,17 @@ std::vector<std::vector<Vec2>> foldOntoTorus(const std::vector<Vec2>& points) {
   return pieces;
 }
 
+namespace {
+
 // The portrait's place in its panel: room for the title above, tick labels
-// and axis labels left and below, the parameters and the legend under the plot.
+// and axis labels left and below, then the parameters and the legend.
 AxesLayout portraitLayout() {
   AxesLayout l;
-  l.left = 78;
-  l.right = 36;
-  l.top = 56;
-  l.bottom = 100;
-  l.tickLabelSize = 17;
-  l.yLabelShift = 50;
-  l.titleRise = 16;
+  l.left = 74;
+  l.right = 16;
+  l.top = 34;
+  l.bottom = 72;  // x tick labels and the axis label; the rest is added below
+  l.yLabelShift = 44;
   return l;
 }
 
@@ -154,26 +200,75 @@ AxisSpec angleAxis(double to, int quarters, const char* label) {
   return axis;
 }
 
-void describePhasePortrait(const PhasePortrait& p, const PixelRect& rect, double u, Frame& out) {
-  // The legend stands under the plot, a line a curve (and the nullclines).
+Marker fixedPointMark(analysis::Stability s, double u) {
+  return {Vec2::Zero(), markerOf(s), 11 * u, palette::kText, 1.8 * u};
+}
+
+// The legend: the fixed points' marks, the attractors by name, the
+// nullclines, the shaded region.
+std::vector<LegendEntry> portraitLegend(const PhasePortrait& p, bool undefined, double u) {
   std::vector<LegendEntry> legend;
+  // The kinds of fixed point the plot shows, and only those (a neutral one
+  // has the unstable one's mark).
+  using analysis::Stability;
+  const std::pair<Stability, const char*> kinds[] = {{Stability::kStable, "stable"},
+                                                     {Stability::kUnstable, "unstable"},
+                                                     {Stability::kSaddle, "saddle"}};
+  for (const auto& [stability, name] : kinds) {
+    const bool shown = std::any_of(p.fixedPoints.begin(), p.fixedPoints.end(),
+                                   [&](const analysis::PhaseFixedPoint& f) {
+                                     return markerOf(f.stability) == markerOf(stability);
+                                   });
+    if (shown) legend.push_back(markerEntry(fixedPointMark(stability, u), name));
+  }
   for (const PhaseCurve& c : p.curves) {
-    if (!c.label.empty()) legend.push_back({{}, {}, "\u2014 " + c.label, c.color});
+    if (!c.label.empty())
+      legend.push_back(lineEntry(solidLine({}, c.color, c.widthPx * u), c.label));
   }
   if (p.flow && p.nullclines) {
-    legend.push_back({{}, {}, "\u2014 nullcline F = 0 (d\u03c6/dt = 0)", kNullclineF});
-    legend.push_back({{}, {}, "\u2014 nullcline G = 0 (d\u03c8/dt = 0)", kNullclineG});
+    legend.push_back(lineEntry(solidLine({}, kNullclineF, 1.5 * u), "F = 0 (d\u03c6/dt = 0)"));
+    legend.push_back(lineEntry(solidLine({}, kNullclineG, 1.5 * u), "G = 0 (d\u03c8/dt = 0)"));
   }
-  const AxesLayout layout = portraitLayout();
-  const int extraLines = std::max(0, static_cast<int>(legend.size()) - 1);
-  // phi over [0, 2 pi), psi over [0, pi): one scale on both axes.
-  View view;
-  const PixelRect plot =
-      equalScalePlot(rect, layout, u, 20 * u * extraLines, kTwoPi, kPi, view.camera.pixelsPerUnit);
-  view.camera.center = {kPi, 0.5 * kPi};
-  view.camera.viewport = plot;
+  if (undefined) {
+    legend.push_back(
+        boxEntry(kUndefinedShade, "no real speed: the reduced equations are undefined"));
+  }
+  return legend;
+}
 
-  if (p.flow && p.directionField) directionField(p, kPi / 10, view, u);
+}  // namespace
+
+int portraitLegendRows(const PhasePortrait& p, const PixelRect& rect, double u) {
+  const bool undefined = !undefinedRuns(p).empty();
+  const AxesLayout layout = portraitLayout();
+  return legendRows(portraitLegend(p, undefined, u), rect.width - (layout.left + layout.right) * u,
+                    layout, u);
+}
+
+void describePhasePortrait(const PhasePortrait& p, const PixelRect& rect, double u, Frame& out) {
+  const AxesLayout layout = portraitLayout();
+  // Shaded where the flow has no value: known before the legend is laid out.
+  const std::vector<UndefinedRun> shaded = undefinedRuns(p);
+  const bool undefined = !shaded.empty();
+  const std::vector<LegendEntry> legend = portraitLegend(p, undefined, u);
+  const double width = rect.width - (layout.left + layout.right) * u;
+  const int rows = std::max(p.legendRows, legendRows(legend, width, layout, u));
+  const double below =
+      (p.subtitle.empty() ? 0 : layout.legendRowHeight) + rows * layout.legendRowHeight;
+  View view;
+  PixelRect plot;
+  if (p.aspect > 0) {
+    plot = equalScalePlot(rect, layout, u, below * u, p.aspect, 1.0, view.camera.pixelsPerUnit);
+  } else {
+    plot = plotArea(rect, layout, u, below * u);
+  }
+  view.camera.viewport = plot;
+  view.camera.center = {kPi, 0.5 * kPi};
+  view.camera.pixelsPerUnit = plot.width / kTwoPi;
+  view.camera.yScale = (plot.height / kPi) / view.camera.pixelsPerUnit;
+
+  shadeUndefined(shaded, view.camera, view);
+  if (p.flow && p.directionField) directionField(p, view.camera, view, u);
   if (p.flow && p.nullclines) nullclines(p, view, u);
   for (const PhaseCurve& c : p.curves) {
     const std::vector<std::vector<Vec2>> pieces = foldOntoTorus(c.points);
@@ -191,37 +286,46 @@ void describePhasePortrait(const PhasePortrait& p, const PixelRect& rect, double
     for (const std::vector<Vec2>& piece : pieces)
       view.shapes.emplace_back(solidLine(piece, c.color, c.widthPx * u));
   }
+  // The frame, over the curves.
+  view.shapes.emplace_back(plotFrame({0, 0}, {kTwoPi, kPi}, layout, u));
+  // Marks that stand on the plot's edges are drawn whole, over the frame: in
+  // a view of the same map over the whole panel.
+  View marks{view.camera.over(rect), {}};
   // A point on an edge of the periodic plot stands on the opposite edge too.
   for (const analysis::PhaseFixedPoint& f : p.fixedPoints) {
     for (const double phi : {f.phi, f.phi + kTwoPi}) {
       for (const double psi : {f.psi, f.psi + kPi}) {
         if ((phi > kTwoPi && f.phi > 1e-9) || (psi > kPi && f.psi > 1e-9)) continue;
-        view.shapes.emplace_back(
-            Marker{{phi, psi}, markerOf(f.stability), 13 * u, palette::kText, 2.2 * u});
+        Marker m = fixedPointMark(f.stability, u);
+        m.center = {phi, psi};
+        marks.shapes.emplace_back(m);
       }
     }
   }
   if (p.current) {
     const Vec2 now(model::wrap(p.current->x(), kTwoPi), model::wrap(p.current->y(), kPi));
-    view.shapes.emplace_back(
-        Marker{now, Marker::Kind::kFilledCircle, 12 * u, palette::kVelocity, 0});
+    marks.shapes.emplace_back(
+        Marker{now, Marker::Kind::kFilledCircle, 11 * u, palette::kVelocity, 0});
   }
-  // The frame, over the curves.
-  view.shapes.emplace_back(plotFrame({0, 0}, {kTwoPi, kPi}, layout, u));
   out.views.push_back(std::move(view));
-
-  View marks = pixelView(rect);
-  describeAxes(plot, angleAxis(kTwoPi, 4, "\u03c6"), angleAxis(kPi, 2, "\u03c8"), layout, u, marks,
-               out);
   out.views.push_back(std::move(marks));
-  const double belowTicks = plot.y + plot.height + layout.tickLength * u;
-  if (!p.subtitle.empty()) {
-    out.labels.push_back(
-        {p.subtitle, {plot.x, belowTicks + 82 * u}, 15 * u, palette::kSubtleText, Anchor::kLeft});
-  }
+
+  View ticks = pixelView(rect);
+  describeAxes(plot, angleAxis(kTwoPi, 4, "\u03c6"), angleAxis(kPi, 2, "\u03c8"), layout, u, ticks,
+               out);
   describeTitle(p.panelLabel.empty() ? p.title : p.panelLabel + " " + p.title, plot, layout, u,
                 out);
-  describeLegendColumn(legend, {plot.x + plot.width, belowTicks + 50 * u}, 20, 15, u, out);
+  double y = plot.y + plot.height + (layout.tickLength + layout.xLabelDrop) * u +
+             layout.legendRowHeight * u;
+  if (!p.subtitle.empty()) {
+    Label line{p.subtitle, {plot.x, y}, layout.legendSize * u, palette::kSubtleText, Anchor::kLeft};
+    line.maxWidthPx = rect.x + rect.width - plot.x;
+    out.labels.push_back(std::move(line));
+    y += layout.legendRowHeight * u;
+  }
+  describeLegendRows(legend, {plot.x, y}, rect.x + rect.width - layout.right * u, layout, u, ticks,
+                     out);
+  out.views.push_back(std::move(ticks));
 }
 
 }  // namespace spp::frame

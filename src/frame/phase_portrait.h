@@ -21,11 +21,15 @@ struct PhaseCurve {
   double widthPx = 2;
 };
 
-// Which parts of the reduced equations a plot shows ([portrait] keys).
+// Which parts of the reduced equations a plot shows, and its shape
+// ([portrait] keys).
 struct PortraitElements {
   bool directionField = true;
   bool nullclines = false;
   bool fixedPoints = true;
+  // The plot's width over its height; 0: whatever fills the panel. 2 puts phi
+  // and psi at one scale.
+  double aspect = 0;
 };
 
 // What a phi-psi plot shows. The flow (F, G) of the reduced equations, where
@@ -39,7 +43,11 @@ struct PhasePortrait {
   std::function<Eigen::Vector2d(double phi, double psi)> flow;
   bool directionField = true;
   bool nullclines = false;
+  double aspect = 0;            // as PortraitElements::aspect
   std::optional<Vec2> current;  // the state now, in animations
+  // Room for at least this many legend rows: panels side by side keep their
+  // plots aligned when their legends differ.
+  int legendRows = 0;
 };
 
 // The plot within `rect` (pixels): frame, ticks at multiples of pi/2 labelled
@@ -47,6 +55,9 @@ struct PhasePortrait {
 // of its view is the (phi, psi) plane at one scale on both axes.
 void describePhasePortrait(const PhasePortrait& portrait, const PixelRect& rect, double uiScale,
                            Frame& out);
+
+// The legend rows the plot needs in `rect`.
+int portraitLegendRows(const PhasePortrait& portrait, const PixelRect& rect, double uiScale);
 
 // A plot of the reduced equations at these parameters: their flow (for the
 // direction field and nullclines) and their fixed points, as `show` asks; no

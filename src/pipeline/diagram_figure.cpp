@@ -10,8 +10,7 @@
 #include "model/forces.h"
 #include "output/atomic_file.h"
 #include "output/csv_format.h"
-#include "output/png_writer.h"
-#include "render/renderer.h"
+#include "pipeline/figure_output.h"
 
 namespace spp::pipeline {
 namespace {
@@ -54,7 +53,7 @@ frame::DiagramLine overGamma(const scene::Sweep& sweep, const model::Parameters&
 std::string measureLabel(analysis::Measure measure) {
   switch (measure) {
     case analysis::Measure::kOmegaRatio:
-      return "\u03c9/\u03c90";
+      return "\u03c9/\u03c9$_0$";
     case analysis::Measure::kEta:
       return "\u03b7";
     case analysis::Measure::kVMean:
@@ -67,24 +66,19 @@ std::string measureLabel(analysis::Measure measure) {
   return "?";
 }
 
-void renderFigure(const frame::PhaseDiagram& d, const std::string& path, int width, int height) {
-  frame::Frame figure;
-  figure.width = width;
-  figure.height = height;
-  figure.background = frame::palette::kBackground;
-  const double u = std::min(width / 1400.0, height / 1000.0);
-  frame::describePhaseDiagram(d, {0, 0, static_cast<double>(width), static_cast<double>(height)}, u,
-                              figure);
-  render::Renderer renderer(width, height, render::Antialias::kAnalytic);
-  const std::vector<std::uint8_t>& pixels = renderer.draw(figure);
-  output::writePng(path, pixels.data(), width, height, 6);
+void renderFigure(const frame::PhaseDiagram& d, const std::string& path, const FigureSize& size) {
+  frame::Frame figure = blankFigure(size);
+  frame::describePhaseDiagram(
+      d, {0, 0, static_cast<double>(size.width), static_cast<double>(size.height)}, size.scale,
+      figure);
+  writeFigure(figure, path);
 }
 
 }  // namespace
 
 std::vector<frame::DiagramLine> writeScanFigure(const scene::Sweep& sweep,
                                                 const std::vector<SweepPoint>& points,
-                                                const std::string& path, int width, int height) {
+                                                const std::string& path, const FigureSize& size) {
   const model::Parameters base = sweep.runAt(0, 0, 0).parameters;
   frame::PhaseDiagram d;
   d.electric = byElongation(sweep, base);
@@ -116,7 +110,7 @@ std::vector<frame::DiagramLine> writeScanFigure(const scene::Sweep& sweep,
     frame::DiagramLine line;
     line.color = frame::palette::kText;
     line.widthPx = 1.5;
-    line.label = "v_pf (eq 3-2.20)";
+    line.label = "$v_{pf}$ (eq 3-2.20)";
     line.name = "v_pf";
     for (int i = 0; i <= 600; ++i) {
       model::Parameters p = base;
@@ -125,7 +119,7 @@ std::vector<frame::DiagramLine> writeScanFigure(const scene::Sweep& sweep,
     }
     d.lines.push_back(std::move(line));
   }
-  renderFigure(d, path, width, height);
+  renderFigure(d, path, size);
   return d.lines;
 }
 
@@ -138,11 +132,11 @@ std::vector<frame::DiagramLine> analyticLines(const scene::Sweep& sweep) {
                               "g* (eq N1.5), Hopf", "g*"));
   } else if (isKey(*sweep.y, &model::Parameters::h)) {
     lines.push_back(overGamma(sweep, p, analysis::hopfForceElectric, frame::palette::kText, 3.0,
-                              "h_H = |b|(\u03b3 \u2212 \u03b3c), Hopf", "h_H"));
+                              "$h_H$ = |b|(\u03b3 \u2212 \u03b3$_c$), Hopf", "h_H"));
     lines.push_back(overGamma(sweep, p, analysis::elongationFlipForce, frame::Color::rgb(0x888888),
                               3.0, "h* = |b|\u03b3 (eq 3-2.100)", "h*"));
     lines.push_back(overGamma(sweep, p, analysis::pitchforkForce, frame::palette::kText, 1.2,
-                              "h_p (eq 3-2.19), pitchfork", "h_p"));
+                              "$h_p$ (eq 3-2.19), pitchfork", "h_p"));
   }
   return lines;
 }
@@ -186,9 +180,9 @@ std::map<std::pair<int, int>, std::vector<frame::DiagramSymbol>> symbolsAtPoints
   return found;
 }
 
-void writeDiagramFigure(const frame::PhaseDiagram& diagram, const std::string& path, int width,
-                        int height) {
-  renderFigure(diagram, path, width, height);
+void writeDiagramFigure(const frame::PhaseDiagram& diagram, const std::string& path,
+                        const FigureSize& size) {
+  renderFigure(diagram, path, size);
 }
 
 void writeLinesTable(const std::vector<frame::DiagramLine>& lines, const std::string& path) {

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "frame/phase_diagram.h"
+#include "pipeline/figure_output.h"
 #include "pipeline/sweep_run.h"
 
 namespace spp::pipeline {
@@ -24,8 +25,8 @@ std::map<std::pair<int, int>, std::vector<frame::DiagramSymbol>> symbolsAtPoints
 frame::PhaseDiagram describeDiagram(const scene::Sweep& sweep,
                                     const std::vector<SweepPoint>& points,
                                     const std::vector<frame::DiagramLine>& lines);
-void writeDiagramFigure(const frame::PhaseDiagram& diagram, const std::string& path, int width,
-                        int height);
+void writeDiagramFigure(const frame::PhaseDiagram& diagram, const std::string& path,
+                        const FigureSize& size);
 
 // A one-parameter scan (the paper's Figs 4, 5, 9, 11): the sweep's measure
 // against x, a symbol for the motion at each run; over h, v_pf (eq 3-2.20)
@@ -33,7 +34,7 @@ void writeDiagramFigure(const frame::PhaseDiagram& diagram, const std::string& p
 // Returns the lines it drew.
 std::vector<frame::DiagramLine> writeScanFigure(const scene::Sweep& sweep,
                                                 const std::vector<SweepPoint>& points,
-                                                const std::string& path, int width, int height);
+                                                const std::string& path, const FigureSize& size);
 
 // Every line drawn, as name,x,y rows (a row without x and y breaks a line):
 // what `spp diagram --lines` writes, to check and plot them again.

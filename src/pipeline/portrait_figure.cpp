@@ -1,12 +1,12 @@
 #include "pipeline/portrait_figure.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "frame/captions.h"
 #include "frame/palette.h"
 #include "frame/text_format.h"
-#include "output/png_writer.h"
-#include "render/renderer.h"
+#include "pipeline/classify_run.h"
 #include "simulation/run.h"
 
 namespace spp::pipeline {
@@ -34,6 +34,19 @@ std::string describeStart(simulation::Equations equations, const simulation::Ini
   return "\u03c6 = " + formatNumber(init.phi, 3) + ", \u03c8 = " + formatNumber(init.psi, 3);
 }
 
+// Several curves are told apart by the motion each reaches, as the paper's
+// legends do, with its start as the classifier cannot name it.
+std::string attractorName(const simulation::RunSpec& run) {
+  // A few times the scene's own window: a coexistence scene is set up to
+  // settle within it.
+  const double limit = 4.0 * simulation::endTime(run);
+  const analysis::Classification c = classifyRun(run, limit);
+  if (c.settled && c.motion != analysis::Motion::kUnclassified) {
+    return std::string(analysis::toString(c.motion));
+  }
+  return "from " + describeStart(run.equations, run.initial) + " (not settled)";
+}
+
 }  // namespace
 
 frame::PhasePortrait scenePortrait(const scene::Scene& scene) {
@@ -48,37 +61,41 @@ frame::PhasePortrait scenePortrait(const scene::Scene& scene) {
     frame::PhaseCurve curve;
     curve.points = attractor(run);
     curve.color = frame::curveColor(i);
-    if (starts.size() > 1) curve.label = "from " + describeStart(run.equations, starts[i]);
+    if (starts.size() > 1) curve.label = attractorName(run);
     p.curves.push_back(std::move(curve));
   }
   return p;
 }
 
 void writePortraitFigure(const std::vector<scene::Scene>& scenes, const std::string& path,
-                         int width, int height) {
+                         const FigureSize& size) {
   const int n = static_cast<int>(scenes.size());
   const int cols = n <= 3 ? n : static_cast<int>(std::ceil(std::sqrt(static_cast<double>(n))));
   const int rows = (n + cols - 1) / cols;
-  frame::Frame figure;
-  figure.width = width;
-  figure.height = height;
-  figure.background = frame::palette::kBackground;
-  // Sizes follow the panel's height, as they would in a single plot of it.
-  const double panelW = static_cast<double>(width) / cols,
-               panelH = static_cast<double>(height) / rows;
-  const double u = std::min(panelH / 900.0, panelW / 1200.0);
+  frame::Frame figure = blankFigure(size);
+  const double panelW = static_cast<double>(size.width) / cols,
+               panelH = static_cast<double>(size.height) / rows;
+  std::vector<frame::PhasePortrait> panels;
+  std::vector<int> rowLegend(static_cast<std::size_t>(rows), 0);
+  auto rectOf = [&](int i) {
+    return frame::PixelRect{(i % cols) * panelW, (i / cols) * panelH, panelW, panelH};
+  };
   for (int i = 0; i < n; ++i) {
-    frame::PhasePortrait p = scenePortrait(scenes[static_cast<std::size_t>(i)]);
-    if (n > 1) p.panelLabel = std::string("(") + static_cast<char>('a' + i) + ")";
-    const frame::PixelRect rect{(i % cols) * panelW, (i / cols) * panelH, panelW, panelH};
     const scene::Scene& s = scenes[static_cast<std::size_t>(i)];
+    frame::PhasePortrait p = scenePortrait(s);
+    if (n > 1) p.panelLabel = std::string("(") + static_cast<char>('a' + i) + ")";
     p.subtitle = frame::parameterLine({s.displayTitle(), s.run.parameters, s.run.equations});
-    frame::describePhasePortrait(p, rect, u, figure);
+    int& most = rowLegend[static_cast<std::size_t>(i / cols)];
+    most = std::max(most, frame::portraitLegendRows(p, rectOf(i), size.scale));
+    panels.push_back(std::move(p));
   }
-  render::Renderer renderer(width, height, render::Antialias::kAnalytic);
-  const std::vector<std::uint8_t>& pixels = renderer.draw(figure);
-  // A still figure: worth the slower, smaller compression.
-  output::writePng(path, pixels.data(), width, height, 6);
+  // Plots side by side share their height, whatever their legends.
+  for (int i = 0; i < n; ++i) {
+    frame::PhasePortrait& p = panels[static_cast<std::size_t>(i)];
+    p.legendRows = rowLegend[static_cast<std::size_t>(i / cols)];
+    frame::describePhasePortrait(p, rectOf(i), size.scale, figure);
+  }
+  writeFigure(figure, path);
 }
 
 }  // namespace spp::pipeline

@@ -4,6 +4,7 @@
 #include <vector>
 
 #include "frame/phase_portrait.h"
+#include "pipeline/figure_output.h"
 #include "scene/scene.h"
 
 namespace spp::pipeline {
@@ -16,6 +17,6 @@ frame::PhasePortrait scenePortrait(const scene::Scene& scene);
 
 // `spp portrait`: one plot per scene, as panels (a), (b), ... of one figure.
 void writePortraitFigure(const std::vector<scene::Scene>& scenes, const std::string& path,
-                         int width, int height);
+                         const FigureSize& size);
 
 }  // namespace spp::pipeline

@@ -8,6 +8,7 @@
 #include <cstdlib>
 #include <filesystem>
 
+#include "frame/math_text.h"
 #include "render/render_error.h"
 
 namespace spp::render {
@@ -54,6 +55,10 @@ GlyphAtlas::GlyphAtlas(const std::string& fontPath, int side)
 GlyphAtlas::~GlyphAtlas() {
   FT_Done_Face(face_);
   FT_Done_FreeType(library_);
+}
+
+std::string GlyphAtlas::familyName() const {
+  return face_->family_name ? face_->family_name : "sans-serif";
 }
 
 bool GlyphAtlas::hasKerning() const { return FT_HAS_KERNING(face_); }
@@ -142,47 +147,136 @@ std::u32string decodeUtf8(std::string_view text) {
 
 namespace {
 
+std::string encodeUtf8(const std::u32string& text) {
+  std::string utf8;
+  for (const char32_t c : text) {
+    if (c < 0x80) {
+      utf8 += static_cast<char>(c);
+    } else if (c < 0x800) {
+      utf8 += static_cast<char>(0xc0 | (c >> 6));
+      utf8 += static_cast<char>(0x80 | (c & 0x3f));
+    } else if (c < 0x10000) {
+      utf8 += static_cast<char>(0xe0 | (c >> 12));
+      utf8 += static_cast<char>(0x80 | ((c >> 6) & 0x3f));
+      utf8 += static_cast<char>(0x80 | (c & 0x3f));
+    } else {
+      utf8 += static_cast<char>(0xf0 | (c >> 18));
+      utf8 += static_cast<char>(0x80 | ((c >> 12) & 0x3f));
+      utf8 += static_cast<char>(0x80 | ((c >> 6) & 0x3f));
+      utf8 += static_cast<char>(0x80 | (c & 0x3f));
+    }
+  }
+  return utf8;
+}
+
+// A run of glyphs at one size and baseline offset.
+struct SizedRun {
+  std::u32string text;
+  int size;
+  double rise;  // pixels above the label's baseline
+};
+
+// The label's runs in pixels: scripts smaller, their baselines moved.
+std::vector<SizedRun> sizedRuns(const std::string& text, double sizePx) {
+  std::vector<SizedRun> runs;
+  for (const frame::TextRun& r : frame::parseMathText(text)) {
+    const double scale = r.script == frame::Script::kNormal ? 1.0 : frame::kScriptSize;
+    const double rise = r.script == frame::Script::kSubscript     ? -frame::kSubscriptDrop * sizePx
+                        : r.script == frame::Script::kSuperscript ? frame::kSuperscriptRise * sizePx
+                                                                  : 0.0;
+    runs.push_back({decodeUtf8(r.text), std::max(1, static_cast<int>(std::lround(sizePx * scale))),
+                    std::round(rise)});
+  }
+  return runs;
+}
+
+// Walks the glyphs of the runs, kerned within a run; returns the advance.
 template <class Visit>
-double walk(GlyphAtlas& atlas, const std::u32string& text, int size, Visit&& visit) {
+double walk(GlyphAtlas& atlas, const std::vector<SizedRun>& runs, Visit&& visit) {
   double pen = 0.0;
-  const GlyphAtlas::Glyph* previous = nullptr;
-  for (const char32_t cp : text) {
-    const GlyphAtlas::Glyph& g = atlas.glyph(cp, size);
-    if (previous) pen += atlas.kerning(*previous, g, size);
-    visit(g, pen);
-    pen += g.advance;
-    previous = &g;
+  for (const SizedRun& run : runs) {
+    const GlyphAtlas::Glyph* previous = nullptr;
+    for (const char32_t cp : run.text) {
+      const GlyphAtlas::Glyph& g = atlas.glyph(cp, run.size);
+      if (previous) pen += atlas.kerning(*previous, g, run.size);
+      visit(g, pen, run.rise);
+      pen += g.advance;
+      previous = &g;
+    }
   }
   return pen;
+}
+
+double width(GlyphAtlas& atlas, const std::vector<SizedRun>& runs) {
+  return walk(atlas, runs, [](const GlyphAtlas::Glyph&, double, double) {});
+}
+
+// The runs cut short so that they and an ellipsis fit `maxWidth`.
+std::vector<SizedRun> shortened(GlyphAtlas& atlas, std::vector<SizedRun> runs, double maxWidth) {
+  if (maxWidth <= 0 || width(atlas, runs) <= maxWidth) return runs;
+  const int size = runs.empty() ? 12 : runs.front().size;
+  while (!runs.empty()) {
+    SizedRun& last = runs.back();
+    if (last.text.empty()) {
+      runs.pop_back();
+      continue;
+    }
+    last.text.pop_back();
+    // No space left dangling before the ellipsis.
+    while (!last.text.empty() && last.text.back() == U' ') last.text.pop_back();
+    std::vector<SizedRun> candidate = runs;
+    candidate.push_back({U"\u2026", size, 0.0});
+    if (width(atlas, candidate) <= maxWidth) return candidate;
+  }
+  return {{U"\u2026", size, 0.0}};
 }
 
 }  // namespace
 
 double labelWidth(GlyphAtlas& atlas, const std::string& text, double sizePx) {
-  const int size = std::max(1, static_cast<int>(std::lround(sizePx)));
-  return walk(atlas, decodeUtf8(text), size, [](const GlyphAtlas::Glyph&, double) {});
+  return width(atlas, sizedRuns(text, sizePx));
 }
 
 std::vector<PlacedGlyph> layoutLabel(GlyphAtlas& atlas, const frame::Label& label) {
-  const int size = std::max(1, static_cast<int>(std::lround(label.sizePx)));
-  const std::u32string text = decodeUtf8(label.text);
-  const double width = walk(atlas, text, size, [](const GlyphAtlas::Glyph&, double) {});
+  const std::vector<SizedRun> runs =
+      shortened(atlas, sizedRuns(label.text, label.sizePx), label.maxWidthPx);
+  const double w = width(atlas, runs);
   double originX = label.position.x();
-  if (label.anchor == frame::Anchor::kCenter) originX -= 0.5 * width;
-  if (label.anchor == frame::Anchor::kRight) originX -= width;
+  if (label.anchor == frame::Anchor::kCenter) originX -= 0.5 * w;
+  if (label.anchor == frame::Anchor::kRight) originX -= w;
   const double baseline = std::round(label.position.y());
   const float inv = 1.0f / static_cast<float>(atlas.side());
   std::vector<PlacedGlyph> placed;
-  walk(atlas, text, size, [&](const GlyphAtlas::Glyph& g, double pen) {
+  walk(atlas, runs, [&](const GlyphAtlas::Glyph& g, double pen, double rise) {
     if (g.width == 0 || g.height == 0) return;  // a space
     const double x = std::round(originX + pen) + g.left;
-    const double y = baseline - g.top;
+    const double y = baseline - rise - g.top;
     placed.push_back({static_cast<float>(x), static_cast<float>(y), static_cast<float>(x + g.width),
                       static_cast<float>(y + g.height), static_cast<float>(g.x) * inv,
                       static_cast<float>(g.y) * inv, static_cast<float>(g.x + g.width) * inv,
                       static_cast<float>(g.y + g.height) * inv});
   });
   return placed;
+}
+
+// The runs of a label as they are set (for the SVG writer, which sets the
+// same runs as text, each at the pen position the renderer gives it).
+std::vector<LabelRun> labelRuns(GlyphAtlas& atlas, const frame::Label& label) {
+  const std::vector<SizedRun> runs =
+      shortened(atlas, sizedRuns(label.text, label.sizePx), label.maxWidthPx);
+  const double w = width(atlas, runs);
+  double originX = label.position.x();
+  if (label.anchor == frame::Anchor::kCenter) originX -= 0.5 * w;
+  if (label.anchor == frame::Anchor::kRight) originX -= w;
+  const double baseline = std::round(label.position.y());
+  std::vector<LabelRun> out;
+  double pen = 0.0;
+  for (const SizedRun& r : runs) {
+    out.push_back({encodeUtf8(r.text), static_cast<double>(r.size), r.rise,
+                   std::round(originX + pen), baseline - r.rise});
+    pen += width(atlas, {r});
+  }
+  return out;
 }
 
 }  // namespace spp::render

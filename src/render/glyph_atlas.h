@@ -34,6 +34,8 @@ class GlyphAtlas {
   const Glyph& glyph(char32_t codepoint, int sizePx);
   double kerning(const Glyph& left, const Glyph& right, int sizePx);
   bool hasKerning() const;
+  // The font's family name ("DejaVu Sans"), for text set outside the atlas (SVG).
+  std::string familyName() const;
 
   int side() const { return side_; }
   const std::vector<std::uint8_t>& pixels() const { return pixels_; }
@@ -66,6 +68,17 @@ std::u32string decodeUtf8(std::string_view text);
 std::vector<PlacedGlyph> layoutLabel(GlyphAtlas& atlas, const frame::Label& label);
 // The label's advance width in pixels.
 double labelWidth(GlyphAtlas& atlas, const std::string& text, double sizePx);
+
+// A label's text as set: its runs with their sizes and baseline rises, cut
+// short with an ellipsis where the label asks.
+struct LabelRun {
+  std::string text;  // UTF-8
+  double sizePx;
+  double rise;  // above the baseline, pixels
+  double x;     // where the run's pen starts, pixels from the left
+  double y;     // the run's own baseline, pixels from the top
+};
+std::vector<LabelRun> labelRuns(GlyphAtlas& atlas, const frame::Label& label);
 
 // The font labels are set in: $SPP_FONT if set, else the DejaVu Sans file
 // fontconfig finds (fc-match), else where Debian's fonts-dejavu-core puts it.

@@ -171,6 +171,10 @@ void Renderer::drawView(const frame::View& view) {
                      flushStrokes();
                      appendEllipse(ellipse, view.camera, shapes_);
                    },
+                   [&](const frame::Box& box) {
+                     flushStrokes();
+                     appendBox(box, view.camera, shapes_);
+                   },
                    // Markers and arrows mix strokes and shapes: drawn at once, in order.
                    [&](const frame::Marker& marker) {
                      flushShapes();

@@ -106,6 +106,12 @@ void appendShape(ShapeKind kind, const Vec2& center, const Vec2& axis, const Vec
   vertex(x0, y1);
 }
 
+void appendBox(const frame::Box& b, const frame::Camera& camera, std::vector<ShapeVertex>& out) {
+  const Vec2 a = camera.toPixels(b.min), c = camera.toPixels(b.max);
+  const Vec2 half = 0.5 * (c - a).cwiseAbs();
+  appendShape(ShapeKind::kBox, 0.5 * (a + c), {1, 0}, half, b.fill, b.fill, 0.0, out);
+}
+
 void appendEllipse(const frame::Ellipse& e, const frame::Camera& camera,
                    std::vector<ShapeVertex>& out) {
   // World angles turn counter-clockwise with y up; pixels have y down.
@@ -115,53 +121,56 @@ void appendEllipse(const frame::Ellipse& e, const frame::Camera& camera,
               out);
 }
 
-void appendMarker(const frame::Marker& m, const frame::Camera& camera,
-                  std::vector<StrokeVertex>& strokes, std::vector<ShapeVertex>& shapes) {
+MarkerParts markerParts(const frame::Marker& m, const frame::Camera& camera) {
   const Vec2 c = camera.toPixels(m.center);
   const double half = 0.5 * m.sizePx;
   const Color white{1, 1, 1, 1};
+  MarkerParts parts;
+  auto shape = [&](ShapeKind kind, const Vec2& center, const Vec2& axis, const Vec2& size,
+                   const Color& fill, double strokePx) {
+    parts.shapes.push_back({kind, center, axis.normalized(), size, fill, m.color, strokePx});
+  };
   using Kind = frame::Marker::Kind;
   switch (m.kind) {
     case Kind::kFilledSquare:
-      appendShape(ShapeKind::kBox, c, {1, 0}, {half, half}, m.color, m.color, 0.0, shapes);
+      shape(ShapeKind::kBox, c, {1, 0}, {half, half}, m.color, 0.0);
       break;
     case Kind::kFilledCircle:
-      appendShape(ShapeKind::kEllipse, c, {1, 0}, {half, half}, m.color, m.color, 0.0, shapes);
+      shape(ShapeKind::kEllipse, c, {1, 0}, {half, half}, m.color, 0.0);
       break;
     case Kind::kOpenCircle:
       // White inside, so that a trajectory under it does not show through.
-      appendShape(ShapeKind::kEllipse, c, {1, 0}, {half, half}, white, m.color, m.strokePx, shapes);
+      shape(ShapeKind::kEllipse, c, {1, 0}, {half, half}, white, m.strokePx);
       break;
     case Kind::kOpenSquare:
-      appendShape(ShapeKind::kBox, c, {1, 0}, {half, half}, white, m.color, m.strokePx, shapes);
+      shape(ShapeKind::kBox, c, {1, 0}, {half, half}, white, m.strokePx);
       break;
     case Kind::kDiamond:
-      appendShape(ShapeKind::kBox, c, {1, 1}, {0.8 * half, 0.8 * half}, m.color, m.color, 0.0,
-                  shapes);
+      shape(ShapeKind::kBox, c, {1, 1}, {0.8 * half, 0.8 * half}, m.color, 0.0);
       break;
     case Kind::kTriangleUp:
     case Kind::kTriangleDown: {
       // Pixels have y down: "up" points to -y. The centroid sits at the centre.
       const Vec2 axis(0, m.kind == Kind::kTriangleUp ? -1 : 1);
       const double length = 1.7 * half;
-      appendShape(ShapeKind::kTriangle, c - axis * (length / 3), axis, {length, half}, m.color,
-                  m.color, 0.0, shapes);
+      shape(ShapeKind::kTriangle, c - axis * (length / 3), axis, {length, half}, m.color, 0.0);
       break;
     }
     case Kind::kCross: {
       const double d = half / std::sqrt(2.0);
-      appendPixelPolyline({c + Vec2(-d, -d), c + Vec2(d, d)}, {m.color}, m.strokePx, strokes);
-      appendPixelPolyline({c + Vec2(-d, d), c + Vec2(d, -d)}, {m.color}, m.strokePx, strokes);
+      parts.strokes.push_back({{c + Vec2(-d, -d), c + Vec2(d, d)}, m.color, m.strokePx});
+      parts.strokes.push_back({{c + Vec2(-d, d), c + Vec2(d, -d)}, m.color, m.strokePx});
       break;
     }
   }
+  return parts;
 }
 
-void appendArrow(const frame::Arrow& arrow, const frame::Camera& camera,
-                 std::vector<StrokeVertex>& strokes, std::vector<ShapeVertex>& shapes) {
+MarkerParts arrowParts(const frame::Arrow& arrow, const frame::Camera& camera) {
+  MarkerParts parts;
   const Vec2 from = camera.toPixels(arrow.from), to = camera.toPixels(arrow.to);
   const double length = (to - from).norm();
-  if (length < 1e-9) return;
+  if (length < 1e-9) return parts;
   const Vec2 d = (to - from) / length;
   // A head never takes more than half the arrow.
   const double head = std::min(arrow.headLengthPx, 0.5 * length);
@@ -171,14 +180,38 @@ void appendArrow(const frame::Arrow& arrow, const frame::Camera& camera,
   const double into = arrow.color.a < 1.0f ? 1.0 : 0.6;
   const Vec2 shaftStart = arrow.doubleHeaded ? from + d * (into * head) : from;
   const Vec2 shaftEnd = to - d * (into * head);
-  appendPixelPolyline({shaftStart, shaftEnd}, {arrow.color}, arrow.widthPx, strokes);
+  parts.strokes.push_back({{shaftStart, shaftEnd}, arrow.color, arrow.widthPx});
   const Color none{0, 0, 0, 0};
-  appendShape(ShapeKind::kTriangle, to - d * head, d, Vec2(head, 0.5 * headWidth), arrow.color,
-              none, 0.0, shapes);
+  const Vec2 size(head, 0.5 * headWidth);
+  parts.shapes.push_back({ShapeKind::kTriangle, to - d * head, d, size, arrow.color, none, 0.0});
   if (arrow.doubleHeaded) {
-    appendShape(ShapeKind::kTriangle, from + d * head, -d, Vec2(head, 0.5 * headWidth), arrow.color,
-                none, 0.0, shapes);
+    parts.shapes.push_back(
+        {ShapeKind::kTriangle, from + d * head, -d, size, arrow.color, none, 0.0});
   }
+  return parts;
+}
+
+namespace {
+
+void appendParts(const MarkerParts& parts, std::vector<StrokeVertex>& strokes,
+                 std::vector<ShapeVertex>& shapes) {
+  for (const StrokePart& s : parts.strokes)
+    appendPixelPolyline(s.points, {s.color}, s.widthPx, strokes);
+  for (const ShapePart& s : parts.shapes) {
+    appendShape(s.kind, s.center, s.axis, s.size, s.fill, s.stroke, s.strokePx, shapes);
+  }
+}
+
+}  // namespace
+
+void appendMarker(const frame::Marker& m, const frame::Camera& camera,
+                  std::vector<StrokeVertex>& strokes, std::vector<ShapeVertex>& shapes) {
+  appendParts(markerParts(m, camera), strokes, shapes);
+}
+
+void appendArrow(const frame::Arrow& arrow, const frame::Camera& camera,
+                 std::vector<StrokeVertex>& strokes, std::vector<ShapeVertex>& shapes) {
+  appendParts(arrowParts(arrow, camera), strokes, shapes);
 }
 
 }  // namespace spp::render

@@ -40,10 +40,35 @@ void appendPixelPolyline(const std::vector<frame::Vec2>& pixels,
 // An ellipse (world units) as one quad.
 void appendEllipse(const frame::Ellipse& e, const frame::Camera& camera,
                    std::vector<ShapeVertex>& out);
+// A filled rectangle (world corners) as one quad.
+void appendBox(const frame::Box& box, const frame::Camera& camera, std::vector<ShapeVertex>& out);
 // A filled shape centred at `center` (pixels) whose frame's x axis is `axis`.
 void appendShape(ShapeKind kind, const frame::Vec2& center, const frame::Vec2& axis,
                  const frame::Vec2& size, const frame::Color& fill, const frame::Color& stroke,
                  double strokePx, std::vector<ShapeVertex>& out);
+// Markers and arrows as the shapes and strokes they are made of, in pixels:
+// one geometry for the renderer and the SVG writer.
+struct ShapePart {
+  ShapeKind kind;
+  frame::Vec2 center;  // a triangle's base centre; its apex is at center + axis * size.x
+  frame::Vec2 axis;    // unit
+  frame::Vec2 size;    // half-extents (a triangle: length, half-width)
+  frame::Color fill;
+  frame::Color stroke;
+  double strokePx;  // centred on the edge
+};
+struct StrokePart {
+  std::vector<frame::Vec2> points;
+  frame::Color color;
+  double widthPx;
+};
+struct MarkerParts {
+  std::vector<StrokePart> strokes;  // drawn first
+  std::vector<ShapePart> shapes;
+};
+MarkerParts markerParts(const frame::Marker& marker, const frame::Camera& camera);
+MarkerParts arrowParts(const frame::Arrow& arrow, const frame::Camera& camera);
+
 // A marker: squares and circles as shapes, a cross as two strokes.
 void appendMarker(const frame::Marker& marker, const frame::Camera& camera,
                   std::vector<StrokeVertex>& strokes, std::vector<ShapeVertex>& shapes);

@@ -49,6 +49,8 @@ inline constexpr Range kVelocityScale{0.0, 1e3, false, "world units an arrow a u
 // An image side: at least a few pixels, at most the largest renderbuffer
 // Mesa's llvmpipe offers here (GL_MAX_RENDERBUFFER_SIZE).
 inline constexpr int kMinImageSide = 16;
+// A figure's typographic scale (--scale): from a thumbnail to a poster.
+inline constexpr Range kFigureScale{0.25, 8.0, false, "text 8 times its size at scale 1"};
 inline constexpr int kMaxImageSide = 16384;
 
 // Counts derived from several values, checked in floating point before

@@ -148,7 +148,7 @@ TEST(ParticleView, LabelsNameTheSceneTimeAndParametersWithGreekLetters) {
   EXPECT_EQ(texts[0], "test scene");
   EXPECT_EQ(texts[1], "t = 512.25");
   EXPECT_EQ(texts[2], "\u03b3 = 3    \u03ba = 0.2    g = 1.2");
-  ASSERT_EQ(f.views.size(), 2u) << "the particle view and the force inset";
+  ASSERT_EQ(f.views.size(), 3u) << "the particle view, the force inset, the labels' panels";
   const auto arrows = shapesOf<Arrow>(f.views[1]);
   ASSERT_EQ(arrows.size(), 1u);
   EXPECT_LT(arrows[0]->to.y(), arrows[0]->from.y()) << "gravity points down: (0, -g)";
@@ -161,14 +161,76 @@ TEST(ParticleView, ElectricForceIsShownAsAnAxisAlongE) {
   scene.caption.parameters.h = 0.6;
   Trail trail(30.0, 0.05);
   const Frame f = describeParticleFrame(scene.input(sampleAt(1, 0, 0), trail));
-  ASSERT_EQ(f.views.size(), 2u);
+  ASSERT_EQ(f.views.size(), 3u);
   for (const Arrow* a : shapesOf<Arrow>(f.views[1])) {
     EXPECT_TRUE(a->doubleHeaded) << "Q depends on E E: no sign";
     EXPECT_NEAR(a->to.y(), a->from.y(), 1e-12) << "along E = (1, 0)";
   }
   scene.caption.parameters.h = 0.0;
-  EXPECT_EQ(describeParticleFrame(scene.input(sampleAt(1, 0, 0), trail)).views.size(), 1u)
+  EXPECT_EQ(describeParticleFrame(scene.input(sampleAt(1, 0, 0), trail)).views.size(), 2u)
       << "no force, no inset";
+}
+
+// Every point of an arrow, its head's corners included, in pixels.
+std::vector<Vec2> arrowReach(const Arrow& a, const Camera& c) {
+  const Vec2 from = c.toPixels(a.from), to = c.toPixels(a.to);
+  const Vec2 d = (to - from).normalized(), across(-d.y(), d.x());
+  const double half = 0.5 * a.headWidthPx + 0.5 * a.widthPx;
+  std::vector<Vec2> out = {from, to, to - a.headLengthPx * d + half * across,
+                           to - a.headLengthPx * d - half * across};
+  if (a.doubleHeaded) {
+    out.push_back(from + a.headLengthPx * d + half * across);
+    out.push_back(from + a.headLengthPx * d - half * across);
+  }
+  return out;
+}
+
+TEST(ParticleView, TheForceInsetHoldsEveryIndicatorWholeForBothForcesOfAnyStrength) {
+  Trail trail(30.0, 0.05);
+  for (const auto& [g, h] :
+       {std::pair{2.5, 0.8}, std::pair{-40.0, 3.0}, std::pair{0.05, -0.1}, std::pair{1.0, 100.0}}) {
+    Scene scene;
+    scene.caption.parameters.g = g;
+    scene.caption.parameters.h = h;
+    const Frame f = describeParticleFrame(scene.input(sampleAt(1, 0, 0), trail));
+    const View& inset = f.views[1];
+    const PixelRect& r = inset.camera.viewport;
+    const auto arrows = shapesOf<Arrow>(inset);
+    ASSERT_EQ(arrows.size(), 1u + 3u) << "g's arrow and E's three lines";
+    for (const Arrow* a : arrows) {
+      for (const Vec2& p : arrowReach(*a, inset.camera)) {
+        EXPECT_GE(p.x(), r.x) << g << " " << h;
+        EXPECT_LE(p.x(), r.x + r.width) << g << " " << h;
+        EXPECT_GE(p.y(), r.y) << g << " " << h;
+        EXPECT_LE(p.y(), r.y + r.height) << g << " " << h;
+      }
+    }
+    EXPECT_LE(r.x + r.width, 1280.0);
+    EXPECT_LE(r.y + r.height, 720.0);
+  }
+}
+
+TEST(ParticleView, LabelsStandOnPanelsAndLongTitlesAreShortenedNotShrunk) {
+  Trail trail(30.0, 0.05);
+  for (const auto& [w, h] : {std::pair{1280, 720}, std::pair{400, 400}, std::pair{2560, 1440}}) {
+    Scene scene;
+    scene.caption.title = std::string(300, 'x');
+    simulation::Sample now = sampleAt(1, 0, 0);
+    ParticleViewInput in = scene.input(now, trail);
+    in.frameWidth = w;
+    in.frameHeight = h;
+    const Frame f = describeParticleFrame(in);
+    // The panels behind the title and the parameters: drawn after the trail.
+    const auto boxes = shapesOf<Box>(f.views.back());
+    ASSERT_EQ(boxes.size(), 2u);
+    const Label& title = f.labels[0];
+    EXPECT_GT(title.maxWidthPx, 0.0) << "cut short with an ellipsis";
+    EXPECT_LE(title.position.x() + title.maxWidthPx, w);
+    double smallest = 1e9;
+    for (const Label& l : f.labels) smallest = std::min(smallest, l.sizePx);
+    // 14 px at the default size; never below 0.7 of the default sizes.
+    EXPECT_GE(smallest, w == 400 ? 9.79 : 14.0) << w;
+  }
 }
 
 TEST(Trail, KeepsOnlyItsSpanInAFixedRing) {

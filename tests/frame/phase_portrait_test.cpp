@@ -53,11 +53,12 @@ TEST(PhasePortrait, AxesTicksLabelsAndMarks) {
   unstable.stability = analysis::Stability::kUnstable;
   p.fixedPoints = {saddle, stable, unstable};
   p.directionField = false;
+  p.aspect = 2;  // phi and psi at one scale
   Frame f;
   f.width = 1600;
   f.height = 1200;
   describePhasePortrait(p, {0, 0, 1600, 1200}, 1.0, f);
-  ASSERT_EQ(f.views.size(), 2u) << "the plot, and its ticks";
+  ASSERT_EQ(f.views.size(), 3u) << "the plot, the marks over its edges, its ticks";
   const Camera& c = f.views[0].camera;
   // One scale on both axes: the plot is twice as wide as high.
   EXPECT_NEAR(c.viewport.width, 2 * c.viewport.height, 1e-9);
@@ -66,7 +67,13 @@ TEST(PhasePortrait, AxesTicksLabelsAndMarks) {
   EXPECT_NEAR(origin.y(), c.viewport.y + c.viewport.height, 1e-9) << "psi up";
   EXPECT_NEAR(corner.x(), c.viewport.x + c.viewport.width, 1e-9);
 
-  const auto markers = shapesOf<Marker>(f.views[0]);
+  // Fixed points are drawn whole over the plot's frame: in a view of the
+  // same map over the whole panel.
+  const Camera& marks = f.views[1].camera;
+  EXPECT_NEAR(marks.toPixels({1.0, 2.0}).x(), c.toPixels({1.0, 2.0}).x(), 1e-9);
+  EXPECT_NEAR(marks.toPixels({1.0, 2.0}).y(), c.toPixels({1.0, 2.0}).y(), 1e-9);
+  EXPECT_EQ(marks.viewport.width, 1600.0);
+  const auto markers = shapesOf<Marker>(f.views[1]);
   ASSERT_EQ(markers.size(), 4u);
   EXPECT_EQ(markers[0]->kind, Marker::Kind::kCross);
   EXPECT_EQ(markers[1]->kind, Marker::Kind::kFilledSquare);
@@ -79,7 +86,86 @@ TEST(PhasePortrait, AxesTicksLabelsAndMarks) {
        {"0", "\u03c0/2", "\u03c0", "3\u03c0/2", "2\u03c0", "\u03c6", "\u03c8", "zigzag"}) {
     EXPECT_NE(std::find(texts.begin(), texts.end(), expected), texts.end()) << expected;
   }
-  EXPECT_EQ(shapesOf<Polyline>(f.views[1]).size(), 5u + 3u) << "ticks at k pi / 2";
+  EXPECT_EQ(shapesOf<Polyline>(f.views[2]).size(), 5u + 3u) << "ticks at k pi / 2";
+  // The legend names the three kinds of fixed point shown.
+  for (const char* kind : {"stable", "unstable", "saddle"}) {
+    EXPECT_NE(std::find(texts.begin(), texts.end(), kind), texts.end()) << kind;
+  }
+  double smallest = 1e9;
+  for (const Label& l : f.labels) smallest = std::min(smallest, l.sizePx);
+  EXPECT_GE(smallest, 14.0) << "at scale 1";
+}
+
+TEST(PhasePortrait, TheLegendListsOnlyTheKindsOfFixedPointShown) {
+  PhasePortrait p;
+  analysis::PhaseFixedPoint saddle;
+  saddle.phi = 1.0;
+  saddle.psi = 1.0;
+  saddle.stability = analysis::Stability::kSaddle;
+  p.fixedPoints = {saddle};
+  Frame f;
+  describePhasePortrait(p, {0, 0, 800, 600}, 1.0, f);
+  std::vector<std::string> texts;
+  for (const Label& l : f.labels) texts.push_back(l.text);
+  EXPECT_NE(std::find(texts.begin(), texts.end(), "saddle"), texts.end());
+  EXPECT_EQ(std::find(texts.begin(), texts.end(), "stable"), texts.end());
+  EXPECT_EQ(std::find(texts.begin(), texts.end(), "unstable"), texts.end());
+}
+
+TEST(PhasePortrait, FillsItsPanelUnlessAnAspectIsAskedAndScalesItsType) {
+  PhasePortrait p;
+  p.title = "t";
+  Frame wide, tall, fixed, twice;
+  describePhasePortrait(p, {0, 0, 1200, 500}, 1.0, wide);
+  describePhasePortrait(p, {0, 0, 800, 900}, 1.0, tall);
+  const PixelRect a = wide.views[0].camera.viewport, b = tall.views[0].camera.viewport;
+  EXPECT_GT(a.width / a.height, 2.2) << "follows the panel";
+  EXPECT_LT(b.width / b.height, 1.5);
+  EXPECT_GT(b.height, 0.7 * 900) << "no blank band under a fixed 2:1 plot";
+  p.aspect = 2;
+  describePhasePortrait(p, {0, 0, 800, 900}, 1.0, fixed);
+  const PixelRect c = fixed.views[0].camera.viewport;
+  EXPECT_NEAR(c.width / c.height, 2.0, 1e-9);
+  // At scale 2 and twice the size: the same figure, every length doubled.
+  p.aspect = 0;
+  Frame one;
+  describePhasePortrait(p, {0, 0, 800, 600}, 1.0, one);
+  describePhasePortrait(p, {0, 0, 1600, 1200}, 2.0, twice);
+  const PixelRect r1 = one.views[0].camera.viewport, r2 = twice.views[0].camera.viewport;
+  EXPECT_NEAR(r2.x, 2 * r1.x, 1e-9);
+  EXPECT_NEAR(r2.width, 2 * r1.width, 1e-9);
+  EXPECT_NEAR(r2.height, 2 * r1.height, 1e-9);
+  ASSERT_EQ(one.labels.size(), twice.labels.size());
+  for (std::size_t i = 0; i < one.labels.size(); ++i) {
+    EXPECT_DOUBLE_EQ(twice.labels[i].sizePx, 2 * one.labels[i].sizePx) << one.labels[i].text;
+    EXPECT_NEAR(twice.labels[i].position.x(), 2 * one.labels[i].position.x(), 1e-9);
+  }
+}
+
+TEST(PhasePortrait, ShadesAndExplainsWhereTheReducedEquationsHaveNoSolution) {
+  PhasePortrait p;
+  // No solution in a disc around (pi, pi/2).
+  p.flow = [](double phi, double psi) {
+    const double r = std::hypot(phi - kPi, 2 * (psi - kPi / 2));
+    return r < 1 ? Eigen::Vector2d(NAN, NAN) : Eigen::Vector2d(1, 0);
+  };
+  Frame f;
+  describePhasePortrait(p, {0, 0, 1000, 700}, 1.0, f);
+  const auto boxes = shapesOf<Box>(f.views[0]);
+  ASSERT_FALSE(boxes.empty());
+  for (const Box* b : boxes) {
+    const Vec2 mid = 0.5 * (b->min + b->max);
+    EXPECT_LT(std::hypot(mid.x() - kPi, 2 * (mid.y() - kPi / 2)), 1.05);
+  }
+  bool explained = false;
+  for (const Label& l : f.labels) explained |= l.text.find("undefined") != std::string::npos;
+  EXPECT_TRUE(explained);
+  // Everywhere defined: nothing shaded, nothing explained.
+  p.flow = [](double, double) { return Eigen::Vector2d(1, 0); };
+  Frame g;
+  describePhasePortrait(p, {0, 0, 1000, 700}, 1.0, g);
+  EXPECT_TRUE(shapesOf<Box>(g.views[0]).empty());
+  for (const Label& l : g.labels) EXPECT_EQ(l.text.find("undefined"), std::string::npos);
 }
 
 TEST(PhasePortrait, APointAttractorIsADotAndTheLegendListsNamedCurves) {

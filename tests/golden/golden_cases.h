@@ -45,17 +45,20 @@ inline std::vector<GoldenCase> goldenCases() {
                    "render " + scenes + "gravity/zigzag1.toml -o OUT" + still + small +
                        " --set render.antialias='\"msaa4\"'",
                    "frame_00000.png"});
-  // The phase-portrait figures of Figs 3 and 8, one for each force.
+  // The phase-portrait figures of Figs 3 and 8, one for each force: the
+  // default 1600x1200 figure at half its size and scale, the typographic
+  // scale's path.
+  const std::string portrait = " --width 800 --height 600 --scale 0.5";
   const std::string figure = " --width 640 --height 400";
   cases.push_back({"portrait_gravity", "portrait",
                    "portrait " + scenes + "gravity/straight_falling.toml " + scenes +
                        "gravity/zigzag1.toml " + scenes + "gravity/zigzag2.toml " + scenes +
-                       "gravity/circular_drift.toml -o OUT" + figure,
+                       "gravity/circular_drift.toml -o OUT" + portrait,
                    ""});
   cases.push_back({"portrait_electric", "portrait",
                    "portrait " + scenes + "electric/straight.toml " + scenes +
                        "electric/zigzag1.toml " + scenes + "electric/zigzag2.toml " + scenes +
-                       "electric/circular.toml -o OUT" + figure,
+                       "electric/circular.toml -o OUT" + portrait,
                    ""});
   cases.push_back({"diagram_coarse", "diagram",
                    "diagram " + here + "sweeps/diagram_coarse.toml -o OUT" + figure, ""});

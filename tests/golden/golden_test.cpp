@@ -174,14 +174,15 @@ output::Image cropped(const output::Image& image) {
   return out;
 }
 
-// The title with its last letter (or digit) changed: the smallest change of
-// a label. As a --set argument, quoted for the shell.
+// The title with its first letter (or digit) changed: the smallest change of
+// a label, where a long title cut short with an ellipsis still shows it. As a
+// --set argument, quoted for the shell.
 std::string titleChangedByOneLetter(const GoldenCase& c) {
   const std::size_t from = c.args.find(' ') + 1;
   const std::string file = c.args.substr(from, c.args.find(' ', from) - from);
   std::string title = c.kind == "diagram" || c.kind == "scan" ? scene::loadSweep(file).title
                                                               : scene::loadScene(file).title;
-  const std::size_t last = title.find_last_of("abcdefghijklmnopqrstuvwxyz0123456789");
+  const std::size_t last = title.find_first_of("abcdefghijklmnopqrstuvwxyz0123456789");
   if (last == std::string::npos) return "";
   title[last] = title[last] == 'e' ? 'o' : title[last] == '5' ? '6' : 'e';
   std::string quoted = "'\"";
