@@ -1,5 +1,7 @@
 #include "cli/command.h"
 
+#include <cctype>
+
 #include <cstdlib>
 #include <filesystem>
 
@@ -24,7 +26,8 @@ std::string helpFooter(const std::string& notes, const std::string& doc) {
 }
 
 void checkFigurePath(const std::string& path) {
-  const std::string extension = std::filesystem::path(path).extension().string();
+  std::string extension = std::filesystem::path(path).extension().string();
+  for (char& c : extension) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
   if (extension != ".png" && extension != ".svg") {
     throw scene::InputError({"-o", 0, 0}, "",
                             "figures are written as PNG or SVG (FILE.png, FILE.svg), got " + path);

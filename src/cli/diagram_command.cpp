@@ -102,7 +102,7 @@ int runDiagram(const DiagramOptions& o) {
   if (!o.lines.empty()) pipeline::writeLinesTable(lines, o.lines);
   std::size_t failed = 0;
   for (const auto& p : points) failed += !p.failure.empty();
-  std::printf(
+  if (!output::Progress::quiet()) std::printf(
       "spp: %zu runs (%d x %d points x %zu initial states%s) in %.1f s%s; wrote %s%s%s%s%s\n",
       points.size(), sweep.x.steps, sweep.rows(), sweep.initialCount(),
       sweep.isScan() && sweep.continuation ? ", followed up and down" : "", seconds,

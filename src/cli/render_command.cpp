@@ -1,5 +1,7 @@
 #include "cli/render_command.h"
 
+#include <charconv>
+
 #include <cstdio>
 #include <filesystem>
 #include <memory>
@@ -38,10 +40,11 @@ struct RenderOptions {
   std::vector<std::string> sets;
 };
 
+// The shortest text that reads back to the same double ("500.4", not
+// "500.39999999999998"): for overrides and the names of stills.
 std::string number(double x) {
   char buffer[32];
-  std::snprintf(buffer, sizeof buffer, "%.17g", x);
-  std::string s = buffer;
+  std::string s(buffer, std::to_chars(buffer, buffer + sizeof buffer, x).ptr);
   if (s.find_first_of(".en") == std::string::npos) s += ".0";  // a TOML float
   return s;
 }

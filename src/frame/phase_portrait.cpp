@@ -158,6 +158,7 @@ PhasePortrait reducedEquationsPortrait(const model::Parameters& parameters,
   p.flow = [reduced](double phi, double psi) { return reduced.flow(phi, psi); };
   p.directionField = show.directionField;
   p.nullclines = show.nullclines;
+  p.aspect = show.aspect;
   return p;
 }
 

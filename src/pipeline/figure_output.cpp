@@ -1,5 +1,6 @@
 #include "pipeline/figure_output.h"
 
+#include <cctype>
 #include <cstdio>
 
 #include "frame/palette.h"
@@ -21,9 +22,14 @@ frame::Frame blankFigure(const FigureSize& size) {
 
 namespace {
 
+// FILE.svg or FILE.SVG: the command line accepts either case.
 bool endsWith(const std::string& s, const std::string& suffix) {
-  return s.size() >= suffix.size() &&
-         s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
+  if (s.size() < suffix.size()) return false;
+  for (std::size_t i = 0; i < suffix.size(); ++i) {
+    const auto c = static_cast<unsigned char>(s[s.size() - suffix.size() + i]);
+    if (std::tolower(c) != suffix[i]) return false;
+  }
+  return true;
 }
 
 }  // namespace

@@ -52,6 +52,8 @@ inline constexpr int kMinImageSide = 16;
 // A figure's typographic scale (--scale): from a thumbnail to a poster.
 inline constexpr Range kFigureScale{0.25, 8.0, false, "text 8 times its size at scale 1"};
 inline constexpr int kMaxImageSide = 16384;
+// [portrait] aspect: a phase plot's width over its height; 0 fills the panel.
+inline constexpr Range kPlotAspect{0.0, 10.0, false, "a plot ten times wider than high is a line"};
 
 // Counts derived from several values, checked in floating point before
 // anything is cast or allocated.

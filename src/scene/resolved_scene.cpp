@@ -104,6 +104,7 @@ std::vector<Section> sectionsOf(const Scene& s) {
         {"direction_field", s.portrait.elements.directionField},
         {"nullclines", s.portrait.elements.nullclines},
         {"fixed_points", s.portrait.elements.fixedPoints},
+        {"aspect", s.portrait.elements.aspect},
         {"width", std::int64_t{s.portrait.width}},
         {"height", std::int64_t{s.portrait.height}}}},
   };

@@ -70,6 +70,10 @@ void readPortrait(TableReader r, Scene& scene) {
   show.directionField = r.boolean("direction_field").value_or(show.directionField);
   show.nullclines = r.boolean("nullclines").value_or(show.nullclines);
   show.fixedPoints = r.boolean("fixed_points").value_or(show.fixedPoints);
+  if (const auto aspect = r.number("aspect")) {
+    if (const auto problem = rangeProblem(*aspect, kPlotAspect)) r.fail("aspect", *problem);
+    show.aspect = *aspect;
+  }
   p.width = imageSide(r, "width", p.width);
   p.height = imageSide(r, "height", p.height);
   r.finish();

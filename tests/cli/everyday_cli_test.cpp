@@ -83,6 +83,23 @@ TEST(Everyday, UnknownExtensionsAreRefusedBeforeAnyWork) {
   EXPECT_TRUE(fs::is_empty(dir.path())) << "nothing written";
 }
 
+TEST(Everyday, FiguresAreSvgWhereTheNameSaysSoInEitherCase) {
+  TempDir dir;
+  const std::string sweep = std::string(SPP_SOURCE_DIR) + "/tests/golden/sweeps/scan_coarse.toml";
+  const fs::path portrait = dir.path() / "p.svg", diagram = dir.path() / "d.SVG",
+                 png = dir.path() / "d.PNG";
+  ASSERT_EQ(runSpp("portrait " + kZigzag + " -o " + portrait.string() + " -q").exitCode, 0);
+  ASSERT_EQ(runSpp("diagram " + sweep + " -o " + diagram.string() + " -q").exitCode, 0);
+  ASSERT_EQ(runSpp("diagram " + sweep + " -o " + png.string() + " -q").exitCode, 0);
+  for (const fs::path& svg : {portrait, diagram}) {
+    const std::string text = readFile(svg);
+    EXPECT_EQ(text.rfind("<?xml", 0), 0u) << svg;
+    EXPECT_NE(text.find("<text"), std::string::npos) << "text as text";
+    EXPECT_EQ(std::system(("xmllint --noout '" + svg.string() + "'").c_str()), 0) << svg;
+  }
+  EXPECT_EQ(readFile(png).substr(1, 3), "PNG");
+}
+
 TEST(Everyday, NoFramesWritesOnlyTheVideo) {
   TempDir dir;
   const ProgramResult r =
