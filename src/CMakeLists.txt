@@ -124,6 +124,7 @@ add_library(spp_pipeline STATIC
   pipeline/classify_run.cpp
   pipeline/diagram_figure.cpp
   pipeline/figure_output.cpp
+  pipeline/svg_still.cpp
   pipeline/frame_timing.cpp
   pipeline/portrait_figure.cpp
   pipeline/render_outputs.cpp

@@ -1,7 +1,6 @@
 #include "cli/render_command.h"
 
 #include <charconv>
-
 #include <cstdio>
 #include <filesystem>
 #include <memory>
@@ -122,8 +121,8 @@ int runRender(const RenderOptions& o) {
         {"--video", 0, 0}, "",
         "writes .mp4 (H.264), .webm (VP9) or .gif, by the extension; got " + o.video);
   }
-  if (o.still && !o.output.empty() && fs::path(o.output).extension() != ".png") {
-    throw scene::InputError({"-o", 0, 0}, "", "a still is a PNG: FILE.png, got " + o.output);
+  if (o.still && !o.output.empty()) {
+    checkFigurePath(o.output);
   }
   std::vector<scene::Override> overrides = overridesOf(o);
   const std::string scenePath = scenePathOf(o.scenePath);

@@ -1,5 +1,6 @@
 #include "pipeline/render_outputs.h"
 
+#include <cctype>
 #include <filesystem>
 #include <optional>
 
@@ -11,6 +12,7 @@
 #include "output/video_writer.h"
 #include "pipeline/frame_timing.h"
 #include "pipeline/run_report.h"
+#include "pipeline/svg_still.h"
 #include "scene/resolved_scene.h"
 
 namespace spp::pipeline {
@@ -90,8 +92,14 @@ RenderReport renderToOutputs(const scene::Scene& scene, const RenderOutputs& out
   }
   if (!outputs.stillPath.empty()) {
     output::checkOutputFile(outputs.stillPath);
-    output::StillImageWriter still(outputs.stillPath, r.width, r.height, r.pngLevel);
     if (started) started({});
+    std::string extension = fs::path(outputs.stillPath).extension().string();
+    for (char& c : extension) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    if (extension == ".svg") {
+      SvgStillWriter still(outputs.stillPath);
+      return renderScene(scene, {&still}, onFrame, onTime);
+    }
+    output::StillImageWriter still(outputs.stillPath, r.width, r.height, r.pngLevel);
     return renderScene(scene, {&still}, onFrame, onTime);
   }
   const std::string sceneToml = scene::resolvedSceneToml(scene);

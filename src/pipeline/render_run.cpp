@@ -112,6 +112,9 @@ RenderReport renderScene(const scene::Scene& scene, const std::vector<output::Fr
                                    static_cast<std::size_t>(j - 1), recent);
       }
       const frame::Frame f = frame::describeAnimationFrame(r.layout, in, live ? &*live : nullptr);
+      for (output::FrameSink* sink : sinks) {
+        if (sink->wants(k)) sink->describe(k, f);
+      }
       const std::vector<std::uint8_t>& pixels = renderer.draw(f);
       for (output::FrameSink* sink : sinks) {
         if (sink->wants(k)) sink->write(k, pixels);

@@ -81,18 +81,29 @@ void strokePath(std::string& out, const std::vector<Vec2>& points, const Color& 
          " stroke-width=\"" + num(widthPx) + "\" stroke-linejoin=\"miter\"/>\n";
 }
 
+// Points closer than this (pixels) to the last one kept add nothing a viewer
+// can see and are left out: a trajectory sampled every 0.01 has thousands.
+constexpr double kPathResolutionPx = 0.25;
+
 void polyline(std::string& out, const frame::Polyline& line, const frame::Camera& camera) {
+  const bool perPoint = line.colors.size() == line.points.size() && line.colors.size() >= 2;
   std::vector<Vec2> pixels;
-  pixels.reserve(line.points.size());
-  for (const Vec2& p : line.points) pixels.push_back(camera.toPixels(p));
-  if (line.colors.size() != line.points.size() || line.colors.size() < 2) {
+  std::vector<Color> colors;
+  for (std::size_t i = 0; i < line.points.size(); ++i) {
+    const Vec2 p = camera.toPixels(line.points[i]);
+    const bool last = i + 1 == line.points.size();
+    if (!pixels.empty() && !last && (p - pixels.back()).norm() < kPathResolutionPx) continue;
+    pixels.push_back(p);
+    if (perPoint) colors.push_back(line.colors[i]);
+  }
+  if (!perPoint) {
     strokePath(out, pixels, line.colors.empty() ? Color{} : line.colors[0], line.widthPx);
     return;
   }
   // A colour per point (a fading trail): one segment each, in the mean colour of its ends.
   for (std::size_t i = 0; i + 1 < pixels.size(); ++i) {
-    const Color& a = line.colors[i];
-    const Color& b = line.colors[i + 1];
+    const Color& a = colors[i];
+    const Color& b = colors[i + 1];
     const Color mean{0.5f * (a.r + b.r), 0.5f * (a.g + b.g), 0.5f * (a.b + b.b),
                      0.5f * (a.a + b.a)};
     strokePath(out, {pixels[i], pixels[i + 1]}, mean, line.widthPx);
