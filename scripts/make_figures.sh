@@ -80,7 +80,7 @@ figure fig4 "Fig 4: ω/ω₀ of circular-drift, zigzag-1 and zigzag-2 against g,
 figure fig5 "Fig 5: the drift angle η of the circular-drift motion against g, γ = 3, κ = 0.75." \
   diagram scenes/paper/fig5_drift_angle.toml -o OUT
 
-figure fig6 "Fig 6: the dynamical phase diagram on the γ-h plane under an electric-like force, κ = 0.5, with h_H (thick), h* (grey) and h_p (thin)." \
+figure fig6 "Fig 6: the dynamical phase diagram on the γ-h plane under an electric-like force, κ = 0.5, with h_H (thick), h* (thick dotted) and h_p (thin)." \
   diagram scenes/paper/fig6_electric_kappa05.toml -o OUT
 
 trace fig7a "Fig 7(a): straight motion along E, n perpendicular to E, γ = 3, h = 1.3." \

@@ -133,8 +133,9 @@ std::vector<frame::DiagramLine> analyticLines(const scene::Sweep& sweep) {
   } else if (isKey(*sweep.y, &model::Parameters::h)) {
     lines.push_back(overGamma(sweep, p, analysis::hopfForceElectric, frame::palette::kText, 3.0,
                               "$h_H$ = |b|(\u03b3 \u2212 \u03b3$_c$), Hopf", "h_H"));
-    lines.push_back(overGamma(sweep, p, analysis::elongationFlipForce, frame::Color::rgb(0x888888),
-                              3.0, "h* = |b|\u03b3 (eq 3-2.100)", "h*"));
+    lines.push_back(overGamma(sweep, p, analysis::elongationFlipForce, frame::palette::kText, 3.0,
+                              "h* = |b|\u03b3 (eq 3-2.100)", "h*"));
+    lines.back().dotted = true;  // thick dotted, as in the paper's Fig 6
     lines.push_back(overGamma(sweep, p, analysis::pitchforkForce, frame::palette::kText, 1.2,
                               "$h_p$ (eq 3-2.19), pitchfork", "h_p"));
   }
