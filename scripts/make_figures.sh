@@ -117,6 +117,34 @@ figure coexistence "Three attractors coexisting at γ = 3, κ = 0.2, g = 1 (Fig 
 figure layout_both "An animation frame with render.layout = \"both\": the particle, its long axis n, its velocity and trail beside its path in the φ-ψ plane (zigzag-2, gravity)." \
   render scenes/gravity/zigzag2.toml --still 1012 -o OUT --set 'render.layout="both"'
 
+# Each motion as three frames of a short render, evenly spread over 40 time
+# units, tiled by ffmpeg (PNG only): the README's gallery of motions.
+motions=(
+  free/motionless free/straight free/circular
+  gravity/straight_falling gravity/zigzag1 gravity/zigzag2 gravity/circular_drift
+  gravity/circular_drift_kappa075
+  electric/straight electric/zigzag1 electric/zigzag2 electric/circular
+)
+work="$(mktemp -d)"
+trap 'rm -f "$index"; rm -rf "$work"' EXIT
+echo "## Motions" >> "$index"
+echo >> "$index"
+echo "Each shipped scene as three frames 20 time units apart (640x360, 20 world units high, a trail of 40):" >> "$index"
+echo >> "$index"
+for scene in "${motions[@]}"; do
+  name="motion_${scene//\//_}"
+  "$spp" render "scenes/$scene.toml" -o "$work/$name" --size 640x360 --set time.duration=40 \
+    --set render.view=20 --set render.trail=40 -q
+  frames=$(find "$work/$name" -name 'frame_*.png' | wc -l)
+  step=$(((frames - 1) / 2))
+  ffmpeg -y -loglevel error -i "$work/$name/frame_%05d.png" \
+    -vf "select='not(mod(n\,$step))',scale=426:240:flags=area,tile=3x1:padding=4:color=white" \
+    -frames:v 1 -map_metadata -1 -fflags +bitexact "$dir/$name.png"
+  echo "![$scene]($name.png) \`scenes/$scene.toml\`" >> "$index"
+  echo >> "$index"
+  echo "$dir/$name.png"
+done
+
 mv "$index" "$dir/index.md"
 trap - EXIT
 echo "$dir/index.md"
