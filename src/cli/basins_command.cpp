@@ -40,7 +40,15 @@ std::string initialJson(const simulation::InitialState& s, simulation::Equations
 
 int runBasins(const BasinsOptions& o) {
   std::vector<scene::Override> overrides = parseOverrides(o.sets);
-  if (o.samples) overrides.push_back({"basins.samples", std::to_string(*o.samples)});
+  if (o.samples) {
+    // Checked here, so that the error names the option the user gave.
+    if (*o.samples < 1 || static_cast<double>(*o.samples) > scene::kMaxBasinSamples) {
+      throw scene::InputError({"--samples", 0, 0}, "",
+                              "must be from 1 to " + scene::formatCount(scene::kMaxBasinSamples) +
+                                  ", got " + std::to_string(*o.samples));
+    }
+    overrides.push_back({"basins.samples", std::to_string(*o.samples)});
+  }
   if (o.seed) overrides.push_back({"basins.seed", std::to_string(*o.seed)});
   if (o.threads > scene::kMaxThreads) {
     throw scene::InputError({"--threads", 0, 0}, "",
@@ -103,7 +111,8 @@ void addBasinsCommand(CLI::App& app, Action& action) {
   command->footer(helpFooter(
       "The box: [basins] v and S (full model; default [-1.2, 1.2] and [-0.8, 0.8] for each "
       "component), phi, psi, s (reduced equations). Prints a JSON array, one entry per "
-      "attractor: motion, period, fraction, count, initial (its first state).",
+      "attractor: motion, period, fraction, count, omega_over_omega0, v_mean, eta, "
+      "elongation, settled and initial (its first state).",
       "outputs.md#basins"));
   command->callback([&action, options] { action = [options] { return runBasins(*options); }; });
 }

@@ -1,7 +1,6 @@
 #include "cli/command.h"
 
 #include <cctype>
-
 #include <cstdlib>
 #include <filesystem>
 

@@ -21,7 +21,8 @@ void setCommandLine(int argc, char** argv);
 inline void addOverrideOption(CLI::App& command, std::vector<std::string>& sets) {
   command
       .add_option("--set", sets,
-                  "Override one scene key: KEY a dotted path, VALUE in TOML syntax "
+                  "Override one key of the scene (or sweep) file: KEY a dotted path, VALUE in "
+                  "TOML syntax "
                   "(--set model.g=0.5 --set initial.v=[0.3,0.0]); repeatable")
       ->type_name("KEY=VALUE")
       ->take_all()

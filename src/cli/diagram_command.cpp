@@ -102,12 +102,13 @@ int runDiagram(const DiagramOptions& o) {
   if (!o.lines.empty()) pipeline::writeLinesTable(lines, o.lines);
   std::size_t failed = 0;
   for (const auto& p : points) failed += !p.failure.empty();
-  if (!output::Progress::quiet()) std::printf(
-      "spp: %zu runs (%d x %d points x %zu initial states%s) in %.1f s%s; wrote %s%s%s%s%s\n",
-      points.size(), sweep.x.steps, sweep.rows(), sweep.initialCount(),
-      sweep.isScan() && sweep.continuation ? ", followed up and down" : "", seconds,
-      refinement.c_str(), o.output.c_str(), o.table.empty() ? "" : ", ", o.table.c_str(),
-      o.lines.empty() ? "" : ", ", o.lines.c_str());
+  if (!output::Progress::quiet())
+    std::printf(
+        "spp: %zu runs (%d x %d points x %zu initial states%s) in %.1f s%s; wrote %s%s%s%s%s\n",
+        points.size(), sweep.x.steps, sweep.rows(), sweep.initialCount(),
+        sweep.isScan() && sweep.continuation ? ", followed up and down" : "", seconds,
+        refinement.c_str(), o.output.c_str(), o.table.empty() ? "" : ", ", o.table.c_str(),
+        o.lines.empty() ? "" : ", ", o.lines.c_str());
   if (failed > 0)
     std::fprintf(stderr, "spp diagram: %zu runs failed numerically (\"failed\" in the table)\n",
                  failed);
