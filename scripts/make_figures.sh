@@ -73,6 +73,8 @@ figure fig3 "Fig 3: the four motions of Fig 2 as attractors in the φ-ψ plane, 
 
 figure fig1a "Fig 1(a): the dynamical phase diagram on the γ-g plane under a gravity-like force, κ = 0.2, with the Hopf line g* (thick)." \
   diagram scenes/paper/fig1a_gravity_kappa02.toml -o OUT
+figure fig1a_refined "Fig 1(a) with its region boundaries refined: each pair of neighbouring grid points whose motions differ bisected three times, the boundaries drawn through the bisection points." \
+  diagram scenes/paper/fig1a_gravity_kappa02.toml -o OUT --refine 3
 figure fig1b "Fig 1(b): the same at κ = 0.75." \
   diagram scenes/paper/fig1b_gravity_kappa075.toml -o OUT
 figure fig4 "Fig 4: ω/ω₀ of circular-drift, zigzag-1 and zigzag-2 against g, γ = 3, κ = 0.2, each branch followed up and down in g." \
