@@ -10,3 +10,9 @@ add_executable(spp_bench_render bench_render.cpp)
 target_link_libraries(spp_bench_render PRIVATE spp_pipeline benchmark::benchmark_main spp_warnings)
 target_compile_definitions(spp_bench_render PRIVATE SPP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 set_target_properties(spp_bench_render PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+
+# The sweep against its reference table: a plain program, one run of the sweep.
+add_executable(spp_bench_sweep bench_sweep.cpp)
+target_link_libraries(spp_bench_sweep PRIVATE spp_pipeline spp_warnings)
+target_compile_definitions(spp_bench_sweep PRIVATE SPP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+set_target_properties(spp_bench_sweep PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

@@ -25,6 +25,7 @@ add_library(spp_physics STATIC
   model/polar_view.cpp
   model/reduced_model.cpp
   analysis/analytic.cpp
+  analysis/attractor_watch.cpp
   analysis/motion_classifier.cpp
   analysis/phase_fixed_points.cpp
   analysis/stability.cpp
@@ -35,6 +36,7 @@ target_link_libraries(spp_physics PUBLIC Eigen3::Eigen spp_fp PRIVATE spp_warnin
 add_library(spp_simulation STATIC
   simulation/initial_box.cpp
   simulation/run.cpp
+  simulation/stepped_run.cpp
 )
 target_link_libraries(spp_simulation PUBLIC spp_physics spp_util PRIVATE spp_warnings)
 
@@ -122,6 +124,7 @@ add_library(spp_pipeline STATIC
   pipeline/basins.cpp
   pipeline/boundary_refinement.cpp
   pipeline/classify_run.cpp
+  pipeline/early_classify.cpp
   pipeline/diagram_figure.cpp
   pipeline/figure_output.cpp
   pipeline/frame_timing.cpp

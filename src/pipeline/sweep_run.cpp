@@ -10,6 +10,7 @@
 #include "output/atomic_file.h"
 #include "output/csv_format.h"
 #include "pipeline/classify_run.h"
+#include "pipeline/early_classify.h"
 #include "simulation/run.h"
 #include "util/worker_pool.h"
 
@@ -52,7 +53,7 @@ std::vector<SweepPoint> runSweep(const scene::Sweep& sweep, unsigned threads,
   util::parallelFor(pool, points.size(), [&](std::size_t j) {
     SweepPoint& p = points[j];
     try {
-      p.result = classifyRun(sweep.runAt(p.i, p.k, p.init));
+      p.result = classifyEarly(sweep.runAt(p.i, p.k, p.init));
     } catch (const simulation::SimulationFailure& e) {
       // One diverging point does not sink the diagram; it is reported.
       p.failure = e.what();

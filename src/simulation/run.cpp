@@ -1,7 +1,6 @@
 #include "simulation/run.h"
 
 #include <cmath>
-#include <sstream>
 
 #include "integrate/dopri5.h"
 #include "integrate/numerical_failure.h"
@@ -9,6 +8,7 @@
 #include "model/angles.h"
 #include "model/full_model.h"
 #include "model/reduced_model.h"
+#include "simulation/failure_message.h"
 #include "util/stop.h"
 
 namespace spp::simulation {
@@ -18,8 +18,9 @@ using model::FullModel;
 using model::ReducedModel;
 using model::ReducedSModel;
 
-// Sample from a state of each model.
-Sample observe(const FullModel&, double t, const FullModel::State& y, model::PolarView& view) {
+}  // namespace
+
+Sample fullModelSample(double t, const FullModel::State& y, model::PolarView& view) {
   Sample s;
   s.t = t;
   s.x = y[FullModel::kX];
@@ -30,6 +31,13 @@ Sample observe(const FullModel&, double t, const FullModel::State& y, model::Pol
   s.s12 = y[FullModel::kS12];
   s.polar = view(s.v1, s.v2, s.s11, s.s12);
   return s;
+}
+
+namespace {
+
+// Sample from a state of each model.
+Sample observe(const FullModel&, double t, const FullModel::State& y, model::PolarView& view) {
+  return fullModelSample(t, y, view);
 }
 
 Sample fromReduced(double t, double x, double y, double phi, double psi, double v, double s) {
@@ -87,18 +95,6 @@ struct Sink {
     }
   }
 };
-
-template <class Model>
-std::string describeFailure(const integrate::NumericalFailure& f) {
-  std::ostringstream out;
-  out.precision(6);
-  out << "numerical failure at t = " << f.time() << ": " << f.what() << " (";
-  for (std::size_t i = 0; i < f.state().size(); ++i) {
-    out << (i ? ", " : "") << Model::kNames[i] << " = " << f.state()[i];
-  }
-  out << ")";
-  return out.str();
-}
 
 template <class Model>
 RunResult integrate(const Model& model, const typename Model::State& y0,

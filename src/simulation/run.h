@@ -7,6 +7,7 @@
 
 #include "integrate/sample_clock.h"
 #include "integrate/step_statistics.h"
+#include "model/full_model.h"
 #include "model/polar_view.h"
 #include "simulation/run_spec.h"
 
@@ -26,6 +27,10 @@ struct Sample {
   double s12 = 0.0;
   model::PolarState polar;
 };
+
+// The sample of a state of the full model at time t; `view` keeps the angles
+// where v or s is 0, as along a run.
+Sample fullModelSample(double t, const model::FullModel::State& y, model::PolarView& view);
 
 struct RunResult {
   integrate::StepStatistics steps;
