@@ -45,6 +45,7 @@ add_library(spp_output STATIC
   output/classification_json.cpp
   output/csv_writer.cpp
   output/frame_sequence.cpp
+  output/growing_file.cpp
   output/json_writer.cpp
   output/output_paths.cpp
   output/png_reader.cpp

@@ -48,13 +48,13 @@ spp_test(scene_tests
 spp_test(cli_tests
   SOURCES cli/simulate_cli_test.cpp cli/render_cli_test.cpp cli/classify_cli_test.cpp cli/diagram_cli_test.cpp
           cli/compare_cli_test.cpp cli/reliability_cli_test.cpp
-          cli/bad_input_test.cpp cli/everyday_cli_test.cpp
+          cli/bad_input_test.cpp cli/everyday_cli_test.cpp cli/sweep_table_cli_test.cpp
   LIBS spp_physics PNG::PNG LABELS cli-gl)
 target_compile_definitions(cli_tests PRIVATE SPP_EXECUTABLE="$<TARGET_FILE:spp>")
 add_dependencies(cli_tests spp)
 
 spp_test(output_tests
-  SOURCES output/csv_writer_test.cpp
+  SOURCES output/csv_writer_test.cpp output/growing_file_test.cpp
   LIBS spp_output LABELS output)
 
 spp_test(frame_tests

@@ -25,6 +25,7 @@ struct DiagramOptions {
   std::string lines;
   int refine = 0;
   unsigned threads = 0;
+  bool exact = false;
   std::optional<int> width;
   std::optional<int> height;
   std::string size;
@@ -64,14 +65,13 @@ int runDiagram(const DiagramOptions& o) {
   output::Progress progress("diagram", 0.0, "runs");
   const std::vector<pipeline::SweepPoint> points =
       (sweep.isScan() ? pipeline::runScan : pipeline::runSweep)(
-          sweep, o.threads, [&](std::int64_t done, std::int64_t total) {
+          sweep, {o.threads, o.exact, o.table}, [&](std::int64_t done, std::int64_t total) {
             progress.setTotal(static_cast<double>(total));
             progress.update(static_cast<double>(done));
           });
   progress.finish();
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  if (!o.table.empty()) pipeline::writeSweepTable(points, o.table, sweep.isScan());
   std::vector<frame::DiagramLine> lines;
   std::string refinement;
   if (sweep.isScan()) {
@@ -139,6 +139,9 @@ void addDiagramCommand(CLI::App& app, Action& action) {
                    "region boundaries found (0: none)")
       ->type_name("K");
   command->add_option("--threads", options->threads, "Worker threads (default: one a core)");
+  command->add_flag("--exact", options->exact,
+                    "Run every point over its whole transient and window, not stopped once its "
+                    "attractor is identified (the same classes, about 10 times slower)");
   command->add_option("--size", options->size, "Figure size (1400x1000)")->type_name("WxH");
   command->add_option("--width", options->width, "Figure width alone")->type_name("W");
   command->add_option("--height", options->height, "Figure height alone")->type_name("H");

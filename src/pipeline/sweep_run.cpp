@@ -3,15 +3,18 @@
 #include <algorithm>
 #include <atomic>
 #include <cmath>
+#include <condition_variable>
 #include <cstdio>
 #include <mutex>
 #include <optional>
 
 #include "output/atomic_file.h"
 #include "output/csv_format.h"
+#include "output/growing_file.h"
 #include "pipeline/classify_run.h"
 #include "pipeline/early_classify.h"
 #include "simulation/run.h"
+#include "util/stop.h"
 #include "util/worker_pool.h"
 
 namespace spp::pipeline {
@@ -36,9 +39,34 @@ class ProgressCounter {
   std::mutex mutex_;
 };
 
+void writeTableHeader(std::FILE* out, bool scan) {
+  std::fputs(scan ? "x,y,init,motion,period,omega_over_omega0,v_mean,s_mean,eta,branch\n"
+                  : "x,y,init,motion,period,omega_over_omega0,v_mean,s_mean,eta\n",
+             out);
+}
+
+void writeTableRow(std::FILE* out, const SweepPoint& p, bool scan) {
+  auto cell = [&](const std::optional<double>& v) {
+    std::fputc(',', out);
+    if (v) std::fputs(output::csvNumber(*v).c_str(), out);
+  };
+  const analysis::Classification& c = p.result;
+  std::fputs(output::csvNumber(p.x).c_str(), out);
+  cell(scan ? std::nullopt : std::optional(p.y));
+  std::fprintf(out, ",%zu,%s", p.init,
+               p.failure.empty() ? std::string(analysis::toString(c.motion)).c_str() : "failed");
+  cell(c.period);
+  cell(c.omegaRatio());
+  cell(c.vMean);
+  cell(c.sMean);
+  cell(c.eta);
+  if (scan) std::fputs(p.branch > 0 ? ",up" : p.branch < 0 ? ",down" : ",", out);
+  std::fputs("\n", out);
+}
+
 }  // namespace
 
-std::vector<SweepPoint> runSweep(const scene::Sweep& sweep, unsigned threads,
+std::vector<SweepPoint> runSweep(const scene::Sweep& sweep, const SweepSettings& settings,
                                  const SweepProgress& onPoint) {
   std::vector<SweepPoint> points;
   for (int k = 0; k < sweep.rows(); ++k) {
@@ -48,24 +76,82 @@ std::vector<SweepPoint> runSweep(const scene::Sweep& sweep, unsigned threads,
       }
     }
   }
+  std::optional<output::GrowingFile> table;
+  if (!settings.table.empty()) {
+    table.emplace(settings.table);
+    writeTableHeader(table->handle(), false);
+    table->flush();
+  }
   ProgressCounter progress(onPoint, static_cast<std::int64_t>(points.size()));
-  util::WorkerPool pool(threads);
-  util::parallelFor(pool, points.size(), [&](std::size_t j) {
-    SweepPoint& p = points[j];
-    try {
-      p.result = classifyEarly(sweep.runAt(p.i, p.k, p.init));
-    } catch (const simulation::SimulationFailure& e) {
-      // One diverging point does not sink the diagram; it is reported.
-      p.failure = e.what();
+  // Rows go out in grid order: each finished point waits for the ones before it.
+  std::mutex mutex;
+  std::condition_variable written;
+  std::vector<bool> finished(points.size(), false);
+  std::size_t rows = 0;  // points written (or passed on, without a table)
+  bool aborted = false;  // a task failed: stop handing out points
+  auto finish = [&](std::size_t j) {
+    std::lock_guard lock(mutex);
+    finished[j] = true;
+    const std::size_t before = rows;
+    while (rows < points.size() && finished[rows]) {
+      if (table) writeTableRow(table->handle(), points[rows], false);
+      // The reason is the classifier's explanation, for `spp classify`; the
+      // figure needs none of it.
+      std::string().swap(points[rows].result.reason);
+      ++rows;
     }
-    progress.done();
-  });
+    if (table && rows > before) table->flush();
+    written.notify_all();
+  };
+  try {
+    util::WorkerPool pool(settings.threads);
+    for (std::size_t j = 0; j < points.size(); ++j) {
+      {
+        std::unique_lock lock(mutex);
+        written.wait(lock, [&] { return aborted || j < rows + kReorderWindow; });
+        if (aborted) break;
+      }
+      pool.submit([&, j] {
+        try {
+          SweepPoint& p = points[j];
+          try {
+            const simulation::RunSpec run = sweep.runAt(p.i, p.k, p.init);
+            p.result = settings.exact ? classifyRun(run) : classifyEarly(run);
+          } catch (const simulation::SimulationFailure& e) {
+            // One diverging point does not sink the diagram; it is reported.
+            p.failure = e.what();
+          }
+          finish(j);
+          progress.done();
+        } catch (...) {
+          // A stop request or a table that cannot be written: no more points.
+          std::lock_guard lock(mutex);
+          aborted = true;
+          written.notify_all();
+          throw;
+        }
+      });
+    }
+    pool.wait();
+  } catch (const util::Stopped& e) {
+    if (!table || table->partialPath() == settings.table) throw;
+    throw util::Stopped(e.signal(), "after " + std::to_string(rows) + " of " +
+                                        std::to_string(points.size()) + " runs; " +
+                                        table->partialPath() + " holds their rows, in grid order");
+  }
+  if (table) table->commit();
   return points;
 }
 
-std::vector<SweepPoint> runScan(const scene::Sweep& sweep, unsigned threads,
+std::vector<SweepPoint> runScan(const scene::Sweep& sweep, const SweepSettings& settings,
                                 const SweepProgress& onPoint) {
-  if (!sweep.continuation) return runSweep(sweep, threads, onPoint);
+  if (!sweep.continuation) {
+    SweepSettings whole = settings;
+    whole.table.clear();
+    std::vector<SweepPoint> points = runSweep(sweep, whole, onPoint);
+    if (!settings.table.empty()) writeSweepTable(points, settings.table, true);
+    return points;
+  }
   const int n = sweep.x.steps;
   struct Branch {
     std::size_t init;
@@ -90,7 +176,7 @@ std::vector<SweepPoint> runScan(const scene::Sweep& sweep, unsigned threads,
   std::int64_t total = 0;
   for (const Branch& b : branches) total += countOf(b);
   ProgressCounter progress(onPoint, total);
-  util::WorkerPool pool(threads);
+  util::WorkerPool pool(settings.threads);
   util::parallelFor(pool, branches.size(), [&](std::size_t b) {
     const Branch& branch = branches[b];
     std::optional<simulation::InitialState> carried;
@@ -102,7 +188,8 @@ std::vector<SweepPoint> runScan(const scene::Sweep& sweep, unsigned threads,
       if (carried) run.initial = *carried;
       simulation::InitialState end;
       try {
-        p.result = classifyRun(run, kClassifyTimeLimit, &end);
+        p.result = settings.exact ? classifyRun(run, kClassifyTimeLimit, &end)
+                                  : classifyEarly(run, kClassifyTimeLimit, &end);
         carried = end;
       } catch (const simulation::SimulationFailure& e) {
         p.failure = e.what();
@@ -119,33 +206,14 @@ std::vector<SweepPoint> runScan(const scene::Sweep& sweep, unsigned threads,
               [](const SweepPoint& a, const SweepPoint& b) { return a.x < b.x; });
     points.insert(points.end(), r.begin(), r.end());
   }
+  if (!settings.table.empty()) writeSweepTable(points, settings.table, true);
   return points;
 }
 
 void writeSweepTable(const std::vector<SweepPoint>& points, const std::string& path, bool scan) {
   output::AtomicFile file(path);
-  std::FILE* out = file.handle();
-  std::fputs(scan ? "x,y,init,motion,period,omega_over_omega0,v_mean,s_mean,eta,branch\n"
-                  : "x,y,init,motion,period,omega_over_omega0,v_mean,s_mean,eta\n",
-             out);
-  auto cell = [&](const std::optional<double>& v) {
-    std::fputc(',', out);
-    if (v) std::fputs(output::csvNumber(*v).c_str(), out);
-  };
-  for (const SweepPoint& p : points) {
-    const analysis::Classification& c = p.result;
-    std::fputs(output::csvNumber(p.x).c_str(), out);
-    cell(scan ? std::nullopt : std::optional(p.y));
-    std::fprintf(out, ",%zu,%s", p.init,
-                 p.failure.empty() ? std::string(analysis::toString(c.motion)).c_str() : "failed");
-    cell(c.period);
-    cell(c.omegaRatio());
-    cell(c.vMean);
-    cell(c.sMean);
-    cell(c.eta);
-    if (scan) std::fputs(p.branch > 0 ? ",up" : p.branch < 0 ? ",down" : ",", out);
-    std::fputs("\n", out);
-  }
+  writeTableHeader(file.handle(), scan);
+  for (const SweepPoint& p : points) writeTableRow(file.handle(), p, scan);
   file.commit();
 }
 

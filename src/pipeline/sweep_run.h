@@ -22,15 +22,32 @@ struct SweepPoint {
 // Called after each run with (runs done, runs in all).
 using SweepProgress = std::function<void(std::int64_t done, std::int64_t total)>;
 
-// Classifies every grid point from every initial state on `threads` threads
-// (0: one a core). The result is in grid order whatever the threads did.
-std::vector<SweepPoint> runSweep(const scene::Sweep& sweep, unsigned threads,
+struct SweepSettings {
+  unsigned threads = 0;  // 0: one a core
+  // Every run over its whole transient and window (classifyRun), not stopped
+  // at its attractor (classifyEarly): the reference the shortcut is held to.
+  bool exact = false;
+  // The table (writeSweepTable's), written as the points finish; empty: none.
+  std::string table;
+};
+
+// Classifies every grid point from every initial state. The result is in
+// grid order whatever the threads did. The table grows in grid order as
+// points finish, under TABLE.partial until the last row (output::GrowingFile):
+// a sweep stopped or killed keeps there the rows of every point before the
+// first one unfinished. Points are handed to the threads no further than
+// kReorderWindow ahead of the first unfinished one, so the rows waiting for
+// an earlier point to be written stay bounded. The points come back without
+// the classifier's reason (held by none but `spp classify`).
+std::vector<SweepPoint> runSweep(const scene::Sweep& sweep, const SweepSettings& settings,
                                  const SweepProgress& onPoint);
+inline constexpr std::size_t kReorderWindow = 256;
 
 // A one-parameter scan: each initial state's branch followed up and down in x,
 // each run starting from the last state of the one before (a branch is one
 // thread's work); without continuation, every run from its initial state.
-std::vector<SweepPoint> runScan(const scene::Sweep& sweep, unsigned threads,
+// Its table (a branch's rows in increasing x) is written when all are done.
+std::vector<SweepPoint> runScan(const scene::Sweep& sweep, const SweepSettings& settings,
                                 const SweepProgress& onPoint);
 
 // The table: x,y,init,motion,period,omega_over_omega0,v_mean,s_mean,eta (for a

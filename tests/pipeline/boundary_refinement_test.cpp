@@ -25,7 +25,7 @@ duration = 300.0
 
 TEST(BoundaryRefinement, BisectionsFindTheHopfLineToTheirResolution) {
   const scene::Sweep sweep = hopfSweep();
-  const std::vector<SweepPoint> grid = runSweep(sweep, 0, {});
+  const std::vector<SweepPoint> grid = runSweep(sweep, SweepSettings{}, {});
   const int bisections = 6;
   const Refinement r = refineBoundaries(sweep, grid, bisections, false, 0, {});
   ASSERT_GE(r.edges, 2) << "a boundary crosses each column";
@@ -55,7 +55,7 @@ x = { key = "model.gamma", from = 1.9, to = 2.0, steps = 2 }
 y = { key = "model.g", from = 1.0, to = 1.2, steps = 2 }
 )",
                                          std::string(SPP_SOURCE_DIR) + "/tests/refine.toml");
-  const Refinement r = refineBoundaries(sweep, runSweep(sweep, 0, {}), 4, false, 0, {});
+  const Refinement r = refineBoundaries(sweep, runSweep(sweep, SweepSettings{}, {}), 4, false, 0, {});
   EXPECT_EQ(r.edges, 0);
   EXPECT_TRUE(r.boundaries.points.empty());
 }

@@ -1,0 +1,63 @@
+#include "output/growing_file.h"
+
+#include <stdio_ext.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstring>
+
+#include "output/io_error.h"
+
+namespace spp::output {
+namespace {
+
+std::string failure(const std::string& what, const std::string& path) {
+  return "cannot " + what + " " + path + ": " + std::strerror(errno);
+}
+
+}  // namespace
+
+GrowingFile::GrowingFile(std::string path) : path_(std::move(path)) {
+  struct stat st {};
+  const bool special = ::stat(path_.c_str(), &st) == 0 && !S_ISREG(st.st_mode);
+  partial_ = special ? path_ : path_ + ".partial";
+  file_ = std::fopen(partial_.c_str(), "wb");
+  if (file_ == nullptr) throw IoError(failure("write", partial_));
+  // Records leave the buffer only when flush() says they are whole.
+  std::setvbuf(file_, nullptr, _IOFBF, 1 << 20);
+}
+
+GrowingFile::~GrowingFile() {
+  if (file_ == nullptr) return;
+  // What was not flushed may end inside a record: it never reaches the file.
+  __fpurge(file_);
+  std::fclose(file_);
+}
+
+void GrowingFile::flush() {
+  if (std::fflush(file_) == 0 && !std::ferror(file_)) {
+    whole_ = std::ftell(file_);
+    return;
+  }
+  const std::string message = failure("write", partial_);
+  // Whatever of the last records reached the disk is cut off, and what is
+  // still buffered dropped (closing would write it): the partial file keeps
+  // whole records only.
+  __fpurge(file_);
+  std::clearerr(file_);
+  if (partial_ != path_) (void)::truncate(partial_.c_str(), whole_);
+  throw IoError(message);
+}
+
+void GrowingFile::commit() {
+  flush();
+  const bool closed = std::fclose(file_) == 0;
+  file_ = nullptr;
+  if (!closed) throw IoError(failure("write", partial_));
+  if (partial_ == path_) return;
+  if (std::rename(partial_.c_str(), path_.c_str()) != 0)
+    throw IoError(failure("rename the finished file to", path_));
+}
+
+}  // namespace spp::output
