@@ -1,8 +1,8 @@
 // The Fig 1(a) sweep, timed, with how each run ended, and held against a
 // reference table made with every shortcut off:
 //   build/spp_bench_sweep [SWEEP] [--reference TABLE.csv] [--threads N] [--exact]
-// The reference (RK4 at dt = 1e-4, whole transients, one thread; 45 minutes
-// here) is bench/data/fig1a_reference_rk4.csv, made by
+// The reference (RK4 at dt = 1e-4, whole transients, one thread: 2,563 s of
+// CPU here) is tests/fixtures/sweeps/fig1a_reference_rk4.csv, made by
 //   build/spp diagram scenes/paper/fig1a_gravity_kappa02.toml -o ref.png --table ref.csv --exact
 //      --threads 1 --set integrator.method='"rk4"'
 #include <algorithm>
@@ -61,7 +61,8 @@ std::string shortest(double x) {
 
 int main(int argc, char** argv) {
   std::string sweepPath = std::string(SPP_SOURCE_DIR) + "/scenes/paper/fig1a_gravity_kappa02.toml";
-  std::string reference = std::string(SPP_SOURCE_DIR) + "/bench/data/fig1a_reference_rk4.csv";
+  std::string reference =
+      std::string(SPP_SOURCE_DIR) + "/tests/fixtures/sweeps/fig1a_reference_rk4.csv";
   unsigned threads = 0;
   bool exact = false, list = false;
   for (int i = 1; i < argc; ++i) {

@@ -75,7 +75,7 @@ spp_test(compare_tests
   LIBS spp_compare LABELS compare)
 
 spp_test(pipeline_tests
-  SOURCES pipeline/classify_run_test.cpp pipeline/basins_test.cpp
+  SOURCES pipeline/classify_run_test.cpp pipeline/basins_test.cpp pipeline/early_classify_test.cpp
           pipeline/boundary_refinement_test.cpp
   LIBS spp_pipeline LABELS pipeline)
 
