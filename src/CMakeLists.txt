@@ -53,6 +53,7 @@ add_library(spp_output STATIC
   output/progress.cpp
   output/still_image.cpp
   output/video_writer.cpp
+  output/yuv420.cpp
 )
 target_link_libraries(spp_output PUBLIC spp_simulation spp_util PRIVATE PNG::PNG spp_warnings)
 

@@ -54,7 +54,7 @@ target_compile_definitions(cli_tests PRIVATE SPP_EXECUTABLE="$<TARGET_FILE:spp>"
 add_dependencies(cli_tests spp)
 
 spp_test(output_tests
-  SOURCES output/csv_writer_test.cpp output/growing_file_test.cpp
+  SOURCES output/csv_writer_test.cpp output/growing_file_test.cpp output/yuv420_test.cpp
   LIBS spp_output LABELS output)
 
 spp_test(frame_tests

@@ -1,5 +1,6 @@
 #include "output/video_writer.h"
 
+#include <fcntl.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -11,6 +12,7 @@
 
 #include "output/io_error.h"
 #include "output/output_paths.h"
+#include "output/yuv420.h"
 
 namespace spp::output {
 namespace {
@@ -21,19 +23,28 @@ std::string shellQuoted(const std::string& s) {
   return out + "'";
 }
 
-// yuv420p needs even sides: padded with the background's white.
-const char* kEvenSides = "pad=ceil(iw/2)*2:ceil(ih/2)*2:color=white";
+// Whether ffmpeg is given yuv420p (converted on the writer thread), else
+// RGBA as drawn.
+bool takesYuv(VideoFormat format) { return format != VideoFormat::kGif; }
 
-// What ffmpeg does with the piped frames, by format. The x264 preset and the
-// VP9 speed are chosen on speed and size (docs/commands.md quotes them).
+// What ffmpeg does with the piped frames, by format. The x264 settings are
+// chosen on speed and size, measured on 300 frames of zigzag-1 (particle
+// layout) and of the electric zigzag-2 (layout both) at 1280x720 on the
+// 2-core build machine, x264 alone from yuv420p (CPU seconds, bytes):
+//   ultrafast 1.5 s, 2.25 MB; superfast 2.9 s, 1.27 MB; veryfast 3.0 s,
+//   0.61 MB; faster 5.1 s, 0.59 MB; medium 6.5 s, 0.56 MB;
+//   veryfast with bframes=0: 2.1 s, 0.60 MB (zigzag-2: 1.9 s, 0.537 MB
+//   against 2.55 s, 0.538 MB).
+// B-frames buy nothing on flat-coloured frames that change little from one
+// to the next, and cost x264 a third of its time: veryfast without them is
+// the smallest file below 8 ms a frame. The VP9 speed likewise.
 std::string encoderFor(VideoFormat format) {
   switch (format) {
     case VideoFormat::kMp4:
-      return std::string("-vf 'vflip,") + kEvenSides +
-             "' -c:v libx264 -preset veryfast -pix_fmt yuv420p -movflags +faststart -f mp4";
+      return "-c:v libx264 -preset veryfast -x264-params bframes=0 -pix_fmt yuv420p "
+             "-movflags +faststart -f mp4";
     case VideoFormat::kWebm:
-      return std::string("-vf 'vflip,") + kEvenSides +
-             "' -c:v libvpx-vp9 -pix_fmt yuv420p -b:v 0 -crf 33 -deadline realtime -cpu-used 8 "
+      return "-c:v libvpx-vp9 -pix_fmt yuv420p -b:v 0 -crf 33 -deadline realtime -cpu-used 8 "
              "-row-mt 1 -f webm";
     case VideoFormat::kGif:
       // Lossless RGB first: the palette is made from all frames at finish().
@@ -79,19 +90,25 @@ void checkVideoTarget(const std::string& path) {
 }
 
 VideoWriter::VideoWriter(std::string path, VideoFormat format, int width, int height, double fps)
-    : path_(std::move(path)), format_(format) {
+    : path_(std::move(path)), format_(format), width_(width), height_(height) {
   checkVideoTarget(path_);
   const std::filesystem::path p(path_);
   const std::string prefix = ".part-" + std::to_string(::getpid()) + "-";
   temporary_ = (p.parent_path() / (prefix + p.filename().string())).string();
   const std::string target = format == VideoFormat::kGif ? temporary_ + ".mkv" : temporary_;
   if (format == VideoFormat::kGif) stage_ = temporary_ + ".mkv";
-  const std::string command = "ffmpeg -y -loglevel error -f rawvideo -pix_fmt rgba -s " +
-                              std::to_string(width) + "x" + std::to_string(height) + " -r " +
-                              std::to_string(fps) + " -i - " + encoderFor(format) + " " +
-                              shellQuoted(target);
+  const bool yuv = takesYuv(format);
+  const std::string command =
+      "ffmpeg -y -loglevel error -f rawvideo -pix_fmt " + std::string(yuv ? "yuv420p" : "rgba") +
+      " -s " + std::to_string(yuv ? evenSide(width) : width) + "x" +
+      std::to_string(yuv ? evenSide(height) : height) + " -r " + std::to_string(fps) + " -i - " +
+      encoderFor(format) + " " + shellQuoted(target);
   pipe_ = ::popen(command.c_str(), "w");
   if (pipe_ == nullptr) throw IoError("cannot start ffmpeg for " + path_);
+  // A frame is megabytes: a pipe of 1 MiB (Linux's default is 64 KiB) takes
+  // it in a few writes rather than dozens of wake-ups of ffmpeg.
+  ::fcntl(::fileno(pipe_), F_SETPIPE_SZ, 1 << 20);
+  writer_ = std::make_unique<util::WorkerPool>(1, 2);
 }
 
 VideoWriter::~VideoWriter() { discard(); }
@@ -105,7 +122,14 @@ void VideoWriter::removeTemporaries() {
   }
 }
 
+void VideoWriter::drain() {
+  if (writer_) writer_->wait();
+}
+
 void VideoWriter::discard() {
+  // The writer first: it may be blocked on the pipe that is closed next
+  // (ffmpeg reads until it is closed, so that ends).
+  writer_.reset();
   if (pipe_ != nullptr) {
     ::pclose(pipe_);
     pipe_ = nullptr;
@@ -114,12 +138,34 @@ void VideoWriter::discard() {
 }
 
 void VideoWriter::write(std::int64_t, const std::vector<std::uint8_t>& pixels) {
-  if (std::fwrite(pixels.data(), 1, pixels.size(), pipe_) != pixels.size()) {
-    throw IoError("cannot write " + path_ + ": ffmpeg stopped reading");
+  std::vector<std::uint8_t> copy;
+  {
+    std::lock_guard lock(spareMutex_);
+    if (!spare_.empty()) {
+      copy = std::move(spare_.back());
+      spare_.pop_back();
+    }
   }
+  copy.assign(pixels.begin(), pixels.end());
+  // The task owns its pixels; they go back to the spares when it is done.
+  auto job = std::make_shared<std::vector<std::uint8_t>>(std::move(copy));
+  writer_->submit([this, job] {
+    const std::vector<std::uint8_t>* out = job.get();
+    if (takesYuv(format_)) {
+      rgbaBottomUpToYuv420(job->data(), width_, height_, yuv_);
+      out = &yuv_;
+    }
+    if (std::fwrite(out->data(), 1, out->size(), pipe_) != out->size()) {
+      throw IoError("cannot write " + path_ + ": ffmpeg stopped reading");
+    }
+    std::lock_guard lock(spareMutex_);
+    spare_.push_back(std::move(*job));
+  });
 }
 
 void VideoWriter::finish() {
+  drain();
+  writer_.reset();
   const int status = ::pclose(pipe_);
   pipe_ = nullptr;
   auto failed = [&](int code) {

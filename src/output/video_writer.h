@@ -2,12 +2,15 @@
 
 #include <cstdint>
 #include <cstdio>
+#include <memory>
+#include <mutex>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include "output/frame_sink.h"
 #include "util/enum_names.h"
+#include "util/worker_pool.h"
 
 namespace spp::output {
 
@@ -47,19 +50,27 @@ class VideoWriter : public FrameSink {
   VideoWriter(const VideoWriter&) = delete;
   VideoWriter& operator=(const VideoWriter&) = delete;
 
-  // RGBA, bottom row first (ffmpeg flips it); frames come in order.
+  // RGBA, bottom row first; frames come in order. Copies the pixels and
+  // queues them; rethrows a failure of an earlier frame's write.
   void write(std::int64_t index, const std::vector<std::uint8_t>& rgbaBottomUp) override;
   void finish() override;
   void discard() override;
 
  private:
   void removeTemporaries();
+  // Waits for the queued frames; rethrows the first failure to write one.
+  void drain();
 
   std::string path_;
   VideoFormat format_;
+  int width_, height_;
   std::string temporary_;  // the video before it is complete
   std::string stage_;      // a GIF's lossless frames and palette, before its passes
   std::FILE* pipe_ = nullptr;
+  std::mutex spareMutex_;
+  std::vector<std::vector<std::uint8_t>> spare_;  // buffers of frames written
+  std::vector<std::uint8_t> yuv_;                 // the writer thread's frame
+  std::unique_ptr<util::WorkerPool> writer_;      // one thread; stopped before the pipe closes
 };
 
 }  // namespace spp::output
