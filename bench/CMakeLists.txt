@@ -1,7 +1,7 @@
 find_package(benchmark REQUIRED)
 
 # Built by default, never run by the tests: speed is measured here, asserted nowhere.
-add_executable(spp_bench bench_integrators.cpp plain_rk4.cpp)
+add_executable(spp_bench bench_integrators.cpp)
 target_link_libraries(spp_bench PRIVATE spp_output spp_scene benchmark::benchmark spp_warnings)
 target_compile_definitions(spp_bench PRIVATE SPP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 set_target_properties(spp_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

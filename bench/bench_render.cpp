@@ -15,15 +15,20 @@ namespace {
 
 const std::string kScene = std::string(SPP_SOURCE_DIR) + "/scenes/gravity/zigzag1.toml";
 
-spp::frame::Frame typicalFrame(const spp::scene::Scene& scene, spp::frame::Trail& trail) {
-  spp::simulation::Sample s;
+// A trail of 600 points (30 time units every 0.05), made once: the
+// benchmarks time what their names say, not the making of their input.
+void fillTrail(spp::frame::Trail& trail) {
   for (int i = 0; i < 600; ++i) {
     const double t = 0.05 * i;
-    s.t = t;
-    s.x = 3 * std::sin(0.5 * t);
-    s.y = -1.3 * t;
-    trail.push(t, {s.x, s.y});
+    trail.push(t, {3 * std::sin(0.5 * t), -1.3 * t});
   }
+}
+
+spp::frame::Frame typicalFrame(const spp::scene::Scene& scene, const spp::frame::Trail& trail) {
+  spp::simulation::Sample s;
+  s.t = 0.05 * 599;
+  s.x = 3 * std::sin(0.5 * s.t);
+  s.y = -1.3 * s.t;
   s.v1 = 1.1;
   s.v2 = -1.2;
   s.polar.v = std::hypot(s.v1, s.v2);
@@ -39,6 +44,7 @@ void drawFrame(benchmark::State& state, spp::render::Antialias aa) {
   mallopt(M_TRIM_THRESHOLD, 512 << 20);
   const spp::scene::Scene scene = spp::scene::loadScene(kScene);
   spp::frame::Trail trail(scene.render.particle.trail, 0.05);
+  fillTrail(trail);
   const spp::frame::Frame f = typicalFrame(scene, trail);
   spp::render::Renderer renderer(1280, 720, aa);
   for (auto _ : state) benchmark::DoNotOptimize(renderer.draw(f).data());
@@ -50,38 +56,47 @@ BENCHMARK(BM_DrawAnalytic)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_DrawMsaa4)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_DrawNoAntialias)->Unit(benchmark::kMillisecond);
 
+// The frame description alone (shapes, labels, camera; no GL).
 void BM_DescribeFrame(benchmark::State& state) {
   const spp::scene::Scene scene = spp::scene::loadScene(kScene);
   spp::frame::Trail trail(scene.render.particle.trail, 0.05);
+  fillTrail(trail);
   for (auto _ : state) benchmark::DoNotOptimize(typicalFrame(scene, trail).views.size());
 }
 BENCHMARK(BM_DescribeFrame)->Unit(benchmark::kMicrosecond);
 
+// The PNG encoding alone, into memory: no file, no disk.
 void BM_PngLevel(benchmark::State& state) {
   const spp::scene::Scene scene = spp::scene::loadScene(kScene);
   spp::frame::Trail trail(scene.render.particle.trail, 0.05);
+  fillTrail(trail);
   spp::render::Renderer renderer(1280, 720, spp::render::Antialias::kAnalytic);
   const std::vector<std::uint8_t> pixels = renderer.draw(typicalFrame(scene, trail));
-  const std::string path = (std::filesystem::temp_directory_path() / "spp_bench.png").string();
+  std::size_t bytes = 0;
   for (auto _ : state) {
-    spp::output::writePng(path, pixels.data(), 1280, 720, static_cast<int>(state.range(0)));
+    bytes =
+        spp::output::encodePng(pixels.data(), 1280, 720, static_cast<int>(state.range(0))).size();
+    benchmark::DoNotOptimize(bytes);
   }
-  state.counters["bytes"] = static_cast<double>(std::filesystem::file_size(path));
-  std::filesystem::remove(path);
+  state.counters["bytes"] = static_cast<double>(bytes);
 }
 BENCHMARK(BM_PngLevel)->Arg(1)->Arg(6)->Unit(benchmark::kMillisecond);
 
-// The whole pipeline: simulation, frame description, draw, PNG on a worker
-// thread; 751 frames of the shipped zigzag-1 scene.
+// The whole pipeline: simulation, frame description, draw, PNG on worker
+// threads; the frames of the shipped zigzag-1 scene. A pass simulating the
+// run before the first frame (the fit camera, portrait layouts) is reported
+// apart; this scene has none.
 void BM_RenderScene(benchmark::State& state) {
   const spp::scene::Scene scene = spp::scene::loadScene(kScene);
   const std::string dir = (std::filesystem::temp_directory_path() / "spp_bench_frames").string();
-  double fps = 0;
+  spp::pipeline::RenderReport report;
   spp::pipeline::RenderOutputs outputs;
   outputs.directory = dir;
   outputs.policy = spp::pipeline::FolderPolicy::kForce;
-  for (auto _ : state) fps = spp::pipeline::renderToOutputs(scene, outputs, {}).framesPerSecond;
-  state.counters["frames/s"] = fps;
+  for (auto _ : state) report = spp::pipeline::renderToOutputs(scene, outputs, {});
+  state.counters["frames"] = static_cast<double>(report.frames);
+  state.counters["frames/s"] = report.framesPerSecond;
+  state.counters["prepass_s"] = report.prepassSeconds;
   std::filesystem::remove_all(dir);
 }
 BENCHMARK(BM_RenderScene)->Unit(benchmark::kMillisecond)->Iterations(2);
