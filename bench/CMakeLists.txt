@@ -1,7 +1,7 @@
 find_package(benchmark REQUIRED)
 
 # Built by default, never run by the tests: speed is measured here, asserted nowhere.
-add_executable(spp_bench bench_integrators.cpp plain_rk4.cpp)
+add_executable(spp_bench bench_integrators.cpp)
 target_link_libraries(spp_bench PRIVATE spp_output spp_scene benchmark::benchmark spp_warnings)
 target_compile_definitions(spp_bench PRIVATE SPP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 set_target_properties(spp_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
@@ -10,3 +10,9 @@ add_executable(spp_bench_render bench_render.cpp)
 target_link_libraries(spp_bench_render PRIVATE spp_pipeline benchmark::benchmark_main spp_warnings)
 target_compile_definitions(spp_bench_render PRIVATE SPP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 set_target_properties(spp_bench_render PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+
+# The sweep against its reference table: a plain program, one run of the sweep.
+add_executable(spp_bench_sweep bench_sweep.cpp)
+target_link_libraries(spp_bench_sweep PRIVATE spp_pipeline spp_warnings)
+target_compile_definitions(spp_bench_sweep PRIVATE SPP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+set_target_properties(spp_bench_sweep PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
