@@ -131,3 +131,22 @@ TEST(Classify, JsonHasEveryFieldOfTheSpec) {
 
 }  // namespace
 }  // namespace spp::pipeline
+
+namespace spp::pipeline {
+namespace {
+
+// Fig 10: the reduced equations' saddle-homoclinic threshold at gamma = 3,
+// kappa = 0.75 lies between g = 0.245132 (circular-drift) and 0.245133
+// (zigzag-1); the full model just below it mixes the two.
+TEST(ShippedScenes, Fig10ScenesSitOnEitherSideOfTheSaddleHomoclinicThreshold) {
+  const std::string paper = std::string(SPP_SOURCE_DIR) + "/scenes/paper/";
+  const auto motionOf = [&](const char* name) {
+    return classifyRun(scene::loadScene(paper + name).run).motion;
+  };
+  EXPECT_EQ(motionOf("fig10c_reduced_g0245132.toml"), analysis::Motion::kCircularDrift);
+  EXPECT_EQ(motionOf("fig10d_reduced_g0245133.toml"), analysis::Motion::kZigzag1);
+  EXPECT_EQ(motionOf("fig10a_full_g0232.toml"), analysis::Motion::kUnclassified);
+}
+
+}  // namespace
+}  // namespace spp::pipeline

@@ -5,6 +5,8 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <set>
 #include <string>
 #include <vector>
@@ -166,9 +168,12 @@ TEST(ShippedScenes, EveryShippedSceneIsCheckedAndLoads) {
   for (const auto& entry : std::filesystem::recursive_directory_iterator(kRoot)) {
     if (entry.path().extension() != ".toml") continue;
     const std::string relative = std::filesystem::relative(entry.path(), kRoot).string();
-    // scenes/paper/ holds the sweeps of the paper's figures (and base scenes
-    // of their own, *_base.toml).
-    if (relative.starts_with("paper/") && !relative.ends_with("_base.toml")) {
+    // scenes/paper/ holds the sweeps of the paper's figures (with a [sweep]
+    // table) and scenes of their own: the bases of scans (*_base.toml) and
+    // the Fig 10 scenes, whose motions the test below checks.
+    std::ifstream in(entry.path());
+    const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    if (relative.starts_with("paper/") && text.find("\n[sweep") != std::string::npos) {
       EXPECT_NO_THROW(loadSweep(entry.path().string())) << relative;
       continue;
     }
