@@ -7,15 +7,12 @@
 namespace spp::pipeline {
 namespace {
 
-// Fine enough to place Poincare crossings to ~1e-5 by interpolation.
-constexpr double kSampling = 0.01;
-
 std::vector<analysis::TrajectorySample> window(const simulation::RunSpec& run,
                                                simulation::InitialState* endState,
                                                const std::function<void(double)>& onTime,
-                                               double integratedBefore) {
+                                               double integratedBefore, double sampling) {
   std::vector<analysis::TrajectorySample> samples;
-  samples.reserve(static_cast<std::size_t>(run.time.duration / kSampling) + 2);
+  samples.reserve(static_cast<std::size_t>(run.time.duration / sampling) + 2);
   simulation::RunCallbacks callbacks;
   callbacks.onSample = [&](const simulation::Sample& s) {
     samples.push_back({s.t, s.x, s.y, s.polar.v, s.polar.phi, s.polar.psi, s.polar.s});
@@ -30,7 +27,7 @@ std::vector<analysis::TrajectorySample> window(const simulation::RunSpec& run,
     }
   };
   if (onTime) callbacks.onProgress = [&](double t) { onTime(integratedBefore + t); };
-  simulation::run(run, kSampling, callbacks);
+  simulation::run(run, sampling, callbacks);
   return samples;
 }
 
@@ -38,12 +35,12 @@ std::vector<analysis::TrajectorySample> window(const simulation::RunSpec& run,
 
 analysis::Classification classifyRun(const simulation::RunSpec& spec, double timeLimit,
                                      simulation::InitialState* endState,
-                                     const std::function<void(double)>& onTime) {
+                                     const std::function<void(double)>& onTime, double sampling) {
   simulation::RunSpec run = spec;
   double integrated = 0;  // by the runs before this one
   while (true) {
-    analysis::Classification c =
-        analysis::classifyTrajectory(window(run, endState, onTime, integrated), run.parameters);
+    analysis::Classification c = analysis::classifyTrajectory(
+        window(run, endState, onTime, integrated, sampling), run.parameters);
     integrated += simulation::endTime(run);
     if (c.settled) return c;
     const double next = std::max(2.0 * run.time.transient, run.time.transient + run.time.duration);

@@ -12,6 +12,9 @@ namespace spp::pipeline {
 // this a state that has not settled is not worth the wait.
 inline constexpr double kClassifyTimeLimit = 20000.0;
 
+// Fine enough to place Poincare crossings to ~1e-5 by interpolation.
+inline constexpr double kClassifySampling = 0.01;
+
 // `spp classify`: runs the scene, samples [transient, transient + duration]
 // every 0.01 and names the attractor. While the orbit has not settled, the
 // transient is doubled, up to `timeLimit` time units in all; then the last
@@ -20,9 +23,12 @@ inline constexpr double kClassifyTimeLimit = 20000.0;
 // With `endState`, the state at the end of the run is stored there (to
 // continue a branch from it).
 // `onTime` is told the time integrated so far, transients included.
+// `sampling`: the time between samples; the classifier's tolerances hold for
+// kClassifySampling and for coarser sampling of orbits slow against it.
 analysis::Classification classifyRun(const simulation::RunSpec& run,
                                      double timeLimit = kClassifyTimeLimit,
                                      simulation::InitialState* endState = nullptr,
-                                     const std::function<void(double)>& onTime = {});
+                                     const std::function<void(double)>& onTime = {},
+                                     double sampling = kClassifySampling);
 
 }  // namespace spp::pipeline
