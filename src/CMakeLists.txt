@@ -29,6 +29,7 @@ add_library(spp_physics STATIC
   analysis/motion_classifier.cpp
   analysis/phase_fixed_points.cpp
   analysis/stability.cpp
+  analysis/winding_bound.cpp
 )
 target_include_directories(spp_physics PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(spp_physics PUBLIC Eigen3::Eigen spp_fp PRIVATE spp_warnings)
