@@ -43,6 +43,7 @@ spp_test(analysis_tests
 
 spp_test(scene_tests
   SOURCES scene/scene_loader_test.cpp scene/overrides_test.cpp scene/shipped_scenes_test.cpp
+          scene/sweep_diagram_test.cpp
   LIBS spp_scene LABELS scene)
 
 spp_test(cli_tests

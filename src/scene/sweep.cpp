@@ -120,7 +120,7 @@ Sweep sweepFromDocument(toml::table doc, const std::string& path,
   Sweep s;
   s.path = path;
   TableReader root(&doc, "", SourceLocation{path, 1, 1});
-  root.expectOnly({"base", "title", "sweep", "time", "integrator", "basins"});
+  root.expectOnly({"base", "title", "sweep", "time", "integrator", "basins", "diagram"});
   const auto base = root.string("base");
   if (!base) throw InputError(SourceLocation{path, 1, 1}, "base", "required key is missing");
   s.title = root.string("title").value_or("");
@@ -187,6 +187,16 @@ Sweep sweepFromDocument(toml::table doc, const std::string& path,
                            formatCount(kMaxSweepRuns));
     }
     sweep.finish();
+  }
+  {
+    TableReader diagram = root.table("diagram");
+    s.lines = diagram.enumerationArray("lines", kReducedLineNames).value_or(s.lines);
+    if (!s.lines.empty() && s.isScan()) {
+      diagram.fail("lines",
+                   "computed lines are drawn on a two-parameter diagram; this sweep is a "
+                   "scan (no y axis)");
+    }
+    diagram.finish();
   }
   root.finish();
   return s;

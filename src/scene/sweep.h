@@ -8,6 +8,7 @@
 #include "analysis/measure.h"
 #include "scene/overrides.h"
 #include "scene/scene.h"
+#include "util/enum_names.h"
 
 namespace spp::scene {
 
@@ -35,6 +36,17 @@ struct SweepAxis {
   double spacing() const { return steps > 1 ? (to - from) / (steps - 1) : 1.0; }
 };
 
+// A line of the reduced two-variable equations that a diagram draws where its
+// sweep asks for it ([diagram] lines): computed, not closed-form.
+enum class ReducedLine {
+  kSaddleHomoclinic,  // where circular-drift ends (gravity-like force, Figs 1(a), 1(b))
+  kCircularZigzag1,   // where circular ends (electric-like force, Fig 6)
+};
+inline constexpr util::NameTable<ReducedLine, 2> kReducedLineNames{{
+    {"saddle-homoclinic", ReducedLine::kSaddleHomoclinic},
+    {"circular-zigzag1", ReducedLine::kCircularZigzag1},
+}};
+
 // A sweep file: a base scene, one or two axes, the initial states to run from
 // at every point; its [time] and [integrator] override the base scene's.
 struct Sweep {
@@ -50,6 +62,7 @@ struct Sweep {
   bool continuation = true;
   std::optional<double> start;                    // where the branches start (default: each end)
   std::vector<simulation::InitialState> initial;  // empty: the base's
+  std::vector<ReducedLine> lines;                 // [diagram] lines, in the file's order
 
   bool isScan() const { return !y.has_value(); }
   int rows() const { return y ? y->steps : 1; }

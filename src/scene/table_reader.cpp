@@ -190,6 +190,35 @@ std::optional<Eigen::Vector2d> TableReader::pair(std::string_view key) {
   return value;
 }
 
+std::optional<std::vector<std::string>> TableReader::nameArray(
+    std::string_view key, const std::vector<std::string_view>& allowed,
+    const std::string& listing) {
+  const toml::node* node = find(key);
+  if (!node) return std::nullopt;
+  const toml::array* array = node->as_array();
+  if (!array) fail(key, "expected an array of names (" + listing + "), got " + describeType(*node));
+  std::vector<std::string> out;
+  for (std::size_t i = 0; i < array->size(); ++i) {
+    const toml::node& element = (*array)[i];
+    const std::string name = dotted(key) + "[" + std::to_string(i) + "]";
+    const SourceLocation at = sourceLocation(element.source(), tableLocation_.origin);
+    if (!element.is_string())
+      throw InputError(at, name, "expected a string, got " + describeType(element));
+    const std::string value = element.value<std::string>().value();
+    if (std::find(allowed.begin(), allowed.end(), value) == allowed.end()) {
+      std::string hint;
+      for (const std::string_view a : allowed) {
+        if (near(a, value)) hint = "; did you mean \"" + std::string(a) + "\"?";
+      }
+      throw InputError(at, name, "expected " + listing + ", got \"" + value + "\"" + hint);
+    }
+    if (std::find(out.begin(), out.end(), value) != out.end())
+      throw InputError(at, name, "\"" + value + "\" is listed twice");
+    out.push_back(value);
+  }
+  return out;
+}
+
 TableReader TableReader::table(std::string_view key) {
   const toml::node* node = find(key);
   TableReader child = !node ? TableReader(nullptr, dotted(key), tableLocation_)

@@ -41,6 +41,20 @@ class TableReader {
     if (const std::optional<E> value = util::valueOf(names, *name)) return value;
     fail(key, "expected " + util::quotedNames(names) + ", got \"" + *name + "\"");
   }
+  // An array of names, each one of an enum's table and none twice; an error
+  // names the element (key[i]), what is accepted and the nearest name.
+  template <class E, std::size_t N>
+  std::optional<std::vector<E>> enumerationArray(std::string_view key,
+                                                 const util::NameTable<E, N>& names) {
+    std::vector<std::string_view> allowed;
+    for (const util::Named<E>& n : names) allowed.push_back(n.name);
+    const std::optional<std::vector<std::string>> read =
+        nameArray(key, allowed, util::quotedNames(names));
+    if (!read) return std::nullopt;
+    std::vector<E> out;
+    for (const std::string& name : *read) out.push_back(*util::valueOf(names, name));
+    return out;
+  }
   TableReader table(std::string_view key);  // a reader of nothing if absent
   // An array of tables (inline or [[key]]); each reader is named "key[i]".
   std::vector<TableReader> tableArray(std::string_view key);
@@ -63,6 +77,10 @@ class TableReader {
 
  private:
   const toml::node* find(std::string_view key);
+  // enumerationArray's reading, with the names accepted and their listing.
+  std::optional<std::vector<std::string>> nameArray(std::string_view key,
+                                                    const std::vector<std::string_view>& allowed,
+                                                    const std::string& listing);
   // A key of the table not asked for that is a likely misspelling of `key`.
   std::optional<std::string> misspelling(std::string_view key) const;
   // The asked-for key nearest to `unknown`, if any is near.
