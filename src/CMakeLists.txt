@@ -133,6 +133,7 @@ add_library(spp_pipeline STATIC
   pipeline/svg_still.cpp
   pipeline/frame_timing.cpp
   pipeline/portrait_figure.cpp
+  pipeline/reduced_lines.cpp
   pipeline/render_outputs.cpp
   pipeline/render_run.cpp
   pipeline/run_folder.cpp

@@ -1,0 +1,275 @@
+#include "pipeline/reduced_lines.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <limits>
+#include <numeric>
+#include <optional>
+#include <stdexcept>
+
+#include "analysis/winding_bound.h"
+#include "model/angles.h"
+#include "model/reduced_model.h"
+#include "pipeline/classify_run.h"
+#include "simulation/run.h"
+#include "util/worker_pool.h"
+
+namespace spp::pipeline {
+namespace {
+
+using analysis::Motion;
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+// The transients and windows of a reduced run, tried in turn while the
+// verdict is unclassified. The first is short because most runs start on or
+// near the attractor they end on (a bisection's midpoint continues the branch
+// from a state on it), and it is what the line costs: 40 + 200 settles every
+// point away from the lines, and holds the four returns the classifier needs
+// of periods up to 50 (zigzag-1 at gamma 3, kappa 0.75 has 55 within 2e-7 of
+// the line, and takes the second). Nearer, the period grows as
+// ln(1 / |y - y*|) / lambda_u, lambda_u the saddle's unstable eigenvalue:
+// 0.96 at gamma 3 but 0.10 at gamma 1.6 (kappa 0.75), where within 1e-5 of
+// the line the zigzag-1 period passes 200; and where the circular orbit has
+// just lost its attractor, a state leaves it slowly (gamma 0.8 under the
+// electric force: the orbit still grows by 2e-3 over 2000 after 3000). Hence
+// the longer ones. The two-variable equations are a flow on a cylinder,
+// where an orbit can only end at a fixed point or a cycle
+// (Poincare-Bendixson): unclassified only ever means "not long enough". Each
+// is one run (classifyRun's own doubling of the transient is not asked for):
+// a verdict that is not settled but names a fixed point (a decaying
+// oscillation near a Hopf line) is neither of the lines' motions. With
+// 1500 + 500 first instead, the lines of Figs 1(a), 1(b) and 6 came out the
+// same to the last digit, at many times the cost; with 100 + 150, Fig 6's
+// moved by 8e-7 at gamma 1.1, where the circular orbit ends at a fold of
+// cycles and its ghost fades slowly.
+constexpr std::array<simulation::TimeSettings, 5> kTimes{{
+    {40.0, 200.0},
+    {400.0, 400.0},
+    {1500.0, 500.0},
+    {6000.0, 2000.0},
+    {24000.0, 8000.0},
+}};
+
+// Samples every 0.05 rather than classifyRun's 0.01: the reduced orbits of
+// the papers' planes have periods of 9 and more (omega <= 0.7), so an
+// extreme sampled every 0.05 is off by (omega dt)^2 / 8 < 2e-4 of the orbit,
+// below the classifier's 1e-3 return tolerance; sampling is most of a
+// reduced run's cost, and every line of Figs 1(a), 1(b) and 6 came out the
+// same as at 0.01 (at 0.1 the first rung mostly fails).
+constexpr double kSampling = 0.05;
+
+simulation::InitialState reducedState(double phi, double psi) {
+  simulation::InitialState init;
+  init.phi = phi;
+  init.psi = psi;
+  return init;
+}
+
+// What one run ends in; with belowEnd, the end state where it is `below`.
+Motion motionFrom(simulation::RunSpec run, Motion below, simulation::InitialState* belowEnd) {
+  Motion m = Motion::kUnclassified;
+  for (const simulation::TimeSettings& times : kTimes) {
+    run.time = times;
+    simulation::InitialState end;
+    try {
+      m = classifyRun(run, simulation::endTime(run), &end, {}, kSampling).motion;
+    } catch (const simulation::SimulationFailure&) {
+      // The reduction is singular on the way (v = 0 under gravity for
+      // gamma <= 0, no speed moving against a large g, s = 0 at h = h*
+      // under the electric force): this start gives no motion; the other
+      // starts may.
+      return Motion::kUnclassified;
+    }
+    if (m == below && belowEnd) *belowEnd = end;
+    if (m != Motion::kUnclassified) return m;
+  }
+  return m;
+}
+
+// A bracket [lo, hi] between neighbouring grid rows, its motions at both ends
+// and, where lo is `below`, the state on that attractor at lo.
+struct Bracket {
+  double lo, hi;
+  Motion atLo, atHi;
+  std::optional<simulation::InitialState> branch;
+};
+
+// Bisects a bracket to ytol for a below -> above change; NaN where there is
+// none.
+//  - below at lo, above at hi: the change itself. A third motion at a
+//    midpoint means two changes (below -> it -> above), neither of them
+//    below -> above: NaN.
+//  - another motion X at lo, above at hi: `below` may hide between them in an
+//    interval narrower than the grid's spacing (circular-drift for
+//    0 < g < 0.0076 at gamma 1.6, kappa 0.75, above the row g = 0, which is
+//    circular). The bracket keeps X (or a third motion) at lo and above at
+//    hi, so it always holds such an interval, and a midpoint lands inside
+//    once it is narrower than twice the interval; from there, the first case.
+//  - below at lo, X at hi: the same for `above` (zigzag-1 for
+//    0.0086 < h < 0.025 at gamma 0.8 in Fig 6, above the row h = 0).
+// Each midpoint continues the `below` branch from lo (see reducedMotionAt).
+// The result is the middle of the last bracket: within ytol / 2 of where the
+// classification changes.
+double bisect(const scene::Sweep& sweep, int i, Bracket b, Motion below, Motion above,
+              double ytol) {
+  while (b.hi - b.lo > ytol) {
+    const double mid = 0.5 * (b.lo + b.hi);
+    if (mid <= b.lo || mid >= b.hi) break;  // no double between them
+    simulation::InitialState end;
+    const Motion m =
+        reducedMotionAt(sweep, i, mid, below, above, b.branch ? &*b.branch : nullptr, &end);
+    const bool bracketed = b.atLo == below && b.atHi == above;
+    if (bracketed && m != below && m != above) return kNaN;
+    // The midpoint replaces the end it sides with: `below`, and a third
+    // motion while above is at hi, go low; `above`, and a third motion while
+    // below is at lo, go high.
+    const bool low = m == below || (m != above && b.atHi == above && b.atLo != below);
+    if (low) {
+      b.lo = mid;
+      b.atLo = m;
+      if (m == below) b.branch = end;
+    } else {
+      b.hi = mid;
+      b.atHi = m;
+    }
+  }
+  return b.atLo == below && b.atHi == above ? 0.5 * (b.lo + b.hi) : kNaN;
+}
+
+// Whether `below` could be at row value y at all: circular and circular-drift
+// wind in phi, which analysis::windingPossible rules out cheaply where it
+// cannot be (above g = 0.7 at gamma 3, kappa 0.75, and for gamma <= 0 under
+// gravity, where most of a column would otherwise be run for nothing).
+bool belowPossible(const scene::Sweep& sweep, int i, double y, Motion below) {
+  if (below != Motion::kCircular && below != Motion::kCircularDrift) return true;
+  return analysis::windingPossible(model::ReducedModel(reducedRunAt(sweep, i, y).parameters));
+}
+
+// The first below -> above change going up column i, or NaN.
+double columnPoint(const scene::Sweep& sweep, int i, Motion below, Motion above, double ytol) {
+  const scene::SweepAxis& axis = *sweep.y;
+  // The rows in increasing y, whichever way the axis runs.
+  std::vector<int> rows(static_cast<std::size_t>(axis.steps));
+  std::iota(rows.begin(), rows.end(), 0);
+  if (axis.to < axis.from) std::reverse(rows.begin(), rows.end());
+  Motion previous = Motion::kUnclassified;
+  bool previousPossible = false;
+  std::optional<simulation::InitialState> branch;  // on `below` at the previous row
+  for (std::size_t n = 0; n < rows.size(); ++n) {
+    const double y = axis.value(rows[n]);
+    const bool possible = belowPossible(sweep, i, y, below);
+    // A row is run where `below` could be, or could be just under it (the
+    // row that closes a bracket below -> X must be known to bisect it).
+    Motion m = Motion::kUnclassified;
+    simulation::InitialState end;
+    if (possible || previousPossible) {
+      m = reducedMotionAt(sweep, i, y, below, above, branch ? &*branch : nullptr, &end);
+    }
+    if (n > 0 && m != previous && (previous == below || m == above)) {
+      const double found =
+          bisect(sweep, i, {axis.value(rows[n - 1]), y, previous, m, branch}, below, above, ytol);
+      if (std::isfinite(found)) return found;
+    }
+    previous = m;
+    previousPossible = possible;
+    branch.reset();
+    if (m == below) branch = end;
+  }
+  return kNaN;
+}
+
+}  // namespace
+
+simulation::RunSpec reducedRunAt(const scene::Sweep& sweep, int i, double y) {
+  simulation::RunSpec run = sweep.runAt(i, 0, 0);
+  run.parameters.*(sweep.y->key.member) = y;
+  run.equations = simulation::Equations::kReduced;
+  // The sweep's integrator is chosen for the full model (an rk4 step of 1e-4
+  // would make a reduced run 2e7 steps); the line's 1e-6 in y needs the
+  // orbit right near the saddle, which dopri5 at these tolerances gives (it
+  // separates g = 0.245132 from 0.245133 at gamma 3).
+  run.integrator = simulation::IntegratorSettings{};
+  run.time = kTimes[0];
+  return run;
+}
+
+const std::vector<simulation::InitialState>& reducedInitialStates() {
+  // phi = 0 and psi = 1.2, pi - 1.2: one state for each sense of rotation
+  // (dphi/dt has the sign of -a s sin 2psi), close to the free particle's two
+  // circular orbits (psi0 = 0.87 ... 1.14 for the papers' kappa at gamma 3),
+  // from which the circular and circular-drift branches continue as the
+  // force grows. psi inside (pi/4, 3pi/4), where s > 0 for b < 0 (the
+  // reduced gravity equations need it); phi = 0, across the gravity-like
+  // force, where the start is always regular for gamma > 0 (sin phi = 0, so
+  // v^2 = gamma / (1 + B cos^2 2psi) > 0, whereas moving against a large g
+  // the cubic has no positive root and a run fails at t = 0: 3 of the 72
+  // starts below at phi = 1.8, psi near pi/2, gamma 3.5, g 1.79, kappa 0.2).
+  // Two, not one: each sense of rotation has its own orbit, and the second
+  // still counts where the first's run fails. Checked against 72 starts over
+  // the whole (phi, psi) cell at y* -+ 1e-5, 1e-3, 1e-2 on every third or
+  // fourth column of Figs 1(a), 1(b) and 6: the same motions were found,
+  // except in Fig 6's narrow circular + zigzag-1 coexistence (see
+  // reducedMotionAt).
+  static const std::vector<simulation::InitialState> states{
+      reducedState(0.0, 1.2),
+      reducedState(0.0, model::kPi - 1.2),
+  };
+  return states;
+}
+
+Motion reducedMotionAt(const scene::Sweep& sweep, int i, double y, Motion below, Motion above,
+                       const simulation::InitialState* from, simulation::InitialState* belowEnd) {
+  simulation::RunSpec run = reducedRunAt(sweep, i, y);
+  if (from) {
+    // The branch decides where it ends in either: whether `below` still
+    // exists here is what following it asks. The fixed starts only speak
+    // where its run fails or ends in a third motion.
+    run.initial = *from;
+    const Motion m = motionFrom(run, below, belowEnd);
+    if (m == below || m == above) return m;
+  }
+  Motion first = Motion::kUnclassified;
+  bool seenAbove = false;
+  const std::vector<simulation::InitialState>& starts = reducedInitialStates();
+  for (std::size_t n = 0; n < starts.size(); ++n) {
+    run.initial = starts[n];
+    const Motion m = motionFrom(run, below, belowEnd);
+    if (m == below) return below;  // the rest could only add what is not `below`
+    if (m == above) seenAbove = true;
+    if (n == 0) first = m;
+  }
+  return seenAbove ? above : first;
+}
+
+ComputedLine reducedTransitionLine(const scene::Sweep& sweep, Motion below, Motion above,
+                                   double ytol, unsigned threads, const std::string& name) {
+  if (sweep.isScan()) {
+    throw std::invalid_argument("a computed line needs a sweep with two axes: " + sweep.path +
+                                " has no y axis");
+  }
+  if (!(ytol > 0.0)) throw std::invalid_argument("ytol must be positive");
+  std::vector<double> found(static_cast<std::size_t>(sweep.x.steps), kNaN);
+  util::WorkerPool pool(threads);
+  // A column is one task: its rows follow the `below` branch upwards, one
+  // after the other.
+  util::parallelFor(pool, found.size(), [&](std::size_t c) {
+    found[c] = columnPoint(sweep, static_cast<int>(c), below, above, ytol);
+  });
+  ComputedLine line{name, {}};
+  for (int i = 0; i < sweep.x.steps; ++i) line.points.emplace_back(sweep.x.value(i), found[i]);
+  return line;
+}
+
+ComputedLine saddleHomoclinicLine(const scene::Sweep& sweep, unsigned threads) {
+  return reducedTransitionLine(sweep, Motion::kCircularDrift, Motion::kZigzag1, 1e-6, threads,
+                               "saddle-homoclinic");
+}
+
+ComputedLine circularZigzagLine(const scene::Sweep& sweep, unsigned threads) {
+  return reducedTransitionLine(sweep, Motion::kCircular, Motion::kZigzag1, 1e-6, threads,
+                               "circular-zigzag1");
+}
+
+}  // namespace spp::pipeline

@@ -1,0 +1,254 @@
+#include "pipeline/reduced_lines.h"
+
+#include <gtest/gtest.h>
+
+#include <Eigen/Eigenvalues>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+#include "analysis/analytic.h"
+#include "analysis/phase_fixed_points.h"
+#include "model/angles.h"
+#include "pipeline/classify_run.h"
+#include "scene/overrides.h"
+#include "scene/sweep.h"
+#include "simulation/run.h"
+
+namespace spp::pipeline {
+namespace {
+
+using analysis::Motion;
+
+const std::string kPaper = std::string(SPP_SOURCE_DIR) + "/scenes/paper/";
+
+// A sweep written here; its base is looked up from scenes/paper/.
+scene::Sweep sweepOf(const std::string& base, const std::string& axes) {
+  return scene::parseSweep("base = \"" + base + "\"\n[sweep]\n" + axes, kPaper + "test.toml");
+}
+
+// A column of one shipped sweep: its y rows as shipped, x at gamma alone.
+scene::Sweep shippedColumn(const std::string& file, double gamma) {
+  const std::string g = std::to_string(gamma);
+  return scene::loadSweep(kPaper + file,
+                          {scene::parseOverride("sweep.x={ key = \"model.gamma\", from = " + g +
+                                                ", to = " + g + ", steps = 1 }")});
+}
+
+const std::string kGravity = "../gravity/circular_drift_kappa075.toml";  // kappa 0.75
+const std::string kElectric = "../electric/zigzag1.toml";                // kappa 0.5
+
+// The motion of the reduced equations from the first fixed start alone, in
+// one run with a window of 2000 (four returns of a period up to 500): a check
+// independent of the line's search.
+Motion classifyAt(const scene::Sweep& sweep, int i, double y) {
+  simulation::RunSpec run = reducedRunAt(sweep, i, y);
+  run.initial = reducedInitialStates().front();
+  run.time = {1500.0, 2000.0};
+  return classifyRun(run).motion;
+}
+
+// Whether the unstable manifold of the reduced equations' saddle winds in
+// phi: started 1e-7 from the saddle along its unstable eigenvector, phi
+// turned more than twice over [300, 500]. Below a saddle connection it winds
+// onto the circling orbit, above it swings back: the homoclinic orbit itself,
+// found from the fixed points, the linearisation and plain integration,
+// without the classifier or the line's search.
+bool unstableManifoldWinds(const model::Parameters& p) {
+  const model::ReducedModel model(p);
+  for (const analysis::PhaseFixedPoint& f : analysis::findPhaseFixedPoints(model, 16, 8)) {
+    if (f.stability != analysis::Stability::kSaddle) continue;
+    const Eigen::EigenSolver<Eigen::Matrix2d> eigen(f.jacobian);
+    const int u = eigen.eigenvalues()[0].real() > 0 ? 0 : 1;
+    const Eigen::Vector2d e = eigen.eigenvectors().col(u).real().normalized();
+    simulation::RunSpec run;
+    run.equations = simulation::Equations::kReduced;
+    run.parameters = p;
+    run.initial.phi = f.phi + 1e-7 * e[0];
+    run.initial.psi = f.psi + 1e-7 * e[1];
+    run.time = {300.0, 200.0};
+    bool first = true;
+    double previous = 0, turned = 0;
+    simulation::run(run, 0.05,
+                    {[&](const simulation::Sample& s) {
+                       if (!first) turned += std::remainder(s.polar.phi - previous, model::kTwoPi);
+                       first = false;
+                       previous = s.polar.phi;
+                     },
+                     {}});
+    return std::abs(turned) > 2.0 * model::kTwoPi;
+  }
+  ADD_FAILURE() << "no saddle at gamma " << p.gamma << ", g " << p.g << ", h " << p.h;
+  return false;
+}
+
+// Where the saddle's unstable manifold stops winding as `strength` grows
+// within [lo, hi], bisected to 1e-9.
+double saddleConnection(model::Parameters p, double model::Parameters::*strength, double lo,
+                        double hi) {
+  p.*strength = lo;
+  EXPECT_TRUE(unstableManifoldWinds(p));
+  p.*strength = hi;
+  EXPECT_FALSE(unstableManifoldWinds(p));
+  while (hi - lo > 1e-9) {
+    p.*strength = 0.5 * (lo + hi);
+    (unstableManifoldWinds(p) ? lo : hi) = p.*strength;
+  }
+  return 0.5 * (lo + hi);
+}
+
+// Fig 10: the saddle-homoclinic bifurcation of the reduced equations at
+// gamma 3, kappa 0.75 lies between g = 0.245132 (circular-drift) and 0.245133
+// (zigzag-1). Rows 0.2 (circular-drift), 0.25, 0.3 (zigzag-1).
+TEST(ReducedLines, SaddleHomoclinicLinePassesThroughFig10sPoint) {
+  const scene::Sweep sweep =
+      sweepOf(kGravity,
+              "x = { key = \"model.gamma\", from = 3.0, to = 3.0, steps = 1 }\n"
+              "y = { key = \"model.g\", from = 0.2, to = 0.3, steps = 3 }\n");
+  const ComputedLine coarse =
+      reducedTransitionLine(sweep, Motion::kCircularDrift, Motion::kZigzag1, 1e-4, 2, "coarse");
+  ASSERT_EQ(coarse.points.size(), 1u);
+  EXPECT_EQ(coarse.points[0].x(), 3.0);
+  EXPECT_NEAR(coarse.points[0].y(), 0.24513, 1e-4);
+
+  const ComputedLine line = saddleHomoclinicLine(sweep, 2);
+  EXPECT_EQ(line.name, "saddle-homoclinic");
+  ASSERT_EQ(line.points.size(), 1u);
+  EXPECT_GT(line.points[0].y(), 0.245132);
+  EXPECT_LT(line.points[0].y(), 0.245133);
+}
+
+// The shipped Fig 1(b) sweep's column gamma = 3 (rows g = 0, 0.1, ..., 3
+// as shipped) gives the paper's threshold.
+TEST(ReducedLines, ShippedFig1bSweepGivesFig10sThresholdAtGamma3) {
+  const scene::Sweep sweep = shippedColumn("fig1b_gravity_kappa075.toml", 3.0);
+  ASSERT_EQ(sweep.y->steps, 31);
+  const ComputedLine line = saddleHomoclinicLine(sweep, 2);
+  ASSERT_EQ(line.points.size(), 1u);
+  EXPECT_NEAR(line.points[0].y(), 0.24513, 1e-4);
+  EXPECT_GT(line.points[0].y(), 0.245132);
+  EXPECT_LT(line.points[0].y(), 0.245133);
+}
+
+// The line is the saddle connection: where the saddle's unstable manifold
+// stops winding, found without the classifier, agrees to 1e-6 at gamma 3 of
+// Fig 1(b) and, at another kappa (0.2, Fig 1(a)) and another column (gamma
+// 1.5), at quite another g (0.44). (At kappa 0.2 the saddle itself is gone
+// above g = 4.5 (gamma / 6.75)^1.5, where moving up against the force has no
+// speed: 0.47 at gamma 1.5, and below the line from gamma 2.1 on.)
+TEST(ReducedLines, SaddleHomoclinicLineIsWhereTheSaddlesManifoldStopsWinding) {
+  struct Case {
+    const char* file;
+    double gamma, lo, hi;
+  };
+  for (const Case& c : {Case{"fig1b_gravity_kappa075.toml", 3.0, 0.2, 0.3},
+                        Case{"fig1a_gravity_kappa02.toml", 1.5, 0.4, 0.46}}) {
+    const scene::Sweep sweep = shippedColumn(c.file, c.gamma);
+    const double line = saddleHomoclinicLine(sweep, 2).points.at(0).y();
+    const double connection =
+        saddleConnection(sweep.runAt(0, 0, 0).parameters, &model::Parameters::g, c.lo, c.hi);
+    EXPECT_NEAR(line, connection, 1e-6) << c.file << " at gamma " << c.gamma;
+  }
+}
+
+// gamma 1 < gamma_c = 1.5: no circular-drift at any g, no point; the column
+// still holds its place (x, NaN), breaking the line.
+TEST(ReducedLines, NoPointBelowGammaC) {
+  const scene::Sweep sweep =
+      sweepOf(kGravity,
+              "x = { key = \"model.gamma\", from = 1.0, to = 1.0, steps = 1 }\n"
+              "y = { key = \"model.g\", from = 0.1, to = 0.3, steps = 3 }\n");
+  ASSERT_LT(1.0, analysis::gammaC(sweep.runAt(0, 0, 0).parameters));
+  const ComputedLine line = saddleHomoclinicLine(sweep, 2);
+  ASSERT_EQ(line.points.size(), 1u);
+  EXPECT_EQ(line.points[0].x(), 1.0);
+  EXPECT_TRUE(std::isnan(line.points[0].y()));
+}
+
+// Circular-drift on every row (gamma 3, g 0.1 ... 0.2), and zigzag-1 on every
+// row (0.3 ... 0.4): no change, no point.
+TEST(ReducedLines, NoPointWhereTheMotionDoesNotChange) {
+  for (const char* rows : {"from = 0.1, to = 0.2", "from = 0.3, to = 0.4"}) {
+    const scene::Sweep sweep =
+        sweepOf(kGravity, std::string("x = { key = \"model.gamma\", from = 3.0, to = 3.0, steps = "
+                                      "1 }\ny = { key = \"model.g\", ") +
+                              rows + ", steps = 2 }\n");
+    const ComputedLine line = saddleHomoclinicLine(sweep, 2);
+    ASSERT_EQ(line.points.size(), 1u) << rows;
+    EXPECT_TRUE(std::isnan(line.points[0].y())) << rows << ": " << line.points[0].y();
+  }
+}
+
+// A y axis that runs downwards is searched upwards all the same.
+TEST(ReducedLines, ADescendingAxisGivesTheSamePoint) {
+  const scene::Sweep up = sweepOf(kGravity,
+                                  "x = { key = \"model.gamma\", from = 3.0, to = 3.0, steps = 1 }\n"
+                                  "y = { key = \"model.g\", from = 0.2, to = 0.3, steps = 2 }\n");
+  const scene::Sweep down =
+      sweepOf(kGravity,
+              "x = { key = \"model.gamma\", from = 3.0, to = 3.0, steps = 1 }\n"
+              "y = { key = \"model.g\", from = 0.3, to = 0.2, steps = 2 }\n");
+  EXPECT_EQ(saddleHomoclinicLine(down, 1).points.at(0).y(),
+            saddleHomoclinicLine(up, 1).points.at(0).y());
+}
+
+// gamma 1.6, just above gamma_c: the row g = 0 is circular and g = 0.1
+// zigzag-1; circular-drift lives only for 0 < g < 0.0076 between them and is
+// still found, with the zigzag-1 period there past 200.
+TEST(ReducedLines, FindsCircularDriftNarrowerThanARow) {
+  const scene::Sweep sweep =
+      sweepOf(kGravity,
+              "x = { key = \"model.gamma\", from = 1.6, to = 1.6, steps = 1 }\n"
+              "y = { key = \"model.g\", from = 0.0, to = 0.1, steps = 2 }\n");
+  ASSERT_EQ(classifyAt(sweep, 0, 0.0), Motion::kCircular);
+  const ComputedLine line =
+      reducedTransitionLine(sweep, Motion::kCircularDrift, Motion::kZigzag1, 1e-5, 2, "narrow");
+  ASSERT_EQ(line.points.size(), 1u);
+  const double g = line.points[0].y();
+  ASSERT_TRUE(std::isfinite(g));
+  EXPECT_EQ(classifyAt(sweep, 0, g - 1e-4), Motion::kCircularDrift) << g;
+  EXPECT_EQ(classifyAt(sweep, 0, g + 1e-4), Motion::kZigzag1) << g;
+}
+
+// Fig 6's plane (electric-like force, kappa 0.5) at gamma 3: circular at
+// h = 0.6, zigzag-1 at 0.7; between them the circular / zigzag-1 line, with
+// circular just under it and zigzag-1 just over it from one long run.
+// Independently, the saddles' unstable manifolds stop winding there: zigzag-1
+// is born at that connection, and the circular orbit outlives it by less
+// than 1e-6 (it ends where the line is drawn: where circular stops
+// existing).
+TEST(ReducedLines, CircularZigzagLineOfTheElectricForce) {
+  const scene::Sweep sweep =
+      sweepOf(kElectric,
+              "x = { key = \"model.gamma\", from = 3.0, to = 3.0, steps = 1 }\n"
+              "y = { key = \"model.h\", from = 0.6, to = 0.7, steps = 2 }\n");
+  const ComputedLine line = circularZigzagLine(sweep, 2);
+  EXPECT_EQ(line.name, "circular-zigzag1");
+  ASSERT_EQ(line.points.size(), 1u);
+  const double h = line.points[0].y();
+  ASSERT_TRUE(std::isfinite(h));
+  EXPECT_GT(h, 0.6);
+  EXPECT_LT(h, 0.7);
+  EXPECT_EQ(classifyAt(sweep, 0, h - 1e-5), Motion::kCircular) << h;
+  EXPECT_EQ(classifyAt(sweep, 0, h + 1e-5), Motion::kZigzag1) << h;
+  const double connection =
+      saddleConnection(sweep.runAt(0, 0, 0).parameters, &model::Parameters::h, 0.6, 0.7);
+  EXPECT_GE(h, connection - 5e-7);
+  EXPECT_LE(h, connection + 1e-6);
+}
+
+TEST(ReducedLines, NeedsTwoAxesAndAPositiveTolerance) {
+  const scene::Sweep scan =
+      sweepOf(kGravity, "x = { key = \"model.g\", from = 0.1, to = 0.2, steps = 2 }\n");
+  EXPECT_THROW(saddleHomoclinicLine(scan, 1), std::invalid_argument);
+  const scene::Sweep sweep =
+      sweepOf(kGravity,
+              "x = { key = \"model.gamma\", from = 3.0, to = 3.0, steps = 1 }\n"
+              "y = { key = \"model.g\", from = 0.1, to = 0.2, steps = 2 }\n");
+  EXPECT_THROW(
+      reducedTransitionLine(sweep, Motion::kCircularDrift, Motion::kZigzag1, 0.0, 1, "zero"),
+      std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace spp::pipeline
