@@ -127,6 +127,7 @@ add_library(spp_pipeline STATIC
   pipeline/basins.cpp
   pipeline/boundary_refinement.cpp
   pipeline/classify_run.cpp
+  pipeline/computed_lines.cpp
   pipeline/early_classify.cpp
   pipeline/diagram_figure.cpp
   pipeline/figure_output.cpp

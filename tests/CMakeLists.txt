@@ -77,7 +77,8 @@ spp_test(compare_tests
 
 spp_test(pipeline_tests
   SOURCES pipeline/classify_run_test.cpp pipeline/basins_test.cpp pipeline/early_classify_test.cpp
-          pipeline/boundary_refinement_test.cpp pipeline/reduced_lines_test.cpp
+          pipeline/boundary_refinement_test.cpp pipeline/computed_lines_test.cpp
+          pipeline/reduced_lines_test.cpp
   LIBS spp_pipeline LABELS pipeline)
 
 # The layers depend one way: every #include of src/ within its layer's reach.

@@ -9,6 +9,7 @@
 #include "output/output_paths.h"
 #include "output/progress.h"
 #include "pipeline/boundary_refinement.h"
+#include "pipeline/computed_lines.h"
 #include "pipeline/diagram_figure.h"
 #include "pipeline/run_limits.h"
 #include "pipeline/sweep_run.h"
@@ -78,6 +79,7 @@ int runDiagram(const DiagramOptions& o) {
     lines = pipeline::writeScanFigure(sweep, points, o.output, size);
   } else {
     lines = pipeline::analyticLines(sweep);
+    for (frame::DiagramLine& l : pipeline::computedLines(sweep, o.threads)) lines.push_back(l);
     const frame::PhaseDiagram grid = pipeline::describeDiagram(sweep, points, lines);
     if (o.refine > 0) {
       output::Progress refining("refine", 0.0, "runs");

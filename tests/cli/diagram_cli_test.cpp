@@ -73,5 +73,29 @@ TEST(DiagramCli, BadSweepsExitWithCode2AndWriteNothing) {
             std::string::npos);
 }
 
+// spp diagram --lines on the shipped Fig 1(b) sweep (its column gamma = 3,
+// one initial state, to keep it short): the analytic Hopf line and the
+// saddle-homoclinic line of the reduced equations, at Fig 10's threshold.
+TEST(DiagramCli, LinesTableHoldsAnalyticAndComputedLines) {
+  TempDir dir;
+  const auto csv = dir.path() / "lines.csv";
+  const ProgramResult r = runSpp(
+      "diagram " + std::string(SPP_SOURCE_DIR) + "/scenes/paper/fig1b_gravity_kappa075.toml" +
+      " --set 'sweep.x={ key = \"model.gamma\", from = 3.0, to = 3.0, steps = 1 }'" +
+      " --set 'sweep.initial=[{ v = [0.5, 0.1], S = [0.1, 0.0] }]' --quiet -o " +
+      (dir.path() / "d.png").string() + " --lines " + csv.string());
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  const std::string table = readFile(csv);
+  EXPECT_EQ(table.substr(0, table.find('\n')), "name,x,y");
+  EXPECT_NE(table.find("\ng*,3,"), std::string::npos) << table;
+  const std::string row = "\nsaddle-homoclinic,3,";
+  const std::size_t at = table.find(row);
+  ASSERT_NE(at, std::string::npos) << table;
+  const double g = std::stod(table.substr(at + row.size()));
+  EXPECT_NEAR(g, 0.24513, 1e-4);
+  EXPECT_GT(g, 0.245132);
+  EXPECT_LT(g, 0.245133);
+}
+
 }  // namespace
 }  // namespace spp::test

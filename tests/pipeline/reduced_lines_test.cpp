@@ -118,10 +118,11 @@ TEST(ReducedLines, SaddleHomoclinicLinePassesThroughFig10sPoint) {
   EXPECT_LT(line.points[0].y(), 0.245133);
 }
 
-// The shipped Fig 1(b) sweep's column gamma = 3 (rows g = 0, 0.1, ..., 3
-// as shipped) gives the paper's threshold.
+// The shipped Fig 1(b) sweep asks for the line, and its column gamma = 3
+// (rows g = 0, 0.1, ..., 3 as shipped) gives the paper's threshold.
 TEST(ReducedLines, ShippedFig1bSweepGivesFig10sThresholdAtGamma3) {
   const scene::Sweep sweep = shippedColumn("fig1b_gravity_kappa075.toml", 3.0);
+  ASSERT_EQ(sweep.lines, std::vector<scene::ReducedLine>{scene::ReducedLine::kSaddleHomoclinic});
   ASSERT_EQ(sweep.y->steps, 31);
   const ComputedLine line = saddleHomoclinicLine(sweep, 2);
   ASSERT_EQ(line.points.size(), 1u);
@@ -235,6 +236,15 @@ TEST(ReducedLines, CircularZigzagLineOfTheElectricForce) {
       saddleConnection(sweep.runAt(0, 0, 0).parameters, &model::Parameters::h, 0.6, 0.7);
   EXPECT_GE(h, connection - 5e-7);
   EXPECT_LE(h, connection + 1e-6);
+}
+
+// The shipped Fig 6 sweep asks for it; Fig 1(a) and 1(b) for the other.
+TEST(ReducedLines, ShippedDiagramSweepsAskForTheirLines) {
+  using scene::ReducedLine;
+  EXPECT_EQ(scene::loadSweep(kPaper + "fig6_electric_kappa05.toml").lines,
+            std::vector<ReducedLine>{ReducedLine::kCircularZigzag1});
+  EXPECT_EQ(scene::loadSweep(kPaper + "fig1a_gravity_kappa02.toml").lines,
+            std::vector<ReducedLine>{ReducedLine::kSaddleHomoclinic});
 }
 
 TEST(ReducedLines, NeedsTwoAxesAndAPositiveTolerance) {

@@ -1,0 +1,18 @@
+#pragma once
+
+#include <vector>
+
+#include "frame/phase_diagram.h"
+#include "scene/sweep.h"
+
+namespace spp::pipeline {
+
+// The lines of the reduced equations a sweep asks for ([diagram] lines), in
+// the file's order, styled as the paper draws them: the saddle-homoclinic
+// line thin solid (Figs 1(a), 1(b)), the circular / zigzag-1 line thin dotted
+// (Fig 6); each with its legend entry and its name for --lines. They join the
+// analytic lines in the one list a diagram draws and writes. Columns run on
+// `threads` threads (0: one a core).
+std::vector<frame::DiagramLine> computedLines(const scene::Sweep& sweep, unsigned threads);
+
+}  // namespace spp::pipeline
