@@ -29,6 +29,7 @@ add_library(spp_physics STATIC
   analysis/motion_classifier.cpp
   analysis/phase_fixed_points.cpp
   analysis/stability.cpp
+  analysis/winding_bound.cpp
 )
 target_include_directories(spp_physics PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(spp_physics PUBLIC Eigen3::Eigen spp_fp PRIVATE spp_warnings)
@@ -126,12 +127,14 @@ add_library(spp_pipeline STATIC
   pipeline/basins.cpp
   pipeline/boundary_refinement.cpp
   pipeline/classify_run.cpp
+  pipeline/computed_lines.cpp
   pipeline/early_classify.cpp
   pipeline/diagram_figure.cpp
   pipeline/figure_output.cpp
   pipeline/svg_still.cpp
   pipeline/frame_timing.cpp
   pipeline/portrait_figure.cpp
+  pipeline/reduced_lines.cpp
   pipeline/render_outputs.cpp
   pipeline/render_run.cpp
   pipeline/run_folder.cpp

@@ -38,11 +38,12 @@ spp_test(integrate_tests
 
 spp_test(analysis_tests
   SOURCES analysis/analytic_test.cpp analysis/stability_test.cpp analysis/phase_fixed_points_test.cpp
-          analysis/motion_classifier_test.cpp
+          analysis/motion_classifier_test.cpp analysis/winding_bound_test.cpp
   LIBS spp_simulation LABELS analysis)
 
 spp_test(scene_tests
   SOURCES scene/scene_loader_test.cpp scene/overrides_test.cpp scene/shipped_scenes_test.cpp
+          scene/sweep_diagram_test.cpp
   LIBS spp_scene LABELS scene)
 
 spp_test(cli_tests
@@ -76,7 +77,8 @@ spp_test(compare_tests
 
 spp_test(pipeline_tests
   SOURCES pipeline/classify_run_test.cpp pipeline/basins_test.cpp pipeline/early_classify_test.cpp
-          pipeline/boundary_refinement_test.cpp
+          pipeline/boundary_refinement_test.cpp pipeline/computed_lines_test.cpp
+          pipeline/reduced_lines_test.cpp
   LIBS spp_pipeline LABELS pipeline)
 
 # The layers depend one way: every #include of src/ within its layer's reach.
