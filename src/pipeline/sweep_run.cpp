@@ -188,8 +188,12 @@ std::vector<SweepPoint> runScan(const scene::Sweep& sweep, const SweepSettings& 
       if (carried) run.initial = *carried;
       simulation::InitialState end;
       try {
-        p.result = settings.exact ? classifyRun(run, kClassifyTimeLimit, &end)
-                                  : classifyEarly(run, kClassifyTimeLimit, &end);
+        // Always the whole run: the state a branch carries to its next point
+        // is where this run ends, and a run stopped early at its attractor
+        // ends elsewhere on it, from where the next point of a multistable
+        // stretch can fall onto another attractor (Fig 9(b) at h = 0.8:
+        // zigzag-2 instead of zigzag-1). A scan's few dozen runs cost little.
+        p.result = classifyRun(run, kClassifyTimeLimit, &end);
         carried = end;
       } catch (const simulation::SimulationFailure& e) {
         p.failure = e.what();
