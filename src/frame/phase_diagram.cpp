@@ -145,7 +145,10 @@ void describePhaseDiagram(const PhaseDiagram& d, const PixelRect& rect, double u
     std::vector<Vec2> piece;
     auto flush = [&] {
       if (piece.size() > 1) {
-        for (Polyline& p : l.dotted ? dottedLine(piece, l.color, l.widthPx * u, 2.5 * l.widthPx * u)
+        // Dots 2.5 widths apart, and at least 4 px between a thin line's
+        // dots, which antialiasing would otherwise join into a solid line.
+        const double period = std::max(2.5 * l.widthPx, l.widthPx + 4.0) * u;
+        for (Polyline& p : l.dotted ? dottedLine(piece, l.color, l.widthPx * u, period)
                                     : std::vector{solidLine(piece, l.color, l.widthPx * u)})
           view.shapes.emplace_back(std::move(p));
       }
