@@ -16,3 +16,9 @@ add_executable(spp_bench_sweep bench_sweep.cpp)
 target_link_libraries(spp_bench_sweep PRIVATE spp_pipeline spp_warnings)
 target_compile_definitions(spp_bench_sweep PRIVATE SPP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 set_target_properties(spp_bench_sweep PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+
+# Every figure of the README's performance table in one run (bench/bench_all.py).
+add_custom_target(bench
+  COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/bench/bench_all.py --build ${PROJECT_BINARY_DIR}
+  DEPENDS spp spp_bench
+  USES_TERMINAL)

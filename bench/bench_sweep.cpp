@@ -1,6 +1,7 @@
 // The Fig 1(a) sweep, timed, with how each run ended, and held against a
 // reference table made with every shortcut off:
-//   build/spp_bench_sweep [SWEEP] [--reference TABLE.csv] [--threads N] [--exact]
+//   build/spp_bench_sweep [SWEEP] [--reference TABLE.csv] [--threads N] [--exact] [--list]
+//                         [--longest-first]
 // The reference (RK4 at dt = 1e-4, whole transients, one thread: 2,563 s of
 // CPU here) is tests/fixtures/sweeps/fig1a_reference_rk4.csv, made by
 //   build/spp diagram scenes/paper/fig1a_gravity_kappa02.toml -o ref.png --table ref.csv --exact
@@ -64,12 +65,14 @@ int main(int argc, char** argv) {
   std::string reference =
       std::string(SPP_SOURCE_DIR) + "/tests/fixtures/sweeps/fig1a_reference_rk4.csv";
   unsigned threads = 0;
-  bool exact = false, list = false;
+  bool exact = false, list = false, longestFirst = false;
   for (int i = 1; i < argc; ++i) {
     if (!std::strcmp(argv[i], "--reference") && i + 1 < argc) {
       reference = argv[++i];
     } else if (!std::strcmp(argv[i], "--threads") && i + 1 < argc) {
       threads = static_cast<unsigned>(std::stoul(argv[++i]));
+    } else if (!std::strcmp(argv[i], "--longest-first")) {
+      longestFirst = true;
     } else if (!std::strcmp(argv[i], "--list")) {
       list = true;
     } else if (!std::strcmp(argv[i], "--exact")) {
@@ -92,11 +95,12 @@ int main(int argc, char** argv) {
       for (std::size_t init = 0; init < sweep.initialCount(); ++init)
         points.push_back({i, k, init, {}, {}, 0});
   using Clock = std::chrono::steady_clock;
-  const auto start = Clock::now();
-  {
+  // The points in the order given, on the pool; the wall time.
+  auto sweepInOrder = [&](const std::vector<std::size_t>& order) {
+    const auto start = Clock::now();
     spp::util::WorkerPool pool(threads);
-    spp::util::parallelFor(pool, points.size(), [&](std::size_t j) {
-      Point& p = points[j];
+    spp::util::parallelFor(pool, order.size(), [&](std::size_t n) {
+      Point& p = points[order[n]];
       const auto t0 = Clock::now();
       const auto run = sweep.runAt(p.i, p.k, p.init);
       p.c = exact ? spp::pipeline::classifyRun(run)
@@ -104,8 +108,25 @@ int main(int argc, char** argv) {
                                                  &p.how);
       p.seconds = std::chrono::duration<double>(Clock::now() - t0).count();
     });
+    return std::chrono::duration<double>(Clock::now() - start).count();
+  };
+  std::vector<std::size_t> order(points.size());
+  for (std::size_t j = 0; j < order.size(); ++j) order[j] = j;
+  const double seconds = sweepInOrder(order);
+  if (longestFirst) {
+    // What longest-expected-first scheduling could win at most: the runs again,
+    // ordered by the times they just took (a perfect prediction).
+    double busy = 0;
+    for (const Point& p : points) busy += p.seconds;
+    std::sort(order.begin(), order.end(),
+              [&](std::size_t a, std::size_t b) { return points[a].seconds > points[b].seconds; });
+    const double sorted = sweepInOrder(order);
+    const unsigned n = threads ? threads : spp::util::WorkerPool::hardwareThreads();
+    std::printf(
+        "scheduling: grid order %.2f s, longest first (known times) %.2f s; the runs "
+        "took %.2f s of thread time, %.2f s a thread\n",
+        seconds, sorted, busy, busy / n);
   }
-  const double seconds = std::chrono::duration<double>(Clock::now() - start).count();
   std::size_t early[3] = {0, 0, 0}, late = 0, rejected = 0;
   double simulated = 0, slowest = 0;
   for (const Point& p : points) {

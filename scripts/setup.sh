@@ -5,6 +5,8 @@
 #   bash scripts/setup.sh test    set up, build, and run the whole test suite, then
 #                                 the unit tests under ASan + UBSan and a minute of
 #                                 fuzzing (what CI runs)
+#   bash scripts/setup.sh bench   set up, build, and print the performance figures
+#                                 beside their anchors (bench/bench_all.py)
 #   bash scripts/setup.sh build   set up and build only
 #
 # "Set up" installs, with apt-get (as root, or through sudo), every Debian
@@ -14,9 +16,9 @@ set -euo pipefail
 
 job="${1:-build}"
 case "$job" in
-  demo | test | build) ;;
+  demo | test | bench | build) ;;
   *)
-    echo "usage: bash scripts/setup.sh [demo|test|build]" >&2
+    echo "usage: bash scripts/setup.sh [demo|test|bench|build]" >&2
     exit 2
     ;;
 esac
@@ -41,6 +43,10 @@ packages=(
 # rsvg-convert (librsvg2-bin) to compare with the PNG.
 if [[ "$job" == test ]]; then
   packages+=(clang-14 libclang-rt-14-dev libxml2-utils librsvg2-bin)
+fi
+# The benchmark's anchor draws the same picture with scipy and matplotlib.
+if [[ "$job" == test || "$job" == bench ]]; then
+  packages+=(python3-scipy python3-matplotlib)
 fi
 
 missing=()
@@ -84,6 +90,9 @@ case "$job" in
       -j "$(nproc)"
     # A minute of libFuzzer over scene, sweep and --set input.
     bash scripts/fuzz.sh 60
+    ;;
+  bench)
+    /usr/bin/python3 bench/bench_all.py --build build
     ;;
   build) ;;
 esac
