@@ -92,7 +92,10 @@ Classification classifyEarly(const simulation::RunSpec& spec, double timeLimit,
     return classifyRun(spec, timeLimit, endState);
   }
   EarlyStop stop;
-  const double transient = spec.time.transient, end = simulation::endTime(spec);
+  const double transient = spec.time.transient;
+  // classifyRun's window, whose last sample is where its run's steps end.
+  const integrate::SampleClock windowClock(transient, kSampling, simulation::endTime(spec));
+  const double end = windowClock.last();
   simulation::SteppedRun run(spec);
   analysis::AttractorWatch watch(run.model());
   const auto& stepper = run.stepper();
@@ -144,7 +147,7 @@ Classification classifyEarly(const simulation::RunSpec& spec, double timeLimit,
   }
   run.countEvaluations(watch.evaluations());
   // Not identified in time: classifyRun's first window, from the same steps.
-  WindowSampler window(integrate::SampleClock(transient, kSampling, end));
+  WindowSampler window(windowClock);
   window.take(run, endState);
   while (!window.complete()) {
     run.step(end);
@@ -157,7 +160,7 @@ Classification classifyEarly(const simulation::RunSpec& spec, double timeLimit,
     return c;
   }
   // Then classifyRun's longer transients, each a run of its own.
-  const double next = std::max(2.0 * transient, end);
+  const double next = std::max(2.0 * transient, simulation::endTime(spec));
   if (next + spec.time.duration > timeLimit) {
     storeEnd(window.last(), endState);
     return c;

@@ -102,6 +102,12 @@ TEST(EarlyClassify, TheSameClassesAndPeriodsAsTheRunsWithoutShortcuts) {
     const Classification whole = classifyRun(run);
     expectSame(fast, std::string(analysis::toString(whole.motion)), whole.period.value_or(NAN),
                key + " (dopri5, whole transient)");
+    if (!how.early) {
+      // Not stopped early: the same steps and samples, so the same numbers.
+      EXPECT_EQ(fast.vMean, whole.vMean) << key;
+      EXPECT_EQ(fast.sMean, whole.sMean) << key;
+      EXPECT_EQ(fast.period, whole.period) << key;
+    }
     // ... and the reference's RK4 at dt = 1e-4.
     const auto ref = reference.find(key);
     ASSERT_NE(ref, reference.end()) << key;
