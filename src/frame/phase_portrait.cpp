@@ -215,7 +215,9 @@ std::vector<LegendEntry> portraitLegend(const PhasePortrait& p, bool undefined, 
   const std::pair<Stability, const char*> kinds[] = {{Stability::kStable, "stable"},
                                                      {Stability::kUnstable, "unstable"},
                                                      {Stability::kSaddle, "saddle"}};
-  for (const auto& [stability, name] : kinds) {
+  for (const auto& [kind, name] : kinds) {
+    // A copy: clang 14 cannot capture a structured binding in a lambda.
+    const Stability stability = kind;
     const bool shown = std::any_of(p.fixedPoints.begin(), p.fixedPoints.end(),
                                    [&](const analysis::PhaseFixedPoint& f) {
                                      return markerOf(f.stability) == markerOf(stability);

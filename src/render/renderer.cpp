@@ -16,6 +16,9 @@ template <class... F>
 struct Overloaded : F... {
   using F::operator()...;
 };
+// Clang 14 does not deduce an aggregate's template arguments by itself.
+template <class... F>
+Overloaded(F...) -> Overloaded<F...>;
 
 struct TextVertex {
   float x, y, u, v, r, g, b, a;
@@ -46,7 +49,6 @@ void upload(const Buffer& buffer, const std::vector<Vertex>& vertices) {
 
 Renderer::Renderer(int width, int height, Antialias antialias, const std::string& fontPath)
     : context_(width, height),
-      antialias_(antialias),
       stroke_{buildProgram("stroke.vert", "stroke.frag"), {}, {}},
       shape_{buildProgram("shape.vert", "shape.frag"), {}, {}},
       text_{buildProgram("text.vert", "text.frag"), {}, {}},

@@ -51,7 +51,6 @@ class Renderer {
   void checkError(const char* what) const;
 
   OsMesaContext context_;
-  Antialias antialias_;
   Pipeline stroke_, shape_, text_;
   Texture atlasTexture_;
   GlyphAtlas atlas_;
