@@ -45,7 +45,7 @@ if [[ "$job" == test ]]; then
   packages+=(clang-14 libclang-rt-14-dev libxml2-utils librsvg2-bin)
 fi
 # The benchmark's anchor draws the same picture with scipy and matplotlib.
-if [[ "$job" == test || "$job" == bench ]]; then
+if [[ "$job" == bench ]]; then
   packages+=(python3-scipy python3-matplotlib)
 fi
 
