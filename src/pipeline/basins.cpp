@@ -35,19 +35,31 @@ Basins findBasins(const simulation::RunSpec& run,
   std::mutex reporting;
   util::WorkerPool pool(threads);
   util::parallelFor(pool, starts.size(), [&](std::size_t i) {
-    simulation::RunSpec one = run;
-    one.initial = starts[i];
-    try {
-      results[i] = classifyRun(one);
-    } catch (const simulation::SimulationFailure&) {
-      // Counted apart: a diverging state has no attractor.
-    }
+    results[i] = classifyStart(run, starts[i]);
     const std::int64_t finished = ++done;
     if (onRun) {
       std::lock_guard lock(reporting);
       onRun(finished, total);
     }
   });
+  return groupBasins(starts, results);
+}
+
+std::optional<analysis::Classification> classifyStart(const simulation::RunSpec& run,
+                                                      const simulation::InitialState& start) {
+  simulation::RunSpec one = run;
+  one.initial = start;
+  try {
+    return classifyRun(one);
+  } catch (const simulation::SimulationFailure&) {
+    // Counted apart: a diverging state has no attractor.
+    return std::nullopt;
+  }
+}
+
+Basins groupBasins(const std::vector<simulation::InitialState>& starts,
+                   const std::vector<std::optional<analysis::Classification>>& results) {
+  const auto total = static_cast<std::int64_t>(starts.size());
   // Grouped in drawing order, so that a basin's representative and the
   // order of equal basins do not depend on the threads.
   Basins b;

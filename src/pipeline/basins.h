@@ -2,6 +2,7 @@
 
 #include <cstdint>
 #include <functional>
+#include <optional>
 #include <vector>
 
 #include "analysis/motion_classifier.h"
@@ -37,5 +38,14 @@ bool sameAttractor(const analysis::Classification& a, const analysis::Classifica
 Basins findBasins(const simulation::RunSpec& run,
                   const std::vector<simulation::InitialState>& starts, unsigned threads,
                   const std::function<void(std::int64_t done, std::int64_t total)>& onRun);
+
+// findBasins in two parts, for a distributed run (src/distributed) that
+// classifies the states on other processes: one state's verdict (nothing
+// where its run fails numerically), and the grouping of every verdict, in
+// drawing order.
+std::optional<analysis::Classification> classifyStart(const simulation::RunSpec& run,
+                                                      const simulation::InitialState& start);
+Basins groupBasins(const std::vector<simulation::InitialState>& starts,
+                   const std::vector<std::optional<analysis::Classification>>& results);
 
 }  // namespace spp::pipeline

@@ -126,6 +126,7 @@ RenderReport renderToOutputs(const scene::Scene& scene, const RenderOutputs& out
     video.emplace(outputs.videoPath, *format, r.width, r.height, r.fps);
     sinks.push_back(&*video);
   }
+  if (outputs.wrapSinks) sinks = outputs.wrapSinks(sinks);
   if (started) started(start);
   RenderReport report;
   try {

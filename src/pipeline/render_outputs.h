@@ -1,6 +1,8 @@
 #pragma once
 
+#include <functional>
 #include <string>
+#include <vector>
 
 #include "pipeline/render_run.h"
 #include "pipeline/run_folder.h"
@@ -15,6 +17,10 @@ struct RenderOutputs {
   std::string stillPath;  // instead: the first frame alone, as this PNG
   FolderPolicy policy = FolderPolicy::kRefuseOthers;
   std::string commandLine;  // for run.json
+  // Where the frames go, given the sinks made above: for a render shared by
+  // several processes (src/distributed), which draws only its part and, at
+  // the end, waits for the others' before run.json. Empty: those sinks.
+  std::function<std::vector<output::FrameSink*>(const std::vector<output::FrameSink*>&)> wrapSinks;
 };
 
 // What a render found in its folder and did with it.

@@ -39,6 +39,8 @@ class ProgressCounter {
   std::mutex mutex_;
 };
 
+}  // namespace
+
 void writeTableHeader(std::FILE* out, bool scan) {
   std::fputs(scan ? "x,y,init,motion,period,omega_over_omega0,v_mean,s_mean,eta,branch\n"
                   : "x,y,init,motion,period,omega_over_omega0,v_mean,s_mean,eta\n",
@@ -64,7 +66,15 @@ void writeTableRow(std::FILE* out, const SweepPoint& p, bool scan) {
   std::fputs("\n", out);
 }
 
-}  // namespace
+void classifySweepPoint(const scene::Sweep& sweep, SweepPoint& p, bool exact) {
+  try {
+    const simulation::RunSpec run = sweep.runAt(p.i, p.k, p.init);
+    p.result = exact ? classifyRun(run) : classifyEarly(run);
+  } catch (const simulation::SimulationFailure& e) {
+    // One diverging point does not sink the diagram; it is reported.
+    p.failure = e.what();
+  }
+}
 
 std::vector<SweepPoint> runSweep(const scene::Sweep& sweep, const SweepSettings& settings,
                                  const SweepProgress& onPoint) {
@@ -113,14 +123,7 @@ std::vector<SweepPoint> runSweep(const scene::Sweep& sweep, const SweepSettings&
       }
       pool.submit([&, j] {
         try {
-          SweepPoint& p = points[j];
-          try {
-            const simulation::RunSpec run = sweep.runAt(p.i, p.k, p.init);
-            p.result = settings.exact ? classifyRun(run) : classifyEarly(run);
-          } catch (const simulation::SimulationFailure& e) {
-            // One diverging point does not sink the diagram; it is reported.
-            p.failure = e.what();
-          }
+          classifySweepPoint(sweep, points[j], settings.exact);
           finish(j);
           progress.done();
         } catch (...) {

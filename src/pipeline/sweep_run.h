@@ -1,6 +1,7 @@
 #pragma once
 
 #include <cstdint>
+#include <cstdio>
 #include <functional>
 #include <string>
 #include <vector>
@@ -31,6 +32,12 @@ struct SweepSettings {
   std::string table;
 };
 
+// One grid point's run, as runSweep classifies it (`exact`: SweepSettings's):
+// a numerical failure is the point's `failure`, not an exception. The unit
+// that a distributed sweep (src/distributed) deals to other processes, so
+// that they give the same rows.
+void classifySweepPoint(const scene::Sweep& sweep, SweepPoint& p, bool exact);
+
 // Classifies every grid point from every initial state. The result is in
 // grid order whatever the threads did. The table grows in grid order as
 // points finish, under TABLE.partial until the last row (output::GrowingFile):
@@ -54,5 +61,8 @@ std::vector<SweepPoint> runScan(const scene::Sweep& sweep, const SweepSettings& 
 // scan y is empty and a column `branch`, up or down, follows); numbers in the
 // shortest form that reads back to the same double.
 void writeSweepTable(const std::vector<SweepPoint>& points, const std::string& path, bool scan);
+// Its header and one row, for a table written as the rows come in.
+void writeTableHeader(std::FILE* out, bool scan);
+void writeTableRow(std::FILE* out, const SweepPoint& p, bool scan);
 
 }  // namespace spp::pipeline
