@@ -18,6 +18,9 @@ option(SPP_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
 option(SPP_WARNINGS_AS_ERRORS "Treat compiler warnings as errors" OFF)
 option(SPP_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(SPP_BUILD_FUZZERS "Build the libFuzzer target over scene input (clang only)" OFF)
+# Sweeps, basins and renders shared by the ranks of an MPI job (src/distributed,
+# docs/mpi.md); the one-machine build needs nothing of MPI.
+option(SPP_MPI "Build the MPI layer: mpirun -n N spp diagram|basins|render" OFF)
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(tomlplusplus 3 REQUIRED)
@@ -27,6 +30,11 @@ find_package(Freetype REQUIRED)
 find_package(Threads REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(OSMESA REQUIRED osmesa)
+if(SPP_MPI)
+  # Asked for explicitly, so missing MPI is an error rather than a quiet
+  # one-machine build (Debian: libopenmpi-dev openmpi-bin).
+  find_package(MPI REQUIRED COMPONENTS CXX)
+endif()
 set(SPP_FONT_PATH "/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf" CACHE FILEPATH
     "DejaVu Sans, as Debian's fonts-dejavu-core installs it")
 

@@ -10,6 +10,7 @@
 #   spp_scene      scene and sweep files -> run descriptions and settings (+ toml++,
 #                  the only layer that compiles it)
 #   spp_pipeline   scenes -> frames, figures, tables on disk
+#   spp_distributed the pipeline's sweeps and renders over MPI ranks (SPP_MPI only)
 #   spp            the command line                      (+ CLI11)
 
 add_library(spp_util STATIC
@@ -145,6 +146,20 @@ add_library(spp_pipeline STATIC
 target_link_libraries(spp_pipeline PUBLIC spp_scene spp_render spp_output PRIVATE spp_warnings)
 target_compile_definitions(spp_pipeline PRIVATE SPP_VERSION="${PROJECT_VERSION}")
 
+# The ranks of an MPI job sharing sweeps, basins and renders: built only with
+# SPP_MPI; the command line reaches it under #ifdef SPP_HAVE_MPI.
+if(SPP_MPI)
+  add_library(spp_distributed STATIC
+    distributed/farm.cpp
+    distributed/render.cpp
+    distributed/session.cpp
+    distributed/sweeps.cpp
+    distributed/wire.cpp
+  )
+  target_link_libraries(spp_distributed PUBLIC spp_pipeline MPI::MPI_CXX PRIVATE spp_warnings)
+  target_compile_definitions(spp_distributed PUBLIC SPP_HAVE_MPI=1)
+endif()
+
 add_library(spp_cli STATIC
   cli/app.cpp
   cli/basins_command.cpp
@@ -158,6 +173,9 @@ add_library(spp_cli STATIC
   cli/simulate_command.cpp
 )
 target_link_libraries(spp_cli PUBLIC spp_pipeline spp_compare CLI11::CLI11 PRIVATE spp_warnings)
+if(SPP_MPI)
+  target_link_libraries(spp_cli PUBLIC spp_distributed)
+endif()
 target_compile_definitions(spp_cli PRIVATE SPP_VERSION="${PROJECT_VERSION}")
 
 add_executable(spp cli/main.cpp)

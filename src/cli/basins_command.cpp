@@ -11,6 +11,10 @@
 #include "scene/input_error.h"
 #include "scene/limits.h"
 #include "scene/scene_loader.h"
+#ifdef SPP_HAVE_MPI
+#include "distributed/session.h"
+#include "distributed/sweeps.h"
+#endif
 
 namespace spp::cli {
 namespace {
@@ -60,9 +64,17 @@ int runBasins(const BasinsOptions& o) {
   const std::vector<simulation::InitialState> starts = simulation::drawInitialStates(
       b.box, scene.run.equations, b.samples, static_cast<std::uint64_t>(b.seed));
   output::Progress progress("basins", static_cast<double>(b.samples), "runs");
-  const pipeline::Basins basins = pipeline::findBasins(
-      scene.run, starts, o.threads,
-      [&](std::int64_t done, std::int64_t) { progress.update(static_cast<double>(done)); });
+  const auto onRun = [&](std::int64_t done, std::int64_t) {
+    progress.update(static_cast<double>(done));
+  };
+#ifdef SPP_HAVE_MPI
+  // Under mpirun: the states shared by the ranks; rank 0 groups and prints.
+  const pipeline::Basins basins = distributed::active()
+                                      ? distributed::findBasins(scene.run, starts, o.threads, onRun)
+                                      : pipeline::findBasins(scene.run, starts, o.threads, onRun);
+#else
+  const pipeline::Basins basins = pipeline::findBasins(scene.run, starts, o.threads, onRun);
+#endif
   progress.finish();
   // One entry a line: an array a script reads whole and a person reads by eye.
   std::printf("[\n");

@@ -15,6 +15,10 @@
 #include "pipeline/sweep_run.h"
 #include "scene/limits.h"
 #include "scene/sweep.h"
+#ifdef SPP_HAVE_MPI
+#include "distributed/session.h"
+#include "distributed/sweeps.h"
+#endif
 
 namespace spp::cli {
 namespace {
@@ -64,12 +68,16 @@ int runDiagram(const DiagramOptions& o) {
   if (!o.lines.empty()) output::checkOutputFile(o.lines);
   const auto start = std::chrono::steady_clock::now();
   output::Progress progress("diagram", 0.0, "runs");
+  auto classify = sweep.isScan() ? pipeline::runScan : pipeline::runSweep;
+#ifdef SPP_HAVE_MPI
+  // Under mpirun: the runs shared by the ranks, the table written by rank 0.
+  if (distributed::active()) classify = distributed::classifySweep;
+#endif
   const std::vector<pipeline::SweepPoint> points =
-      (sweep.isScan() ? pipeline::runScan : pipeline::runSweep)(
-          sweep, {o.threads, o.exact, o.table}, [&](std::int64_t done, std::int64_t total) {
-            progress.setTotal(static_cast<double>(total));
-            progress.update(static_cast<double>(done));
-          });
+      classify(sweep, {o.threads, o.exact, o.table}, [&](std::int64_t done, std::int64_t total) {
+        progress.setTotal(static_cast<double>(total));
+        progress.update(static_cast<double>(done));
+      });
   progress.finish();
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

@@ -2,6 +2,9 @@
 
 #include "cli/app.h"
 #include "util/stop.h"
+#ifdef SPP_HAVE_MPI
+#include "distributed/session.h"
+#endif
 
 int main(int argc, char** argv) {
   // A closed pipe (ffmpeg gone, `| head`) is a write error to handle, not a
@@ -11,5 +14,19 @@ int main(int argc, char** argv) {
   std::signal(SIGXFSZ, SIG_IGN);
   // Ctrl-C and SIGTERM stop cleanly: whole files only, no temporary left.
   spp::util::installStopHandlers();
+#ifdef SPP_HAVE_MPI
+  // Under mpirun every rank runs this command line and the commands share
+  // their work (src/distributed); started otherwise, nothing of MPI runs.
+  spp::distributed::Session session(argc, argv);
+  if (session.sitsOut(argc, argv)) return session.finish(0);
+  int code;
+  try {
+    code = spp::cli::runApp(argc, argv);
+  } catch (const spp::distributed::WorkerDone& done) {
+    code = done.code;
+  }
+  return session.finish(code);
+#else
   return spp::cli::runApp(argc, argv);
+#endif
 }

@@ -16,6 +16,10 @@
 #include "scene/limits.h"
 #include "scene/scene_loader.h"
 #include "util/stop.h"
+#ifdef SPP_HAVE_MPI
+#include "distributed/render.h"
+#include "distributed/session.h"
+#endif
 
 namespace spp::cli {
 namespace {
@@ -156,7 +160,13 @@ int runRender(const RenderOptions& o) {
   const std::string resume = "spp render " + o.scenePath + " -o " + folder + " --resume";
   pipeline::RenderReport report;
   try {
-    report = pipeline::renderToOutputs(
+#ifdef SPP_HAVE_MPI
+    // Under mpirun: one contiguous range of frames a rank (src/distributed).
+    auto renderTo = distributed::active() ? distributed::render : pipeline::renderToOutputs;
+#else
+    auto renderTo = pipeline::renderToOutputs;
+#endif
+    report = renderTo(
         scene, outputs,
         [&](std::int64_t k, std::int64_t n) {
           if (done == 0) transient.finish();

@@ -14,7 +14,10 @@ set(allowed_render render frame simulation analysis integrate model util)
 set(allowed_compare compare output simulation analysis integrate model util)
 set(allowed_scene scene render frame output simulation analysis integrate model util)
 set(allowed_pipeline pipeline compare scene render frame output simulation analysis integrate model util)
-set(allowed_cli cli pipeline compare scene render frame output simulation analysis integrate model util)
+# The MPI layer (SPP_MPI builds only) sits between the pipeline and the
+# command line, which names it under #ifdef SPP_HAVE_MPI.
+set(allowed_distributed distributed pipeline compare scene render frame output simulation analysis integrate model util)
+set(allowed_cli cli distributed pipeline compare scene render frame output simulation analysis integrate model util)
 
 # toml++ is compiled in the scene layer only, through its private headers.
 set(toml_headers "scene/table_reader.h" "scene/toml_document.h")

@@ -1,0 +1,525 @@
+#include "distributed/farm.h"
+
+#include <algorithm>
+#include <chrono>
+#include <condition_variable>
+#include <cstdio>
+#include <deque>
+#include <exception>
+#include <mutex>
+#include <set>
+#include <thread>
+#include <vector>
+
+#include "distributed/session.h"
+#include "distributed/wire.h"
+#include "output/io_error.h"
+#include "output/progress.h"
+#include "util/stop.h"
+
+namespace spp::distributed {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double secondsSince(Clock::time_point t) {
+  return std::chrono::duration<double>(Clock::now() - t).count();
+}
+
+// This rank's threads. Not util::WorkerPool: the main thread must never
+// block on a full queue, since it is the one that answers MPI.
+class LocalRunner {
+ public:
+  struct Finished {
+    std::size_t task;
+    std::string result;
+    double seconds;
+  };
+
+  LocalRunner(unsigned threads, const std::function<std::string(std::size_t)>& run) : run_(run) {
+    for (unsigned i = 0; i < threads; ++i) threads_.emplace_back([this] { work(); });
+  }
+  ~LocalRunner() {
+    {
+      std::lock_guard lock(mutex_);
+      closing_ = true;
+      queue_.clear();
+    }
+    wake_.notify_all();
+    for (std::thread& t : threads_) t.join();
+  }
+  LocalRunner(const LocalRunner&) = delete;
+  LocalRunner& operator=(const LocalRunner&) = delete;
+
+  void add(std::size_t task) {
+    {
+      std::lock_guard lock(mutex_);
+      queue_.push_back(task);
+    }
+    wake_.notify_one();
+  }
+  // Tasks queued or running.
+  std::size_t pending() const {
+    std::lock_guard lock(mutex_);
+    return queue_.size() + running_;
+  }
+  // What finished since the last call; rethrows a task's failure.
+  std::vector<Finished> take() {
+    std::lock_guard lock(mutex_);
+    if (failure_) std::rethrow_exception(failure_);
+    std::vector<Finished> out;
+    out.swap(finished_);
+    return out;
+  }
+  // Until a task finishes or `wait` passes.
+  void waitFor(std::chrono::milliseconds wait) {
+    std::unique_lock lock(mutex_);
+    done_.wait_for(lock, wait, [&] { return !finished_.empty() || failure_; });
+  }
+
+ private:
+  void work() {
+    while (true) {
+      std::size_t task;
+      {
+        std::unique_lock lock(mutex_);
+        wake_.wait(lock, [&] { return closing_ || !queue_.empty(); });
+        if (closing_) return;
+        task = queue_.front();
+        queue_.pop_front();
+        ++running_;
+      }
+      Finished f{task, {}, 0};
+      std::exception_ptr failure;
+      const auto start = Clock::now();
+      try {
+        f.result = run_(task);
+      } catch (...) {
+        failure = std::current_exception();
+      }
+      f.seconds = secondsSince(start);
+      {
+        std::lock_guard lock(mutex_);
+        --running_;
+        if (failure && !failure_) failure_ = failure;
+        if (!failure) finished_.push_back(std::move(f));
+      }
+      done_.notify_all();
+    }
+  }
+
+  const std::function<std::string(std::size_t)>& run_;
+  mutable std::mutex mutex_;
+  std::condition_variable wake_, done_;
+  std::deque<std::size_t> queue_;
+  std::size_t running_ = 0;
+  std::vector<Finished> finished_;
+  std::exception_ptr failure_;
+  bool closing_ = false;
+  std::vector<std::thread> threads_;  // last: they stop before the rest goes
+};
+
+struct Peer {
+  bool joined = false;
+  bool lost = false;
+  bool wants = false;
+  bool bye = false;
+  bool failed = false;  // said why it leaves: never dealt to again
+  unsigned threads = 1;
+  std::string where = "?";
+  std::set<std::size_t> holding;
+  // For the summary: tasks it ran first, their seconds, and (its own count,
+  // sent with its goodbye) the seconds its threads all stood idle for work.
+  std::size_t ran = 0;
+  double busy = 0;
+  double idle = 0;
+  Clock::time_point heard;
+};
+
+void warn(const std::string& line) { std::fprintf(stderr, "spp: %s\n", line.c_str()); }
+
+std::string fixed(double seconds) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.3f", seconds);
+  return text;
+}
+
+std::string rankName(int r, const Peer& p) {
+  return "rank " + std::to_string(r) + " (" + p.where + ")";
+}
+
+class Dealer {
+ public:
+  Dealer(const Farm& farm, unsigned threads)
+      : farm_(farm),
+        threads_(threads),
+        peers_(static_cast<std::size_t>(size())),
+        done_(farm.count, false) {
+    peers_[0].joined = true;
+    peers_[0].threads = threads;
+    peers_[0].where = whereAmI();
+  }
+
+  void run() {
+    markJobStarted();
+    const auto start = Clock::now();
+    for (Peer& p : peers_) p.heard = start;
+    LocalRunner local(threads_, farm_.run);
+    auto lastPing = start;
+    while (accepted_ < farm_.count) {
+      util::throwIfStopped();
+      bool busy = false;
+      for (LocalRunner::Finished& f : local.take()) {
+        busy = true;
+        peers_[0].holding.erase(f.task);
+        finish(0, f.task, f.result, f.seconds);
+      }
+      // Rank 0's own threads: a chunk in hand beyond what runs.
+      while (local.pending() < 2 * threads_) {
+        const std::vector<std::size_t> chunk = takeChunk(threads_);
+        if (chunk.empty()) break;
+        for (const std::size_t t : chunk) {
+          peers_[0].holding.insert(t);
+          local.add(t);
+        }
+      }
+      while (const std::optional<Message> m = poll()) {
+        busy = true;
+        handle(*m);
+      }
+      for (int r = 1; r < size(); ++r) deal(r);
+      checkSilence(start);
+      if (secondsSince(lastPing) > 5) {
+        lastPing = Clock::now();
+        for (int r = 1; r < size(); ++r) {
+          if (peers_[r].joined && !peers_[r].lost) send(r, kPing, "");
+        }
+      }
+      if (!busy) local.waitFor(std::chrono::milliseconds(1));
+    }
+    farewell();
+  }
+
+  // After a failure here: the workers leave (they would wait for work).
+  void quit(int code) {
+    Writer out;
+    out.i64(code);
+    for (int r = 1; r < size(); ++r) {
+      const Peer& p = peers_[static_cast<std::size_t>(r)];
+      if (p.joined && !p.lost) send(r, kQuit, out.bytes());
+    }
+  }
+
+  // What every rank held unfinished, for a message.
+  std::string unfinished() const {
+    std::string text;
+    for (std::size_t r = 0; r < peers_.size(); ++r) {
+      std::vector<std::size_t> held;
+      for (const std::size_t t : peers_[r].holding) {
+        if (!done_[t]) held.push_back(t);
+      }
+      if (held.empty()) continue;
+      text += (text.empty() ? "" : "; ") + rankName(static_cast<int>(r), peers_[r]) + " held " +
+              std::to_string(held.size()) + " " + farm_.unit + " unfinished, " + indexRanges(held) +
+              " (" + farm_.describe(held.front()) +
+              (held.size() > 1 ? " ... " + farm_.describe(held.back()) : "") + ")";
+    }
+    std::size_t undealt = farm_.count - next_;
+    for (const std::size_t t : again_) undealt += !done_[t];
+    if (undealt > 0)
+      text += (text.empty() ? "" : "; ") + std::to_string(undealt) + " " + farm_.unit +
+              " not dealt yet";
+    return text;
+  }
+
+  std::size_t accepted() const { return accepted_; }
+
+  // Who ran what: for the scaling table (docs-draft/mpi.md) and a job's log.
+  std::string summary() const {
+    std::string text = "spp: " + std::to_string(farm_.count) + " " + farm_.unit + " shared by " +
+                       std::to_string(size()) + " ranks:";
+    double busy = 0;
+    std::size_t ran = 0;
+    for (std::size_t r = 0; r < peers_.size(); ++r) {
+      const Peer& p = peers_[r];
+      char line[160];
+      std::snprintf(line, sizeof line, "%s rank %zu %zu (%u thread%s, %.2f s of runs%s)",
+                    r ? "," : "", r, p.ran, p.threads, p.threads == 1 ? "" : "s", p.busy,
+                    r && p.bye ? (", " + fixed(p.idle) + " s idle for work").c_str() : "");
+      text += line;
+      busy += p.busy;
+      ran += p.ran;
+    }
+    char tail[96];
+    std::snprintf(tail, sizeof tail, "; a task %.3g s on average, %.3g s at most",
+                  ran ? busy / static_cast<double>(ran) : 0.0, longest_);
+    return text + tail;
+  }
+
+ private:
+  void finish(int r, std::size_t task, const std::string& result, double seconds) {
+    longest_ = std::max(longest_, seconds);
+    if (done_[task]) return;  // a task dealt again and finished twice
+    Peer& p = peers_[static_cast<std::size_t>(r)];
+    ++p.ran;
+    p.busy += seconds;
+    farm_.accept(task, result);
+    done_[task] = true;
+    ++accepted_;
+  }
+
+  unsigned liveThreads() const {
+    unsigned n = 0;
+    for (const Peer& p : peers_) {
+      if (p.joined && !p.lost) n += p.threads;
+    }
+    return std::max(1u, n);
+  }
+
+  // Tasks dealt again first, then the next ones in order: ceil(a quarter of
+  // this rank's share of what is left), at least 1 and at most four a thread.
+  std::vector<std::size_t> takeChunk(unsigned threads) {
+    std::size_t left = farm_.count - next_;
+    for (const std::size_t t : again_) left += !done_[t];
+    const double share = static_cast<double>(left) * threads / liveThreads() / 4.0;
+    const std::size_t size =
+        std::clamp<std::size_t>(static_cast<std::size_t>(share + 0.999), 1, 4 * threads);
+    std::vector<std::size_t> chunk;
+    while (chunk.size() < size && !again_.empty()) {
+      const std::size_t t = again_.front();
+      again_.pop_front();
+      if (!done_[t]) chunk.push_back(t);
+    }
+    while (chunk.size() < size && next_ < farm_.count) chunk.push_back(next_++);
+    return chunk;
+  }
+
+  void deal(int r) {
+    Peer& p = peers_[static_cast<std::size_t>(r)];
+    if (!p.joined || p.lost || p.failed || !p.wants) return;
+    const std::vector<std::size_t> chunk = takeChunk(p.threads);
+    if (chunk.empty()) return;
+    Writer out;
+    out.u64(chunk.size());
+    for (const std::size_t t : chunk) {
+      out.u64(t);
+      p.holding.insert(t);
+    }
+    send(r, kWork, out.bytes());
+    p.wants = false;
+    // Silence counts from the deal, not from the last word before it.
+    p.heard = Clock::now();
+  }
+
+  void handle(const Message& m) {
+    Peer& p = peers_[static_cast<std::size_t>(m.source)];
+    p.heard = Clock::now();
+    Reader in(m.bytes);
+    if (p.lost && !p.failed && m.tag != kFailed) {
+      p.lost = false;
+      warn(rankName(m.source, p) + " answers again: it gets work again");
+    }
+    switch (m.tag) {
+      case kReady: {
+        const std::uint64_t fp = in.u64();
+        p.threads = static_cast<unsigned>(std::max<std::uint64_t>(1, in.u64()));
+        p.where = in.str();
+        if (fp != farm_.fingerprint) {
+          throw output::IoError(rankName(m.source, p) +
+                                " read other inputs than rank 0 (another copy of a file, or "
+                                "another spp): every rank must see the same files");
+        }
+        p.joined = true;
+        p.wants = true;
+        break;
+      }
+      case kWant:
+        p.wants = true;
+        break;
+      case kResult: {
+        const std::size_t task = in.u64();
+        const double seconds = in.f64();
+        const std::string result = in.str();
+        if (task >= farm_.count) throw WireError("a task out of range");
+        p.holding.erase(task);
+        finish(m.source, task, result, seconds);
+        break;
+      }
+      case kFailed: {
+        const std::string why = in.str();
+        p.failed = true;
+        lose(m.source, rankName(m.source, p) + " failed: " + why);
+        break;
+      }
+      default:
+        break;  // a late goodbye or an answer to a ping
+    }
+  }
+
+  void lose(int r, const std::string& why) {
+    Peer& p = peers_[static_cast<std::size_t>(r)];
+    std::vector<std::size_t> held;
+    for (const std::size_t t : p.holding) {
+      if (!done_[t]) held.push_back(t);
+    }
+    p.lost = true;
+    p.wants = false;
+    p.holding.clear();
+    // Dealt again before anything new: these are the oldest unfinished.
+    for (auto it = held.rbegin(); it != held.rend(); ++it) again_.push_front(*it);
+    warn(why + (held.empty() ? ""
+                             : "; its " + std::to_string(held.size()) + " " + farm_.unit +
+                                   " unfinished (" + indexRanges(held) + ") are dealt again"));
+  }
+
+  void checkSilence(Clock::time_point start) {
+    const double limit = silenceLimit(longest_).count();
+    for (int r = 1; r < size(); ++r) {
+      Peer& p = peers_[static_cast<std::size_t>(r)];
+      if (p.lost) continue;
+      if (!p.joined && secondsSince(start) > limit) {
+        p.lost = true;
+        warn(rankName(r, p) + " did not join within " + std::to_string(static_cast<int>(limit)) +
+             " s: the others share its part");
+      } else if (p.joined && !p.holding.empty() && secondsSince(p.heard) > limit) {
+        char text[64];
+        std::snprintf(text, sizeof text, "%.0f s", secondsSince(p.heard));
+        lose(r, rankName(r, p) + " silent for " + text + " while holding work (dead or hung)");
+      }
+    }
+  }
+
+  // Every rank that answers is told the work is done and says goodbye; one
+  // that does not (dead, hung) leaves the job to MPI_Abort at the end.
+  void farewell() {
+    for (int r = 1; r < size(); ++r) {
+      Peer& p = peers_[static_cast<std::size_t>(r)];
+      if (p.joined && !p.lost) send(r, kDone, "");
+    }
+    const auto start = Clock::now();
+    const double limit = std::min(30.0, silenceLimit(longest_).count());
+    auto waiting = [&] {
+      for (int r = 1; r < size(); ++r) {
+        const Peer& p = peers_[static_cast<std::size_t>(r)];
+        if (p.joined && !p.lost && !p.bye) return true;
+      }
+      return false;
+    };
+    while (waiting() && secondsSince(start) < limit) {
+      if (const std::optional<Message> m = poll()) {
+        if (m->tag == kBye) {
+          Peer& p = peers_[static_cast<std::size_t>(m->source)];
+          p.bye = true;
+          Reader in(m->bytes);
+          if (!in.done()) p.idle = in.f64();
+        }
+      } else {
+        std::this_thread::sleep_for(std::chrono::milliseconds(1));
+      }
+    }
+    for (int r = 1; r < size(); ++r) {
+      if (!peers_[static_cast<std::size_t>(r)].bye) markRankLost();
+    }
+  }
+
+  const Farm& farm_;
+  unsigned threads_;
+  std::vector<Peer> peers_;
+  std::vector<bool> done_;
+  std::deque<std::size_t> again_;
+  std::size_t next_ = 0;
+  std::size_t accepted_ = 0;
+  double longest_ = 0;
+};
+
+void serve(const Farm& farm, unsigned threads) {
+  Writer ready;
+  ready.u64(farm.fingerprint).u64(threads).str(whereAmI());
+  send(0, kReady, ready.bytes());
+  markJobStarted();
+  try {
+    LocalRunner local(threads, farm.run);
+    bool wanting = true;  // kReady asks for the first chunk
+    double idle = 0;      // seconds with every thread waiting for work
+    auto since = Clock::now();
+    while (true) {
+      if (local.pending() == 0) idle += secondsSince(since);
+      since = Clock::now();
+      bool busy = false;
+      for (LocalRunner::Finished& f : local.take()) {
+        busy = true;
+        Writer out;
+        out.u64(f.task).f64(f.seconds).str(f.result);
+        send(0, kResult, out.bytes());
+      }
+      if (!wanting && local.pending() < threads) {
+        send(0, kWant, "");
+        wanting = true;
+      }
+      while (const std::optional<Message> m = poll(0)) {
+        busy = true;
+        Reader in(m->bytes);
+        if (m->tag == kWork) {
+          injectFaultOnWork();
+          const std::size_t n = in.u64();
+          for (std::size_t i = 0; i < n; ++i) local.add(in.u64());
+          wanting = false;
+        } else if (m->tag == kDone) {
+          Writer bye;
+          bye.f64(idle);
+          send(0, kBye, bye.bytes());
+          throw WorkerDone{0};
+        } else if (m->tag == kQuit) {
+          throw WorkerDone{static_cast<int>(in.i64())};
+        }
+      }
+      if (!busy) local.waitFor(std::chrono::milliseconds(1));
+    }
+  } catch (const util::Stopped&) {
+    throw;
+  } catch (const std::exception& e) {
+    // Rank 0 deals this rank's tasks again; the job goes on without it.
+    Writer out;
+    out.str(e.what());
+    send(0, kFailed, out.bytes());
+    workerLog(std::string(e.what()) + " (rank 0 deals its work again)");
+    throw WorkerDone{0};
+  }
+}
+
+}  // namespace
+
+std::string indexRanges(const std::vector<std::size_t>& sorted) {
+  std::string text;
+  for (std::size_t i = 0; i < sorted.size();) {
+    std::size_t j = i;
+    while (j + 1 < sorted.size() && sorted[j + 1] == sorted[j] + 1) ++j;
+    text += (text.empty() ? "#" : ", #") + std::to_string(sorted[i]);
+    if (j > i) text += "-" + std::to_string(sorted[j]);
+    i = j + 1;
+  }
+  return text;
+}
+
+void runFarm(const Farm& farm, unsigned threads) {
+  threads = threadsFor(threads);
+  if (!isRoot()) serve(farm, threads);
+  Dealer dealer(farm, threads);
+  try {
+    dealer.run();
+    if (!output::Progress::quiet()) std::fprintf(stderr, "%s\n", dealer.summary().c_str());
+  } catch (const util::Stopped& e) {
+    dealer.quit(128 + e.signal());
+    throw util::Stopped(e.signal(), "after " + std::to_string(dealer.accepted()) + " of " +
+                                        std::to_string(farm.count) + " " + farm.unit + "; " +
+                                        dealer.unfinished());
+  } catch (const output::IoError& e) {
+    dealer.quit(1);
+    throw output::IoError(std::string(e.what()) + "; " + dealer.unfinished());
+  } catch (...) {
+    dealer.quit(1);
+    throw;
+  }
+}
+
+}  // namespace spp::distributed

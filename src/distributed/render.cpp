@@ -1,0 +1,542 @@
+#include "distributed/render.h"
+
+#include <sched.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <deque>
+#include <filesystem>
+#include <optional>
+#include <thread>
+#include <vector>
+
+#include "distributed/session.h"
+#include "distributed/wire.h"
+#include "output/frame_sequence.h"
+#include "output/io_error.h"
+#include "output/png_reader.h"
+#include "output/video_writer.h"
+#include "pipeline/frame_timing.h"
+#include "scene/resolved_scene.h"
+#include "simulation/run.h"
+#include "util/stop.h"
+
+namespace spp::distributed {
+namespace {
+
+namespace fs = std::filesystem;
+using Clock = std::chrono::steady_clock;
+
+double secondsSince(Clock::time_point t) {
+  return std::chrono::duration<double>(Clock::now() - t).count();
+}
+
+struct Range {
+  std::int64_t first = 0;
+  std::int64_t end = 0;  // one past the last frame
+};
+
+std::string framesInWords(const Range& r) {
+  if (r.end - r.first == 1) return "frame " + std::to_string(r.first);
+  return "frames " + std::to_string(r.first) + "-" + std::to_string(r.end - 1);
+}
+
+// How a worker's render loop ends once its range is drawn, or rank 0 asks it
+// to leave: not std::exceptions, so that nothing on the way takes them for
+// failures.
+struct RangeDrawn {};
+struct QuitAsked {
+  int code;
+};
+
+std::uint64_t renderFingerprint(const scene::Scene& scene, const pipeline::RenderOutputs& o) {
+  Writer w;
+  w.str(scene::resolvedSceneJson(scene)).str(o.directory).str(o.videoPath).str(o.stillPath);
+  w.u64(static_cast<std::uint64_t>(o.policy));
+  return fingerprint(w.bytes());
+}
+
+void warn(const std::string& line) { std::fprintf(stderr, "spp: %s\n", line.c_str()); }
+
+// x264 and VP9 share a frame among as many threads as the process has
+// cores, and their bytes depend on that count. mpirun binds each rank to its
+// own cores, so while rank 0 encodes it takes the whole node's, as a
+// one-process run has them (the kernel keeps it within a batch job's cpuset).
+class WholeNode {
+ public:
+  WholeNode() {
+    if (::sched_getaffinity(0, sizeof saved_, &saved_) != 0) return;
+    cpu_set_t all;
+    CPU_ZERO(&all);
+    const long cores = ::sysconf(_SC_NPROCESSORS_CONF);
+    for (long c = 0; c < cores && c < CPU_SETSIZE; ++c) CPU_SET(static_cast<int>(c), &all);
+    restore_ = ::sched_setaffinity(0, sizeof all, &all) == 0;
+  }
+  ~WholeNode() {
+    if (restore_) ::sched_setaffinity(0, sizeof saved_, &saved_);
+  }
+  WholeNode(const WholeNode&) = delete;
+  WholeNode& operator=(const WholeNode&) = delete;
+
+ private:
+  cpu_set_t saved_;
+  bool restore_ = false;
+};
+
+// Rank 0's side: the sink its render loop draws into (its own range, handed
+// to the sinks renderToOutputs made), and the workers' ranges.
+class Coordinator : public output::FrameSink {
+ public:
+  Coordinator(const scene::Scene& scene, std::uint64_t fingerprint, std::string directory,
+              std::string video)
+      : scene_(scene),
+        frames_(pipeline::FrameTiming::of(scene).frames),
+        fingerprint_(fingerprint),
+        directory_(std::move(directory)),
+        video_(std::move(video)),
+        workers_(static_cast<std::size_t>(size())) {}
+
+  ~Coordinator() override {
+    // A failure on the way (a stop, a write error): the workers leave.
+    if (started_ && !finished_ && !quitSent_) {
+      try {
+        quitWorkers(1);
+      } catch (...) {
+        // Already failing; the first error is the one reported.
+      }
+    }
+  }
+
+  std::vector<output::FrameSink*> wrap(const std::vector<output::FrameSink*>& sinks) {
+    inner_ = sinks;
+    return {this};
+  }
+
+  // The folder is planned: `resumedAt` frames are there already. Every
+  // worker joins (or is given up on) and gets its range.
+  void start(std::int64_t resumedAt) {
+    markJobStarted();
+    started_ = true;
+    const std::int64_t first = std::min(resumedAt, frames_);
+    const std::int64_t left = frames_ - first;
+    std::vector<Range> ranges;
+    for (int r = 0; r < size(); ++r)
+      ranges.push_back({first + left * r / size(), first + left * (r + 1) / size()});
+    own_ = ranges[0];
+    // The last frame kept is drawn again, by rank 0, to check it.
+    check_ = resumedAt > 0 ? resumedAt - 1 : -1;
+    const auto begin = Clock::now();
+    const double limit = silenceLimit(0).count();
+    auto joined = [&] {
+      for (int r = 1; r < size(); ++r) {
+        const Worker& w = workers_[static_cast<std::size_t>(r)];
+        if (!w.joined && !w.lost) return false;
+      }
+      return true;
+    };
+    while (!joined() && secondsSince(begin) < limit) {
+      if (!receive()) std::this_thread::sleep_for(std::chrono::milliseconds(1));
+    }
+    for (int r = 1; r < size(); ++r) {
+      Worker& w = workers_[static_cast<std::size_t>(r)];
+      if (w.joined && !w.lost) {
+        deal(r, ranges[static_cast<std::size_t>(r)]);
+      } else {
+        if (!w.lost) warn(name(r) + " did not join: the others draw its frames");
+        w.lost = true;
+        pending_.push_back(ranges[static_cast<std::size_t>(r)]);
+      }
+    }
+  }
+
+  void begin(std::int64_t frames) override {
+    for (output::FrameSink* s : inner_) s->begin(frames);
+  }
+  bool wants(std::int64_t k) const override {
+    if (!((k >= own_.first && k < own_.end) || k == check_)) return false;
+    return std::any_of(inner_.begin(), inner_.end(),
+                       [&](const output::FrameSink* s) { return s->wants(k); });
+  }
+  void describe(std::int64_t k, const frame::Frame& f) override {
+    for (output::FrameSink* s : inner_) {
+      if (s->wants(k)) s->describe(k, f);
+    }
+  }
+  void write(std::int64_t k, const std::vector<std::uint8_t>& pixels) override {
+    for (output::FrameSink* s : inner_) {
+      if (s->wants(k)) s->write(k, pixels);
+    }
+    service();
+  }
+  void finish() override {
+    for (output::FrameSink* s : inner_) s->finish();
+    waitForRanges();
+    farewell();
+    encodeVideo();
+    finished_ = true;
+  }
+  void discard() override {
+    // A numerical failure: every rank's frames go.
+    quitWorkers(3);
+    for (output::FrameSink* s : inner_) s->discard();
+    std::error_code error;
+    for (std::int64_t k = std::max<std::int64_t>(own_.first, 0); k < frames_; ++k) {
+      if (k != check_)
+        fs::remove(fs::path(directory_) / output::FrameSequenceWriter::frameName(k), error);
+    }
+  }
+
+ private:
+  struct Worker {
+    bool joined = false;
+    bool lost = false;
+    bool bye = false;
+    std::optional<Range> range;
+    Clock::time_point heard;
+    Clock::time_point lastFrame;
+    int framesSeen = 0;
+    std::string where = "?";
+  };
+
+  std::string name(int r) const {
+    return "rank " + std::to_string(r) + " (" + workers_[static_cast<std::size_t>(r)].where + ")";
+  }
+
+  void deal(int r, const Range& range) {
+    Worker& w = workers_[static_cast<std::size_t>(r)];
+    Writer out;
+    out.i64(range.first).i64(range.end).str(directory_);
+    send(r, kWork, out.bytes());
+    w.range = range;
+    w.heard = Clock::now();
+  }
+
+  void lose(int r, const std::string& why) {
+    Worker& w = workers_[static_cast<std::size_t>(r)];
+    w.lost = true;
+    std::string text = name(r) + " " + why;
+    if (w.range) {
+      text += "; its " + framesInWords(*w.range) + " are dealt again";
+      pending_.push_back(*w.range);
+      lostWhile_ += (lostWhile_.empty() ? "" : "; ") + name(r) + " " + why + " with " +
+                    framesInWords(*w.range) + " to draw";
+      w.range.reset();
+    }
+    warn(text);
+  }
+
+  // One message, if any came.
+  bool receive() {
+    const std::optional<Message> m = poll();
+    if (!m) return false;
+    Worker& w = workers_[static_cast<std::size_t>(m->source)];
+    w.heard = Clock::now();
+    Reader in(m->bytes);
+    switch (m->tag) {
+      case kReady: {
+        const std::uint64_t fp = in.u64();
+        in.u64();  // threads: a render loop takes what the renderer takes
+        w.where = in.str();
+        if (fp != fingerprint_) {
+          throw output::IoError(name(m->source) +
+                                " read another scene than rank 0 (another copy of a file, or "
+                                "another spp): every rank must see the same files");
+        }
+        w.joined = true;
+        w.lost = false;
+        break;
+      }
+      case kResult: {
+        const double gap = secondsSince(w.lastFrame);
+        if (w.range && w.framesSeen++ > 0) longest_ = std::max(longest_, gap);
+        w.lastFrame = Clock::now();
+        break;
+      }
+      case kFinished:
+        w.range.reset();
+        w.framesSeen = 0;
+        break;
+      case kFailed: {
+        const bool numerical = in.flag();
+        const std::string why = in.str();
+        // A numerical failure is rank 0's too (it integrates the whole run):
+        // its render loop will throw it and discard every frame.
+        if (numerical) {
+          w.range.reset();
+        } else {
+          lose(m->source, "failed: " + why);
+        }
+        break;
+      }
+      case kBye:
+        w.bye = true;
+        break;
+      default:
+        break;
+    }
+    return true;
+  }
+
+  void service() {
+    while (receive()) {
+    }
+    const double limit = silenceLimit(longest_).count();
+    for (int r = 1; r < size(); ++r) {
+      Worker& w = workers_[static_cast<std::size_t>(r)];
+      if (!w.lost && w.range && secondsSince(w.heard) > limit) {
+        char text[64];
+        std::snprintf(text, sizeof text, "was silent for %.0f s", secondsSince(w.heard));
+        lose(r, text);
+      }
+    }
+    // A range dealt again goes to a worker that has finished its own.
+    for (int r = 1; r < size() && !pending_.empty(); ++r) {
+      Worker& w = workers_[static_cast<std::size_t>(r)];
+      if (w.joined && !w.lost && !w.range) {
+        deal(r, pending_.front());
+        pending_.pop_front();
+      }
+    }
+  }
+
+  void waitForRanges() {
+    while (true) {
+      util::throwIfStopped();
+      service();
+      bool drawing = false, alive = false;
+      for (int r = 1; r < size(); ++r) {
+        const Worker& w = workers_[static_cast<std::size_t>(r)];
+        drawing = drawing || (!w.lost && w.range);
+        alive = alive || (w.joined && !w.lost);
+      }
+      if (!drawing && pending_.empty()) return;
+      if (!alive) {
+        std::string missing;
+        for (const Range& r : pending_) missing += (missing.empty() ? "" : ", ") + framesInWords(r);
+        throw output::IoError(missing + " not drawn: " + lostWhile_ + ", and no rank is left to " +
+                              "draw them");
+      }
+      std::this_thread::sleep_for(std::chrono::milliseconds(1));
+    }
+  }
+
+  void farewell() {
+    for (int r = 1; r < size(); ++r) {
+      const Worker& w = workers_[static_cast<std::size_t>(r)];
+      if (w.joined && !w.lost) send(r, kDone, "");
+    }
+    waitForByes();
+  }
+
+  void quitWorkers(int code) {
+    quitSent_ = true;
+    Writer out;
+    out.i64(code);
+    for (int r = 1; r < size(); ++r) {
+      const Worker& w = workers_[static_cast<std::size_t>(r)];
+      if (w.joined && !w.lost) send(r, kQuit, out.bytes());
+    }
+    waitForByes();
+  }
+
+  void waitForByes() {
+    const auto begin = Clock::now();
+    const double limit = std::min(30.0, silenceLimit(longest_).count());
+    auto waiting = [&] {
+      for (int r = 1; r < size(); ++r) {
+        const Worker& w = workers_[static_cast<std::size_t>(r)];
+        if (w.joined && !w.lost && !w.bye) return true;
+      }
+      return false;
+    };
+    while (waiting() && secondsSince(begin) < limit) {
+      if (!receive()) std::this_thread::sleep_for(std::chrono::milliseconds(1));
+    }
+    for (int r = 1; r < size(); ++r) {
+      if (!workers_[static_cast<std::size_t>(r)].bye) markRankLost();
+    }
+  }
+
+  // From the frames on disk, in order: the video one process would pipe.
+  void encodeVideo() {
+    if (video_.empty()) return;
+    const scene::RenderSettings& r = scene_.render;
+    const WholeNode cores;
+    output::VideoWriter video(video_, *output::videoFormatOf(video_), r.width, r.height, r.fps);
+    std::vector<std::uint8_t> bottomUp;
+    for (std::int64_t k = 0; k < frames_; ++k) {
+      util::throwIfStopped();
+      const output::Image image = output::readPng(
+          (fs::path(directory_) / output::FrameSequenceWriter::frameName(k)).string());
+      if (image.width != r.width || image.height != r.height)
+        throw output::IoError("frame " + std::to_string(k) + " in " + directory_ +
+                              " is not the scene's size");
+      const std::size_t row = static_cast<std::size_t>(image.width) * 4;
+      bottomUp.resize(row * static_cast<std::size_t>(image.height));
+      for (int y = 0; y < image.height; ++y) {
+        std::copy_n(image.rgba.begin() + static_cast<std::ptrdiff_t>(row * y), row,
+                    bottomUp.begin() + static_cast<std::ptrdiff_t>(row * (image.height - 1 - y)));
+      }
+      video.write(k, bottomUp);
+    }
+    video.finish();
+  }
+
+  const scene::Scene& scene_;
+  std::int64_t frames_;
+  std::uint64_t fingerprint_;
+  std::string directory_;
+  std::string video_;
+  std::vector<output::FrameSink*> inner_;
+  std::vector<Worker> workers_;
+  std::deque<Range> pending_;
+  std::string lostWhile_;
+  Range own_;
+  std::int64_t check_ = -1;
+  double longest_ = 0;
+  bool started_ = false, finished_ = false, quitSent_ = false;
+};
+
+// A worker's sink: its range into the shared folder, each frame reported.
+class RangeSink : public output::FrameSink {
+ public:
+  RangeSink(output::FrameSequenceWriter& frames, Range range) : frames_(frames), range_(range) {}
+
+  void begin(std::int64_t n) override { frames_.begin(n); }
+  bool wants(std::int64_t k) const override { return k >= range_.first && k < range_.end; }
+  void write(std::int64_t k, const std::vector<std::uint8_t>& pixels) override {
+    frames_.write(k, pixels);
+    Writer out;
+    out.i64(k);
+    send(0, kResult, out.bytes());
+    while (const std::optional<Message> m = poll(0)) {
+      if (m->tag == kQuit) {
+        frames_.discard();
+        Reader in(m->bytes);
+        throw QuitAsked{static_cast<int>(in.i64())};
+      }
+    }
+    if (k + 1 == range_.end) {
+      frames_.finish();
+      throw RangeDrawn{};
+    }
+  }
+  void finish() override { frames_.finish(); }
+  void discard() override { frames_.discard(); }
+
+ private:
+  output::FrameSequenceWriter& frames_;
+  Range range_;
+};
+
+void drawRange(const scene::Scene& scene, const std::string& directory, Range range) {
+  if (range.first >= range.end) return;
+  const scene::RenderSettings& r = scene.render;
+  output::FrameSequenceWriter frames(directory, r.width, r.height, r.pngLevel, range.first);
+  RangeSink sink(frames, range);
+  try {
+    pipeline::renderScene(scene, {&sink}, {}, {});
+  } catch (const RangeDrawn&) {
+  }
+}
+
+[[noreturn]] void serveRender(const scene::Scene& scene, std::uint64_t fingerprint) {
+  Writer ready;
+  ready.u64(fingerprint).u64(1).str(whereAmI());
+  send(0, kReady, ready.bytes());
+  markJobStarted();
+  while (true) {
+    const std::optional<Message> m = poll(0);
+    if (!m) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(1));
+      continue;
+    }
+    Reader in(m->bytes);
+    if (m->tag == kDone) {
+      send(0, kBye, "");
+      throw WorkerDone{0};
+    }
+    if (m->tag == kQuit) {
+      send(0, kBye, "");
+      throw WorkerDone{static_cast<int>(in.i64())};
+    }
+    if (m->tag != kWork) continue;
+    injectFaultOnWork();
+    Range range;
+    range.first = in.i64();
+    range.end = in.i64();
+    const std::string directory = in.str();
+    try {
+      drawRange(scene, directory, range);
+      Writer out;
+      out.i64(range.first).i64(range.end);
+      send(0, kFinished, out.bytes());
+    } catch (const QuitAsked& q) {
+      send(0, kBye, "");
+      throw WorkerDone{q.code};
+    } catch (const util::Stopped&) {
+      throw;
+    } catch (const std::exception& e) {
+      const bool numerical = dynamic_cast<const simulation::SimulationFailure*>(&e) != nullptr;
+      Writer out;
+      out.flag(numerical).str(e.what());
+      send(0, kFailed, out.bytes());
+      if (!numerical) {
+        workerLog(std::string(e.what()) + " (rank 0 deals its frames again)");
+        throw WorkerDone{0};
+      }
+      // Rank 0 meets the same failure and tells every rank to leave.
+    }
+  }
+}
+
+}  // namespace
+
+pipeline::RenderReport render(const scene::Scene& scene, const pipeline::RenderOutputs& given,
+                              const pipeline::FrameProgress& onFrame,
+                              const std::function<void(const pipeline::RenderStart&)>& started,
+                              const pipeline::TimeProgress& onTime) {
+  pipeline::RenderOutputs outputs = given;
+  if (!outputs.stillPath.empty()) {
+    // One frame: nothing to share.
+    if (!isRoot()) throw WorkerDone{0};
+    markJobStarted();
+    return pipeline::renderToOutputs(scene, outputs, onFrame, started, onTime);
+  }
+  const std::uint64_t fp = renderFingerprint(scene, outputs);
+  if (!isRoot()) serveRender(scene, fp);
+
+  const std::string video = outputs.videoPath;
+  if (!video.empty()) {
+    // Checked before any work, as renderToOutputs would; encoded at the end.
+    output::checkVideoTarget(video);
+    outputs.videoPath.clear();
+  }
+  const bool temporary = outputs.directory.empty();
+  if (temporary) {
+    outputs.directory = video + ".spp-frames";
+    outputs.policy = pipeline::FolderPolicy::kForce;
+  }
+  Coordinator coordinator(scene, fp, outputs.directory, video);
+  outputs.wrapSinks = [&](const std::vector<output::FrameSink*>& sinks) {
+    return coordinator.wrap(sinks);
+  };
+  auto begin = [&](const pipeline::RenderStart& s) {
+    coordinator.start(s.resumedAt);
+    if (started) started(s);
+  };
+  try {
+    pipeline::RenderReport report =
+        pipeline::renderToOutputs(scene, outputs, onFrame, begin, onTime);
+    if (temporary) fs::remove_all(outputs.directory);
+    return report;
+  } catch (...) {
+    std::error_code error;
+    if (temporary) fs::remove_all(outputs.directory, error);
+    throw;
+  }
+}
+
+}  // namespace spp::distributed
