@@ -7,6 +7,11 @@
 #                                 fuzzing (what CI runs)
 #   bash scripts/setup.sh build   set up and build only
 #
+# SPP_MPI=ON or OFF chooses the MPI build (mpirun -n N spp ..., src/distributed):
+# the test job makes it unless SPP_MPI=OFF, so that CI runs the tests labelled
+# "mpi" (mpirun -n 2 on this machine); demo and build keep what build/ has
+# (a new build/: without MPI). With it, OpenMPI is installed too.
+#
 # "Set up" installs, with apt-get (as root, or through sudo), every Debian
 # package spp needs that is missing; nothing else is downloaded. The build is
 # a Release build in build/ (CMake + Ninja), reused when it is already there.
@@ -43,6 +48,22 @@ if [[ "$job" == test ]]; then
   packages+=(clang-14 libclang-rt-14-dev libxml2-utils librsvg2-bin)
 fi
 
+# The MPI build: Open MPI's compiler wrappers and headers, and mpirun.
+mpi="${SPP_MPI:-}"
+if [[ -z "$mpi" && "$job" == test ]]; then
+  mpi=ON
+fi
+case "$mpi" in
+  "" | ON | OFF) ;;
+  *)
+    echo "spp setup: SPP_MPI is ON or OFF, got $mpi" >&2
+    exit 2
+    ;;
+esac
+if [[ "$mpi" == ON ]]; then
+  packages+=(libopenmpi-dev openmpi-bin)
+fi
+
 missing=()
 for package in "${packages[@]}"; do
   if ! dpkg-query -W -f='${Status}' "$package" 2>/dev/null | grep -q "install ok installed"; then
@@ -65,7 +86,11 @@ if ((${#missing[@]} > 0)); then
     "${missing[@]}"
 fi
 
-cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release >/dev/null
+mpi_option=()
+if [[ -n "$mpi" ]]; then
+  mpi_option=(-DSPP_MPI="$mpi")
+fi
+cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release "${mpi_option[@]}" >/dev/null
 cmake --build build -j "$(nproc)"
 
 case "$job" in
@@ -75,6 +100,8 @@ case "$job" in
     build/spp render scenes/gravity/zigzag1.toml -o out/zigzag1
     ;;
   test)
+    # With the MPI build this includes the "mpi" tests; they run mpirun -n 2
+    # --oversubscribe, as root too (they set OMPI_ALLOW_RUN_AS_ROOT).
     ctest --test-dir build --output-on-failure -j "$(nproc)"
     # The unit tests again under ASan + UBSan (with float-cast-overflow),
     # leaks checked; the GL tests stay out (Mesa's allocations are Mesa's).

@@ -81,6 +81,17 @@ spp_test(pipeline_tests
           pipeline/reduced_lines_test.cpp
   LIBS spp_pipeline LABELS pipeline)
 
+# The MPI build only: spp under mpirun -n 2 against one process, and the
+# messages' format. Label "mpi"; mpirun runs on this machine, no cluster.
+if(SPP_MPI)
+  spp_test(mpi_tests
+    SOURCES mpi/wire_test.cpp mpi/mpi_cli_test.cpp
+    LIBS spp_distributed LABELS mpi)
+  target_compile_definitions(mpi_tests PRIVATE SPP_EXECUTABLE="$<TARGET_FILE:spp>"
+                             SPP_MPIEXEC="${MPIEXEC_EXECUTABLE}")
+  add_dependencies(mpi_tests spp)
+endif()
+
 # The layers depend one way: every #include of src/ within its layer's reach.
 add_test(NAME architecture.Layers
          COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}/src
