@@ -16,3 +16,10 @@ add_executable(spp_bench_sweep bench_sweep.cpp)
 target_link_libraries(spp_bench_sweep PRIVATE spp_pipeline spp_warnings)
 target_compile_definitions(spp_bench_sweep PRIVATE SPP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 set_target_properties(spp_bench_sweep PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+
+# The messages' cost under mpirun -n 2 (docs-draft/mpi.md's cost model).
+if(SPP_MPI)
+  add_executable(spp_bench_mpi bench_mpi.cpp)
+  target_link_libraries(spp_bench_mpi PRIVATE spp_distributed spp_warnings)
+  set_target_properties(spp_bench_mpi PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+endif()

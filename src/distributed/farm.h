@@ -4,6 +4,7 @@
 #include <cstdint>
 #include <functional>
 #include <string>
+#include <vector>
 
 // Independent tasks (the points of a sweep, the states of a basin count)
 // shared by the ranks of a job. Every rank knows the tasks from the same

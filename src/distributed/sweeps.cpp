@@ -114,13 +114,18 @@ std::vector<pipeline::SweepPoint> classifyGrid(const scene::Sweep& sweep,
     }
   }
   const bool scan = sweep.isScan();
-  Writer inputs;
-  inputs.u64(grid.size()).flag(scan);
-  for (const pipeline::SweepPoint& p : grid) put(inputs, sweep.runAt(p.i, p.k, p.init));
+  Fingerprint inputs;
+  inputs.add(Writer().u64(grid.size()).flag(scan).take());
+  for (const pipeline::SweepPoint& p : grid) {
+    Writer run;
+    put(run, sweep.runAt(p.i, p.k, p.init));
+    inputs.add(run.bytes());
+  }
 
-  // Results apart from the inputs: a task dealt twice reads its point while
-  // rank 0 stores another's.
-  std::vector<pipeline::SweepPoint> points = grid;
+  // Results (rank 0's) apart from the inputs: a task dealt twice reads its
+  // point while rank 0 stores another's.
+  std::vector<pipeline::SweepPoint> points;
+  if (isRoot()) points = grid;
   std::vector<bool> known(grid.size(), false);
   std::optional<GrowingTable> rows;
   if (!table.empty() && isRoot()) rows.emplace(table, scan);
@@ -128,7 +133,7 @@ std::vector<pipeline::SweepPoint> classifyGrid(const scene::Sweep& sweep,
 
   Farm farm;
   farm.count = grid.size();
-  farm.fingerprint = fingerprint(inputs.bytes());
+  farm.fingerprint = inputs.value();
   farm.run = [&](std::size_t j) {
     pipeline::SweepPoint p = grid[j];
     pipeline::classifySweepPoint(sweep, p, settings.exact);

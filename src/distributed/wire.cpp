@@ -119,13 +119,17 @@ void put(Writer& out, const simulation::RunSpec& run) {
   out.f64(run.time.transient).f64(run.time.duration);
 }
 
-std::uint64_t fingerprint(const std::string& bytes) {
-  std::uint64_t h = 1469598103934665603ull;
+void Fingerprint::add(const std::string& bytes) {
   for (const char c : bytes) {
-    h ^= static_cast<unsigned char>(c);
-    h *= 1099511628211ull;
+    h_ ^= static_cast<unsigned char>(c);
+    h_ *= 1099511628211ull;
   }
-  return h;
+}
+
+std::uint64_t fingerprint(const std::string& bytes) {
+  Fingerprint f;
+  f.add(bytes);
+  return f.value();
 }
 
 }  // namespace spp::distributed
