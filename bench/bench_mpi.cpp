@@ -2,8 +2,8 @@
 //   mpirun -n 2 build/spp_bench_mpi
 // rank 0 sends a message of each size to rank 1, which answers with the same
 // bytes, many times over; the time of a round trip is printed for spp's own
-// send() and poll() (which a waiting rank calls between 1 ms sleeps, as the
-// farm's loops do) and for MPI_Send / MPI_Recv alone. Not Google Benchmark:
+// send() and poll(), spinning or with a 0.2 ms wait between polls (as the
+// farm's loops wait) and for MPI_Send / MPI_Recv alone. Not Google Benchmark:
 // two processes time one exchange together.
 #include <mpi.h>
 
@@ -36,11 +36,11 @@ double rawRoundTrip(std::size_t bytes, int rounds) {
   return std::chrono::duration<double>(Clock::now() - start).count() / rounds;
 }
 
-// As the farm waits: poll, and sleep 1 ms when nothing came.
+// As the farm waits: poll, and wait 0.2 ms when nothing came.
 std::string awaitMessage(int source) {
   while (true) {
     if (auto m = d::poll(source)) return m->bytes;
-    std::this_thread::sleep_for(std::chrono::milliseconds(1));
+    std::this_thread::sleep_for(std::chrono::microseconds(200));
   }
 }
 
@@ -77,7 +77,7 @@ int main(int argc, char** argv) {
   }
   d::markJobStarted();
   if (d::rank() == 0)
-    std::printf("%10s %14s %14s %20s\n", "bytes", "MPI us", "spp poll us", "spp poll+sleep us");
+    std::printf("%10s %14s %14s %20s\n", "bytes", "MPI us", "spp poll us", "spp poll+wait us");
   for (const std::size_t bytes : {8u, 300u, 4096u, 65536u}) {
     const double raw = rawRoundTrip(bytes, 2000);
     const double spin = sppRoundTrip(bytes, 2000, false);

@@ -72,7 +72,7 @@ class LocalRunner {
     return out;
   }
   // Until a task finishes or `wait` passes.
-  void waitFor(std::chrono::milliseconds wait) {
+  void waitFor(std::chrono::microseconds wait) {
     std::unique_lock lock(mutex_);
     done_.wait_for(lock, wait, [&] { return !finished_.empty() || failure_; });
   }
@@ -195,7 +195,7 @@ class Dealer {
           if (peers_[r].joined && !peers_[r].lost) send(r, kPing, "");
         }
       }
-      if (!busy) local.waitFor(std::chrono::milliseconds(1));
+      if (!busy) local.waitFor(std::chrono::microseconds(200));
     }
     farewell();
   }
@@ -250,20 +250,25 @@ class Dealer {
       busy += p.busy;
       ran += p.ran;
     }
-    char tail[96];
-    std::snprintf(tail, sizeof tail, "; a task %.3g s on average, %.3g s at most",
-                  ran ? busy / static_cast<double>(ran) : 0.0, longest_);
+    char tail[160];
+    std::snprintf(tail, sizeof tail,
+                  "; a task %.3g s on average, %.3g s at most; rank 0 took the results in %.3g s",
+                  ran ? busy / static_cast<double>(ran) : 0.0, longest_, accepting_);
     return text + tail;
   }
 
  private:
   void finish(int r, std::size_t task, const std::string& result, double seconds) {
     longest_ = std::max(longest_, seconds);
+    busy_ += seconds;
+    ++finished_;
     if (done_[task]) return;  // a task dealt again and finished twice
     Peer& p = peers_[static_cast<std::size_t>(r)];
     ++p.ran;
     p.busy += seconds;
+    const auto start = Clock::now();
     farm_.accept(task, result);
+    accepting_ += secondsSince(start);
     done_[task] = true;
     ++accepted_;
   }
@@ -276,14 +281,18 @@ class Dealer {
     return std::max(1u, n);
   }
 
-  // Tasks dealt again first, then the next ones in order: ceil(a quarter of
-  // this rank's share of what is left), at least 1 and at most four a thread.
+  // Tasks dealt again first, then the next ones in order: a quarter of this
+  // rank's share of what is left (so the chunks shrink towards the end), at
+  // most 0.2 s of its threads' work at the tasks' mean time so far (a chunk
+  // lost is little lost), at least 1 and at most 64 a thread.
   std::vector<std::size_t> takeChunk(unsigned threads) {
     std::size_t left = farm_.count - next_;
     for (const std::size_t t : again_) left += !done_[t];
     const double share = static_cast<double>(left) * threads / liveThreads() / 4.0;
-    const std::size_t size =
-        std::clamp<std::size_t>(static_cast<std::size_t>(share + 0.999), 1, 4 * threads);
+    const double mean = finished_ > 0 ? busy_ / static_cast<double>(finished_) : 0.0;
+    const double worth = mean > 0 ? 0.2 * threads / mean : static_cast<double>(threads);
+    const std::size_t size = std::clamp<std::size_t>(
+        static_cast<std::size_t>(std::min(share, worth) + 0.999), 1, 64 * threads);
     std::vector<std::size_t> chunk;
     while (chunk.size() < size && !again_.empty()) {
       const std::size_t t = again_.front();
@@ -337,12 +346,14 @@ class Dealer {
         p.wants = true;
         break;
       case kResult: {
-        const std::size_t task = in.u64();
-        const double seconds = in.f64();
-        const std::string result = in.str();
-        if (task >= farm_.count) throw WireError("a task out of range");
-        p.holding.erase(task);
-        finish(m.source, task, result, seconds);
+        for (std::size_t n = in.u64(); n > 0; --n) {
+          const std::size_t task = in.u64();
+          const double seconds = in.f64();
+          const std::string result = in.str();
+          if (task >= farm_.count) throw WireError("a task out of range");
+          p.holding.erase(task);
+          finish(m.source, task, result, seconds);
+        }
         break;
       }
       case kFailed: {
@@ -430,6 +441,9 @@ class Dealer {
   std::size_t next_ = 0;
   std::size_t accepted_ = 0;
   double longest_ = 0;
+  double busy_ = 0;       // seconds of every task finished, duplicates too
+  double accepting_ = 0;  // rank 0 taking the results (the table rows)
+  std::size_t finished_ = 0;
 };
 
 void serve(const Farm& farm, unsigned threads) {
@@ -446,13 +460,19 @@ void serve(const Farm& farm, unsigned threads) {
       if (local.pending() == 0) idle += secondsSince(since);
       since = Clock::now();
       bool busy = false;
-      for (LocalRunner::Finished& f : local.take()) {
+      // What finished since the last look, in one message: at 10^6 runs the
+      // messages, not the runs, would keep rank 0 busy.
+      if (std::vector<LocalRunner::Finished> finished = local.take(); !finished.empty()) {
         busy = true;
         Writer out;
-        out.u64(f.task).f64(f.seconds).str(f.result);
+        out.u64(finished.size());
+        for (const LocalRunner::Finished& f : finished)
+          out.u64(f.task).f64(f.seconds).str(f.result);
         send(0, kResult, out.bytes());
       }
-      if (!wanting && local.pending() < threads) {
+      // The next chunk is asked for while this one still has a task a
+      // thread queued: the answer's round trip is hidden behind them.
+      if (!wanting && local.pending() < 2 * threads) {
         send(0, kWant, "");
         wanting = true;
       }
@@ -473,7 +493,7 @@ void serve(const Farm& farm, unsigned threads) {
           throw WorkerDone{static_cast<int>(in.i64())};
         }
       }
-      if (!busy) local.waitFor(std::chrono::milliseconds(1));
+      if (!busy) local.waitFor(std::chrono::microseconds(200));
     }
   } catch (const util::Stopped&) {
     throw;
@@ -507,6 +527,7 @@ void runFarm(const Farm& farm, unsigned threads) {
   Dealer dealer(farm, threads);
   try {
     dealer.run();
+    takeWholeNode();
     if (!output::Progress::quiet()) std::fprintf(stderr, "%s\n", dealer.summary().c_str());
   } catch (const util::Stopped& e) {
     dealer.quit(128 + e.signal());

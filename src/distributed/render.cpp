@@ -1,8 +1,5 @@
 #include "distributed/render.h"
 
-#include <sched.h>
-#include <unistd.h>
-
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -59,31 +56,6 @@ std::uint64_t renderFingerprint(const scene::Scene& scene, const pipeline::Rende
 }
 
 void warn(const std::string& line) { std::fprintf(stderr, "spp: %s\n", line.c_str()); }
-
-// x264 and VP9 share a frame among as many threads as the process has
-// cores, and their bytes depend on that count. mpirun binds each rank to its
-// own cores, so while rank 0 encodes it takes the whole node's, as a
-// one-process run has them (the kernel keeps it within a batch job's cpuset).
-class WholeNode {
- public:
-  WholeNode() {
-    if (::sched_getaffinity(0, sizeof saved_, &saved_) != 0) return;
-    cpu_set_t all;
-    CPU_ZERO(&all);
-    const long cores = ::sysconf(_SC_NPROCESSORS_CONF);
-    for (long c = 0; c < cores && c < CPU_SETSIZE; ++c) CPU_SET(static_cast<int>(c), &all);
-    restore_ = ::sched_setaffinity(0, sizeof all, &all) == 0;
-  }
-  ~WholeNode() {
-    if (restore_) ::sched_setaffinity(0, sizeof saved_, &saved_);
-  }
-  WholeNode(const WholeNode&) = delete;
-  WholeNode& operator=(const WholeNode&) = delete;
-
- private:
-  cpu_set_t saved_;
-  bool restore_ = false;
-};
 
 // Rank 0's side: the sink its render loop draws into (its own range, handed
 // to the sinks renderToOutputs made), and the workers' ranges.
@@ -363,7 +335,9 @@ class Coordinator : public output::FrameSink {
   void encodeVideo() {
     if (video_.empty()) return;
     const scene::RenderSettings& r = scene_.render;
-    const WholeNode cores;
+    // x264 and VP9 share a frame among as many threads as the process has
+    // cores, and their bytes depend on that count.
+    takeWholeNode();
     output::VideoWriter video(video_, *output::videoFormatOf(video_), r.width, r.height, r.fps);
     std::vector<std::uint8_t> bottomUp;
     for (std::int64_t k = 0; k < frames_; ++k) {

@@ -2,6 +2,7 @@
 
 #include <fcntl.h>
 #include <mpi.h>
+#include <sched.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -168,6 +169,15 @@ unsigned threadsFor(unsigned requested) {
   if (requested > 0) return requested;
   const unsigned cores = util::WorkerPool::hardwareThreads();
   return std::max(1u, cores / static_cast<unsigned>(std::max(1, world().localSize)));
+}
+
+void takeWholeNode() {
+  cpu_set_t all;
+  CPU_ZERO(&all);
+  const long cores = ::sysconf(_SC_NPROCESSORS_CONF);
+  for (long c = 0; c < cores && c < CPU_SETSIZE; ++c) CPU_SET(static_cast<int>(c), &all);
+  // Failing, it leaves the binding as it was: slower, not wrong.
+  ::sched_setaffinity(0, sizeof all, &all);
 }
 
 void markJobStarted() { world().jobStarted = true; }

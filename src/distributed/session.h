@@ -52,6 +52,13 @@ std::string whereAmI();
 // on this node.
 unsigned threadsFor(unsigned requested);
 
+// mpirun binds each rank to its own cores. Once the workers are done,
+// rank 0 takes every core of its node back, as a one-process run has them:
+// for what follows the shared work (a diagram's computed lines and figure,
+// a video's encoder, whose bytes depend on its thread count). The kernel
+// keeps it within a batch job's cpuset.
+void takeWholeNode();
+
 // Rank 0 has started dealing (or the command needs no dealing): at the end,
 // no worker waits for a job.
 void markJobStarted();

@@ -1,82 +1,46 @@
 #include "distributed/sweeps.h"
 
-#include <sys/stat.h>
-
-#include <cerrno>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <cstring>
 #include <optional>
 
 #include "distributed/farm.h"
 #include "distributed/session.h"
 #include "distributed/wire.h"
 #include "output/csv_format.h"
+#include "output/growing_file.h"
 #include "output/io_error.h"
+#include "scene/resolved_scene.h"
 #include "util/stop.h"
 
 namespace spp::distributed {
 namespace {
 
-// A table that grows row by row under TABLE.partial and takes its name with
-// the last row. Unlike output::AtomicFile, what is written stays where a
-// job stops: the rows computed are hours of work. A device or a pipe is
-// written directly.
-class GrowingTable {
- public:
-  GrowingTable(std::string path, bool scan) : path_(std::move(path)), partial_(path_ + ".partial") {
-    struct stat s;
-    if (::stat(path_.c_str(), &s) == 0 && !S_ISREG(s.st_mode)) partial_ = path_;
-    file_ = std::fopen(partial_.c_str(), "w");
-    if (!file_) throw output::IoError("cannot write " + partial_ + ": " + std::strerror(errno));
-    pipeline::writeTableHeader(file_, scan);
-    flush();
-  }
-  ~GrowingTable() {
-    if (file_) std::fclose(file_);
-  }
-  GrowingTable(const GrowingTable&) = delete;
-  GrowingTable& operator=(const GrowingTable&) = delete;
-
-  void row(const pipeline::SweepPoint& p, bool scan) {
-    pipeline::writeTableRow(file_, p, scan);
-    ++rows_;
-  }
-  void flush() {
-    if (std::fflush(file_) != 0)
-      throw output::IoError("cannot write " + partial_ + ": " + std::strerror(errno));
-  }
-  void commit() {
-    flush();
-    const int closed = std::fclose(file_);
-    file_ = nullptr;
-    if (closed != 0)
-      throw output::IoError("cannot write " + partial_ + ": " + std::strerror(errno));
-    if (partial_ != path_ && std::rename(partial_.c_str(), path_.c_str()) != 0)
-      throw output::IoError("cannot rename " + partial_ + " to " + path_ + ": " +
-                            std::strerror(errno));
-  }
-  // Where the job stopped: what the partial table holds, or (no rows) nothing left.
-  std::string keep(std::size_t total) {
-    if (file_) std::fflush(file_);
-    if (rows_ == 0 && partial_ != path_) {
-      std::remove(partial_.c_str());
-      return "";
-    }
-    return "; " + partial_ + " holds the rows of the first " + std::to_string(rows_) + " of " +
-           std::to_string(total) + " runs, in grid order";
-  }
-
- private:
-  std::string path_, partial_;
-  std::FILE* file_ = nullptr;
-  std::size_t rows_ = 0;
-};
-
 std::string pointInWords(const scene::Sweep& sweep, const pipeline::SweepPoint& p) {
   std::string text = std::string(sweep.x.key.label) + " = " + output::csvNumber(p.x);
   if (sweep.y) text += ", " + std::string(sweep.y->key.label) + " = " + output::csvNumber(p.y);
   return text + ", initial state " + std::to_string(p.init);
+}
+
+// What every run of the sweep is made of (runAt takes nothing else): the
+// base scene resolved (with the sweep's [time] and [integrator]), the axes
+// and the initial states. Hashing each run instead would take a rank 6 s at
+// 10^6 runs.
+std::uint64_t sweepFingerprint(const scene::Sweep& sweep, bool exact) {
+  Writer w;
+  w.str(scene::resolvedSceneJson(sweep.base)).flag(exact).flag(sweep.continuation);
+  w.flag(sweep.start.has_value()).f64(sweep.start.value_or(0));
+  w.u64(static_cast<std::uint64_t>(sweep.measure));
+  for (const scene::SweepAxis* a : {&sweep.x, sweep.y ? &*sweep.y : nullptr}) {
+    if (!a) continue;
+    w.str(a->key.name).f64(a->from).f64(a->to).u64(static_cast<std::uint64_t>(a->steps));
+  }
+  w.u64(sweep.initial.size());
+  for (const simulation::InitialState& s : sweep.initial) put(w, s);
+  // And a run, in case the base scene's text leaves something out.
+  put(w, sweep.runAt(sweep.x.steps - 1, sweep.rows() - 1, sweep.initialCount() - 1));
+  return fingerprint(w.bytes());
 }
 
 std::string encode(const analysis::Classification& c, const std::string& failure) {
@@ -104,38 +68,46 @@ std::vector<pipeline::SweepPoint> classifyGrid(const scene::Sweep& sweep,
                                                const pipeline::SweepSettings& settings,
                                                const pipeline::SweepProgress& onPoint) {
   const std::string& table = settings.table;
-  // The points in runSweep's order: rows of y, x along each, every initial state.
-  std::vector<pipeline::SweepPoint> grid;
-  for (int k = 0; k < sweep.rows(); ++k) {
-    for (int i = 0; i < sweep.x.steps; ++i) {
-      for (std::size_t init = 0; init < sweep.initialCount(); ++init) {
-        grid.push_back({i, k, init, sweep.x.value(i), sweep.y ? sweep.y->value(k) : NAN, {}, {}});
-      }
-    }
-  }
+  // Point j in runSweep's order (rows of y, x along each, every initial
+  // state), made when needed: a worker holds no grid, at 10^6 points a
+  // quarter of a kilobyte each.
+  const std::size_t inits = sweep.initialCount();
+  const std::size_t count =
+      static_cast<std::size_t>(sweep.rows()) * static_cast<std::size_t>(sweep.x.steps) * inits;
+  auto pointAt = [&](std::size_t j) {
+    const std::size_t init = j % inits;
+    const int i = static_cast<int>(j / inits % static_cast<std::size_t>(sweep.x.steps));
+    const int k = static_cast<int>(j / inits / static_cast<std::size_t>(sweep.x.steps));
+    return pipeline::SweepPoint{i,  k, init, sweep.x.value(i), sweep.y ? sweep.y->value(k) : NAN,
+                                {}, {}};
+  };
   const bool scan = sweep.isScan();
-  Fingerprint inputs;
-  inputs.add(Writer().u64(grid.size()).flag(scan).take());
-  for (const pipeline::SweepPoint& p : grid) {
-    Writer run;
-    put(run, sweep.runAt(p.i, p.k, p.init));
-    inputs.add(run.bytes());
-  }
-
   // Results (rank 0's) apart from the inputs: a task dealt twice reads its
   // point while rank 0 stores another's.
   std::vector<pipeline::SweepPoint> points;
-  if (isRoot()) points = grid;
-  std::vector<bool> known(grid.size(), false);
-  std::optional<GrowingTable> rows;
-  if (!table.empty() && isRoot()) rows.emplace(table, scan);
+  if (isRoot()) {
+    points.reserve(count);
+    for (std::size_t j = 0; j < count; ++j) points.push_back(pointAt(j));
+  }
+  std::vector<bool> known(count, false);
+  // As runSweep writes it: whole rows in grid order, under TABLE.partial
+  // until the last one.
+  std::optional<output::GrowingFile> rows;
+  if (!table.empty() && isRoot()) {
+    rows.emplace(table);
+    pipeline::writeTableHeader(rows->handle(), scan);
+    rows->flush();
+  }
   std::size_t written = 0, done = 0;
+  constexpr std::chrono::milliseconds kFlushEvery{500};
+  auto flushed = std::chrono::steady_clock::now();
+  std::size_t flushedRows = 0;
 
   Farm farm;
-  farm.count = grid.size();
-  farm.fingerprint = inputs.value();
+  farm.count = count;
+  farm.fingerprint = sweepFingerprint(sweep, settings.exact);
   farm.run = [&](std::size_t j) {
-    pipeline::SweepPoint p = grid[j];
+    pipeline::SweepPoint p = pointAt(j);
     pipeline::classifySweepPoint(sweep, p, settings.exact);
     // As runSweep's points: the classifier's reason is `spp classify`'s alone.
     p.result.reason.clear();
@@ -148,20 +120,39 @@ std::vector<pipeline::SweepPoint> classifyGrid(const scene::Sweep& sweep,
     known[j] = true;
     if (rows) {
       const std::size_t before = written;
-      while (written < points.size() && known[written]) rows->row(points[written++], scan);
-      if (written > before) rows->flush();
+      while (written < points.size() && known[written])
+        pipeline::writeTableRow(rows->handle(), points[written++], scan);
+      // To the file twice a second at most: a flush a row would be most of
+      // rank 0's time at 10^6 rows; a stop loses half a second's rows at worst.
+      if (written > before && std::chrono::steady_clock::now() - flushed > kFlushEvery) {
+        rows->flush();
+        flushedRows = written;
+        flushed = std::chrono::steady_clock::now();
+      }
     }
     if (onPoint)
       onPoint(static_cast<std::int64_t>(++done), static_cast<std::int64_t>(points.size()));
   };
-  farm.describe = [&](std::size_t j) { return pointInWords(sweep, grid[j]); };
+  farm.describe = [&](std::size_t j) { return pointInWords(sweep, pointAt(j)); };
   try {
     runFarm(farm, settings.threads);
     if (rows) rows->commit();
   } catch (const WorkerDone&) {
     throw;
   } catch (...) {
-    rethrowWith(rows ? rows->keep(points.size()) : "");
+    // The rows held back by the flushes' spacing, whole rows all of them.
+    std::size_t kept = flushedRows;
+    try {
+      if (rows) rows->flush();
+      kept = written;
+    } catch (const output::IoError&) {
+      // The table's own failure is the one reported.
+    }
+    rethrowWith(rows && rows->partialPath() != table
+                    ? "; " + rows->partialPath() + " holds the rows of the first " +
+                          std::to_string(kept) + " of " + std::to_string(points.size()) +
+                          " runs, in grid order"
+                    : "");
   }
   return points;
 }
@@ -172,16 +163,11 @@ std::vector<pipeline::SweepPoint> classifyBranches(const scene::Sweep& sweep,
                                                    const pipeline::SweepSettings& settings,
                                                    const pipeline::SweepProgress& onPoint) {
   const std::size_t inits = sweep.initialCount();
-  Writer inputs;
-  inputs.u64(inits).flag(sweep.start.has_value()).f64(sweep.start.value_or(0));
-  for (int i = 0; i < sweep.x.steps; ++i) {
-    for (std::size_t init = 0; init < inits; ++init) put(inputs, sweep.runAt(i, 0, init));
-  }
   std::vector<std::vector<pipeline::SweepPoint>> branches(inits);
   std::size_t done = 0;
   Farm farm;
   farm.count = inits;
-  farm.fingerprint = fingerprint(inputs.bytes());
+  farm.fingerprint = sweepFingerprint(sweep, settings.exact);
   farm.unit = "initial states";
   farm.run = [&](std::size_t j) {
     scene::Sweep one = sweep;

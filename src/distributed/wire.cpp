@@ -119,17 +119,13 @@ void put(Writer& out, const simulation::RunSpec& run) {
   out.f64(run.time.transient).f64(run.time.duration);
 }
 
-void Fingerprint::add(const std::string& bytes) {
-  for (const char c : bytes) {
-    h_ ^= static_cast<unsigned char>(c);
-    h_ *= 1099511628211ull;
-  }
-}
-
 std::uint64_t fingerprint(const std::string& bytes) {
-  Fingerprint f;
-  f.add(bytes);
-  return f.value();
+  std::uint64_t h = 1469598103934665603ull;
+  for (const char c : bytes) {
+    h ^= static_cast<unsigned char>(c);
+    h *= 1099511628211ull;
+  }
+  return h;
 }
 
 }  // namespace spp::distributed

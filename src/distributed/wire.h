@@ -63,15 +63,4 @@ void put(Writer& out, const simulation::InitialState& s);
 // FNV-1a over bytes.
 std::uint64_t fingerprint(const std::string& bytes);
 
-// The same over bytes given piece by piece: a grid of 10^6 runs is hashed
-// without holding its description.
-class Fingerprint {
- public:
-  void add(const std::string& bytes);
-  std::uint64_t value() const { return h_; }
-
- private:
-  std::uint64_t h_ = 1469598103934665603ull;
-};
-
 }  // namespace spp::distributed
