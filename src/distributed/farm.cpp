@@ -200,13 +200,13 @@ class Dealer {
     farewell();
   }
 
-  // After a failure here: the workers leave (they would wait for work).
+  // After a failure here: the workers leave (they would wait for work),
+  // also one whose kReady was not read yet.
   void quit(int code) {
     Writer out;
     out.i64(code);
     for (int r = 1; r < size(); ++r) {
-      const Peer& p = peers_[static_cast<std::size_t>(r)];
-      if (p.joined && !p.lost) send(r, kQuit, out.bytes());
+      if (!peers_[static_cast<std::size_t>(r)].lost) send(r, kQuit, out.bytes());
     }
   }
 

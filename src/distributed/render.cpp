@@ -307,8 +307,7 @@ class Coordinator : public output::FrameSink {
     Writer out;
     out.i64(code);
     for (int r = 1; r < size(); ++r) {
-      const Worker& w = workers_[static_cast<std::size_t>(r)];
-      if (w.joined && !w.lost) send(r, kQuit, out.bytes());
+      if (!workers_[static_cast<std::size_t>(r)].lost) send(r, kQuit, out.bytes());
     }
     waitForByes();
   }
@@ -387,9 +386,16 @@ class RangeSink : public output::FrameSink {
     send(0, kResult, out.bytes());
     while (const std::optional<Message> m = poll(0)) {
       if (m->tag == kQuit) {
-        frames_.discard();
         Reader in(m->bytes);
-        throw QuitAsked{static_cast<int>(in.i64())};
+        const int code = static_cast<int>(in.i64());
+        // A numerical failure makes every frame worthless; after a stop or
+        // a write error the whole frames stay, for --resume.
+        if (code == 3) {
+          frames_.discard();
+        } else {
+          frames_.finish();
+        }
+        throw QuitAsked{code};
       }
     }
     if (k + 1 == range_.end) {

@@ -74,12 +74,15 @@ std::vector<pipeline::SweepPoint> classifyGrid(const scene::Sweep& sweep,
   const std::size_t inits = sweep.initialCount();
   const std::size_t count =
       static_cast<std::size_t>(sweep.rows()) * static_cast<std::size_t>(sweep.x.steps) * inits;
+  // The axes' values once: each is a decimal rounding (SweepAxis::value).
+  std::vector<double> xs, ys;
+  for (int i = 0; i < sweep.x.steps; ++i) xs.push_back(sweep.x.value(i));
+  for (int k = 0; k < sweep.rows(); ++k) ys.push_back(sweep.y ? sweep.y->value(k) : NAN);
   auto pointAt = [&](std::size_t j) {
     const std::size_t init = j % inits;
-    const int i = static_cast<int>(j / inits % static_cast<std::size_t>(sweep.x.steps));
-    const int k = static_cast<int>(j / inits / static_cast<std::size_t>(sweep.x.steps));
-    return pipeline::SweepPoint{i,  k, init, sweep.x.value(i), sweep.y ? sweep.y->value(k) : NAN,
-                                {}, {}};
+    const std::size_t i = j / inits % xs.size(), k = j / inits / xs.size();
+    return pipeline::SweepPoint{
+        static_cast<int>(i), static_cast<int>(k), init, xs[i], ys[k], {}, {}};
   };
   const bool scan = sweep.isScan();
   // Results (rank 0's) apart from the inputs: a task dealt twice reads its
