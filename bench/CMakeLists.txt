@@ -19,7 +19,7 @@ set_target_properties(spp_bench_sweep PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJ
 
 # Every figure of the README's performance table in one run (bench/bench_all.py).
 add_custom_target(bench
-  COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/bench/bench_all.py --build ${PROJECT_BINARY_DIR}
+  COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/bench/bench_all.py --build ${PROJECT_BINARY_DIR} --memory --markdown
   DEPENDS spp spp_bench
   USES_TERMINAL)
 

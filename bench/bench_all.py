@@ -57,8 +57,35 @@ def classes(path):
         return {(r["x"], r["y"], r["init"]): (r["motion"], r["period"]) for r in csv.DictReader(f)}
 
 
+# The README's performance table, printed by --markdown from the figures above it.
+ROWS = []
+
+
+def row(figure, command, measured, anchor=""):
+    ROWS.append(f"| {figure} | `{command}` | {measured} | {anchor} |")
+
+
 def line(name, wall, cpu, extra=""):
     print(f"  {name:<44} {wall:8.2f} s wall {cpu:8.2f} s CPU  {extra}")
+
+
+def mpi_lines(build, spp, table, work):
+    """The same sweep under mpirun -n 2, when build/ is the MPI build (docs/mpi.md)."""
+    mpirun = shutil.which("mpirun")
+    if not mpirun or not os.path.exists(os.path.join(build, "spp_bench_mpi")):
+        print("  (not the MPI build: cmake -DSPP_MPI=ON adds mpirun -n 2 here)")
+        return
+    # mpirun refuses root unless told twice; it binds each of 2 ranks to a core.
+    os.environ.update(OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1")
+    shared = os.path.join(work, "fig1a_mpi.csv")
+    wall, cpu, _, _, _ = timed([mpirun, "-n", "2", "--oversubscribe", spp, "diagram", SWEEP,
+                                "-o", os.path.join(work, "d_mpi.png"), "--table", shared,
+                                "--threads", "1", "--quiet"])
+    with open(table, "rb") as a, open(shared, "rb") as b:
+        same = "the same table byte for byte" if a.read() == b.read() else "A DIFFERENT TABLE"
+    line("mpirun -n 2, 1 thread each", wall, cpu, same)
+    row("Fig 1(a) sweep under MPI, 2 ranks of 1 thread", "mpirun -n 2 spp diagram ... --threads 1",
+        f"{wall:.1f} s wall, {same}")
 
 
 def main():
@@ -66,6 +93,8 @@ def main():
     parser.add_argument("--build", default=os.path.join(ROOT, "build"))
     parser.add_argument("--memory", action="store_true",
                         help="also the peak memory of a 10,000-frame render (a minute more)")
+    parser.add_argument("--markdown", action="store_true",
+                        help="end with the figures as the rows of README's performance table")
     args = parser.parse_args()
     spp = os.path.join(args.build, "spp")
     work = tempfile.mkdtemp(prefix="spp-bench-")
@@ -86,6 +115,8 @@ def main():
         print(f"  spp {step:.1f} ns, plain C loop {plain:.1f} ns: {step / plain:.2f} x")
         print(f"  10^7 steps sampled every 0.01: spp {run:.0f} ms, plain loop {plain_run:.0f} ms: "
               f"{run / plain_run:.2f} x")
+        row("RK4 step of the full model (CPU)", "spp_bench", f"{step:.1f} ns",
+            f"plain C loop {plain:.1f} ns ({step / plain:.2f} x)")
 
         # The sweep, and its classes against the reference with every shortcut off.
         print("Fig 1(a) sweep, 2,852 runs (spp diagram, both cores)")
@@ -99,12 +130,21 @@ def main():
         line("classified and drawn", wall, cpu, f"{rss / 1024:.0f} MB peak")
         print(f"  the same class as the reference (RK4, dt = 1e-4, whole transients) at "
               f"{same} of {len(ref)} runs; periods within {worst:.1e} of it")
+        row("Fig 1(a) sweep: 2,852 runs classified, lines computed, figure drawn",
+            "spp diagram scenes/paper/fig1a_gravity_kappa02.toml",
+            f"{wall:.2f} s wall ({cpu:.1f} s CPU), {rss / 1024:.0f} MB peak",
+            f"the reference's class (RK4, dt = 1e-4, whole transients) at {same} of {len(ref)} "
+            f"runs, periods within {worst:.0e}")
+        mpi_lines(args.build, spp, table, work)
         _, _, _, out, _ = timed([PYTHON, os.path.join(ROOT, "bench/anchor_scipy.py"), "point"])
         point = json.loads(out)
         wall, cpu, _, _, _ = timed([spp, "classify", SCENE, "--set", "time.transient=1500.0",
                                     "--set", "time.duration=500.0"])
         print(f"  one point over its whole transient: spp classify {wall:.3f} s, scipy "
               f"solve_ivp + sampling {point['seconds']:.2f} s: {point['seconds'] / wall:.0f} x")
+        row("one sweep point, 2,000 time units", "spp classify ... time.transient=1500",
+            f"{wall:.3f} s", f"scipy solve_ivp {point['seconds']:.2f} s "
+            f"({point['seconds'] / wall:.0f} x slower)")
 
         # Rendering: PNG frames, video, both; then the scipy + matplotlib anchor.
         print("spp render scenes/gravity/zigzag1.toml, 1280x720")
@@ -117,13 +157,15 @@ def main():
             "PNG frames and --video v.mp4": [spp, "render", SCENE, "-o", frames, "--force",
                                              "--video", video, "--quiet"],
         }
-        rates, count = {}, 0
+        rates, count, measured = {}, 0, {}
         for name, command in runs.items():
             wall, cpu, rss, _, _ = timed(command)
             count = count or frames_of(frames)  # the first run writes run.json
             rates[name] = count / wall
             size = f", {os.path.getsize(video) / 1e6:.2f} MB" if "video" in name else ""
             line(name, wall, cpu, f"{count / wall:6.1f} frames/s, {rss / 1024:.0f} MB peak{size}")
+            measured[name] = (f"{count / wall:.0f} frames/s ({count} frames in {wall:.2f} s, "
+                              f"{cpu:.1f} s CPU){size}")
         both, alone = rates["PNG frames and --video v.mp4"], min(
             rates["PNG frames"], rates["--video v.mp4 --no-frames"])
         print(f"  both together at {both / alone:.2f} of the slower alone")
@@ -134,6 +176,13 @@ def main():
         print(f"  scipy + matplotlib, the same picture: {py['frames_per_s']:.1f} frames/s "
               f"({n} frames); spp's PNG frames {rates['PNG frames'] / py['frames_per_s']:.0f} x "
               "faster")
+        anchor = f"scipy + matplotlib {py['frames_per_s']:.1f} frames/s ({rates['PNG frames'] / py['frames_per_s']:.0f} x slower)"
+        row("PNG frames, 1280x720", "spp render scenes/gravity/zigzag1.toml", measured["PNG frames"],
+            anchor)
+        row("video only (H.264, yuv420p)", "spp render ... --video v.mp4 --no-frames",
+            measured["--video v.mp4 --no-frames"])
+        row("PNG frames and video", "spp render ... --video v.mp4",
+            measured["PNG frames and --video v.mp4"], f"{both / alone:.2f} of the slower alone")
 
         if args.memory:
             print("Peak memory of 10,001 frames (zigzag-1, time.duration = 1333.33)")
@@ -145,6 +194,11 @@ def main():
             }.items():
                 wall, cpu, rss, _, _ = timed(command)
                 line(name, wall, cpu, f"{rss / 1024:.0f} MB peak")
+                row(f"peak memory, 10,001 frames, {name}",
+                    f"spp render ... {name} --set time.duration=1333.33", f"{rss / 1024:.0f} MB")
+        if args.markdown:
+            print(f"\nREADME rows ({time.strftime('%Y-%m-%d')}, load average {load[0]:.2f}):")
+            print("\n".join(ROWS))
     finally:
         shutil.rmtree(work, ignore_errors=True)
 

@@ -119,7 +119,7 @@ case "$job" in
     bash scripts/fuzz.sh 60
     ;;
   bench)
-    /usr/bin/python3 bench/bench_all.py --build build
+    /usr/bin/python3 bench/bench_all.py --build build --memory --markdown
     ;;
   build) ;;
 esac
