@@ -33,7 +33,7 @@ spp_test(model_tests
   LIBS spp_physics LABELS model)
 
 spp_test(integrate_tests
-  SOURCES integrate/rk4_test.cpp integrate/dopri5_test.cpp
+  SOURCES integrate/rk4_test.cpp integrate/dopri5_test.cpp integrate/checkpoint_test.cpp
   LIBS spp_physics LABELS integrate)
 
 spp_test(analysis_tests

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 
+#include "integrate/checkpoint.h"
 #include "integrate/numerical_failure.h"
 #include "integrate/sample_clock.h"
 #include "integrate/step_statistics.h"
@@ -39,12 +40,18 @@ class Dopri5Stepper {
     h_ = std::min(settings_.firstStep, settings_.maxStep);
   }
 
+  // Taken up at a checkpoint of a run with the same model and settings: the
+  // steps from there are that run's steps, bit for bit.
+  Dopri5Stepper(const Model& model, const Checkpoint<State>& from, const Dopri5Settings& settings)
+      : model_(model), settings_(settings), t_(from.t), h_(from.h), y_(from.y), k1_(from.slope) {}
+
   // One accepted step, shortened so as not to pass tEnd (it lands on tEnd
   // exactly). Throws NumericalFailure.
   void step(double tEnd) {
     // Fifth- minus fourth-order weights: the local error estimate.
     constexpr double e1 = 71.0 / 57600, e3 = -71.0 / 16695, e4 = 71.0 / 1920,
                      e5 = -17253.0 / 339200, e6 = 22.0 / 525, e7 = -1.0 / 40;
+    hTried_ = h_;
     while (true) {
       const bool finalStep = t_ + h_ >= tEnd;
       if (finalStep) h_ = tEnd - t_;
@@ -102,6 +109,14 @@ class Dopri5Stepper {
   const State& stepStartState() const { return y0_; }
   const State& stepStartSlope() const { return f0_; }
 
+  // Checkpoints (the run's first sample still to come is `sample`): where
+  // the stepper is now, and where the last step started. Every accepted step
+  // leaves the stepper with nothing else: no rejection is carried over.
+  Checkpoint<State> checkpoint(std::int64_t sample) const { return {t_, y_, k1_, h_, 0, sample}; }
+  Checkpoint<State> lastStepCheckpoint(std::int64_t sample) const {
+    return {t0_, y0_, f0_, hTried_, 0, sample};
+  }
+
   // The state at ts within the last step, from the dense output.
   void stateAt(double ts, State& out) {
     if (!denseReady_) prepareDense();
@@ -157,27 +172,36 @@ class Dopri5Stepper {
   Dopri5Settings settings_;
   StepStatistics stats_;
   double t_, h_ = 0, t0_ = 0, h0_ = 1;
+  double hTried_ = 0;  // h_ as the last step() began
   bool lastRejected_ = false, denseReady_ = false;
   State y_, k1_, k2_, k3_, k4_, k5_, k6_, k7_, tmp_, y1_, err_;
   State y0_, f0_, r2_, r3_, r4_, r5_;
 };
 
-// Integrates from (t0, y) to the clock's last sample; samples fall at exact
-// times from the dense output, so the same scene gives the same trajectory
-// whatever the sampling interval. The sink is called as in integrateRk4.
+namespace detail {
+
+// The run from the stepper's state on, `next` being the first sample still
+// to give: the samples at or before its time (at a run's start), then step
+// by step to the clock's last sample.
 template <class Model, class Sink>
-StepStatistics integrateDopri5(const Model& model, typename Model::State y, double t0,
-                               const Dopri5Settings& settings, const SampleClock& clock,
-                               Sink&& sink) {
-  std::int64_t next = 0;
-  while (next < clock.count() && clock.time(next) <= t0) sink.sample(clock.time(next++), y);
-  if (next == clock.count()) return {};
+StepStatistics dopri5Run(Dopri5Stepper<Model>& stepper, std::int64_t next, const SampleClock& clock,
+                         Sink& sink, CheckpointRecorder<typename Model::State>* recorder) {
+  const std::int64_t first = next;
+  while (recorder && recorder->wantedBy(clock, stepper.time())) {
+    if (!recorder->take(stepper.checkpoint(first))) return stepper.statistics();
+  }
+  while (next < clock.count() && clock.time(next) <= stepper.time())
+    sink.sample(clock.time(next++), stepper.state());
 
   const double tEnd = clock.last();
-  Dopri5Stepper<Model> stepper(model, y, t0, settings);
   typename Model::State sample;
   while (next < clock.count()) {
+    const std::int64_t before = next;
     stepper.step(tEnd);
+    // The step just taken gives the sample asked for: the checkpoint is where it began.
+    while (recorder && recorder->wantedBy(clock, stepper.time())) {
+      if (!recorder->take(stepper.lastStepCheckpoint(before))) return stepper.statistics();
+    }
     while (next < clock.count() && clock.time(next) <= stepper.time()) {
       const double ts = clock.time(next++);
       stepper.stateAt(ts, sample);
@@ -186,6 +210,40 @@ StepStatistics integrateDopri5(const Model& model, typename Model::State y, doub
     sink.stepped(stepper.time());
   }
   return stepper.statistics();
+}
+
+}  // namespace detail
+
+// Integrates from (t0, y) to the clock's last sample; samples fall at exact
+// times from the dense output, so the same scene gives the same trajectory
+// whatever the sampling interval. The sink is called as in integrateRk4.
+// A recorder is handed its checkpoints on the way (and may stop the run).
+template <class Model, class Sink>
+StepStatistics integrateDopri5(const Model& model, typename Model::State y, double t0,
+                               const Dopri5Settings& settings, const SampleClock& clock,
+                               Sink&& sink,
+                               CheckpointRecorder<typename Model::State>* recorder = nullptr) {
+  if (recorder) {
+    Dopri5Stepper<Model> stepper(model, y, t0, settings);
+    return detail::dopri5Run(stepper, 0, clock, sink, recorder);
+  }
+  std::int64_t next = 0;
+  while (next < clock.count() && clock.time(next) <= t0) sink.sample(clock.time(next++), y);
+  if (next == clock.count()) return {};
+  Dopri5Stepper<Model> stepper(model, y, t0, settings);
+  return detail::dopri5Run(stepper, next, clock, sink, nullptr);
+}
+
+// The same run taken up at one of its checkpoints, with the same settings
+// and clock: the samples from the checkpoint's on, bit for bit those of the
+// run from t0. The statistics count the steps from the checkpoint.
+template <class Model, class Sink>
+StepStatistics integrateDopri5From(const Model& model,
+                                   const Checkpoint<typename Model::State>& from,
+                                   const Dopri5Settings& settings, const SampleClock& clock,
+                                   Sink&& sink) {
+  Dopri5Stepper<Model> stepper(model, from, settings);
+  return detail::dopri5Run(stepper, from.sample, clock, sink, nullptr);
 }
 
 }  // namespace spp::integrate

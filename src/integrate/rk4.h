@@ -1,5 +1,6 @@
 #pragma once
 
+#include "integrate/checkpoint.h"
 #include "integrate/numerical_failure.h"
 #include "integrate/sample_clock.h"
 #include "integrate/step_statistics.h"
@@ -21,27 +22,23 @@ void rk4Step(const Model& model, const typename Model::State& y, const typename 
   out.noalias() = y + (dt / 6.0) * (f0 + 2.0 * (k2 + k3) + k4);
 }
 
-// Fixed-step RK4 (the paper's method, dt = 1e-4) from (t0, y) until the clock's
-// last sample. The steps stay on the grid t0 + k dt whatever the sampling; a
-// sample between grid points comes from the cubic Hermite interpolant of the
-// step (both end slopes are evaluated anyway: f(y1) is the next step's f0), so
-// that samples fall at exact times without bending the trajectory to them.
-// sink.sample(t, y) is called once per sample, in order, and sink.stepped(t)
-// after every step (for progress reports).
-template <class Model, class Sink>
-StepStatistics integrateRk4(const Model& model, typename Model::State y, double t0, double dt,
-                            const SampleClock& clock, Sink&& sink) {
-  using State = typename Model::State;
-  StepStatistics stats;
-  std::int64_t next = 0;
-  while (next < clock.count() && clock.time(next) <= t0) sink.sample(clock.time(next++), y);
+namespace detail {
 
-  State f0, y1, f1, sample;
-  model.derivative(y, f0);
-  ++stats.evaluations;
-  for (std::int64_t k = 0; next < clock.count(); ++k) {
+// Steps k, k + 1, ... from (t0 + k dt, y) with f0 = f(y), `next` being the
+// first sample still to give.
+template <class Model, class Sink>
+void rk4Run(const Model& model, typename Model::State y, typename Model::State f0, std::int64_t k,
+            double t0, double dt, std::int64_t next, const SampleClock& clock, Sink& sink,
+            StepStatistics& stats, CheckpointRecorder<typename Model::State>* recorder) {
+  using State = typename Model::State;
+  State y1, f1, sample;
+  for (; next < clock.count(); ++k) {
     const double t = t0 + static_cast<double>(k) * dt;
     const double t1 = t0 + static_cast<double>(k + 1) * dt;
+    // This step gives the sample asked for: the checkpoint is where it begins.
+    while (recorder && recorder->wantedBy(clock, t1)) {
+      if (!recorder->take({t, y, f0, 0, k, next})) return;
+    }
     rk4Step(model, y, f0, dt, y1);
     stats.evaluations += 3;
     ++stats.accepted;
@@ -62,6 +59,47 @@ StepStatistics integrateRk4(const Model& model, typename Model::State y, double 
     f0 = f1;
     sink.stepped(t1);
   }
+}
+
+}  // namespace detail
+
+// Fixed-step RK4 (the paper's method, dt = 1e-4) from (t0, y) until the clock's
+// last sample. The steps stay on the grid t0 + k dt whatever the sampling; a
+// sample between grid points comes from the cubic Hermite interpolant of the
+// step (both end slopes are evaluated anyway: f(y1) is the next step's f0), so
+// that samples fall at exact times without bending the trajectory to them.
+// sink.sample(t, y) is called once per sample, in order, and sink.stepped(t)
+// after every step (for progress reports). A recorder is handed its
+// checkpoints on the way (and may stop the run).
+template <class Model, class Sink>
+StepStatistics integrateRk4(const Model& model, typename Model::State y, double t0, double dt,
+                            const SampleClock& clock, Sink&& sink,
+                            CheckpointRecorder<typename Model::State>* recorder = nullptr) {
+  StepStatistics stats;
+  typename Model::State f0;
+  model.derivative(y, f0);
+  ++stats.evaluations;
+  while (recorder && recorder->wantedBy(clock, t0)) {
+    if (!recorder->take({t0, y, f0, 0, 0, 0})) return stats;
+  }
+  std::int64_t next = 0;
+  while (next < clock.count() && clock.time(next) <= t0) sink.sample(clock.time(next++), y);
+  detail::rk4Run(model, y, f0, 0, t0, dt, next, clock, sink, stats, recorder);
+  return stats;
+}
+
+// The same run (the same t0, dt and clock) taken up at one of its
+// checkpoints: the samples from the checkpoint's on, bit for bit those of
+// the run from t0. The statistics count the steps from the checkpoint.
+template <class Model, class Sink>
+StepStatistics integrateRk4From(const Model& model, const Checkpoint<typename Model::State>& from,
+                                double t0, double dt, const SampleClock& clock, Sink&& sink) {
+  StepStatistics stats;
+  std::int64_t next = from.sample;
+  // Only a checkpoint at the run's start has samples at its time still to give.
+  while (next < clock.count() && clock.time(next) <= from.t)
+    sink.sample(clock.time(next++), from.y);
+  detail::rk4Run(model, from.y, from.slope, from.step, t0, dt, next, clock, sink, stats, nullptr);
   return stats;
 }
 
