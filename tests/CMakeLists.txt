@@ -36,6 +36,10 @@ spp_test(integrate_tests
   SOURCES integrate/rk4_test.cpp integrate/dopri5_test.cpp integrate/checkpoint_test.cpp
   LIBS spp_physics LABELS integrate)
 
+spp_test(simulation_tests
+  SOURCES simulation/run_checkpoint_test.cpp
+  LIBS spp_simulation LABELS simulation)
+
 spp_test(analysis_tests
   SOURCES analysis/analytic_test.cpp analysis/stability_test.cpp analysis/phase_fixed_points_test.cpp
           analysis/motion_classifier_test.cpp analysis/winding_bound_test.cpp

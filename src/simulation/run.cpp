@@ -1,6 +1,9 @@
 #include "simulation/run.h"
 
 #include <cmath>
+#include <optional>
+#include <stdexcept>
+#include <type_traits>
 
 #include "integrate/dopri5.h"
 #include "integrate/numerical_failure.h"
@@ -82,9 +85,22 @@ struct Sink {
   model::PolarView view;
   std::int64_t samples = 0;
   std::int64_t steps = 0;
+  // While recording checkpoints: what the view has seen (Checkpoint::lastV, lastS).
+  bool tracking = false;
+  std::array<double, 2> lastV{0.0, 0.0};
+  std::array<double, 2> lastS{0.0, 0.0};
 
   void sample(double t, const typename Model::State& y) {
     ++samples;
+    if constexpr (std::is_same_v<Model, FullModel>) {
+      // PolarView's own tests: it keeps an angle where these are 0.
+      if (tracking) {
+        if (std::hypot(y[FullModel::kV1], y[FullModel::kV2]) > 0.0)
+          lastV = {y[FullModel::kV1], y[FullModel::kV2]};
+        if (2.0 * std::hypot(y[FullModel::kS11], y[FullModel::kS12]) > 0.0)
+          lastS = {y[FullModel::kS11], y[FullModel::kS12]};
+      }
+    }
     if (callbacks.onSample) callbacks.onSample(observe(model, t, y, view));
   }
   void stepped(double t) {
@@ -96,18 +112,62 @@ struct Sink {
   }
 };
 
+template <class State>
+State stateOf(const std::vector<double>& v) {
+  State y;
+  if (static_cast<std::size_t>(y.size()) != v.size()) {
+    throw std::invalid_argument("a checkpoint of " + std::to_string(v.size()) +
+                                " variables for equations of " + std::to_string(y.size()));
+  }
+  for (std::size_t i = 0; i < v.size(); ++i) y[static_cast<Eigen::Index>(i)] = v[i];
+  return y;
+}
+
 template <class Model>
 RunResult integrate(const Model& model, const typename Model::State& y0,
                     const IntegratorSettings& in, const integrate::SampleClock& clock,
-                    const RunCallbacks& callbacks) {
+                    const RunCallbacks& callbacks, const CheckpointRequest* record,
+                    const Checkpoint* from) {
+  using State = typename Model::State;
   Sink<Model> sink{model, callbacks, {}, 0, 0};
+  std::optional<integrate::CheckpointRecorder<State>> recorder;
+  if (record) {
+    sink.tracking = true;
+    recorder.emplace(record->beforeSamples,
+                     [&](std::size_t i, const integrate::Checkpoint<State>& c) {
+                       Checkpoint out{c.t,
+                                      integrate::toVector(c.y),
+                                      integrate::toVector(c.slope),
+                                      c.h,
+                                      c.step,
+                                      c.sample,
+                                      sink.lastV,
+                                      sink.lastS};
+                       return !record->onCheckpoint || record->onCheckpoint(i, out);
+                     });
+  }
+  std::optional<integrate::Checkpoint<State>> start;
+  if (from) {
+    start.emplace();
+    start->t = from->t;
+    start->y = stateOf<State>(from->y);
+    start->slope = stateOf<State>(from->slope);
+    start->h = from->h;
+    start->step = from->step;
+    start->sample = from->sample;
+    // The view as it was after the samples before the checkpoint's first.
+    sink.view(from->lastV[0], from->lastV[1], from->lastS[0], from->lastS[1]);
+  }
+  integrate::CheckpointRecorder<State>* rec = recorder ? &*recorder : nullptr;
   RunResult result;
   try {
     if (in.method == Method::kRk4) {
-      result.steps = integrate::integrateRk4(model, y0, 0.0, in.dt, clock, sink);
+      result.steps = start ? integrate::integrateRk4From(model, *start, 0.0, in.dt, clock, sink)
+                           : integrate::integrateRk4(model, y0, 0.0, in.dt, clock, sink, rec);
     } else {
       const integrate::Dopri5Settings settings{in.rtol, in.atol, in.dt};
-      result.steps = integrate::integrateDopri5(model, y0, 0.0, settings, clock, sink);
+      result.steps = start ? integrate::integrateDopri5From(model, *start, settings, clock, sink)
+                           : integrate::integrateDopri5(model, y0, 0.0, settings, clock, sink, rec);
     }
   } catch (const integrate::NumericalFailure& f) {
     std::string hint = in.method == Method::kRk4
@@ -119,6 +179,37 @@ RunResult integrate(const Model& model, const typename Model::State& y0,
   return result;
 }
 
+// The equations' model and initial state, handed to `go`.
+template <class Go>
+RunResult withModel(const RunSpec& spec, Go&& go) {
+  const InitialState& init = spec.initial;
+  switch (spec.equations) {
+    case Equations::kFull: {
+      FullModel::State y0;
+      y0 << init.position[0], init.position[1], init.v[0], init.v[1], init.S[0], init.S[1];
+      return go(FullModel(spec.parameters), y0);
+    }
+    case Equations::kReduced: {
+      ReducedModel::State y0(init.position[0], init.position[1], init.phi, init.psi);
+      return go(ReducedModel(spec.parameters), y0);
+    }
+    case Equations::kReducedS: {
+      ReducedSModel::State y0;
+      y0 << init.position[0], init.position[1], init.phi, init.psi, init.s;
+      return go(ReducedSModel(spec.parameters), y0);
+    }
+  }
+  throw std::logic_error("unknown equations");
+}
+
+RunResult runWith(const RunSpec& spec, const integrate::SampleClock& clock,
+                  const RunCallbacks& callbacks, const CheckpointRequest* record,
+                  const Checkpoint* from) {
+  return withModel(spec, [&](const auto& model, const auto& y0) {
+    return integrate(model, y0, spec.integrator, clock, callbacks, record, from);
+  });
+}
+
 }  // namespace
 
 RunResult run(const RunSpec& spec, double every, const RunCallbacks& callbacks) {
@@ -127,25 +218,17 @@ RunResult run(const RunSpec& spec, double every, const RunCallbacks& callbacks) 
 
 RunResult run(const RunSpec& spec, const integrate::SampleClock& clock,
               const RunCallbacks& callbacks) {
-  const InitialState& init = spec.initial;
-  const IntegratorSettings& in = spec.integrator;
-  switch (spec.equations) {
-    case Equations::kFull: {
-      FullModel::State y0;
-      y0 << init.position[0], init.position[1], init.v[0], init.v[1], init.S[0], init.S[1];
-      return integrate(FullModel(spec.parameters), y0, in, clock, callbacks);
-    }
-    case Equations::kReduced: {
-      ReducedModel::State y0(init.position[0], init.position[1], init.phi, init.psi);
-      return integrate(ReducedModel(spec.parameters), y0, in, clock, callbacks);
-    }
-    case Equations::kReducedS: {
-      ReducedSModel::State y0;
-      y0 << init.position[0], init.position[1], init.phi, init.psi, init.s;
-      return integrate(ReducedSModel(spec.parameters), y0, in, clock, callbacks);
-    }
-  }
-  throw std::logic_error("unknown equations");
+  return runWith(spec, clock, callbacks, nullptr, nullptr);
+}
+
+RunResult run(const RunSpec& spec, const integrate::SampleClock& clock,
+              const RunCallbacks& callbacks, const CheckpointRequest& record) {
+  return runWith(spec, clock, callbacks, &record, nullptr);
+}
+
+RunResult run(const RunSpec& spec, const integrate::SampleClock& clock,
+              const RunCallbacks& callbacks, const Checkpoint& from) {
+  return runWith(spec, clock, callbacks, nullptr, &from);
 }
 
 }  // namespace spp::simulation

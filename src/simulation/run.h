@@ -1,9 +1,11 @@
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <functional>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "integrate/sample_clock.h"
 #include "integrate/step_statistics.h"
@@ -50,6 +52,35 @@ struct RunCallbacks {
   std::function<void(double t)> onProgress;
 };
 
+// Where a run can be taken up again so that it gives the samples of the run
+// from t = 0 bit for bit (integrate::Checkpoint, whatever the equations):
+// the integrator's state at the start of an accepted step, and what the
+// samples' polar view had seen by then.
+struct Checkpoint {
+  double t = 0;
+  std::vector<double> y;      // the equations' state, in their variables' order
+  std::vector<double> slope;  // its time derivative
+  double h = 0;               // dopri5: the step size tried next
+  std::int64_t step = 0;      // rk4: the steps taken from t = 0
+  std::int64_t sample = 0;    // the first sample still to come, of the run's clock
+  // The full equations: the last (v1, v2) and (S11, S12) before that sample
+  // that were not 0 (0 where there was none). Where v or s is 0 the samples
+  // keep the angle last seen, so a run taken up must have seen the same.
+  std::array<double, 2> lastV{0.0, 0.0};
+  std::array<double, 2> lastS{0.0, 0.0};
+};
+
+// Checkpoints a run records on the way.
+struct CheckpointRequest {
+  // Sample indices of the run's clock, ascending: for each, the last
+  // checkpoint from which that sample is still to come. Indices past the
+  // clock's end are never reached.
+  std::vector<std::int64_t> beforeSamples;
+  // Called with each, in order, before the run gives that sample; returns
+  // whether the run goes on (false: run() returns there).
+  std::function<bool(std::size_t index, const Checkpoint&)> onCheckpoint;
+};
+
 // Integrates from t = 0 and samples every `every` time units on
 // [transient, transient + duration] (both ends included). Throws SimulationFailure.
 RunResult run(const RunSpec& spec, double every, const RunCallbacks& callbacks);
@@ -57,5 +88,16 @@ RunResult run(const RunSpec& spec, double every, const RunCallbacks& callbacks);
 // The same with any sample times (they may start inside the transient).
 RunResult run(const RunSpec& spec, const integrate::SampleClock& clock,
               const RunCallbacks& callbacks);
+
+// The same, recording checkpoints on the way.
+RunResult run(const RunSpec& spec, const integrate::SampleClock& clock,
+              const RunCallbacks& callbacks, const CheckpointRequest& record);
+
+// The same run taken up at a checkpoint that a run of this spec with this
+// clock recorded: the samples from checkpoint.sample on, the same bytes.
+// RunResult counts the steps and samples from there. Throws
+// std::invalid_argument for a checkpoint of other equations.
+RunResult run(const RunSpec& spec, const integrate::SampleClock& clock,
+              const RunCallbacks& callbacks, const Checkpoint& from);
 
 }  // namespace spp::simulation
