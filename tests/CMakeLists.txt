@@ -85,6 +85,12 @@ spp_test(pipeline_tests
           pipeline/reduced_lines_test.cpp
   LIBS spp_pipeline LABELS pipeline)
 
+# The render loop taken up at checkpoints, against the loop from t = 0: needs
+# a GL context, as render_gl_tests do.
+spp_test(pipeline_gl_tests
+  SOURCES pipeline/render_checkpoint_test.cpp
+  LIBS spp_pipeline LABELS pipeline-gl)
+
 # The MPI build only: spp under mpirun -n 2 against one process, and the
 # messages' format. Label "mpi"; mpirun runs on this machine, no cluster.
 if(SPP_MPI)

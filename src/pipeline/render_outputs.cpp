@@ -127,10 +127,12 @@ RenderReport renderToOutputs(const scene::Scene& scene, const RenderOutputs& out
     sinks.push_back(&*video);
   }
   if (outputs.wrapSinks) sinks = outputs.wrapSinks(sinks);
-  if (started) started(start);
   RenderReport report;
   try {
-    report = renderScene(scene, sinks, onFrame, onTime);
+    // (A shared render makes its first pass here, and may fail in it.)
+    if (started) started(start);
+    report =
+        renderScene(scene, sinks, onFrame, onTime, outputs.from ? outputs.from() : RenderFrom{});
   } catch (const simulation::SimulationFailure&) {
     // The sinks removed their frames: nothing of this run is worth resuming.
     if (frames) {

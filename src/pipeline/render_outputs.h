@@ -21,6 +21,10 @@ struct RenderOutputs {
   // several processes (src/distributed), which draws only its part and, at
   // the end, waits for the others' before run.json. Empty: those sinks.
   std::function<std::vector<output::FrameSink*>(const std::vector<output::FrameSink*>&)> wrapSinks;
+  // Where the render loop starts, asked once `started` has returned: for a
+  // shared render, whose one pass over the run (sharedPass, made when the
+  // folder is planned) gives its checkpoint and prepass. Empty: from t = 0.
+  std::function<RenderFrom()> from;
 };
 
 // What a render found in its folder and did with it.

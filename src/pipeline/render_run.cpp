@@ -24,28 +24,30 @@ double secondsSince(Clock::time_point start) {
   return std::chrono::duration<double>(Clock::now() - start).count();
 }
 
-// What the frames need of the whole run before the first is drawn: the path's
-// bounds for the `fit` camera and, for a portrait layout, the phi-psi path of
-// every sample.
-struct Prepass {
-  frame::PathBounds bounds;
-  std::vector<frame::Vec2> phasePath;  // (phi, psi) of sample j, every sample
-};
+// The trail the frames draw: what of the run it holds before a frame is
+// drawn fixes where a loop taken up at a checkpoint has to begin.
+frame::Trail trailFor(const scene::Scene& scene, const FrameTiming& timing) {
+  // The trail never holds more than the run samples.
+  return frame::Trail(std::min(scene.render.particle.trail, simulation::endTime(scene.run)),
+                      timing.sampleEvery());
+}
 
-bool needsPrepass(const scene::Scene& scene) {
-  return scene.render.particle.camera == frame::CameraMode::kFit ||
-         frame::showsPortrait(scene.render.layout);
+// Collects the prepass from every sample of a run from t = 0.
+simulation::RunCallbacks prepassCallbacks(const scene::Scene& scene, const FrameTiming& timing,
+                                          Prepass& out, std::int64_t& j) {
+  const bool portrait = frame::showsPortrait(scene.render.layout);
+  simulation::RunCallbacks callbacks;
+  callbacks.onSample = [&out, &j, &timing, portrait](const simulation::Sample& s) {
+    if (j++ >= timing.leadIn) out.bounds.add(positionOf(s));
+    if (portrait) out.phasePath.emplace_back(s.polar.phi, s.polar.psi);
+  };
+  return callbacks;
 }
 
 Prepass prepass(const scene::Scene& scene, const FrameTiming& timing, const TimeProgress& onTime) {
   Prepass out;
-  const bool portrait = frame::showsPortrait(scene.render.layout);
   std::int64_t j = 0;
-  simulation::RunCallbacks callbacks;
-  callbacks.onSample = [&](const simulation::Sample& s) {
-    if (j++ >= timing.leadIn) out.bounds.add(positionOf(s));
-    if (portrait) out.phasePath.emplace_back(s.polar.phi, s.polar.psi);
-  };
+  simulation::RunCallbacks callbacks = prepassCallbacks(scene, timing, out, j);
   const double end = simulation::endTime(scene.run);
   if (onTime) callbacks.onProgress = [&](double t) { onTime(t, end); };
   simulation::run(scene.run, timing.clock(), callbacks);
@@ -58,8 +60,53 @@ void discardAll(const std::vector<output::FrameSink*>& sinks) {
 
 }  // namespace
 
+bool needsPrepass(const scene::Scene& scene) {
+  return scene.render.particle.camera == frame::CameraMode::kFit ||
+         frame::showsPortrait(scene.render.layout);
+}
+
+SharedPass sharedPass(
+    const scene::Scene& scene, const std::vector<std::int64_t>& firstFrames,
+    const std::function<void(std::size_t, const simulation::Checkpoint&)>& onCheckpoint,
+    const TimeProgress& onTime) {
+  const auto start = Clock::now();
+  const FrameTiming timing = FrameTiming::of(scene);
+  SharedPass out;
+  const bool whole = needsPrepass(scene);
+  if (!whole && firstFrames.empty()) return out;
+  // A frame's trail holds at most the trail's capacity of samples, all
+  // pushed since: a loop that begins that many samples before the frame
+  // draws it whole.
+  const auto capacity = static_cast<std::int64_t>(trailFor(scene, timing).capacity());
+  simulation::CheckpointRequest request;
+  for (const std::int64_t k : firstFrames) {
+    const std::int64_t sample = timing.leadIn + k * timing.substeps;
+    request.beforeSamples.push_back(std::max<std::int64_t>(0, sample - capacity));
+  }
+  const std::size_t asked = firstFrames.size();
+  request.onCheckpoint = [&out, &onCheckpoint, whole, asked](std::size_t i,
+                                                             const simulation::Checkpoint& c) {
+    out.checkpoints.push_back(c);
+    if (onCheckpoint) onCheckpoint(i, c);
+    return whole || i + 1 < asked;
+  };
+  std::int64_t j = 0;
+  Prepass pre;
+  simulation::RunCallbacks callbacks;
+  if (whole) callbacks = prepassCallbacks(scene, timing, pre, j);
+  const integrate::SampleClock clock = timing.clock();
+  const double until =
+      whole ? simulation::endTime(scene.run) : clock.time(request.beforeSamples.back());
+  if (onTime) callbacks.onProgress = [&](double t) { onTime(t, until); };
+  simulation::run(scene.run, clock, callbacks, request);
+  if (whole) out.prepass = std::move(pre);
+  out.seconds = secondsSince(start);
+  return out;
+}
+
 RenderReport renderScene(const scene::Scene& scene, const std::vector<output::FrameSink*>& sinks,
-                         const FrameProgress& onFrame, const TimeProgress& onTime) {
+                         const FrameProgress& onFrame, const TimeProgress& onTime,
+                         const RenderFrom& from) {
   // glibc hands freed heap back to the OS after each frame and llvmpipe faults
   // it in again: keeping it made rendering about 3x faster here.
   mallopt(M_TRIM_THRESHOLD, 512 << 20);
@@ -68,9 +115,14 @@ RenderReport renderScene(const scene::Scene& scene, const std::vector<output::Fr
   const scene::RenderSettings& r = scene.render;
   RenderReport report;
   try {
-    std::optional<Prepass> pre;
-    if (needsPrepass(scene)) {
-      pre = prepass(scene, timing, onTime);
+    std::optional<Prepass> made;
+    const Prepass* pre = nullptr;
+    if (needsPrepass(scene) && from.prepass) {
+      pre = from.prepass;
+      report.prepassSeconds = from.prepassSeconds;
+    } else if (needsPrepass(scene)) {
+      made = prepass(scene, timing, onTime);
+      pre = &*made;
       report.prepassSeconds = secondsSince(start);
     }
     std::optional<frame::PathBounds> fit;
@@ -85,12 +137,11 @@ RenderReport renderScene(const scene::Scene& scene, const std::vector<output::Fr
 
     render::Renderer renderer(r.width, r.height, r.antialias);
     report.renderer = renderer.description();
-    // The trail never holds more than the run samples.
-    frame::Trail trail(std::min(r.particle.trail, simulation::endTime(scene.run)),
-                       timing.sampleEvery());
+    frame::Trail trail = trailFor(scene, timing);
     for (output::FrameSink* sink : sinks) sink->begin(timing.frames);
     bool drawing = false;  // past the transient
-    std::int64_t j = 0;
+    // Samples count from t = 0 also where the loop is taken up later.
+    std::int64_t j = from.checkpoint ? from.checkpoint->sample : 0;
     simulation::RunCallbacks callbacks;
     callbacks.onSample = [&](const simulation::Sample& s) {
       trail.push(s.t, positionOf(s));
@@ -126,7 +177,11 @@ RenderReport renderScene(const scene::Scene& scene, const std::vector<output::Fr
         if (!drawing && t < scene.run.time.transient) onTime(t, scene.run.time.transient);
       };
     }
-    simulation::run(scene.run, timing.clock(), callbacks);
+    if (from.checkpoint) {
+      simulation::run(scene.run, timing.clock(), callbacks, *from.checkpoint);
+    } else {
+      simulation::run(scene.run, timing.clock(), callbacks);
+    }
   } catch (const simulation::SimulationFailure&) {
     discardAll(sinks);
     throw;
