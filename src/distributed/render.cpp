@@ -16,6 +16,7 @@
 #include "output/png_reader.h"
 #include "output/video_writer.h"
 #include "pipeline/frame_timing.h"
+#include "pipeline/render_run.h"
 #include "scene/resolved_scene.h"
 #include "simulation/run.h"
 #include "util/stop.h"
@@ -33,7 +34,64 @@ double secondsSince(Clock::time_point t) {
 struct Range {
   std::int64_t first = 0;
   std::int64_t end = 0;  // one past the last frame
+  // Where a rank takes the run up to draw it (rank 0's one pass took it).
+  std::optional<simulation::Checkpoint> from;
 };
+
+// A checkpoint and a prepass travel with the range: every double as its bits.
+void put(Writer& out, const std::vector<double>& v) {
+  out.u64(v.size());
+  for (const double x : v) out.f64(x);
+}
+
+std::vector<double> getDoubles(Reader& in) {
+  const std::uint64_t n = in.u64();
+  std::vector<double> v;
+  for (std::uint64_t i = 0; i < n; ++i) v.push_back(in.f64());
+  return v;
+}
+
+void put(Writer& out, const simulation::Checkpoint& c) {
+  out.f64(c.t);
+  put(out, c.y);
+  put(out, c.slope);
+  out.f64(c.h).i64(c.step).i64(c.sample);
+  out.f64(c.lastV[0]).f64(c.lastV[1]).f64(c.lastS[0]).f64(c.lastS[1]);
+}
+
+simulation::Checkpoint getCheckpoint(Reader& in) {
+  simulation::Checkpoint c;
+  c.t = in.f64();
+  c.y = getDoubles(in);
+  c.slope = getDoubles(in);
+  c.h = in.f64();
+  c.step = in.i64();
+  c.sample = in.i64();
+  c.lastV = {in.f64(), in.f64()};
+  c.lastS = {in.f64(), in.f64()};
+  return c;
+}
+
+void put(Writer& out, const pipeline::Prepass& p) {
+  out.f64(p.bounds.min.x()).f64(p.bounds.min.y()).f64(p.bounds.max.x()).f64(p.bounds.max.y());
+  out.u64(p.phasePath.size());
+  for (const frame::Vec2& v : p.phasePath) out.f64(v.x()).f64(v.y());
+}
+
+pipeline::Prepass getPrepass(Reader& in) {
+  pipeline::Prepass p;
+  p.bounds.min.x() = in.f64();
+  p.bounds.min.y() = in.f64();
+  p.bounds.max.x() = in.f64();
+  p.bounds.max.y() = in.f64();
+  const std::uint64_t n = in.u64();
+  p.phasePath.reserve(static_cast<std::size_t>(std::min<std::uint64_t>(n, 1u << 20)));
+  for (std::uint64_t i = 0; i < n; ++i) {
+    const double phi = in.f64();
+    p.phasePath.emplace_back(phi, in.f64());
+  }
+  return p;
+}
 
 std::string framesInWords(const Range& r) {
   if (r.end - r.first == 1) return "frame " + std::to_string(r.first);
@@ -62,12 +120,13 @@ void warn(const std::string& line) { std::fprintf(stderr, "spp: %s\n", line.c_st
 class Coordinator : public output::FrameSink {
  public:
   Coordinator(const scene::Scene& scene, std::uint64_t fingerprint, std::string directory,
-              std::string video)
+              std::string video, pipeline::TimeProgress onTime)
       : scene_(scene),
         frames_(pipeline::FrameTiming::of(scene).frames),
         fingerprint_(fingerprint),
         directory_(std::move(directory)),
         video_(std::move(video)),
+        onTime_(std::move(onTime)),
         workers_(static_cast<std::size_t>(size())) {}
 
   ~Coordinator() override {
@@ -87,7 +146,10 @@ class Coordinator : public output::FrameSink {
   }
 
   // The folder is planned: `resumedAt` frames are there already. Every
-  // worker joins (or is given up on) and gets its range.
+  // worker joins (or is given up on) and gets its range, with the
+  // checkpoint that rank 0's one pass over the run took for it: as soon as
+  // the pass has it, unless the frames need the whole run first (a prepass),
+  // which then goes with it.
   void start(std::int64_t resumedAt) {
     markJobStarted();
     started_ = true;
@@ -95,7 +157,7 @@ class Coordinator : public output::FrameSink {
     const std::int64_t left = frames_ - first;
     std::vector<Range> ranges;
     for (int r = 0; r < size(); ++r)
-      ranges.push_back({first + left * r / size(), first + left * (r + 1) / size()});
+      ranges.push_back({first + left * r / size(), first + left * (r + 1) / size(), {}});
     own_ = ranges[0];
     // The last frame kept is drawn again, by rank 0, to check it.
     check_ = resumedAt > 0 ? resumedAt - 1 : -1;
@@ -113,14 +175,68 @@ class Coordinator : public output::FrameSink {
     }
     for (int r = 1; r < size(); ++r) {
       Worker& w = workers_[static_cast<std::size_t>(r)];
+      if (!w.joined && !w.lost) {
+        warn(name(r) + " did not join: the others draw its frames");
+        w.lost = true;
+      }
+    }
+    // The pass: a checkpoint for each range that is not empty, rank 0's
+    // own where it starts later than frame 0.
+    std::vector<std::int64_t> firstFrames;
+    std::vector<int> whose;
+    const std::int64_t ownFirst = check_ >= 0 ? check_ : own_.first;
+    if (ownFirst > 0 && (own_.first < own_.end || check_ >= 0)) {
+      firstFrames.push_back(ownFirst);
+      whose.push_back(0);
+    }
+    for (int r = 1; r < size(); ++r) {
+      const Range& range = ranges[static_cast<std::size_t>(r)];
+      if (range.first < range.end) {
+        firstFrames.push_back(range.first);
+        whose.push_back(r);
+      }
+    }
+    const bool whole = pipeline::needsPrepass(scene_);
+    std::vector<bool> dealt(static_cast<std::size_t>(size()), false);
+    auto dealOrKeep = [&](int r) {
+      dealt[static_cast<std::size_t>(r)] = true;
+      const Worker& w = workers_[static_cast<std::size_t>(r)];
       if (w.joined && !w.lost) {
         deal(r, ranges[static_cast<std::size_t>(r)]);
       } else {
-        if (!w.lost) warn(name(r) + " did not join: the others draw its frames");
-        w.lost = true;
         pending_.push_back(ranges[static_cast<std::size_t>(r)]);
       }
+    };
+    auto taken = [&](std::size_t i, const simulation::Checkpoint& c) {
+      const int r = whose[i];
+      if (r == 0) {
+        ownFrom_ = c;
+        return;
+      }
+      ranges[static_cast<std::size_t>(r)].from = c;
+      if (!whole) dealOrKeep(r);
+    };
+    try {
+      pass_ = pipeline::sharedPass(scene_, firstFrames, taken, onTime_);
+    } catch (const simulation::SimulationFailure&) {
+      // Before any frame of rank 0's: every rank's frames go, as they would.
+      discard();
+      throw;
     }
+    for (int r = 1; r < size(); ++r) {
+      if (!dealt[static_cast<std::size_t>(r)]) dealOrKeep(r);
+    }
+  }
+
+  // Where rank 0's render loop starts, and the pass's prepass.
+  pipeline::RenderFrom from() const {
+    pipeline::RenderFrom f;
+    if (ownFrom_) f.checkpoint = &*ownFrom_;
+    if (pass_.prepass) {
+      f.prepass = &*pass_.prepass;
+      f.prepassSeconds = pass_.seconds;
+    }
+    return f;
   }
 
   void begin(std::int64_t frames) override {
@@ -165,6 +281,7 @@ class Coordinator : public output::FrameSink {
     bool joined = false;
     bool lost = false;
     bool bye = false;
+    bool hasPrepass = false;  // sent it already
     std::optional<Range> range;
     Clock::time_point heard;
     Clock::time_point lastFrame;
@@ -180,7 +297,13 @@ class Coordinator : public output::FrameSink {
     Worker& w = workers_[static_cast<std::size_t>(r)];
     Writer out;
     out.i64(range.first).i64(range.end).str(directory_);
+    out.flag(range.from.has_value());
+    if (range.from) put(out, *range.from);
+    const bool prepass = pass_.prepass && !w.hasPrepass && range.first < range.end;
+    out.flag(prepass);
+    if (prepass) put(out, *pass_.prepass);
     send(r, kWork, out.bytes());
+    w.hasPrepass = w.hasPrepass || prepass;
     w.range = range;
     w.heard = Clock::now();
   }
@@ -362,6 +485,9 @@ class Coordinator : public output::FrameSink {
   std::uint64_t fingerprint_;
   std::string directory_;
   std::string video_;
+  pipeline::TimeProgress onTime_;
+  pipeline::SharedPass pass_;
+  std::optional<simulation::Checkpoint> ownFrom_;
   std::vector<output::FrameSink*> inner_;
   std::vector<Worker> workers_;
   std::deque<Range> pending_;
@@ -411,13 +537,19 @@ class RangeSink : public output::FrameSink {
   Range range_;
 };
 
-void drawRange(const scene::Scene& scene, const std::string& directory, Range range) {
+// From the range's checkpoint (without one, from t = 0), with the prepass
+// rank 0 sent (without one, the loop makes its own where the scene needs it).
+void drawRange(const scene::Scene& scene, const std::string& directory, const Range& range,
+               const std::optional<pipeline::Prepass>& prepass) {
   if (range.first >= range.end) return;
   const scene::RenderSettings& r = scene.render;
   output::FrameSequenceWriter frames(directory, r.width, r.height, r.pngLevel, range.first);
   RangeSink sink(frames, range);
+  pipeline::RenderFrom from;
+  if (range.from) from.checkpoint = &*range.from;
+  if (prepass) from.prepass = &*prepass;
   try {
-    pipeline::renderScene(scene, {&sink}, {}, {});
+    pipeline::renderScene(scene, {&sink}, {}, {}, from);
   } catch (const RangeDrawn&) {
   }
 }
@@ -427,6 +559,7 @@ void drawRange(const scene::Scene& scene, const std::string& directory, Range ra
   ready.u64(fingerprint).u64(1).str(whereAmI());
   send(0, kReady, ready.bytes());
   markJobStarted();
+  std::optional<pipeline::Prepass> prepass;  // kept for a range dealt again
   while (true) {
     const std::optional<Message> m = poll(0);
     if (!m) {
@@ -449,7 +582,9 @@ void drawRange(const scene::Scene& scene, const std::string& directory, Range ra
     range.end = in.i64();
     const std::string directory = in.str();
     try {
-      drawRange(scene, directory, range);
+      if (in.flag()) range.from = getCheckpoint(in);
+      if (in.flag()) prepass = getPrepass(in);
+      drawRange(scene, directory, range, prepass);
       Writer out;
       out.i64(range.first).i64(range.end);
       send(0, kFinished, out.bytes());
@@ -499,10 +634,11 @@ pipeline::RenderReport render(const scene::Scene& scene, const pipeline::RenderO
     outputs.directory = video + ".spp-frames";
     outputs.policy = pipeline::FolderPolicy::kForce;
   }
-  Coordinator coordinator(scene, fp, outputs.directory, video);
+  Coordinator coordinator(scene, fp, outputs.directory, video, onTime);
   outputs.wrapSinks = [&](const std::vector<output::FrameSink*>& sinks) {
     return coordinator.wrap(sinks);
   };
+  outputs.from = [&] { return coordinator.from(); };
   auto begin = [&](const pipeline::RenderStart& s) {
     coordinator.start(s.resumedAt);
     if (started) started(s);

@@ -15,9 +15,13 @@
 // --no-frames, from a folder VIDEO.spp-frames beside it, removed after):
 // the ranks must share the file system, as on every cluster.
 //
-// Every rank still integrates from t = 0 up to its range (the render loop
-// has no way in at a later time that keeps the bytes; docs/mpi.md
-// gives what that costs and what the checkpoints the issue asks for need).
+// Rank 0 makes one pass over the run first (pipeline::sharedPass): it takes
+// a checkpoint of the integrator for each range, before the range's first
+// frame by the trail's length, and sends it with the range as soon as it has
+// it; each rank takes the run up there, so no rank integrates what lies
+// before its range. Where the frames need the whole run first (the `fit`
+// camera, the portrait layouts) that pass is the prepass, and its bounds and
+// path go with the ranges too.
 // A rank lost while drawing has its whole range dealt again to a rank that
 // finished its own; with none left, rank 0 names the rank and the frames
 // and leaves the folder as an interrupted run, which --resume continues.

@@ -2,6 +2,7 @@
 
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
 #include <string>
 
 #include "support/run_program.h"
@@ -18,12 +19,13 @@ const std::string kSource = SPP_SOURCE_DIR;
 const std::string kSmall = kSource + "/tests/fixtures/sweeps/small.toml";
 const std::string kScan = kSource + "/tests/fixtures/sweeps/scan.toml";
 
-// `mpirun -n 2 spp ARGS` with `env` (NAME=VALUE ...) passed to the ranks.
+// `mpirun -n RANKS spp ARGS` with `env` (NAME=VALUE ...) passed to the ranks.
 ProgramResult runMpi(const std::string& args, const std::string& env = "",
-                     const std::string& mpirunOptions = "") {
+                     const std::string& mpirunOptions = "", int ranks = 2) {
   // mpirun refuses root unless told twice; CI containers run as root.
   std::string prefix = "OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 " + env +
-                       " timeout 120 '" + SPP_MPIEXEC + "' -n 2 --oversubscribe " + mpirunOptions;
+                       " timeout 120 '" + SPP_MPIEXEC + "' -n " + std::to_string(ranks) +
+                       " --oversubscribe " + mpirunOptions;
   std::string exported;
   for (std::size_t at = 0; at < env.size();) {
     const std::size_t end = std::min(env.find(' ', at), env.size());
@@ -116,6 +118,68 @@ TEST(MpiCli, RenderFramesAndVideoAreTheOneProcessBytes) {
             0);
   EXPECT_EQ(readFile(d / "two.gif"), readFile(d / "one.gif"));
   EXPECT_FALSE(fs::exists(d / "two.gif.spp-frames"));
+}
+
+// Every frame_*.png of `one` is in `two` with the same bytes; their count.
+std::size_t expectSameFrames(const fs::path& one, const fs::path& two) {
+  std::size_t frames = 0;
+  for (const auto& entry : fs::directory_iterator(one)) {
+    const std::string name = entry.path().filename().string();
+    if (!name.starts_with("frame_")) continue;
+    ++frames;
+    EXPECT_EQ(readFile(two / name), readFile(entry.path())) << name;
+  }
+  return frames;
+}
+
+// Rank 0's one pass takes a checkpoint for each range, and each rank draws
+// from its own: here with the fit camera and the portrait (the pass is the
+// prepass, whose bounds and path go to the ranks), RK4 (its step index), and
+// a resumed folder (rank 0 too starts late, at the last frame kept).
+TEST(MpiCli, ARenderResumedOnThreeRanksFromCheckpointsIsTheOneProcessBytes) {
+  TempDir dir;
+  const fs::path& d = dir.path();
+  const std::string scene = kSource + "/scenes/gravity/zigzag1.toml";
+  const std::string common =
+      " --set time.duration=3.0 --set time.transient=50 --set render.trail=2.0 --size 256x144 "
+      "--set "
+      "'render.camera=\"fit\"' --set 'render.layout=\"both\"' --set "
+      "'integrator.method=\"rk4\"' -q";
+  ASSERT_EQ(runSpp("render " + scene + " -o " + (d / "one").string() + common).exitCode, 0);
+  // An interrupted run of the same scene: frames 0-4 on disk, and the mark.
+  fs::create_directory(d / "two");
+  for (int k = 0; k < 5; ++k) {
+    const std::string name = "frame_0000" + std::to_string(k) + ".png";
+    fs::copy_file(d / "one" / name, d / "two" / name);
+  }
+  const std::string sceneToml = readFile(d / "one" / "scene.toml");
+  std::string resolved = sceneToml.substr(sceneToml.find('\n') + 1);
+  resolved = resolved.substr(resolved.find('\n') + 1);  // without the two lines of header
+  {
+    std::ofstream mark(d / "two" / ".spp-incomplete.toml");
+    mark << "# An incomplete spp render of this scene: continue with spp render --resume.\n"
+         << resolved;
+  }
+  const ProgramResult r =
+      runMpi("render " + scene + " -o " + (d / "two").string() + common + " --resume", "", "", 3);
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  EXPECT_EQ(expectSameFrames(d / "one", d / "two"), 23u);
+  EXPECT_TRUE(fs::exists(d / "two" / "run.json"));
+  EXPECT_FALSE(fs::exists(d / "two" / ".spp-incomplete.toml"));
+}
+
+// A lost rank's range goes again, with its checkpoint, to a rank that is done.
+TEST(MpiCli, AKilledRanksFramesAreDrawnAgainFromTheirCheckpoint) {
+  TempDir dir;
+  const fs::path& d = dir.path();
+  const std::string scene = kSource + "/scenes/gravity/zigzag1.toml";
+  const std::string common = " --set time.duration=3.0 --size 256x144 -q";
+  ASSERT_EQ(runSpp("render " + scene + " -o " + (d / "one").string() + common).exitCode, 0);
+  const ProgramResult r = runMpi("render " + scene + " -o " + (d / "two").string() + common,
+                                 "SPP_MPI_TIMEOUT=2 SPP_MPI_FAULT=kill:1", "--enable-recovery", 3);
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  EXPECT_NE(r.err.find("are dealt again"), std::string::npos) << r.err;
+  EXPECT_EQ(expectSameFrames(d / "one", d / "two"), 23u);
 }
 
 // The killed rank's runs go to rank 0 after 2 s of silence; mpirun keeps the
