@@ -194,8 +194,10 @@ def main():
             }.items():
                 wall, cpu, rss, _, _ = timed(command)
                 line(name, wall, cpu, f"{rss / 1024:.0f} MB peak")
+                options = "--video v.mp4 --no-frames " if "video" in name else ""
                 row(f"peak memory, 10,001 frames, {name}",
-                    f"spp render ... {name} --set time.duration=1333.33", f"{rss / 1024:.0f} MB")
+                    f"spp render ... {options}--set time.duration=1333.33",
+                    f"{rss / 1024:.0f} MB ({wall:.0f} s)")
         if args.markdown:
             print(f"\nREADME rows ({time.strftime('%Y-%m-%d')}, load average {load[0]:.2f}):")
             print("\n".join(ROWS))
