@@ -19,8 +19,10 @@ option(SPP_WARNINGS_AS_ERRORS "Treat compiler warnings as errors" OFF)
 option(SPP_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(SPP_BUILD_FUZZERS "Build the libFuzzer target over scene input (clang only)" OFF)
 # Sweeps, basins and renders shared by the ranks of an MPI job (src/distributed,
-# docs/mpi.md); the one-machine build needs nothing of MPI.
-option(SPP_MPI "Build the MPI layer: mpirun -n N spp diagram|basins|render" OFF)
+# docs/mpi.md): AUTO builds it when MPI is found, ON requires MPI, OFF leaves
+# it out. The one-machine build needs nothing of MPI.
+set(SPP_MPI AUTO CACHE STRING "Build the MPI layer (mpirun -n N spp diagram|basins|render): AUTO, ON or OFF")
+set_property(CACHE SPP_MPI PROPERTY STRINGS AUTO ON OFF)
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(tomlplusplus 3 REQUIRED)
@@ -30,10 +32,21 @@ find_package(Freetype REQUIRED)
 find_package(Threads REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(OSMESA REQUIRED osmesa)
-if(SPP_MPI)
+if(SPP_MPI STREQUAL "AUTO")
+  find_package(MPI QUIET COMPONENTS CXX)
+  set(SPP_WITH_MPI ${MPI_CXX_FOUND})
+elseif(SPP_MPI)
   # Asked for explicitly, so missing MPI is an error rather than a quiet
   # one-machine build (Debian: libopenmpi-dev openmpi-bin).
   find_package(MPI REQUIRED COMPONENTS CXX)
+  set(SPP_WITH_MPI ON)
+else()
+  set(SPP_WITH_MPI OFF)
+endif()
+if(SPP_WITH_MPI)
+  message(STATUS "spp: the MPI layer is built (SPP_MPI=${SPP_MPI}; MPI ${MPI_CXX_VERSION})")
+else()
+  message(STATUS "spp: one-machine build, no MPI layer (SPP_MPI=${SPP_MPI})")
 endif()
 set(SPP_FONT_PATH "/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf" CACHE FILEPATH
     "DejaVu Sans, as Debian's fonts-dejavu-core installs it")

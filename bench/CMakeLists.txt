@@ -24,7 +24,7 @@ add_custom_target(bench
   USES_TERMINAL)
 
 # The messages' cost under mpirun -n 2 (docs/mpi.md's cost model).
-if(SPP_MPI)
+if(SPP_WITH_MPI)
   add_executable(spp_bench_mpi bench_mpi.cpp)
   target_link_libraries(spp_bench_mpi PRIVATE spp_distributed spp_warnings)
   set_target_properties(spp_bench_mpi PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

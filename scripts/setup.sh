@@ -12,7 +12,8 @@
 # SPP_MPI=ON or OFF chooses the MPI build (mpirun -n N spp ..., src/distributed):
 # the test job makes it unless SPP_MPI=OFF, so that CI runs the tests labelled
 # "mpi" (mpirun -n 2 on this machine); demo and build keep what build/ has
-# (a new build/: without MPI). With it, OpenMPI is installed too.
+# (a new build/: with MPI if Open MPI is installed, CMake's SPP_MPI=AUTO).
+# With SPP_MPI=ON, Open MPI is installed too.
 #
 # "Set up" installs, with apt-get (as root, or through sudo), every Debian
 # package spp needs that is missing; nothing else is downloaded. The build is

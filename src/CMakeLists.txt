@@ -148,7 +148,7 @@ target_compile_definitions(spp_pipeline PRIVATE SPP_VERSION="${PROJECT_VERSION}"
 
 # The ranks of an MPI job sharing sweeps, basins and renders: built only with
 # SPP_MPI; the command line reaches it under #ifdef SPP_HAVE_MPI.
-if(SPP_MPI)
+if(SPP_WITH_MPI)
   add_library(spp_distributed STATIC
     distributed/farm.cpp
     distributed/render.cpp
@@ -173,7 +173,7 @@ add_library(spp_cli STATIC
   cli/simulate_command.cpp
 )
 target_link_libraries(spp_cli PUBLIC spp_pipeline spp_compare CLI11::CLI11 PRIVATE spp_warnings)
-if(SPP_MPI)
+if(SPP_WITH_MPI)
   target_link_libraries(spp_cli PUBLIC spp_distributed)
 endif()
 target_compile_definitions(spp_cli PRIVATE SPP_VERSION="${PROJECT_VERSION}")

@@ -93,7 +93,7 @@ spp_test(pipeline_gl_tests
 
 # The MPI build only: spp under mpirun -n 2 against one process, and the
 # messages' format. Label "mpi"; mpirun runs on this machine, no cluster.
-if(SPP_MPI)
+if(SPP_WITH_MPI)
   spp_test(mpi_tests
     SOURCES mpi/wire_test.cpp mpi/mpi_cli_test.cpp
     LIBS spp_distributed LABELS mpi)
