@@ -9,6 +9,7 @@
 #include "integrate/dopri5.h"
 #include "integrate/rk4.h"
 #include "model/full_model.h"
+#include "support/zigzag_gravity.h"
 
 // A run taken up at a checkpoint gives the uninterrupted run's samples bit
 // for bit: what lets the ranks of a shared render each start at their own
@@ -19,19 +20,7 @@ namespace {
 using model::FullModel;
 using State = FullModel::State;
 
-model::Parameters zigzagGravity() {
-  model::Parameters p;
-  p.gamma = 3.0;
-  p.kappa = 0.2;
-  p.g = 0.9;
-  return p;
-}
-
-State start() {
-  State y;
-  y << 0.0, 0.0, 0.5, 0.1, 0.1, 0.0;
-  return y;
-}
+using test::zigzagGravity;
 
 struct AllSamples {
   std::vector<double> t;
@@ -116,11 +105,12 @@ TEST(Checkpoint, Dopri5TakenUpAtAnyCheckpointGivesTheSameBits) {
   for (const Dopri5Case& c : cases) {
     const SampleClock clock(c.first, c.every, c.last);
     AllSamples whole, recorded;
-    const StepStatistics stats = integrateDopri5(m, start(), 0.0, c.settings, clock, whole);
+    const StepStatistics stats =
+        integrateDopri5(m, test::zigzagGravityStart(), 0.0, c.settings, clock, whole);
     EXPECT_GT(stats.rejected, 0) << c.name << ": the run should reject steps";
     Taken taken = everyNth(clock.count(), 7);
     CheckpointRecorder<State> recorder = taken.recorder();
-    integrateDopri5(m, start(), 0.0, c.settings, clock, recorded, &recorder);
+    integrateDopri5(m, test::zigzagGravityStart(), 0.0, c.settings, clock, recorded, &recorder);
     expectSuffix(whole, recorded, 0, "recording changed the run");
     expectWellPlaced(taken, clock, 0.0);
     for (const Checkpoint<State>& from : taken.checkpoints) {
@@ -138,12 +128,12 @@ TEST(Checkpoint, Dopri5NeedsTheStepSizeItCarried) {
   const Dopri5Settings settings{1e-9, 1e-12, 1e-4};
   const SampleClock clock(0.0, 0.05, 10.0);
   AllSamples whole;
-  integrateDopri5(m, start(), 0.0, settings, clock, whole);
+  integrateDopri5(m, test::zigzagGravityStart(), 0.0, settings, clock, whole);
   Taken taken;
   taken.asked = {100};
   CheckpointRecorder<State> recorder = taken.recorder();
   AllSamples ignored;
-  integrateDopri5(m, start(), 0.0, settings, clock, ignored, &recorder);
+  integrateDopri5(m, test::zigzagGravityStart(), 0.0, settings, clock, ignored, &recorder);
   ASSERT_EQ(taken.checkpoints.size(), 1u);
   Checkpoint<State> wrong = taken.checkpoints[0];
   ASSERT_NE(wrong.h, settings.firstStep);
@@ -164,10 +154,10 @@ TEST(Checkpoint, Rk4TakenUpAtAnyCheckpointGivesTheSameBits) {
   for (const double every : {0.0137, 0.0003, 0.5}) {
     const SampleClock clock(1.0, every, 4.0);
     AllSamples whole, recorded;
-    integrateRk4(m, start(), 0.0, 1e-3, clock, whole);
+    integrateRk4(m, test::zigzagGravityStart(), 0.0, 1e-3, clock, whole);
     Taken taken = everyNth(clock.count(), std::max<std::int64_t>(5, clock.count() / 150));
     CheckpointRecorder<State> recorder = taken.recorder();
-    integrateRk4(m, start(), 0.0, 1e-3, clock, recorded, &recorder);
+    integrateRk4(m, test::zigzagGravityStart(), 0.0, 1e-3, clock, recorded, &recorder);
     expectSuffix(whole, recorded, 0, "recording changed the run");
     expectWellPlaced(taken, clock, 0.0);
     for (const Checkpoint<State>& from : taken.checkpoints) {
@@ -197,11 +187,12 @@ TEST(Checkpoint, SamplesAtTheStartAreTakenUpFromTheStart) {
     taken.asked = {0, 0, 1};
     CheckpointRecorder<State> recorder = taken.recorder();
     if (rk4) {
-      integrateRk4(m, start(), 0.0, 1e-3, clock, whole);
-      integrateRk4(m, start(), 0.0, 1e-3, clock, ignored, &recorder);
+      integrateRk4(m, test::zigzagGravityStart(), 0.0, 1e-3, clock, whole);
+      integrateRk4(m, test::zigzagGravityStart(), 0.0, 1e-3, clock, ignored, &recorder);
     } else {
-      integrateDopri5(m, start(), 0.0, Dopri5Settings{}, clock, whole);
-      integrateDopri5(m, start(), 0.0, Dopri5Settings{}, clock, ignored, &recorder);
+      integrateDopri5(m, test::zigzagGravityStart(), 0.0, Dopri5Settings{}, clock, whole);
+      integrateDopri5(m, test::zigzagGravityStart(), 0.0, Dopri5Settings{}, clock, ignored,
+                      &recorder);
     }
     ASSERT_EQ(taken.checkpoints.size(), 3u);
     for (const Checkpoint<State>& from : taken.checkpoints) {
@@ -234,9 +225,10 @@ TEST(Checkpoint, ARecorderThatSaysStopEndsTheRunThere) {
       return i == 0;
     });
     if (rk4) {
-      integrateRk4(m, start(), 0.0, 1e-3, clock, samples, &recorder);
+      integrateRk4(m, test::zigzagGravityStart(), 0.0, 1e-3, clock, samples, &recorder);
     } else {
-      integrateDopri5(m, start(), 0.0, Dopri5Settings{}, clock, samples, &recorder);
+      integrateDopri5(m, test::zigzagGravityStart(), 0.0, Dopri5Settings{}, clock, samples,
+                      &recorder);
     }
     ASSERT_EQ(kept.size(), 2u);
     // Stopped before the samples from the second checkpoint on.

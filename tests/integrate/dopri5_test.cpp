@@ -7,25 +7,14 @@
 #include "model/full_model.h"
 #include "model/reduced_model.h"
 #include "support/trajectory.h"
+#include "support/zigzag_gravity.h"
 
 namespace spp::integrate {
 namespace {
 
 using model::FullModel;
 
-model::Parameters zigzagGravity() {
-  model::Parameters p;
-  p.gamma = 3.0;
-  p.kappa = 0.2;
-  p.g = 0.9;
-  return p;
-}
-
-FullModel::State start() {
-  FullModel::State y;
-  y << 0.0, 0.0, 0.5, 0.1, 0.1, 0.0;
-  return y;
-}
+using test::zigzagGravity;
 
 struct AllSamples {
   std::vector<double> t;
@@ -43,11 +32,12 @@ TEST(Dopri5, MeetsItsToleranceAgainstAConvergedRun) {
   const double tEnd = 20.0;
   // The reference: RK4 at dt = 1e-4 (the paper's step) has a global error near
   // 1e-12 here; its dt / 2 run agrees with it to that.
-  const FullModel::State reference = test::rk4To(m, start(), tEnd, 1e-4);
-  const FullModel::State half = test::rk4To(m, start(), tEnd, 5e-5);
+  const FullModel::State reference = test::rk4To(m, test::zigzagGravityStart(), tEnd, 1e-4);
+  const FullModel::State half = test::rk4To(m, test::zigzagGravityStart(), tEnd, 5e-5);
   ASSERT_LT((reference - half).norm(), 1e-10);
   for (double rtol : {1e-6, 1e-8, 1e-10}) {
-    const FullModel::State y = test::dopri5To(m, start(), tEnd, rtol, rtol * 1e-3);
+    const FullModel::State y =
+        test::dopri5To(m, test::zigzagGravityStart(), tEnd, rtol, rtol * 1e-3);
     const double error = (y - reference).norm();
     std::printf("dopri5 rtol %g: global error at t = %g is %.3g\n", rtol, tEnd, error);
     // Local tolerances add up over the run: the global error stays within a
@@ -61,8 +51,10 @@ TEST(Dopri5, DenseOutputIsExactInTimeAndIndependentOfTheSampling) {
   const Dopri5Settings settings{1e-10, 1e-13, 1e-4};
   AllSamples fine, coarse;
   // Binary fractions, so that 5 k * (1/64) and k * (5/64) are the same double.
-  integrateDopri5(m, start(), 0.0, settings, SampleClock(2.0, 1.0 / 64, 12.0), fine);
-  integrateDopri5(m, start(), 0.0, settings, SampleClock(2.0, 5.0 / 64, 12.0), coarse);
+  integrateDopri5(m, test::zigzagGravityStart(), 0.0, settings, SampleClock(2.0, 1.0 / 64, 12.0),
+                  fine);
+  integrateDopri5(m, test::zigzagGravityStart(), 0.0, settings, SampleClock(2.0, 5.0 / 64, 12.0),
+                  coarse);
   ASSERT_EQ(fine.t.size(), 641u);
   ASSERT_EQ(coarse.t.size(), 129u);
   EXPECT_DOUBLE_EQ(fine.t.back(), 12.0);
@@ -71,7 +63,7 @@ TEST(Dopri5, DenseOutputIsExactInTimeAndIndependentOfTheSampling) {
   }
   // Samples between steps are accurate to the tolerance, not to the step.
   for (std::size_t k = 0; k < fine.t.size(); k += 97) {
-    const FullModel::State ref = test::rk4To(m, start(), fine.t[k], 1e-4);
+    const FullModel::State ref = test::rk4To(m, test::zigzagGravityStart(), fine.t[k], 1e-4);
     EXPECT_LT((fine.y[k] - ref).norm(), 1e-8) << "t = " << fine.t[k];
   }
 }

@@ -7,31 +7,21 @@
 
 #include "model/full_model.h"
 #include "support/trajectory.h"
+#include "support/zigzag_gravity.h"
 
 namespace spp::integrate {
 namespace {
 
 using model::FullModel;
 
-model::Parameters zigzagGravity() {
-  model::Parameters p;
-  p.gamma = 3.0;
-  p.kappa = 0.2;
-  p.g = 0.9;
-  return p;
-}
-
-FullModel::State start() {
-  FullModel::State y;
-  y << 0.0, 0.0, 0.5, 0.1, 0.1, 0.0;
-  return y;
-}
+using test::zigzagGravity;
 
 TEST(Rk4, ConvergesAtFourthOrder) {
   const FullModel m(zigzagGravity());
   const double tEnd = 4.0;
   std::vector<FullModel::State> runs;
-  for (double dt : {0.04, 0.02, 0.01, 0.005}) runs.push_back(test::rk4To(m, start(), tEnd, dt));
+  for (double dt : {0.04, 0.02, 0.01, 0.005})
+    runs.push_back(test::rk4To(m, test::zigzagGravityStart(), tEnd, dt));
   // Differences of successive halvings shrink by 2^4 = 16 for a fourth-order method.
   for (std::size_t i = 0; i + 2 < runs.size(); ++i) {
     const double ratio = (runs[i] - runs[i + 1]).norm() / (runs[i + 1] - runs[i + 2]).norm();
@@ -56,8 +46,8 @@ TEST(Rk4, SamplesFallAtExactTimesAndDoNotBendTheTrajectory) {
   const FullModel m(zigzagGravity());
   // 0.0137 is no multiple of dt = 1e-3: samples come from the step's interpolant.
   AllSamples fine, coarse;
-  integrateRk4(m, start(), 0.0, 1e-3, SampleClock(1.0, 0.0137, 3.0), fine);
-  integrateRk4(m, start(), 0.0, 1e-3, SampleClock(1.0, 0.0274, 3.0), coarse);
+  integrateRk4(m, test::zigzagGravityStart(), 0.0, 1e-3, SampleClock(1.0, 0.0137, 3.0), fine);
+  integrateRk4(m, test::zigzagGravityStart(), 0.0, 1e-3, SampleClock(1.0, 0.0274, 3.0), coarse);
   ASSERT_EQ(fine.t.size(), 146u);
   for (std::size_t k = 0; k < fine.t.size(); ++k) {
     EXPECT_DOUBLE_EQ(fine.t[k], 1.0 + static_cast<double>(k) * 0.0137);
@@ -68,7 +58,7 @@ TEST(Rk4, SamplesFallAtExactTimesAndDoNotBendTheTrajectory) {
   }
   // And the interpolant is accurate: against a run of dt = 1e-4.
   AllSamples reference;
-  integrateRk4(m, start(), 0.0, 1e-4, SampleClock(1.0, 0.0137, 3.0), reference);
+  integrateRk4(m, test::zigzagGravityStart(), 0.0, 1e-4, SampleClock(1.0, 0.0137, 3.0), reference);
   for (std::size_t k = 0; k < fine.t.size(); ++k) {
     EXPECT_LT((fine.y[k] - reference.y[k]).norm(), 1e-8) << "t = " << fine.t[k];
   }
@@ -78,7 +68,7 @@ TEST(Rk4, ReportsABlowUpWithItsTime) {
   const FullModel m(zigzagGravity());
   AllSamples sink;
   try {
-    integrateRk4(m, start(), 0.0, 2.0, SampleClock(0.0, 1.0, 100.0), sink);
+    integrateRk4(m, test::zigzagGravityStart(), 0.0, 2.0, SampleClock(0.0, 1.0, 100.0), sink);
     FAIL() << "dt = 2 must blow up";
   } catch (const NumericalFailure& f) {
     EXPECT_GT(f.time(), 0.0);
