@@ -23,17 +23,17 @@
 #include "scene/edit_distance.h"
 #include "scene/input_error.h"
 #include "simulation/run.h"
+#include "util/exit_codes.h"
 #include "util/stop.h"
 
 namespace spp::cli {
 namespace {
 
-constexpr int kExitOk = 0;
-constexpr int kExitFailure = 1;
-constexpr int kExitInvalidInput = 2;
-constexpr int kExitNumerical = 3;
-// 128 + SIGPIPE: what a shell expects of a program whose reader went away.
-constexpr int kExitBrokenPipe = 141;
+using util::kExitBrokenPipe;
+using util::kExitFailure;
+using util::kExitInvalidInput;
+using util::kExitNumerical;
+using util::kExitOk;
 
 int report(const std::string& prefix, const char* message, int code) {
   std::fprintf(stderr, "%s%s\n", prefix.c_str(), message);
@@ -45,8 +45,7 @@ std::string& storedCommandLine() {
   return line;
 }
 
-// A signal's conventional exit code: 130 for SIGINT, 143 for SIGTERM.
-int exitCodeOf(int signal) { return 128 + signal; }
+constexpr int exitCodeOf(int signal) { return util::exitCodeOfSignal(signal); }
 
 // The exit code and the one line for the failure being handled.
 int reportFailure() {

@@ -5,34 +5,12 @@
 
 #include "output/atomic_file.h"
 #include "output/io_error.h"
+#include "util/markup_escape.h"
 
 namespace spp::compare {
 namespace {
 
 namespace fs = std::filesystem;
-
-std::string escaped(const std::string& text) {
-  std::string out;
-  for (const char c : text) {
-    switch (c) {
-      case '&':
-        out += "&amp;";
-        break;
-      case '<':
-        out += "&lt;";
-        break;
-      case '>':
-        out += "&gt;";
-        break;
-      case '"':
-        out += "&quot;";
-        break;
-      default:
-        out += c;
-    }
-  }
-  return out;
-}
 
 // Copies an image into the page's folder; returns its path relative to the page.
 std::string copied(const std::string& source, const fs::path& folder, const std::string& name) {
@@ -46,7 +24,7 @@ std::string copied(const std::string& source, const fs::path& folder, const std:
 
 std::string cell(const std::string& src, const char* caption) {
   if (src.empty()) return "<td class=none>none</td>";
-  return "<td><a href=\"" + escaped(src) + "\"><img src=\"" + escaped(src) + "\"></a><br>" +
+  return "<td><a href=\"" + util::markupEscaped(src) + "\"><img src=\"" + util::markupEscaped(src) + "\"></a><br>" +
          caption + "</td>";
 }
 
@@ -64,7 +42,7 @@ void writeHtmlReport(const std::string& path, const std::vector<FileComparison>&
       continue;
     }
     const std::string stem = fs::path(r.name).stem().string();
-    rows += "<h2>" + escaped(r.name) + "</h2>\n<p>" + escaped(r.describe()) + "</p>\n<table><tr>" +
+    rows += "<h2>" + util::markupEscaped(r.name) + "</h2>\n<p>" + util::markupEscaped(r.describe()) + "</p>\n<table><tr>" +
             cell(copied(r.expectedPath, folder, stem + ".expected.png"), "expected") +
             cell(copied(r.actualPath, folder, stem + ".actual.png"), "actual") +
             cell(copied(r.diffPath, folder, stem + ".diff.png"), "difference") + "</tr></table>\n";
@@ -76,11 +54,11 @@ void writeHtmlReport(const std::string& path, const std::vector<FileComparison>&
                 "most %.3g.",
                 thresholds.maxDiff, 100.0 * thresholds.fraction, thresholds.rms);
   const std::string html =
-      "<!DOCTYPE html>\n<html><head><meta charset=\"utf-8\"><title>" + escaped(title) +
+      "<!DOCTYPE html>\n<html><head><meta charset=\"utf-8\"><title>" + util::markupEscaped(title) +
       "</title>\n<style>body{font-family:sans-serif;margin:2em}img{max-width:32vw;"
       "border:1px solid #ccc;image-rendering:pixelated}td{vertical-align:top;text-align:center;"
       "padding:4px}td.none{color:#999}</style></head><body>\n<h1>" +
-      escaped(title) + "</h1>\n<p>" + std::to_string(results.size() - same) + " of " +
+      util::markupEscaped(title) + "</h1>\n<p>" + std::to_string(results.size() - same) + " of " +
       std::to_string(results.size()) + " images differ. " + criteria + "</p>\n" + rows +
       "</body></html>\n";
   output::AtomicFile file(path);

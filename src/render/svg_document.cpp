@@ -6,6 +6,7 @@
 #include <variant>
 
 #include "render/tessellate.h"
+#include "util/markup_escape.h"
 
 namespace spp::render {
 
@@ -40,29 +41,6 @@ std::string paint(const char* what, const Color& c) {
   std::string s = std::string(" ") + what + "=\"" + hex(c) + "\"";
   if (c.a < 1.0f) s += std::string(" ") + what + "-opacity=\"" + num(c.a) + "\"";
   return s;
-}
-
-std::string escaped(const std::string& text) {
-  std::string out;
-  for (const char c : text) {
-    switch (c) {
-      case '&':
-        out += "&amp;";
-        break;
-      case '<':
-        out += "&lt;";
-        break;
-      case '>':
-        out += "&gt;";
-        break;
-      case '"':
-        out += "&quot;";
-        break;
-      default:
-        out += c;
-    }
-  }
-  return out;
 }
 
 std::string pathData(const std::vector<Vec2>& points) {
@@ -190,7 +168,7 @@ void label(std::string& out, const frame::Label& l, GlyphAtlas& atlas) {
   out += "<text" + paint("fill", l.color) + ">";
   for (const LabelRun& r : runs) {
     out += "<tspan x=\"" + num(r.x) + "\" y=\"" + num(r.y) + "\" font-size=\"" + num(r.sizePx) +
-           "\">" + escaped(r.text) + "</tspan>";
+           "\">" + util::markupEscaped(r.text) + "</tspan>";
   }
   out += "</text>\n";
 }
@@ -208,7 +186,7 @@ std::string svgDocument(const frame::Frame& frame, GlyphAtlas& atlas) {
   for (std::size_t i = 0; i < frame.views.size(); ++i)
     view(out, frame.views[i], static_cast<int>(i));
   // xml:space keeps the spaces of a run that begins or ends with one.
-  out += "<g font-family=\"" + escaped(atlas.familyName()) + "\" xml:space=\"preserve\">\n";
+  out += "<g font-family=\"" + util::markupEscaped(atlas.familyName()) + "\" xml:space=\"preserve\">\n";
   for (const frame::Label& l : frame.labels) label(out, l, atlas);
   out += "</g>\n</svg>\n";
   return out;
