@@ -43,17 +43,19 @@ spp_test(simulation_tests
 spp_test(analysis_tests
   SOURCES analysis/analytic_test.cpp analysis/stability_test.cpp analysis/phase_fixed_points_test.cpp
           analysis/motion_classifier_test.cpp analysis/winding_bound_test.cpp
+          analysis/drift_angle_test.cpp
   LIBS spp_simulation LABELS analysis)
 
 spp_test(scene_tests
   SOURCES scene/scene_loader_test.cpp scene/overrides_test.cpp scene/shipped_scenes_test.cpp
-          scene/sweep_diagram_test.cpp
+          scene/sweep_diagram_test.cpp scene/parameter_docs_test.cpp
   LIBS spp_scene LABELS scene)
 
 spp_test(cli_tests
   SOURCES cli/simulate_cli_test.cpp cli/render_cli_test.cpp cli/classify_cli_test.cpp cli/diagram_cli_test.cpp
           cli/compare_cli_test.cpp cli/reliability_cli_test.cpp
           cli/bad_input_test.cpp cli/everyday_cli_test.cpp cli/sweep_table_cli_test.cpp
+          cli/run_folder_cli_test.cpp
   LIBS spp_physics PNG::PNG LABELS cli-gl)
 target_compile_definitions(cli_tests PRIVATE SPP_EXECUTABLE="$<TARGET_FILE:spp>")
 add_dependencies(cli_tests spp)
@@ -107,6 +109,14 @@ add_test(NAME architecture.Layers
          COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}/src
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/architecture/check_layers.cmake)
 set_tests_properties(architecture.Layers PROPERTIES LABELS architecture)
+# ... and the check sees a layer named by a forward declaration alone.
+add_test(NAME architecture.ForwardDeclarationRefused
+         COMMAND ${CMAKE_COMMAND}
+                 -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/architecture/forward_declaration
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/architecture/check_layers.cmake)
+set_tests_properties(architecture.ForwardDeclarationRefused PROPERTIES
+                     LABELS architecture
+                     PASS_REGULAR_EXPRESSION "output/ may not name frame/")
 
 # Golden images (tests/golden/): made by the spp program, compared by decoded
 # pixels. One process runs them all so that one report lists every failure;

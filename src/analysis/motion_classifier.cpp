@@ -1,5 +1,6 @@
 #include "analysis/motion_classifier.h"
 
+#include <Eigen/Core>
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -9,6 +10,7 @@
 #include "analysis/analytic.h"
 #include "analysis/phase_fixed_points.h"
 #include "model/angles.h"
+#include "model/forces.h"
 #include "model/reduced_model.h"
 
 namespace spp::analysis {
@@ -91,23 +93,23 @@ std::vector<double> unwrap(const std::vector<double>& angle, double period) {
 }
 
 Series toSeries(const std::vector<TrajectorySample>& samples) {
-  Series s;
-  s.n = samples.size();
+  Series series;
+  series.n = samples.size();
   std::vector<double> phi, psi;
-  for (auto* x : {&s.t, &s.x, &s.y, &s.v, &s.s, &phi, &psi}) x->reserve(s.n);
+  for (auto* x : {&series.t, &series.x, &series.y, &series.v, &series.s, &phi, &psi}) x->reserve(series.n);
   for (const TrajectorySample& p : samples) {
-    s.t.push_back(p.t);
-    s.x.push_back(p.x);
-    s.y.push_back(p.y);
-    s.v.push_back(p.v);
-    s.s.push_back(p.s);
+    series.t.push_back(p.t);
+    series.x.push_back(p.x);
+    series.y.push_back(p.y);
+    series.v.push_back(p.v);
+    series.s.push_back(p.s);
     phi.push_back(p.phi);
     psi.push_back(p.psi);
   }
-  s.phi = unwrap(phi, kTwoPi);
-  s.psi = unwrap(psi, kPi);
-  s.dt = s.t[1] - s.t[0];
-  return s;
+  series.phi = unwrap(phi, kTwoPi);
+  series.psi = unwrap(psi, kPi);
+  series.dt = series.t[1] - series.t[0];
+  return series;
 }
 
 struct Range {
@@ -144,14 +146,14 @@ struct Orbit {
   bool sStill() const { return round || s.size() < kFloor * sMean; }
 };
 
-Orbit measure(const Series& s) {
+Orbit measure(const Series& series) {
   Orbit o;
-  o.vMean = meanOf(s.v, 0, s.n - 1);
-  o.sMean = meanOf(s.s, 0, s.n - 1);
-  o.phi = rangeOf(s.phi, 0, s.n - 1);
-  o.psi = rangeOf(s.psi, 0, s.n - 1);
-  o.v = rangeOf(s.v, 0, s.n - 1);
-  o.s = rangeOf(s.s, 0, s.n - 1);
+  o.vMean = meanOf(series.v, 0, series.n - 1);
+  o.sMean = meanOf(series.s, 0, series.n - 1);
+  o.phi = rangeOf(series.phi, 0, series.n - 1);
+  o.psi = rangeOf(series.psi, 0, series.n - 1);
+  o.v = rangeOf(series.v, 0, series.n - 1);
+  o.s = rangeOf(series.s, 0, series.n - 1);
   o.round = o.s.hi < kRoundShape;
   return o;
 }
@@ -194,14 +196,14 @@ bool headsToZero(const Quarters& d, double quarter) {
 // The oscillation's amplitude in each quarter: the largest of psi's, v's and
 // s's (and phi's when it swings), each relative to its scale (radians, the
 // mean speed, the mean deformation), counting only those above the floor.
-Quarters quarterAmplitudes(const Series& s, const Orbit& o, bool withPhi) {
+Quarters quarterAmplitudes(const Series& series, const Orbit& o, bool withPhi) {
   Quarters a{};
   for (int q = 0; q < 4; ++q) {
-    const std::size_t from = s.at(q), to = s.at(q + 1);
-    if (withPhi && !o.phiStill()) a[q] = std::max(a[q], rangeOf(s.phi, from, to).size());
-    if (!o.psiStill()) a[q] = std::max(a[q], rangeOf(s.psi, from, to).size());
-    if (!o.vStill()) a[q] = std::max(a[q], rangeOf(s.v, from, to).size() / o.vMean);
-    if (!o.sStill()) a[q] = std::max(a[q], rangeOf(s.s, from, to).size() / o.sMean);
+    const std::size_t from = series.at(q), to = series.at(q + 1);
+    if (withPhi && !o.phiStill()) a[q] = std::max(a[q], rangeOf(series.phi, from, to).size());
+    if (!o.psiStill()) a[q] = std::max(a[q], rangeOf(series.psi, from, to).size());
+    if (!o.vStill()) a[q] = std::max(a[q], rangeOf(series.v, from, to).size() / o.vMean);
+    if (!o.sStill()) a[q] = std::max(a[q], rangeOf(series.s, from, to).size() / o.sMean);
   }
   return a;
 }
@@ -209,14 +211,14 @@ Quarters quarterAmplitudes(const Series& s, const Orbit& o, bool withPhi) {
 // Whether the oscillation in every variable above the floor (phi, psi, v,
 // s) shrinks through the four quarters: a loop contracting onto its centre,
 // not an irregular orbit whose largest excursion happens to fall.
-bool everyAmplitudeFalls(const Series& s, const Orbit& o) {
+bool everyAmplitudeFalls(const Series& series, const Orbit& o) {
   auto fallsIn = [&](const std::vector<double>& x) {
     Quarters a{};
-    for (int q = 0; q < 4; ++q) a[q] = rangeOf(x, s.at(q), s.at(q + 1)).size();
+    for (int q = 0; q < 4; ++q) a[q] = rangeOf(x, series.at(q), series.at(q + 1)).size();
     return falls(a);
   };
-  return (o.phiStill() || fallsIn(s.phi)) && (o.psiStill() || fallsIn(s.psi)) &&
-         (o.vStill() || fallsIn(s.v)) && (o.sStill() || fallsIn(s.s));
+  return (o.phiStill() || fallsIn(series.phi)) && (o.psiStill() || fallsIn(series.psi)) &&
+         (o.vStill() || fallsIn(series.v)) && (o.sStill() || fallsIn(series.s));
 }
 
 enum class Trend { kSteady, kDecaying, kGrowing };
@@ -246,29 +248,29 @@ void setStraight(Classification& c, double phi, double psi, const Orbit& o) {
 // otherwise v is still on its way to a fixed point, which is named (the
 // motionless state when v heads to 0, else a straight motion) with
 // settled = false.
-Classification fixedDirection(const Series& s, const Orbit& o, Classification c) {
+Classification fixedDirection(const Series& series, const Orbit& o, Classification c) {
   if (o.vStill() && o.sStill()) {
-    setStraight(c, s.phi.back(), s.psi.back(), o);
+    setStraight(c, series.phi.back(), series.psi.back(), o);
     c.settled = true;
     return c;
   }
   // The distance still to go: in v when it moves (to rest, or to a speed),
   // else in s alone (the shape still relaxing at a constant speed).
-  const std::vector<double>& moving = o.vStill() ? s.s : s.v;
+  const std::vector<double>& moving = o.vStill() ? series.s : series.v;
   Quarters d{};
-  for (int q = 0; q < 4; ++q) d[q] = meanOf(moving, s.at(q), s.at(q + 1));
+  for (int q = 0; q < 4; ++q) d[q] = meanOf(moving, series.at(q), series.at(q + 1));
   if (!falls(d) && !rises(d)) {
     c.reason = "v or s varies, not monotonically, while the direction stays fixed";
     return c;
   }
   char why[160];
-  if (!o.vStill() && headsToZero(d, s.quarterDuration())) {
+  if (!o.vStill() && headsToZero(d, series.quarterDuration())) {
     c.motion = Motion::kMotionless;
     std::snprintf(why, sizeof why,
-                  "still decaying to rest: v falls from %.3g to %.3g over the window", s.v.front(),
-                  s.v.back());
+                  "still decaying to rest: v falls from %.3g to %.3g over the window", series.v.front(),
+                  series.v.back());
   } else {
-    setStraight(c, s.phi.back(), s.psi.back(), o);
+    setStraight(c, series.phi.back(), series.psi.back(), o);
     std::snprintf(why, sizeof why,
                   "still settling on a straight motion: %s goes from %.6g to %.6g over the window",
                   o.vStill() ? "s" : "v", moving.front(), moving.back());
@@ -282,15 +284,15 @@ Classification fixedDirection(const Series& s, const Orbit& o, Classification c)
 // frequency; no Poincare section is needed, which matters just above gamma_c
 // where it turns only a few times a window. The quarters' advances agree to
 // kDecayTolerance (a phi still relaxing to a fixed value does not).
-std::optional<double> uniformRotation(const Series& s, const Orbit& o) {
+std::optional<double> uniformRotation(const Series& series, const Orbit& o) {
   if (o.phiStill() || !o.psiStill() || !o.vStill() || !o.sStill()) return std::nullopt;
   Quarters advance{};
-  for (int q = 0; q < 4; ++q) advance[q] = s.phi[s.at(q + 1)] - s.phi[s.at(q)];
+  for (int q = 0; q < 4; ++q) advance[q] = series.phi[series.at(q + 1)] - series.phi[series.at(q)];
   const auto [lo, hi] = std::minmax_element(advance.begin(), advance.end());
   if (*lo * *hi <= 0.0 || *hi - *lo > kDecayTolerance * std::max(std::abs(*lo), std::abs(*hi))) {
     return std::nullopt;
   }
-  return (s.phi.back() - s.phi.front()) / (s.t.back() - s.t.front());
+  return (series.phi.back() - series.phi.front()) / (series.t.back() - series.t.front());
 }
 
 // Upward crossings of a level, as fractional sample indices.
@@ -305,19 +307,19 @@ std::vector<double> crossings(const std::vector<double>& x, double level) {
 
 // phi winds: at least about two net turns in the window (a loop that swings
 // back has none).
-bool winds(const Series& s, const Orbit& o) {
-  const double turns = (s.phi.back() - s.phi.front()) / kTwoPi;
+bool winds(const Series& series, const Orbit& o) {
+  const double turns = (series.phi.back() - series.phi.front()) / kTwoPi;
   return std::abs(turns) > 1.5 && o.phi.size() > 3 * kTwoPi;
 }
 
 // The Poincare section: for a winding phi, each full turn (its first crossing
 // of each multiple of 2 pi); otherwise each upward crossing of phi's
 // mid-range.
-std::vector<double> poincareSection(const Series& s, const Orbit& o, bool winding) {
-  if (!winding) return crossings(s.phi, 0.5 * (o.phi.lo + o.phi.hi));
-  const double sign = s.phi.back() >= s.phi.front() ? 1.0 : -1.0;
-  std::vector<double> signedPhi(s.n);
-  for (std::size_t i = 0; i < s.n; ++i) signedPhi[i] = sign * (s.phi[i] - s.phi[0]);
+std::vector<double> poincareSection(const Series& series, const Orbit& o, bool winding) {
+  if (!winding) return crossings(series.phi, 0.5 * (o.phi.lo + o.phi.hi));
+  const double sign = series.phi.back() >= series.phi.front() ? 1.0 : -1.0;
+  std::vector<double> signedPhi(series.n);
+  for (std::size_t i = 0; i < series.n; ++i) signedPhi[i] = sign * (series.phi[i] - series.phi[0]);
   std::vector<double> section;
   for (double level = kTwoPi; level < signedPhi.back(); level += kTwoPi) {
     const auto found = crossings(signedPhi, level);
@@ -329,22 +331,22 @@ std::vector<double> poincareSection(const Series& s, const Orbit& o, bool windin
 // How far two returns are apart in (psi, v, s), in units of the tolerance:
 // below 1 they repeat.
 struct ReturnMetric {
-  const Series& s;
+  const Series& series;
   const Orbit& o;
   double psiTolerance, vTolerance, sTolerance;
 
-  ReturnMetric(const Series& series, const Orbit& orbit)
-      : s(series),
+  ReturnMetric(const Series& of, const Orbit& orbit)
+      : series(of),
         o(orbit),
         psiTolerance(kReturnTolerance * orbit.psi.size() + kFloor),
         vTolerance(kReturnTolerance * orbit.v.size() + kFloor * orbit.vMean),
         sTolerance(kReturnTolerance * orbit.s.size() + kFloor * orbit.sMean) {}
 
   double operator()(double a, double b) const {
-    double d = std::max(std::abs(interpolate(s.v, a) - interpolate(s.v, b)) / vTolerance,
-                        std::abs(interpolate(s.s, a) - interpolate(s.s, b)) / sTolerance);
+    double d = std::max(std::abs(interpolate(series.v, a) - interpolate(series.v, b)) / vTolerance,
+                        std::abs(interpolate(series.s, a) - interpolate(series.s, b)) / sTolerance);
     if (!o.round) {
-      d = std::max(d, std::abs(std::remainder(interpolate(s.psi, a) - interpolate(s.psi, b), kPi)) /
+      d = std::max(d, std::abs(std::remainder(interpolate(series.psi, a) - interpolate(series.psi, b), kPi)) /
                           psiTolerance);
     }
     return d;
@@ -394,9 +396,9 @@ Returns returnMap(const std::vector<double>& section, const ReturnMetric& distan
 
 // Winding number of the stretch [from, to] (fractional sample indices) of the
 // (phi, psi) curve around a point.
-double windingAround(const Series& s, double from, double to, double phi0, double psi0) {
+double windingAround(const Series& series, double from, double to, double phi0, double psi0) {
   auto angle = [&](double at) {
-    return std::atan2(interpolate(s.psi, at) - psi0, interpolate(s.phi, at) - phi0);
+    return std::atan2(interpolate(series.psi, at) - psi0, interpolate(series.phi, at) - phi0);
   };
   double total = 0, previous = angle(from);
   for (auto i = static_cast<std::size_t>(std::ceil(from)); static_cast<double>(i) < to; ++i) {
@@ -412,15 +414,15 @@ double windingAround(const Series& s, double from, double to, double phi0, doubl
 // fixed point: a fixed point of the reduced equations (the same (phi, psi) as
 // the full model's, where dv/dt = ds/dt = 0) that is not a saddle, in its
 // copy nearest the loop's centre.
-bool aroundStraightFixedPoint(const Series& s, double from, double to,
+bool aroundStraightFixedPoint(const Series& series, double from, double to,
                               const model::Parameters& parameters) {
   const auto i0 = static_cast<std::size_t>(from), i1 = static_cast<std::size_t>(to);
-  const double phiCentre = meanOf(s.phi, i0, i1), psiCentre = meanOf(s.psi, i0, i1);
+  const double phiCentre = meanOf(series.phi, i0, i1), psiCentre = meanOf(series.psi, i0, i1);
   for (const PhaseFixedPoint& p : findPhaseFixedPoints(model::ReducedModel(parameters), 16, 8)) {
     if (p.stability == Stability::kSaddle) continue;
     const double phi0 = p.phi + kTwoPi * std::round((phiCentre - p.phi) / kTwoPi);
     const double psi0 = p.psi + kPi * std::round((psiCentre - p.psi) / kPi);
-    const double w = windingAround(s, from, to, phi0, psi0);
+    const double w = windingAround(series, from, to, phi0, psi0);
     if (std::abs(std::abs(w) - 1.0) < kCountTolerance) return true;
   }
   return false;
@@ -431,17 +433,17 @@ bool aroundStraightFixedPoint(const Series& s, double from, double to,
 // not resolved by the criteria that made it periodic). Counted with
 // hysteresis on the closed loop, run twice so the count does not depend on
 // where the section cut it.
-double psiMaximaPerPeriod(const Series& s, double from, double to, std::size_t periods,
+double psiMaximaPerPeriod(const Series& series, double from, double to, std::size_t periods,
                           const Orbit& o) {
   const double hysteresis = std::max(kFloor, kReturnTolerance * o.psi.size());
   const auto i0 = static_cast<std::size_t>(std::ceil(from));
   const auto i1 = static_cast<std::size_t>(std::floor(to));
   int maxima = 0;
   bool rising = true;
-  double extreme = s.psi[i0];
+  double extreme = series.psi[i0];
   for (int pass = 0; pass < 2; ++pass) {
     for (std::size_t i = i0; i <= i1; ++i) {
-      const double p = s.psi[i];
+      const double p = series.psi[i];
       if (rising) {
         if (p > extreme) {
           extreme = p;
@@ -461,12 +463,33 @@ double psiMaximaPerPeriod(const Series& s, double from, double to, std::size_t p
   return static_cast<double>(maxima) / static_cast<double>(periods);
 }
 
+// The drift's angle in the force's own frame, eqs (A2.1)-(A2.2): from the
+// axis perpendicular to the force, positive against the force, folded by the
+// mirror through the force's line into [-pi/2, pi/2] (mirror-image orbits
+// drift at mirror-image angles). Under gravity, (0, -g), the frame is the
+// paper's (x, y) itself, and the components are the drift's own bits.
+double driftAngle(double driftX, double driftY, const model::ForceTerms& terms) {
+  Eigen::Vector2d up(0.0, 1.0);  // no force on v: the field's axis, or the paper's x
+  if (terms.onVelocity) {
+    up = -Eigen::Vector2d(terms.force[0], terms.force[1]).normalized();
+  } else if (terms.onDeformation) {
+    // The tensor's axis, at half the angle of (Q11, Q12), is the frame's x.
+    const double axis = 0.5 * std::atan2(terms.tensor[1], terms.tensor[0]);
+    up = Eigen::Vector2d(-std::sin(axis), std::cos(axis));
+  }
+  const Eigen::Vector2d across(up.y(), -up.x());
+  const double along = driftX * up.x() + driftY * up.y();
+  const double sideways = driftX * across.x() + driftY * across.y();
+  return std::atan2(along, std::abs(sideways));
+}
+
 // A periodic orbit named: circular or circular-drift when it winds once a
 // period; zigzag-1 or zigzag-2 when it is a loop with phi in a range
 // narrower than 2 pi around a straight fixed point, with one or three psi
 // maxima a period; otherwise unclassified (periodic, with its period).
-void nameOrbit(Classification& c, const Series& s, const Orbit& o, bool winding, double from,
-               double to, std::size_t periods, std::size_t k, const model::Parameters& parameters) {
+void nameOrbit(Classification& c, const Series& series, const Orbit& o, bool winding, double from,
+               double to, std::size_t periods, std::size_t k, const model::Parameters& parameters,
+               const model::ForceTerms& forces) {
   char why[160];
   if (winding) {
     if (k != 1) {
@@ -474,15 +497,14 @@ void nameOrbit(Classification& c, const Series& s, const Orbit& o, bool winding,
       c.reason = why;
       return;
     }
-    const double driftX = interpolate(s.x, to) - interpolate(s.x, from);
-    const double driftY = interpolate(s.y, to) - interpolate(s.y, from);
-    const double driftSpeed = std::hypot(driftX, driftY) / ((to - from) * s.dt);
+    const double driftX = interpolate(series.x, to) - interpolate(series.x, from);
+    const double driftY = interpolate(series.y, to) - interpolate(series.y, from);
+    const double driftSpeed = std::hypot(driftX, driftY) / ((to - from) * series.dt);
     if (driftSpeed < kDriftFraction * o.vMean) {
       c.motion = Motion::kCircular;
     } else {
       c.motion = Motion::kCircularDrift;
-      // Folded by the left-right mirror into (-pi/2, pi/2).
-      c.eta = std::atan2(driftY, std::abs(driftX));
+      c.eta = driftAngle(driftX, driftY, forces);
     }
     return;
   }
@@ -496,18 +518,18 @@ void nameOrbit(Classification& c, const Series& s, const Orbit& o, bool winding,
     c.reason = why;
     return;
   }
-  if (std::abs(interpolate(s.psi, to) - interpolate(s.psi, from)) > 0.5 * kPi) {
+  if (std::abs(interpolate(series.psi, to) - interpolate(series.psi, from)) > 0.5 * kPi) {
     c.reason = "a closed orbit along which psi turns over";
     return;
   }
   const double onePeriod = from + (to - from) / static_cast<double>(periods);
-  if (o.round || !aroundStraightFixedPoint(s, from, onePeriod, parameters)) {
+  if (o.round || !aroundStraightFixedPoint(series, from, onePeriod, parameters)) {
     c.reason = "a closed loop that does not go once around a straight fixed point";
     return;
   }
   // Zigzags: psi maxima per period, 1 for zigzag-1 and 3 for zigzag-2 (phi
   // maxima do not separate them: one a period for both).
-  const double maxima = psiMaximaPerPeriod(s, from, to, periods, o);
+  const double maxima = psiMaximaPerPeriod(series, from, to, periods, o);
   if (std::abs(maxima - 1.0) < kCountTolerance) {
     c.motion = Motion::kZigzag1;
   } else if (std::abs(maxima - 3.0) < kCountTolerance) {
@@ -542,14 +564,20 @@ std::string_view toString(Motion m) {
 
 Classification classifyTrajectory(const std::vector<TrajectorySample>& samples,
                                   const model::Parameters& parameters) {
+  return classifyTrajectory(samples, parameters, model::forceTerms(parameters));
+}
+
+Classification classifyTrajectory(const std::vector<TrajectorySample>& samples,
+                                  const model::Parameters& parameters,
+                                  const model::ForceTerms& forces) {
   Classification c;
   if (const auto circle = freeCircularMotion(parameters)) c.omega0 = circle->omega0;
   if (samples.size() < 10) {
     c.reason = "too few samples";
     return c;
   }
-  const Series s = toSeries(samples);
-  const Orbit o = measure(s);
+  const Series series = toSeries(samples);
+  const Orbit o = measure(series);
   c.vMean = o.vMean;
   c.sMean = o.sMean;
 
@@ -560,9 +588,9 @@ Classification classifyTrajectory(const std::vector<TrajectorySample>& samples,
     return c;
   }
   // 2. A fixed direction and axis: straight, or on the way to a fixed point.
-  if (o.phiStill() && o.psiStill()) return fixedDirection(s, o, c);
+  if (o.phiStill() && o.psiStill()) return fixedDirection(series, o, c);
   // 3. Uniform rotation: free circular motion.
-  if (const auto rate = uniformRotation(s, o)) {
+  if (const auto rate = uniformRotation(series, o)) {
     c.motion = Motion::kCircular;
     c.periodic = true;
     c.settled = true;
@@ -579,9 +607,9 @@ Classification classifyTrajectory(const std::vector<TrajectorySample>& samples,
   }
 
   // 4. An oscillation: returns to the Poincare section.
-  const bool winding = winds(s, o);
-  const std::vector<double> section = poincareSection(s, o, winding);
-  const Quarters amplitude = quarterAmplitudes(s, o, !winding);
+  const bool winding = winds(series, o);
+  const std::vector<double> section = poincareSection(series, o, winding);
+  const Quarters amplitude = quarterAmplitudes(series, o, !winding);
   const Trend trend = trendOf(amplitude);
   char why[200];
   auto decayingVerdict = [&] {
@@ -589,9 +617,9 @@ Classification classifyTrajectory(const std::vector<TrajectorySample>& samples,
     // its amplitude heading to 0, approaches the fixed point it swings
     // around: straight. Anything else still changing is unclassified.
     if (trend == Trend::kDecaying && !winding && o.phi.size() < kTwoPi &&
-        everyAmplitudeFalls(s, o) && headsToZero(amplitude, s.quarterDuration())) {
+        everyAmplitudeFalls(series, o) && headsToZero(amplitude, series.quarterDuration())) {
       // The fixed point: the centre the last quarter swings around.
-      setStraight(c, meanOf(s.phi, s.at(3), s.at(4)), meanOf(s.psi, s.at(3), s.at(4)), o);
+      setStraight(c, meanOf(series.phi, series.at(3), series.at(4)), meanOf(series.psi, series.at(3), series.at(4)), o);
       std::snprintf(why, sizeof why,
                     "an oscillation still decaying towards a straight motion: amplitude %.3g, "
                     "%.3g, %.3g, %.3g in the window's quarters",
@@ -610,13 +638,13 @@ Classification classifyTrajectory(const std::vector<TrajectorySample>& samples,
     c.reason = "fewer than four returns to the Poincare section in the window";
     return c;
   }
-  const ReturnMetric distance(s, o);
+  const ReturnMetric distance(series, o);
   const Returns returns = returnMap(section, distance);
   // The quarters' amplitudes say something only when a quarter holds a whole
   // period (or, without one, a whole return).
-  const double quarter = s.quarterDuration();
-  const double longest = returns.k ? (section[*returns.k] - section[0]) * s.dt
-                                   : (section.back() - section.front()) * s.dt /
+  const double quarter = series.quarterDuration();
+  const double longest = returns.k ? (section[*returns.k] - section[0]) * series.dt
+                                   : (section.back() - section.front()) * series.dt /
                                          static_cast<double>(section.size() - 1);
   if (trend != Trend::kSteady && longest <= quarter) return decayingVerdict();
   if (!returns.k) {
@@ -639,10 +667,10 @@ Classification classifyTrajectory(const std::vector<TrajectorySample>& samples,
   const double from = section.front(), to = section[periods * k];
   c.periodic = true;
   c.settled = true;
-  c.period = (to - from) * s.dt / static_cast<double>(periods);
+  c.period = (to - from) * series.dt / static_cast<double>(periods);
   c.omega = kTwoPi / *c.period;
   // 5. Its type.
-  nameOrbit(c, s, o, winding, from, to, periods, k, parameters);
+  nameOrbit(c, series, o, winding, from, to, periods, k, parameters, forces);
   return c;
 }
 

@@ -5,35 +5,35 @@
 #include <string_view>
 #include <vector>
 
+#include "model/forces.h"
 #include "model/parameters.h"
 
 // Names the attractor of a sampled trajectory as the paper does (docs/outputs.md,
 // `spp classify`) and measures it. Pure analysis of samples: running the
 // scene, and running it longer when the orbit has not settled, is the caller's.
 //
-// The criteria, in the order they are applied (motion_classifier.cpp gives
-// each threshold and its reason):
-//  1. still: v below 1e-6 over the whole window: motionless.
-//  2. fixed direction: phi and psi constant to the angle floor (1e-6 rad; psi
-//     only where s is not 0). With v and s constant too (to 1e-6 of their
-//     means): straight. Otherwise v is still on its way to a fixed point, the
-//     motionless state or a straight motion (told apart by fitting
-//     d ln v / dt = sigma - c v^2 over the window's quarters), settled = false.
+// The criteria, in the order they are applied (motion_classifier.cpp states
+// each threshold once, with its reason):
+//  1. still: v below the still speed over the whole window: motionless.
+//  2. fixed direction: phi and psi constant to the angle floor (psi only
+//     where the body is not round). With v and s constant too: straight.
+//     Otherwise v is still on its way to a fixed point, the motionless state
+//     or a straight motion (told apart by fitting d ln v / dt = sigma - c v^2
+//     over the window's quarters), settled = false.
 //  3. uniform rotation: psi, v, s constant and phi turning at a constant rate:
 //     circular (the free particle).
 //  4. an oscillation: returns to a Poincare section (each turn of phi when it
 //     winds, each upward crossing of phi's mid-range when it swings) repeat in
-//     (psi, v, s) to 1e-3 of the orbit's own extent (plus the floors) after
-//     the fewest returns k. An orbit whose amplitude falls or grows between the
-//     window's quarters by more than 1e-3 is not settled: a decay to zero is
-//     named after the fixed point it approaches (straight), any other change
-//     is unclassified; never a periodic motion.
+//     (psi, v, s) to the return tolerance after the fewest returns k. An orbit
+//     whose amplitude falls or grows through the window's quarters is not
+//     settled: a decay to zero is named after the fixed point it approaches
+//     (straight), any other change is unclassified; never a periodic motion.
 //  5. the type of a periodic orbit: winding once a period: circular, or
-//     circular-drift when the centre moves by more than 1e-3 of the speed; a
-//     loop with phi within a range narrower than 2 pi that winds once around a
-//     straight (non-saddle) fixed point of the reduced equations: zigzag-1
-//     with one psi maximum a period, zigzag-2 with three. Every other periodic
-//     orbit is unclassified with periodic = true and its period.
+//     circular-drift when the centre moves by more than the drift fraction of
+//     the speed; a loop with phi within a range narrower than 2 pi that winds
+//     once around a straight (non-saddle) fixed point of the reduced
+//     equations: zigzag-1 with one psi maximum a period, zigzag-2 with three.
+//     Every other periodic orbit is unclassified with periodic = true.
 namespace spp::analysis {
 
 enum class Motion {
@@ -64,7 +64,9 @@ struct Classification {
   std::optional<double> omega0;  // free circular motion at the same gamma, kappa, a, b
   std::optional<double> vMean;
   std::optional<double> sMean;
-  std::optional<double> eta;  // circular-drift: atan2(Ybar, |Xbar|), eqs (A2.1)-(A2.2)
+  // circular-drift: the drift's angle in the force's frame, eqs (A2.1)-(A2.2):
+  // atan2(Ybar, |Xbar|) with Y against the force, X across it
+  std::optional<double> eta;
   std::optional<double> phi;  // straight only
   std::optional<double> psi;  // straight only, and only where s > 0
   // straight with s > 0: "parallel" or "perpendicular"; null for a round body
@@ -80,5 +82,9 @@ struct Classification {
 // Samples evenly spaced in time over the analysis window.
 Classification classifyTrajectory(const std::vector<TrajectorySample>& samples,
                                   const model::Parameters& parameters);
+// The same with the forces given (the drift angle is measured in their frame).
+Classification classifyTrajectory(const std::vector<TrajectorySample>& samples,
+                                  const model::Parameters& parameters,
+                                  const model::ForceTerms& forces);
 
 }  // namespace spp::analysis

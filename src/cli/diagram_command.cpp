@@ -92,7 +92,7 @@ int runDiagram(const DiagramOptions& o) {
     if (o.refine > 0) {
       output::Progress refining("refine", 0.0, "runs");
       const pipeline::Refinement r =
-          pipeline::refineBoundaries(sweep, points, o.refine, grid.electric, o.threads,
+          pipeline::refineBoundaries(sweep, points, o.refine, grid.straightByElongation, o.threads,
                                      [&](std::int64_t done, std::int64_t total) {
                                        refining.setTotal(static_cast<double>(total));
                                        refining.update(static_cast<double>(done));

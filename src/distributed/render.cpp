@@ -247,11 +247,6 @@ class Coordinator : public output::FrameSink {
     return std::any_of(inner_.begin(), inner_.end(),
                        [&](const output::FrameSink* s) { return s->wants(k); });
   }
-  void describe(std::int64_t k, const frame::Frame& f) override {
-    for (output::FrameSink* s : inner_) {
-      if (s->wants(k)) s->describe(k, f);
-    }
-  }
   void write(std::int64_t k, const std::vector<std::uint8_t>& pixels) override {
     for (output::FrameSink* s : inner_) {
       if (s->wants(k)) s->write(k, pixels);

@@ -2,6 +2,8 @@
 
 #include <cstring>
 
+#include "model/parameter_list.h"
+
 namespace spp::distributed {
 
 // A field added to Classification must travel too, or a worker's rows would
@@ -112,7 +114,7 @@ void put(Writer& out, const simulation::InitialState& s) {
 void put(Writer& out, const simulation::RunSpec& run) {
   out.u64(static_cast<std::uint64_t>(run.equations));
   const model::Parameters& p = run.parameters;
-  out.f64(p.gamma).f64(p.kappa).f64(p.a).f64(p.b).f64(p.g).f64(p.h);
+  for (const model::ParameterInfo& info : model::kModelParameters) out.f64(info.of(p));
   put(out, run.initial);
   const simulation::IntegratorSettings& i = run.integrator;
   out.u64(static_cast<std::uint64_t>(i.method)).f64(i.dt).f64(i.rtol).f64(i.atol);

@@ -2,22 +2,16 @@
 
 #include "frame/palette.h"
 #include "frame/text_format.h"
-#include "model/forces.h"
+#include "model/parameter_list.h"
 
 namespace spp::frame {
 
 std::string parameterLine(const RunCaption& caption) {
-  const model::Parameters& p = caption.parameters;
-  std::string line =
-      "\u03b3 = " + formatNumber(p.gamma, 6) + "    \u03ba = " + formatNumber(p.kappa, 6);
-  if (p.a != -1.0 || p.b != -0.5) {
-    line += "    a = " + formatNumber(p.a) + "    b = " + formatNumber(p.b);
-  }
-  const std::vector<const model::ForceField*> on = model::activeForces(p);
-  const std::vector<const model::ForceField*> shown =
-      on.empty() ? std::vector{model::kForces.front()} : on;
-  for (const model::ForceField* f : shown) {
-    line += "    " + std::string(f->key) + " = " + formatNumber(p.*(f->strength), 6);
+  std::string line;
+  for (const model::ParameterInfo& info : model::kModelParameters) {
+    const double value = info.of(caption.parameters);
+    if (!info.alwaysInCaption && value == info.fallback()) continue;
+    line += (line.empty() ? "" : "    ") + std::string(info.symbol) + " = " + formatNumber(value, 6);
   }
   if (caption.equations != simulation::Equations::kFull) {
     line += "    (" + std::string(util::nameOf(simulation::kEquationNames, caption.equations)) +

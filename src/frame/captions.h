@@ -15,9 +15,9 @@ struct RunCaption {
   simulation::Equations equations = simulation::Equations::kFull;
 };
 
-// "γ = 3    κ = 0.2    g = 1.2": gamma, kappa, a and b where not the paper's,
-// every force that is on (the first force, at 0, where none is), and the
-// equations where not the full model.
+// "γ = 3    κ = 0.2    g = 1.2": gamma and kappa, every other number of the
+// model where it is not its default (a and b where not the paper's, a force
+// where it is on), and the equations where not the full model.
 std::string parameterLine(const RunCaption& caption);
 
 // "t = 520.00", right-aligned at `at`: a clock that does not jitter.

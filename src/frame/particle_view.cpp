@@ -56,7 +56,7 @@ std::optional<View> forceInset(const model::Parameters& p, const PixelRect& rect
   view.shapes.emplace_back(pixelBox(inset, kPanel));
   for (std::size_t i = 0; i < forces.size(); ++i) {
     const model::ForceField& f = *forces[i];
-    const double strength = p.*(f.strength);
+    const double strength = f.strengthIn(p);
     const Vec2 centre =
         toWorld({inset.x + (static_cast<double>(i) + 0.5) * side, inset.y + 0.5 * side});
     if (f.actsOnVelocity()) {
@@ -94,7 +94,7 @@ std::string forceLegend(const model::Parameters& p) {
   if (forces.size() == 1) return std::string(forces.front()->name);
   std::string out = "forces: ";
   for (std::size_t i = 0; i < forces.size(); ++i) {
-    out += (i ? ", " : "") + std::string(forces[i]->symbol) +
+    out += (i ? ", " : "") + std::string(forces[i]->fieldSymbol) +
            (forces[i]->actsOnVelocity() ? " (arrow)" : " (lines)");
   }
   return out;

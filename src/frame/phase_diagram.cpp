@@ -57,7 +57,7 @@ Color colorOf(DiagramSymbol s) {
 
 }  // namespace
 
-DiagramSymbol symbolOf(const analysis::Classification& c, bool electric) {
+DiagramSymbol symbolOf(const analysis::Classification& c, bool byElongation) {
   switch (c.motion) {
     case Motion::kCircular:
     case Motion::kCircularDrift:
@@ -69,7 +69,7 @@ DiagramSymbol symbolOf(const analysis::Classification& c, bool electric) {
     case Motion::kMotionless:
       return DiagramSymbol::kCircle;
     case Motion::kStraight:
-      if (!electric) return DiagramSymbol::kCircle;
+      if (!byElongation) return DiagramSymbol::kCircle;
       // Moving along E: n parallel to v is n parallel to E.
       return c.elongation == "parallel" ? DiagramSymbol::kTriangleDown : DiagramSymbol::kTriangleUp;
     case Motion::kUnclassified:
@@ -78,20 +78,31 @@ DiagramSymbol symbolOf(const analysis::Classification& c, bool electric) {
   return DiagramSymbol::kUnclassified;
 }
 
-const char* symbolMeaning(DiagramSymbol s, bool electric) {
+std::string symbolMeaning(DiagramSymbol s, const PhaseDiagram& d) {
+  // The names of those of `candidates` found on the diagram, or of all of
+  // them where none was recorded.
+  auto namesOf = [&](std::initializer_list<std::pair<Motion, std::string>> candidates) {
+    std::string found, all;
+    for (const auto& [motion, name] : candidates) {
+      all += (all.empty() ? "" : " / ") + name;
+      if (d.motions.count(motion)) found += (found.empty() ? "" : " / ") + name;
+    }
+    return found.empty() ? all : found;
+  };
   switch (s) {
     case DiagramSymbol::kCross:
-      return electric ? "circular" : "circular-drift";
+      return namesOf({{Motion::kCircular, "circular"}, {Motion::kCircularDrift, "circular-drift"}});
     case DiagramSymbol::kDiamond:
       return "zigzag-1";
     case DiagramSymbol::kSquare:
       return "zigzag-2";
     case DiagramSymbol::kCircle:
-      return electric ? "motionless" : "straight-falling / motionless";
+      if (d.straightByElongation) return "motionless";
+      return namesOf({{Motion::kStraight, d.straightName}, {Motion::kMotionless, "motionless"}});
     case DiagramSymbol::kTriangleUp:
-      return "straight, n \u22a5 E";
+      return d.straightName + ", n \u22a5 " + d.fieldSymbol;
     case DiagramSymbol::kTriangleDown:
-      return "straight, n \u2225 E";
+      return d.straightName + ", n \u2225 " + d.fieldSymbol;
     case DiagramSymbol::kUnclassified:
       return "unclassified";
   }
@@ -107,7 +118,7 @@ void describePhaseDiagram(const PhaseDiagram& d, const PixelRect& rect, double u
   for (const DiagramSymbol s : used) {
     const Marker m{Vec2::Zero(), markerOf(s), s == DiagramSymbol::kUnclassified ? 5 * u : 12 * u,
                    colorOf(s), 1.6 * u};
-    legend.push_back(markerEntry(m, symbolMeaning(s, d.electric)));
+    legend.push_back(markerEntry(m, symbolMeaning(s, d)));
   }
   for (const DiagramLine& l : d.lines) {
     if (l.label.empty()) continue;

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <set>
 #include <string>
 #include <vector>
 
@@ -13,13 +14,14 @@ enum class DiagramSymbol {
   kCross,         // circular or circular-drift
   kDiamond,       // zigzag-1
   kSquare,        // zigzag-2
-  kCircle,        // straight-falling (gravity) or motionless
-  kTriangleUp,    // straight, n perpendicular to E
-  kTriangleDown,  // straight, n parallel to E
+  kCircle,        // motionless, or straight where straight motions are one symbol
+  kTriangleUp,    // straight, n perpendicular to the field
+  kTriangleDown,  // straight, n parallel to the field
   kUnclassified,  // none of these: a small grey dot
 };
-DiagramSymbol symbolOf(const analysis::Classification& c, bool electric);
-const char* symbolMeaning(DiagramSymbol s, bool electric);
+// `byElongation`: straight motions split by n against the field (a tensor on
+// S), as Fig 6's triangles; else one circle, as Fig 1's straight-falling.
+DiagramSymbol symbolOf(const analysis::Classification& c, bool byElongation);
 
 struct DiagramPoint {
   double x, y;
@@ -45,8 +47,17 @@ struct PhaseDiagram {
   double cellX = 0.1, cellY = 0.1;  // the grid's spacing, for the symbols' size
   std::vector<DiagramPoint> points;
   std::vector<DiagramLine> lines;
-  bool electric = false;
+  // How straight motions are drawn and named: the forces on decide.
+  bool straightByElongation = false;
+  std::string straightName = "straight";  // "straight-falling" under gravity
+  std::string fieldSymbol = "E";          // the tensor field's, for "n ⊥ E"
+  // The motions on the diagram: the legend names what each symbol stood for.
+  std::set<analysis::Motion> motions;
 };
+
+// The legend's words for a symbol: the motions it stood for on `d`
+// ("circular / circular-drift", "straight-falling / motionless").
+std::string symbolMeaning(DiagramSymbol s, const PhaseDiagram& d);
 
 // Axes with numeric ticks, the symbols (side by side where motions coexist),
 // the analytic lines over them, a legend under the plot.

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <array>
+#include <span>
 #include <vector>
 
 #include "model/electric_force.h"
@@ -10,8 +11,9 @@
 namespace spp::model {
 
 // Every external force spp knows, in the order labels list them. A new force
-// is a file like gravity_force.h, its strength in Parameters, and a line here.
-inline constexpr std::array<const ForceField*, 2> kForces{&kGravityForce, &kElectricForce};
+// is a file like gravity_force.h, its strength in Parameters, and its include
+// and entry here; the array's size follows from the entries.
+inline constexpr std::array kForces{&kGravityForce, &kElectricForce};
 
 // The sum of the forces at the parameters' strengths: what eqs (1.1)-(1.2) add.
 struct ForceTerms {
@@ -21,10 +23,12 @@ struct ForceTerms {
   bool onDeformation = false;     // any tensor on S is on
 };
 
-inline ForceTerms forceTerms(const Parameters& p) {
+// `forces`: kForces, or any other list (a test's own force).
+inline ForceTerms forceTerms(const Parameters& p,
+                             std::span<const ForceField* const> forces = kForces) {
   ForceTerms t;
-  for (const ForceField* f : kForces) {
-    const double strength = p.*(f->strength);
+  for (const ForceField* f : forces) {
+    const double strength = f->strengthIn(p);
     if (strength == 0.0) continue;
     for (int i = 0; i < 2; ++i) {
       t.force[i] += strength * f->force[i];
@@ -40,7 +44,7 @@ inline ForceTerms forceTerms(const Parameters& p) {
 inline std::vector<const ForceField*> activeForces(const Parameters& p) {
   std::vector<const ForceField*> out;
   for (const ForceField* f : kForces) {
-    if (p.*(f->strength) != 0.0) out.push_back(f);
+    if (f->strengthIn(p) != 0.0) out.push_back(f);
   }
   return out;
 }

@@ -26,6 +26,8 @@ class FullModel {
   using Core = Eigen::Vector4d;
 
   explicit FullModel(const Parameters& p) : p_(p), forces_(forceTerms(p)) {}
+  // With the forces given, not kForces' at p's strengths.
+  FullModel(const Parameters& p, const ForceTerms& forces) : p_(p), forces_(forces) {}
 
   const Parameters& parameters() const { return p_; }
 

@@ -6,10 +6,13 @@ namespace spp::model {
 
 // The gravity-like force (0, -g) of eq (1.1), sections 3-1 and 6.
 inline constexpr ForceField kGravityForce{
-    .key = "g",
-    .strength = &Parameters::g,
+    .strength = {.key = "g",
+                 .symbol = "g",
+                 .member = &Parameters::g,
+                 .range = kCoefficientRange,
+                 .doc = "g, the gravity-like force (0, −g) on v."},
     .name = "gravity-like force g",
-    .symbol = "g",
+    .fieldSymbol = "g",
     .force = {0.0, -1.0},
     .tensor = {0.0, 0.0},
     .straightMotion = "straight-falling",

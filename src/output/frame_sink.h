@@ -3,17 +3,14 @@
 #include <cstdint>
 #include <vector>
 
-namespace spp::frame {
-struct Frame;
-}
-
 namespace spp::output {
 
-// Where the finished frames of a render go: a PNG sequence, a video through
-// ffmpeg, and whatever comes later (GIF, WebM, an MPI gather). The render
-// loop hands every frame to every sink in order and knows nothing else of
-// them. A sink destroyed without finish() leaves nothing at its final names
-// but what discard() did not remove.
+// Where the finished frames of a render go, as pixels: a PNG sequence, a
+// video or GIF through ffmpeg. The render loop hands every frame to every
+// sink in order and knows nothing else of them. A sink destroyed without
+// finish() leaves nothing at its final names but what discard() did not
+// remove. (A sink that wants the frame's description, not its pixels, is a
+// pipeline::DescriptionSink.)
 class FrameSink {
  public:
   virtual ~FrameSink() = default;
@@ -22,9 +19,6 @@ class FrameSink {
   // Whether the sink takes frame `index`: a resumed PNG sequence has the
   // frames before it already. The loop draws a frame only if some sink takes it.
   virtual bool wants(std::int64_t /*index*/) const { return true; }
-  // Frame `index` as described, before it is drawn: for a sink that writes
-  // the description itself (an SVG still). Valid only during the call.
-  virtual void describe(std::int64_t /*index*/, const frame::Frame& /*frame*/) {}
   // Frame `index` (0, 1, ...): RGBA, bottom row first, as the renderer leaves
   // it; valid only during the call. Throws IoError.
   virtual void write(std::int64_t index, const std::vector<std::uint8_t>& rgbaBottomUp) = 0;

@@ -26,12 +26,12 @@ struct Edge {
 };
 
 // The motions found at (x, y) from every initial state, as the diagram shows them.
-Symbols symbolsAt(const scene::Sweep& sweep, double x, double y, bool electric) {
+Symbols symbolsAt(const scene::Sweep& sweep, double x, double y, bool straightByElongation) {
   Symbols s;
   for (std::size_t init = 0; init < sweep.initialCount(); ++init) {
     frame::DiagramSymbol symbol = frame::DiagramSymbol::kUnclassified;
     try {
-      symbol = frame::symbolOf(classifyRun(sweep.runAtValues(x, y, init)), electric);
+      symbol = frame::symbolOf(classifyRun(sweep.runAtValues(x, y, init)), straightByElongation);
     } catch (const simulation::SimulationFailure&) {
       // A diverging run marks its point as the grid does: unclassified.
     }
@@ -44,7 +44,7 @@ Symbols symbolsAt(const scene::Sweep& sweep, double x, double y, bool electric) 
 }  // namespace
 
 Refinement refineBoundaries(const scene::Sweep& sweep, const std::vector<SweepPoint>& points,
-                            int bisections, bool electric, unsigned threads,
+                            int bisections, bool straightByElongation, unsigned threads,
                             const std::function<void(std::int64_t, std::int64_t)>& onRun) {
   Refinement r;
   r.boundaries.name = "boundary";
@@ -55,7 +55,7 @@ Refinement refineBoundaries(const scene::Sweep& sweep, const std::vector<SweepPo
   if (!sweep.y) return r;
   const scene::SweepAxis& xa = sweep.x;
   const scene::SweepAxis& ya = *sweep.y;
-  const auto grid = symbolsAtPoints(points, electric);
+  const auto grid = symbolsAtPoints(points, straightByElongation);
   auto at = [&](int i, int k) -> const Symbols& { return grid.at({i, k}); };
 
   std::vector<Edge> edges;
@@ -84,7 +84,7 @@ Refinement refineBoundaries(const scene::Sweep& sweep, const std::vector<SweepPo
       const double mid = 0.5 * (lo + hi);
       const frame::Vec2 p = pointAt(mid);
       // The low end's motions on both sides of mid: the boundary lies beyond it.
-      (symbolsAt(sweep, p.x(), p.y(), electric) == lowEnd ? lo : hi) = mid;
+      (symbolsAt(sweep, p.x(), p.y(), straightByElongation) == lowEnd ? lo : hi) = mid;
       const std::int64_t finished = done += static_cast<std::int64_t>(sweep.initialCount());
       if (onRun) {
         std::lock_guard lock(reporting);

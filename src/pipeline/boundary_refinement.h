@@ -28,7 +28,7 @@ struct Refinement {
 // by segments to their centre, where regions meet). Runs in parallel on
 // `threads` threads; the result does not depend on them.
 Refinement refineBoundaries(const scene::Sweep& sweep, const std::vector<SweepPoint>& points,
-                            int bisections, bool electric, unsigned threads,
+                            int bisections, bool straightByElongation, unsigned threads,
                             const std::function<void(std::int64_t, std::int64_t)>& onRun);
 
 }  // namespace spp::pipeline

@@ -19,17 +19,28 @@ bool isKey(const scene::SweepAxis& axis, double model::Parameters::*member) {
   return axis.key.member == member;
 }
 
-// Whether straight motions are told apart by n against the field, as Fig 6's
-// triangles do (a tensor on S is on somewhere on the grid), or drawn as one
-// symbol, as Fig 1's straight-falling circles.
-bool byElongation(const scene::Sweep& sweep, const model::Parameters& base) {
+// Whether a force is on anywhere on the grid: in the base scene or on an axis.
+bool onInSweep(const model::ForceField& f, const scene::Sweep& sweep,
+               const model::Parameters& base) {
+  return f.strengthIn(base) != 0.0 || isKey(sweep.x, f.strength.member) ||
+         (sweep.y && isKey(*sweep.y, f.strength.member));
+}
+
+// How the figure draws and names straight motions, from the forces on: told
+// apart by n against the field where a tensor on S is on (Fig 6's
+// triangles), else one symbol named after the force on v (Fig 1's
+// straight-falling circles), "straight" where no force is.
+frame::PhaseDiagram diagramFor(const scene::Sweep& sweep, const model::Parameters& base) {
+  frame::PhaseDiagram d;
   for (const model::ForceField* f : model::kForces) {
-    if (!f->actsOnDeformation()) continue;
-    if (base.*(f->strength) != 0.0 || isKey(sweep.x, f->strength) ||
-        (sweep.y && isKey(*sweep.y, f->strength)))
-      return true;
+    if (!onInSweep(*f, sweep, base)) continue;
+    if (f->actsOnDeformation() && !d.straightByElongation) {
+      d.straightByElongation = true;
+      d.fieldSymbol = f->fieldSymbol;
+    }
+    if (f->actsOnVelocity() && d.straightName == "straight") d.straightName = f->straightMotion;
   }
-  return false;
+  return d;
 }
 
 // A closed form over gamma, sampled finely; NaN where it does not exist.
@@ -80,8 +91,7 @@ std::vector<frame::DiagramLine> writeScanFigure(const scene::Sweep& sweep,
                                                 const std::vector<SweepPoint>& points,
                                                 const std::string& path, const FigureSize& size) {
   const model::Parameters base = sweep.runAt(0, 0, 0).parameters;
-  frame::PhaseDiagram d;
-  d.electric = byElongation(sweep, base);
+  frame::PhaseDiagram d = diagramFor(sweep, base);
   d.title = sweep.displayTitle();
   d.xLabel = sweep.x.key.label;
   d.yLabel = measureLabel(sweep.measure);
@@ -92,7 +102,8 @@ std::vector<frame::DiagramLine> writeScanFigure(const scene::Sweep& sweep,
     if (!m || !std::isfinite(*m)) continue;
     lo = std::min(lo, *m);
     hi = std::max(hi, *m);
-    d.points.push_back({p.x, *m, {frame::symbolOf(p.result, d.electric)}});
+    d.points.push_back({p.x, *m, {frame::symbolOf(p.result, d.straightByElongation)}});
+    d.motions.insert(p.result.motion);
   }
   if (!(lo <= hi)) {
     lo = 0;
@@ -147,8 +158,7 @@ frame::PhaseDiagram describeDiagram(const scene::Sweep& sweep,
                                     const std::vector<frame::DiagramLine>& lines) {
   const model::Parameters base = sweep.runAt(0, 0, 0).parameters;
   const scene::SweepAxis& y = *sweep.y;
-  frame::PhaseDiagram d;
-  d.electric = byElongation(sweep, base);
+  frame::PhaseDiagram d = diagramFor(sweep, base);
   d.title = sweep.displayTitle();
   d.xLabel = sweep.x.key.label;
   d.yLabel = y.key.label;
@@ -160,20 +170,23 @@ frame::PhaseDiagram describeDiagram(const scene::Sweep& sweep,
   d.x1 = sweep.x.to + 0.5 * dx;
   d.y0 = y.from - 0.5 * dy;
   d.y1 = y.to + 0.5 * dy;
-  for (const auto& [at, symbols] : symbolsAtPoints(points, d.electric)) {
+  for (const auto& [at, symbols] : symbolsAtPoints(points, d.straightByElongation)) {
     d.points.push_back({sweep.x.value(at.first), y.value(at.second), symbols});
+  }
+  for (const SweepPoint& p : points) {
+    if (p.failure.empty()) d.motions.insert(p.result.motion);
   }
   d.lines = lines;
   return d;
 }
 
 std::map<std::pair<int, int>, std::vector<frame::DiagramSymbol>> symbolsAtPoints(
-    const std::vector<SweepPoint>& points, bool electric) {
+    const std::vector<SweepPoint>& points, bool straightByElongation) {
   // The distinct motions at each grid point, in a fixed order.
   std::map<std::pair<int, int>, std::vector<frame::DiagramSymbol>> found;
   for (const SweepPoint& p : points) {
     auto& list = found[{p.i, p.k}];
-    const frame::DiagramSymbol s = p.failure.empty() ? frame::symbolOf(p.result, electric)
+    const frame::DiagramSymbol s = p.failure.empty() ? frame::symbolOf(p.result, straightByElongation)
                                                      : frame::DiagramSymbol::kUnclassified;
     if (std::find(list.begin(), list.end(), s) == list.end()) list.push_back(s);
   }

@@ -17,7 +17,7 @@ std::vector<frame::DiagramLine> analyticLines(const scene::Sweep& sweep);
 
 // The distinct motions found at each grid point (i, k), as diagram symbols.
 std::map<std::pair<int, int>, std::vector<frame::DiagramSymbol>> symbolsAtPoints(
-    const std::vector<SweepPoint>& points, bool electric);
+    const std::vector<SweepPoint>& points, bool straightByElongation);
 
 // The dynamical phase diagram of a two-parameter sweep (the paper's Figs 1
 // and 6): a symbol for every motion found at every grid point (side by side

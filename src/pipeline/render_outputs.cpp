@@ -39,6 +39,15 @@ void writeText(const std::string& path, const std::string& text) {
   file.commit();
 }
 
+// Whether the folder's complete run is of this scene: by value where the
+// folder has its scene.toml, by run.json's scene where an older spp left none.
+bool completeRunIsThis(const RunFolder& folder, const std::string& sceneToml,
+                       const std::string& sceneJson) {
+  if (!folder.completeSceneToml.empty())
+    return sameResolvedScene(folder.completeSceneToml, sceneToml);
+  return folder.completeScene == sceneJson;
+}
+
 // What the folder allows, by the policy: the frame to resume at (0: all).
 std::int64_t planFor(const RunFolder& folder, const std::string& sceneToml,
                      const std::string& sceneJson, FolderPolicy policy) {
@@ -46,7 +55,7 @@ std::int64_t planFor(const RunFolder& folder, const std::string& sceneToml,
   if (policy == FolderPolicy::kForce) return 0;
   if (policy == FolderPolicy::kResume) {
     if (folder.complete && !folder.interrupted) {
-      if (folder.completeScene != sceneJson)
+      if (!completeRunIsThis(folder, sceneToml, sceneJson))
         throw output::OutputConflict(dir +
                                      " holds a complete run of another scene: nothing to "
                                      "resume (render again with --force)");
@@ -58,7 +67,7 @@ std::int64_t planFor(const RunFolder& folder, const std::string& sceneToml,
                                    " holds frames but no record of their scene: nothing to "
                                    "resume (render again with --force)");
     }
-    if (folder.interruptedScene != markText(sceneToml))
+    if (!sameResolvedScene(folder.interruptedScene, sceneToml))
       throw output::OutputConflict(dir +
                                    " holds an interrupted run of another scene or settings "
                                    "(render again with --force)");
@@ -69,7 +78,7 @@ std::int64_t planFor(const RunFolder& folder, const std::string& sceneToml,
                                  " holds an incomplete run: continue it with --resume or "
                                  "start over with --force");
   }
-  if (folder.complete && folder.completeScene != sceneJson) {
+  if (folder.complete && !completeRunIsThis(folder, sceneToml, sceneJson)) {
     throw output::OutputConflict(dir +
                                  " holds a complete run of another scene (its run.json "
                                  "differs): replace it with --force, or choose another -o");

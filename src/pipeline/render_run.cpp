@@ -8,6 +8,7 @@
 
 #include "frame/animation_frame.h"
 #include "frame/trail.h"
+#include "pipeline/description_sink.h"
 #include "pipeline/frame_timing.h"
 #include "render/renderer.h"
 #include "simulation/run.h"
@@ -139,6 +140,10 @@ RenderReport renderScene(const scene::Scene& scene, const std::vector<output::Fr
     report.renderer = renderer.description();
     frame::Trail trail = trailFor(scene, timing);
     for (output::FrameSink* sink : sinks) sink->begin(timing.frames);
+    std::vector<DescriptionSink*> describers;
+    for (output::FrameSink* sink : sinks) {
+      if (auto* d = dynamic_cast<DescriptionSink*>(sink)) describers.push_back(d);
+    }
     bool drawing = false;  // past the transient
     // Samples count from t = 0 also where the loop is taken up later.
     std::int64_t j = from.checkpoint ? from.checkpoint->sample : 0;
@@ -163,7 +168,7 @@ RenderReport renderScene(const scene::Scene& scene, const std::vector<output::Fr
                                    static_cast<std::size_t>(j - 1), recent);
       }
       const frame::Frame f = frame::describeAnimationFrame(r.layout, in, live ? &*live : nullptr);
-      for (output::FrameSink* sink : sinks) {
+      for (DescriptionSink* sink : describers) {
         if (sink->wants(k)) sink->describe(k, f);
       }
       const std::vector<std::uint8_t>& pixels = renderer.draw(f);

@@ -8,6 +8,10 @@
 #include <set>
 #include <sstream>
 
+#include "scene/input_error.h"
+#include "scene/resolved_scene.h"
+#include "scene/scene_loader.h"
+
 namespace spp::pipeline {
 namespace {
 
@@ -60,12 +64,22 @@ RunFolder RunFolder::inspect(const std::string& path) {
   if (fs::exists(fs::path(path) / "run.json", error)) {
     f.complete = true;
     f.completeScene = sceneOfRunJson(readText(fs::path(path) / "run.json"));
+    if (fs::exists(fs::path(path) / kRunScene, error))
+      f.completeSceneToml = readText(fs::path(path) / kRunScene);
   }
   if (fs::exists(fs::path(path) / kIncompleteMark, error)) {
     f.interrupted = true;
     f.interruptedScene = readText(fs::path(path) / kIncompleteMark);
   }
   return f;
+}
+
+bool sameResolvedScene(const std::string& storedToml, const std::string& sceneToml) {
+  try {
+    return scene::resolvedSceneToml(scene::parseScene(storedToml, kRunScene)) == sceneToml;
+  } catch (const scene::InputError&) {
+    return false;  // written by a version with keys this one does not know
+  }
 }
 
 int removeStaleTemporaries(const std::string& directory) {

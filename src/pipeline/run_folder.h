@@ -19,12 +19,20 @@ struct RunFolder {
   bool hasFrames = false;              // frame_NNNNN.png files
   bool complete = false;               // run.json
   std::string completeScene;           // run.json's scene, as JSON
+  std::string completeSceneToml;       // scene.toml beside it, where there is one
   bool interrupted = false;            // the incomplete mark
   std::string interruptedScene;        // its scene, as TOML
   std::int64_t firstMissingFrame = 0;  // frames 0 .. this - 1 are all there
 
   static RunFolder inspect(const std::string& path);
 };
+
+// Whether a scene file that spp wrote into a run folder (the incomplete mark,
+// scene.toml) holds the run whose resolved scene is `sceneToml`. Compared by
+// value: the stored file is read back with today's keys and defaults, so a
+// key that an older spp did not write reads as its default and the folder
+// outlives a version that only added a parameter.
+bool sameResolvedScene(const std::string& storedToml, const std::string& sceneToml);
 
 // What a render may do with a folder that already holds a run.
 enum class FolderPolicy {

@@ -2,7 +2,7 @@
 
 #include <cstdio>
 
-#include "model/forces.h"
+#include "model/parameter_list.h"
 #include "output/atomic_file.h"
 #include "output/json_writer.h"
 
@@ -14,8 +14,8 @@ void writeRunReport(const scene::Scene& scene, const std::string& directory,
   const model::Parameters& p = scene.run.parameters;
   const scene::RenderSettings& r = scene.render;
   output::JsonObject parameters;
-  parameters.field("gamma", p.gamma).field("kappa", p.kappa).field("a", p.a).field("b", p.b);
-  for (const model::ForceField* f : model::kForces) parameters.field(f->key, p.*(f->strength));
+  for (const model::ParameterInfo& info : model::kModelParameters)
+    parameters.field(info.key, info.of(p));
   output::JsonObject seconds;
   seconds.field("seconds", report.seconds)
       .field("prepass_seconds", report.prepassSeconds)

@@ -4,13 +4,13 @@
 #include <string>
 
 #include "frame/frame.h"
-#include "output/frame_sink.h"
+#include "pipeline/description_sink.h"
 
 namespace spp::pipeline {
 
 // One frame as an SVG (`spp render --still T -o FILE.svg`): the description
 // of the frame the PNG still would draw, written as a figure is.
-class SvgStillWriter : public output::FrameSink {
+class SvgStillWriter : public DescriptionSink {
  public:
   explicit SvgStillWriter(std::string path) : path_(std::move(path)) {}
   void describe(std::int64_t index, const frame::Frame& frame) override;

@@ -3,7 +3,7 @@
 #include <cstdio>
 #include <sstream>
 
-#include "model/forces.h"
+#include "model/parameter_list.h"
 #include "scene/input_error.h"
 
 namespace spp::scene {
@@ -25,8 +25,8 @@ std::string formatCount(double x) {
 
 std::optional<std::string> rangeProblem(double value, const Range& r) {
   if (r.loOpen ? !(value > r.lo) : !(value >= r.lo)) {
-    return std::string("must be ") + (r.loOpen ? "> " : ">= ") + show(r.lo) + ", got " +
-           show(value);
+    return std::string("must be ") + (r.loOpen ? "> " : ">= ") + show(r.lo) +
+           (r.loWhy ? std::string(" (") + r.loWhy + ")" : "") + ", got " + show(value);
   }
   if (!(value <= r.hi)) {
     return "must be at most " + show(r.hi) + " (" + r.why + "), got " + show(value);
@@ -47,19 +47,9 @@ void checkImageSideOption(std::string_view option, std::int64_t side) {
 }
 
 std::optional<ParameterProblem> parameterProblem(const model::Parameters& p) {
-  if (!(p.kappa > 0.0)) {
-    // The deformation must relax: the one constraint the model itself has.
-    return ParameterProblem{"kappa", "must be > 0 (the deformation relaxes), got " + show(p.kappa)};
-  }
-  const std::pair<std::string_view, double> values[] = {
-      {"gamma", p.gamma}, {"kappa", p.kappa}, {"a", p.a}, {"b", p.b}};
-  for (const auto& [key, value] : values) {
-    const Range& r = key == "kappa" ? kKappa : kCoefficient;
-    if (auto problem = rangeProblem(value, r)) return ParameterProblem{key, *problem};
-  }
-  for (const model::ForceField* f : model::kForces) {
-    if (auto problem = rangeProblem(p.*(f->strength), kCoefficient))
-      return ParameterProblem{f->key, *problem};
+  for (const model::ParameterInfo& info : model::kModelParameters) {
+    if (auto problem = rangeProblem(info.of(p), info.range))
+      return ParameterProblem{.key = info.key, .message = *problem};
   }
   return std::nullopt;
 }

@@ -6,28 +6,19 @@
 #include <string_view>
 
 #include "model/parameters.h"
+#include "util/range.h"
 
 // The ranges input values must lie in, each with its reason, shared by scene
 // files, sweep files and command-line options so that they cannot disagree.
 // docs/scene-format.md lists them for users.
 namespace spp::scene {
 
-// A closed or half-open interval of accepted values.
-struct Range {
-  double lo;
-  double hi;
-  bool loOpen;      // lo itself refused (> lo), or accepted (>= lo)
-  const char* why;  // said when a value is beyond hi
-};
+using util::Range;
 
 // "must be > 0 (...), got -1", "must be at most 100 (...), got 1000", or nothing.
 std::optional<std::string> rangeProblem(double value, const Range& range);
 
-// [model]: the paper's coefficients are of order one (a = -1, b = -0.5,
-// gamma and kappa below 5, forces below 3); a hundred times that is a typo.
-inline constexpr Range kCoefficient{-100.0, 100.0, false,
-                                    "the paper's coefficients are of order one"};
-inline constexpr Range kKappa{0.0, 100.0, true, "the paper's coefficients are of order one"};
+// [model]: each number's range is in its description, model/parameter_list.h.
 // [integrator]
 inline constexpr Range kStep{0.0, 10.0, true, "the motions' time scales are of order one"};
 inline constexpr Range kRelativeTolerance{1e-14, 0.1, false, "a tolerance is a small fraction"};

@@ -7,7 +7,7 @@
 #include <variant>
 #include <vector>
 
-#include "model/forces.h"
+#include "model/parameter_list.h"
 #include "output/json_writer.h"
 
 namespace spp::scene {
@@ -53,13 +53,9 @@ std::vector<Section> sectionsOf(const Scene& s) {
   const simulation::RunSpec& run = s.run;
   const model::Parameters& p = run.parameters;
   Table model = {
-      {"equations", std::string(util::nameOf(simulation::kEquationNames, run.equations))},
-      {"gamma", p.gamma},
-      {"kappa", p.kappa},
-      {"a", p.a},
-      {"b", p.b}};
-  for (const model::ForceField* f : model::kForces)
-    model.push_back({std::string(f->key), p.*(f->strength)});
+      {"equations", std::string(util::nameOf(simulation::kEquationNames, run.equations))}};
+  for (const model::ParameterInfo& info : model::kModelParameters)
+    model.push_back({std::string(info.key), info.of(p)});
   const RenderSettings& r = s.render;
   const frame::ParticleStyle& ps = r.particle;
   std::vector<Table> portraitInitial;

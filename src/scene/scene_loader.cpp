@@ -3,7 +3,7 @@
 #include <cmath>
 #include <sstream>
 
-#include "model/forces.h"
+#include "model/parameter_list.h"
 #include "model/polar_view.h"
 #include "scene/input_error.h"
 #include "scene/limits.h"
@@ -49,12 +49,8 @@ int imageSide(TableReader& r, std::string_view key, int fallback) {
 void readModel(TableReader r, simulation::RunSpec& run) {
   run.equations = r.enumeration("equations", simulation::kEquationNames).value_or(run.equations);
   model::Parameters& p = run.parameters;
-  p.gamma = r.requiredNumber("gamma");
-  p.kappa = r.requiredNumber("kappa");
-  p.a = r.number("a").value_or(p.a);
-  p.b = r.number("b").value_or(p.b);
-  for (const model::ForceField* f : model::kForces) {
-    p.*(f->strength) = r.number(f->key).value_or(p.*(f->strength));
+  for (const model::ParameterInfo& info : model::kModelParameters) {
+    info.of(p) = info.required ? r.requiredNumber(info.key) : r.number(info.key).value_or(info.of(p));
   }
   if (const auto problem = parameterProblem(p)) r.fail(problem->key, problem->message);
   r.finish();
@@ -231,8 +227,12 @@ Scene sceneFromDocument(toml::table document, const std::string& path) {
     scene.title = root.string("title").value_or("");
     // The model comes first: which initial keys apply depends on its equations.
     if (!root.has("model")) {
+      std::string required;
+      for (const model::ParameterInfo& info : model::kModelParameters) {
+        if (info.required) required += (required.empty() ? "" : " and ") + std::string(info.key);
+      }
       throw InputError(SourceLocation{path, 1, 1}, "model",
-                       "required section is missing: [model] with gamma and kappa");
+                       "required section is missing: [model] with " + required);
     }
     readModel(root.table("model"), scene.run);
     scene.run.initial =

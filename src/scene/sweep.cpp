@@ -6,7 +6,7 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "model/forces.h"
+#include "model/parameter_list.h"
 #include "scene/input_error.h"
 #include "scene/limits.h"
 #include "scene/table_reader.h"
@@ -87,13 +87,11 @@ double SweepAxis::value(int i) const {
 
 const std::vector<SweepKey>& sweepKeys() {
   static const std::vector<SweepKey> keys = [] {
-    std::vector<SweepKey> out = {{"model.gamma", &model::Parameters::gamma, "\u03b3"},
-                                 {"model.kappa", &model::Parameters::kappa, "\u03ba"},
-                                 {"model.a", &model::Parameters::a, "a"},
-                                 {"model.b", &model::Parameters::b, "b"}};
-    for (const model::ForceField* f : model::kForces) {
-      out.push_back({"model." + std::string(f->key), f->strength, f->key});
-    }
+    std::vector<SweepKey> out;
+    for (const model::ParameterInfo& info : model::kModelParameters)
+      out.push_back({.name = "model." + std::string(info.key),
+                     .member = info.member,
+                     .label = info.symbol});
     return out;
   }();
   return keys;
