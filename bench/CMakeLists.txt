@@ -7,7 +7,7 @@ target_compile_definitions(spp_bench PRIVATE SPP_SOURCE_DIR="${PROJECT_SOURCE_DI
 set_target_properties(spp_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
 
 add_executable(spp_bench_render bench_render.cpp)
-target_link_libraries(spp_bench_render PRIVATE spp_pipeline benchmark::benchmark_main spp_warnings)
+target_link_libraries(spp_bench_render PRIVATE spp_pipeline benchmark::benchmark spp_warnings)
 target_compile_definitions(spp_bench_render PRIVATE SPP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 set_target_properties(spp_bench_render PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
 

@@ -1,7 +1,6 @@
 // Frame costs at 1280x720 on Mesa's llvmpipe: the draw (with each kind of
 // antialiasing), the PNG encoding, and `spp render` end to end.
 #include <benchmark/benchmark.h>
-#include <malloc.h>
 
 #include <filesystem>
 
@@ -10,6 +9,7 @@
 #include "pipeline/render_outputs.h"
 #include "render/renderer.h"
 #include "scene/scene_loader.h"
+#include "util/allocator.h"
 
 namespace {
 
@@ -41,7 +41,6 @@ spp::frame::Frame typicalFrame(const spp::scene::Scene& scene, const spp::frame:
 }
 
 void drawFrame(benchmark::State& state, spp::render::Antialias aa) {
-  mallopt(M_TRIM_THRESHOLD, 512 << 20);
   const spp::scene::Scene scene = spp::scene::loadScene(kScene);
   spp::frame::Trail trail(scene.render.particle.trail, 0.05);
   fillTrail(trail);
@@ -102,3 +101,14 @@ void BM_RenderScene(benchmark::State& state) {
 BENCHMARK(BM_RenderScene)->Unit(benchmark::kMillisecond)->Iterations(2);
 
 }  // namespace
+
+// As spp's own main: every benchmark that draws frames runs under the
+// allocator setting that spp renders with.
+int main(int argc, char** argv) {
+  spp::util::tuneAllocatorForFrames();
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}

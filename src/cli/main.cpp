@@ -1,12 +1,14 @@
 #include <csignal>
 
 #include "cli/app.h"
+#include "util/allocator.h"
 #include "util/stop.h"
 #ifdef SPP_HAVE_MPI
 #include "distributed/session.h"
 #endif
 
 int main(int argc, char** argv) {
+  spp::util::tuneAllocatorForFrames();
   // A closed pipe (ffmpeg gone, `| head`) is a write error to handle, not a
   // reason to die; a file beyond `ulimit -f` a write error to report, not a
   // signal that kills.

@@ -1,7 +1,5 @@
 #include "pipeline/render_run.h"
 
-#include <malloc.h>
-
 #include <chrono>
 #include <cmath>
 #include <optional>
@@ -107,9 +105,6 @@ SharedPass sharedPass(
 RenderReport renderScene(const scene::Scene& scene, const std::vector<output::FrameSink*>& sinks,
                          const FrameProgress& onFrame, const TimeProgress& onTime,
                          const RenderFrom& from) {
-  // glibc hands freed heap back to the OS after each frame and llvmpipe faults
-  // it in again: keeping it made rendering about 3x faster here.
-  mallopt(M_TRIM_THRESHOLD, 512 << 20);
   const auto start = Clock::now();
   const FrameTiming timing = FrameTiming::of(scene);
   const scene::RenderSettings& r = scene.render;
