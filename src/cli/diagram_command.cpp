@@ -1,6 +1,5 @@
 #include "cli/diagram_command.h"
 
-#include <chrono>
 #include <cstdio>
 #include <memory>
 #include <optional>
@@ -15,6 +14,8 @@
 #include "pipeline/sweep_run.h"
 #include "scene/limits.h"
 #include "scene/sweep.h"
+#include "util/elapsed.h"
+#include "util/exit_codes.h"
 #ifdef SPP_HAVE_MPI
 #include "distributed/session.h"
 #include "distributed/sweeps.h"
@@ -66,7 +67,7 @@ int runDiagram(const DiagramOptions& o) {
   output::checkOutputFile(o.output);
   if (!o.table.empty()) output::checkOutputFile(o.table);
   if (!o.lines.empty()) output::checkOutputFile(o.lines);
-  const auto start = std::chrono::steady_clock::now();
+  const auto start = util::SteadyClock::now();
   output::Progress progress("diagram", 0.0, "runs");
   auto classify = sweep.isScan() ? pipeline::runScan : pipeline::runSweep;
 #ifdef SPP_HAVE_MPI
@@ -79,8 +80,7 @@ int runDiagram(const DiagramOptions& o) {
         progress.update(static_cast<double>(done));
       });
   progress.finish();
-  const double seconds =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const double seconds = util::secondsSince(start);
   std::vector<frame::DiagramLine> lines;
   std::string refinement;
   if (sweep.isScan()) {
@@ -122,7 +122,7 @@ int runDiagram(const DiagramOptions& o) {
   if (failed > 0)
     std::fprintf(stderr, "spp diagram: %zu runs failed numerically (\"failed\" in the table)\n",
                  failed);
-  return 0;
+  return util::kExitOk;
 }
 
 }  // namespace

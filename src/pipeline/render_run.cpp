@@ -1,6 +1,5 @@
 #include "pipeline/render_run.h"
 
-#include <chrono>
 #include <cmath>
 #include <optional>
 
@@ -9,18 +8,16 @@
 #include "pipeline/frame_timing.h"
 #include "render/renderer.h"
 #include "simulation/run.h"
+#include "util/elapsed.h"
 #include "util/stop.h"
 
 namespace spp::pipeline {
 namespace {
 
-using Clock = std::chrono::steady_clock;
+using util::secondsSince;
+using util::SteadyClock;
 
 frame::Vec2 positionOf(const simulation::Sample& s) { return {s.x, s.y}; }
-
-double secondsSince(Clock::time_point start) {
-  return std::chrono::duration<double>(Clock::now() - start).count();
-}
 
 // The trail the frames draw: what of the run it holds before a frame is
 // drawn fixes where a loop taken up at a checkpoint has to begin.
@@ -67,7 +64,7 @@ SharedPass sharedPass(
     const scene::Scene& scene, const std::vector<std::int64_t>& firstFrames,
     const std::function<void(std::size_t, const simulation::Checkpoint&)>& onCheckpoint,
     const TimeProgress& onTime) {
-  const auto start = Clock::now();
+  const auto start = SteadyClock::now();
   const FrameTiming timing = FrameTiming::of(scene);
   SharedPass out;
   const bool whole = needsPrepass(scene);
@@ -105,7 +102,7 @@ SharedPass sharedPass(
 RenderReport renderScene(const scene::Scene& scene, const std::vector<output::FrameSink*>& sinks,
                          const FrameProgress& onFrame, const TimeProgress& onTime,
                          const RenderFrom& from) {
-  const auto start = Clock::now();
+  const auto start = SteadyClock::now();
   const FrameTiming timing = FrameTiming::of(scene);
   const scene::RenderSettings& r = scene.render;
   RenderReport report;
