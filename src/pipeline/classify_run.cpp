@@ -15,16 +15,8 @@ std::vector<analysis::TrajectorySample> window(const simulation::RunSpec& run,
   samples.reserve(static_cast<std::size_t>(run.time.duration / sampling) + 2);
   simulation::RunCallbacks callbacks;
   callbacks.onSample = [&](const simulation::Sample& s) {
-    samples.push_back({s.t, s.x, s.y, s.polar.v, s.polar.phi, s.polar.psi, s.polar.s});
-    if (endState) {
-      // Position back to the origin: only the state of motion carries over.
-      endState->v = {s.v1, s.v2};
-      endState->S = {s.s11, s.s12};
-      endState->phi = s.polar.phi;
-      endState->psi = s.polar.psi;
-      endState->s = std::max(s.polar.s, 1e-6);
-      endState->position = {0.0, 0.0};
-    }
+    samples.push_back(classifierSample(s));
+    storeEndState(s, endState);
   };
   if (onTime) callbacks.onProgress = [&](double t) { onTime(integratedBefore + t); };
   simulation::run(run, sampling, callbacks);
@@ -32,6 +24,26 @@ std::vector<analysis::TrajectorySample> window(const simulation::RunSpec& run,
 }
 
 }  // namespace
+
+analysis::TrajectorySample classifierSample(const simulation::Sample& s) {
+  return {.t = s.t,
+          .x = s.x,
+          .y = s.y,
+          .v = s.polar.v,
+          .phi = s.polar.phi,
+          .psi = s.polar.psi,
+          .s = s.polar.s};
+}
+
+void storeEndState(const simulation::Sample& s, simulation::InitialState* endState) {
+  if (!endState) return;
+  endState->v = {s.v1, s.v2};
+  endState->S = {s.s11, s.s12};
+  endState->phi = s.polar.phi;
+  endState->psi = s.polar.psi;
+  endState->s = std::max(s.polar.s, 1e-6);
+  endState->position = {0.0, 0.0};
+}
 
 analysis::Classification classifyRun(const simulation::RunSpec& spec, double timeLimit,
                                      simulation::InitialState* endState,

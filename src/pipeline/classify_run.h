@@ -3,6 +3,7 @@
 #include <functional>
 
 #include "analysis/motion_classifier.h"
+#include "simulation/run.h"
 #include "simulation/run_spec.h"
 
 namespace spp::pipeline {
@@ -14,6 +15,13 @@ inline constexpr double kClassifyTimeLimit = 20000.0;
 
 // Fine enough to place Poincare crossings to ~1e-5 by interpolation.
 inline constexpr double kClassifySampling = 0.01;
+
+// classifyRun and classifyEarly read a run's samples through these two, so
+// that the early verdict is the same bit for bit.
+analysis::TrajectorySample classifierSample(const simulation::Sample& s);
+// With `endState`, the state a branch continues from. Position goes back to
+// the origin: only the state of motion carries over.
+void storeEndState(const simulation::Sample& s, simulation::InitialState* endState);
 
 // `spp classify`: runs the scene, samples [transient, transient + duration]
 // every 0.01 and names the attractor. While the orbit has not settled, the

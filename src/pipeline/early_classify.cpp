@@ -16,9 +16,6 @@ using analysis::Attractor;
 using analysis::Classification;
 using analysis::Motion;
 
-// As classifyRun samples its window.
-constexpr double kSampling = 0.01;
-
 // The window that names an identified attractor: six periods give the
 // classifier a whole period in each quarter and five turns of a winding
 // orbit; a fixed point or rotation needs only to be seen standing.
@@ -42,7 +39,7 @@ class WindowSampler {
   void take(simulation::SteppedRun& run, simulation::InitialState* endState) {
     while (next_ < clock_.count() && clock_.time(next_) <= run.time()) {
       const simulation::Sample s = run.sampleAt(clock_.time(next_++), view_);
-      samples_.push_back({s.t, s.x, s.y, s.polar.v, s.polar.phi, s.polar.psi, s.polar.s});
+      samples_.push_back(classifierSample(s));
       if (endState) last_ = s;
     }
   }
@@ -57,17 +54,6 @@ class WindowSampler {
   std::vector<analysis::TrajectorySample> samples_;
   simulation::Sample last_;
 };
-
-void storeEnd(const simulation::Sample& s, simulation::InitialState* endState) {
-  if (!endState) return;
-  // As classifyRun: only the state of motion carries over.
-  endState->v = {s.v1, s.v2};
-  endState->S = {s.s11, s.s12};
-  endState->phi = s.polar.phi;
-  endState->psi = s.polar.psi;
-  endState->s = std::max(s.polar.s, 1e-6);
-  endState->position = {0.0, 0.0};
-}
 
 // Whether the window's verdict is the attractor the watch identified.
 bool confirms(const Classification& c, const analysis::Identified& id) {
@@ -94,7 +80,7 @@ Classification classifyEarly(const simulation::RunSpec& spec, double timeLimit,
   EarlyStop stop;
   const double transient = spec.time.transient;
   // classifyRun's window, whose last sample is where its run's steps end.
-  const integrate::SampleClock windowClock(transient, kSampling, simulation::endTime(spec));
+  const integrate::SampleClock windowClock(transient, kClassifySampling, simulation::endTime(spec));
   const double end = windowClock.last();
   simulation::SteppedRun run(spec);
   analysis::AttractorWatch watch(run.model());
@@ -122,7 +108,7 @@ Classification classifyEarly(const simulation::RunSpec& spec, double timeLimit,
           c.period = found->period;
           c.omega = model::kTwoPi / found->period;
         }
-        storeEnd(check->last(), endState);
+        storeEndState(check->last(), endState);
         stop.kind = found->kind;
         finish(true);
         return c;
@@ -143,7 +129,7 @@ Classification classifyEarly(const simulation::RunSpec& spec, double timeLimit,
       found.reset();  // the transient's own window comes first
       continue;
     }
-    check.emplace(integrate::SampleClock(run.time(), kSampling, run.time() + span));
+    check.emplace(integrate::SampleClock(run.time(), kClassifySampling, run.time() + span));
   }
   run.countEvaluations(watch.evaluations());
   // Not identified in time: classifyRun's first window, from the same steps.
@@ -156,13 +142,13 @@ Classification classifyEarly(const simulation::RunSpec& spec, double timeLimit,
   Classification c = analysis::classifyTrajectory(window.samples(), spec.parameters);
   finish(false);
   if (c.settled) {
-    storeEnd(window.last(), endState);
+    storeEndState(window.last(), endState);
     return c;
   }
   // Then classifyRun's longer transients, each a run of its own.
   const double next = std::max(2.0 * transient, simulation::endTime(spec));
   if (next + spec.time.duration > timeLimit) {
-    storeEnd(window.last(), endState);
+    storeEndState(window.last(), endState);
     return c;
   }
   simulation::RunSpec longer = spec;
