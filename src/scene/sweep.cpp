@@ -216,11 +216,7 @@ simulation::RunSpec Sweep::runAtValues(double xValue, double yValue, std::size_t
 }
 
 simulation::RunSpec Sweep::runAt(int i, int k, std::size_t init) const {
-  simulation::RunSpec run = base.run;
-  run.parameters.*(x.key.member) = x.value(i);
-  if (y) run.parameters.*(y->key.member) = y->value(k);
-  if (!initial.empty()) run.initial = initial[init];
-  return run;
+  return runAtValues(x.value(i), y ? y->value(k) : 0.0, init);
 }
 
 }  // namespace spp::scene

@@ -67,11 +67,12 @@ struct Sweep {
   bool isScan() const { return !y.has_value(); }
   int rows() const { return y ? y->steps : 1; }
   std::size_t initialCount() const { return initial.empty() ? 1 : initial.size(); }
-  // The run at grid point (i, k) from initial state `init`; every point was
-  // validated when the file was read.
+  // The run at grid point (i, k) from initial state `init`: runAtValues at
+  // the axes' values there.
   simulation::RunSpec runAt(int i, int k, std::size_t init) const;
-  // The same anywhere in the plane (between grid points, for refinement):
-  // the axes' values themselves, checked as the grid's were.
+  // The run anywhere in the plane (between grid points, for refinement), its
+  // parameters checked as the grid's were when the file was read; `y` is
+  // ignored in a scan. Throws std::invalid_argument out of range.
   simulation::RunSpec runAtValues(double x, double y, std::size_t init) const;
   const std::string& displayTitle() const { return title.empty() ? path : title; }
 };
