@@ -22,28 +22,11 @@ using analysis::Motion;
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
-// The transients and windows of a reduced run, tried in turn while the
-// verdict is unclassified. The first is short because most runs start on or
-// near the attractor they end on (a bisection's midpoint continues the branch
-// from a state on it), and it is what the line costs: 40 + 200 settles every
-// point away from the lines, and holds the four returns the classifier needs
-// of periods up to 50 (zigzag-1 at gamma 3, kappa 0.75 has 55 within 2e-7 of
-// the line, and takes the second). Nearer, the period grows as
-// ln(1 / |y - y*|) / lambda_u, lambda_u the saddle's unstable eigenvalue:
-// 0.96 at gamma 3 but 0.10 at gamma 1.6 (kappa 0.75), where within 1e-5 of
-// the line the zigzag-1 period passes 200; and where the circular orbit has
-// just lost its attractor, a state leaves it slowly (gamma 0.8 under the
-// electric force: the orbit still grows by 2e-3 over 2000 after 3000). Hence
-// the longer ones. The two-variable equations are a flow on a cylinder,
-// where an orbit can only end at a fixed point or a cycle
-// (Poincare-Bendixson): unclassified only ever means "not long enough". Each
-// is one run (classifyRun's own doubling of the transient is not asked for):
-// a verdict that is not settled but names a fixed point (a decaying
-// oscillation near a Hopf line) is neither of the lines' motions. With
-// 1500 + 500 first instead, the lines of Figs 1(a), 1(b) and 6 came out the
-// same to the last digit, at many times the cost; with 100 + 150, Fig 6's
-// moved by 8e-7 at gamma 1.1, where the circular orbit ends at a fold of
-// cycles and its ghost fades slowly.
+// Rungs tried in turn while the verdict is unclassified: the short first one
+// settles most points cheaply, the longer ones the periods that grow near the
+// lines (a flow on a cylinder: unclassified only means "not long enough").
+// Each is one run, without classifyRun's doubling: an unsettled verdict names
+// a fixed point, which is neither line's motion.
 constexpr std::array<simulation::TimeSettings, 5> kTimes{{
     {40.0, 200.0},
     {400.0, 400.0},
@@ -168,8 +151,9 @@ double columnPoint(const scene::Sweep& sweep, int i, Motion below, Motion above,
       m = reducedMotionAt(sweep, i, y, below, above, branch ? &*branch : nullptr, &end);
     }
     if (n > 0 && m != previous && (previous == below || m == above)) {
-      const double found =
-          bisect(sweep, i, {axis.value(rows[n - 1]), y, previous, m, branch}, below, above, ytol);
+      const Bracket b{
+          .lo = axis.value(rows[n - 1]), .hi = y, .atLo = previous, .atHi = m, .branch = branch};
+      const double found = bisect(sweep, i, b, below, above, ytol);
       if (std::isfinite(found)) return found;
     }
     previous = m;
