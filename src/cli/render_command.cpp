@@ -15,7 +15,9 @@
 #include "scene/input_error.h"
 #include "scene/limits.h"
 #include "scene/scene_loader.h"
+#include "util/exit_codes.h"
 #include "util/stop.h"
+#include "util/warn.h"
 #ifdef SPP_HAVE_MPI
 #include "distributed/render.h"
 #include "distributed/session.h"
@@ -112,7 +114,8 @@ std::string scenePathOf(const std::string& given) {
   return given;
 }
 
-int runRender(const RenderOptions& o) {
+// The combinations of options that no option's own check sees.
+void checkCombinations(const RenderOptions& o) {
   if (o.still && (o.from || o.to || !o.video.empty() || o.noFrames || o.resume || o.force)) {
     throw scene::InputError({"--still", 0, 0}, "",
                             "renders one frame to one PNG: it takes none of --from, --to, "
@@ -128,16 +131,23 @@ int runRender(const RenderOptions& o) {
   if (o.still && !o.output.empty()) {
     checkFigurePath(o.output);
   }
-  std::vector<scene::Override> overrides = overridesOf(o);
-  const std::string scenePath = scenePathOf(o.scenePath);
-  scene::Scene scene = scene::loadScene(scenePath, overrides);
-  if (o.preview) {
-    // A fast look: half the sides (a quarter of the pixels), no antialiasing.
-    scene.render.width = std::max(scene::kMinImageSide, scene.render.width / 2);
-    scene.render.height = std::max(scene::kMinImageSide, scene.render.height / 2);
-    scene.render.antialias = render::Antialias::kNone;
-  }
-  const std::string folder = o.output.empty() ? defaultOutputFolder(scenePath) : o.output;
+}
+
+// --preview is a fast look: a quarter of the pixels, no antialiasing.
+void preview(scene::RenderSettings& r) {
+  r.width = std::max(scene::kMinImageSide, r.width / 2);
+  r.height = std::max(scene::kMinImageSide, r.height / 2);
+  r.antialias = render::Antialias::kNone;
+}
+
+scene::Scene sceneOf(const RenderOptions& o, const std::string& scenePath) {
+  scene::Scene scene = scene::loadScene(scenePath, overridesOf(o));
+  // After the overrides, so that a --size is halved too.
+  if (o.preview) preview(scene.render);
+  return scene;
+}
+
+pipeline::RenderOutputs outputsOf(const RenderOptions& o, const std::string& folder) {
   pipeline::RenderOutputs outputs;
   if (o.still) {
     outputs.stillPath = o.output.empty() ? folder + "-t" + number(*o.still) + ".png" : o.output;
@@ -152,78 +162,125 @@ int runRender(const RenderOptions& o) {
                    : o.resume ? pipeline::FolderPolicy::kResume
                               : pipeline::FolderPolicy::kRefuseOthers;
   outputs.commandLine = commandLine();
+  return outputs;
+}
 
-  output::Progress progress("render", 0.0, "frames");
-  output::Progress transient("render (before the first frame)", 0.0, "t");
-  std::int64_t done = 0, total = 0;
-  bool writing = false;
-  const std::string resume = "spp render " + o.scenePath + " -o " + folder + " --resume";
+// The progress lines of a render, and how far it got: a stopped or failed
+// render names the frames it left.
+class RenderProgress {
+ public:
+  void frame(std::int64_t k, std::int64_t n) {
+    if (done_ == 0) transient_.finish();
+    done_ = k, total_ = n;
+    frames_.setTotal(static_cast<double>(n));
+    frames_.update(static_cast<double>(k));
+  }
+  void started(const pipeline::RenderStart& start) {
+    writing_ = true;
+    if (start.resumedAt > 0 && !output::Progress::quiet()) {
+      util::warn("resuming at frame " + std::to_string(start.resumedAt) +
+                 " (the frames before it are kept)");
+    }
+  }
+  void time(double t, double until) {
+    transient_.setTotal(until);
+    transient_.update(t);
+  }
+  void finish() { frames_.finish(); }
+
+  std::int64_t done() const { return done_; }
+  std::int64_t total() const { return total_; }
+  // Past the folder's checks: the folder may hold this run's frames.
+  bool writing() const { return writing_; }
+
+ private:
+  output::Progress frames_{"render", 0.0, "frames"};
+  output::Progress transient_{"render (before the first frame)", 0.0, "t"};
+  std::int64_t done_ = 0, total_ = 0;
+  bool writing_ = false;
+};
+
+pipeline::RenderReport renderWith(const scene::Scene& scene, const pipeline::RenderOutputs& outputs,
+                                  RenderProgress& progress) {
+#ifdef SPP_HAVE_MPI
+  // Under mpirun: one contiguous range of frames a rank (src/distributed).
+  auto renderTo = distributed::active() ? distributed::render : pipeline::renderToOutputs;
+#else
+  auto renderTo = pipeline::renderToOutputs;
+#endif
+  return renderTo(
+      scene, outputs, [&](std::int64_t k, std::int64_t n) { progress.frame(k, n); },
+      [&](const pipeline::RenderStart& start) { progress.started(start); },
+      [&](double t, double until) { progress.time(t, until); });
+}
+
+// A render stopped, or failed to write, with whole frames in the folder says
+// how to continue it.
+pipeline::RenderReport renderResumably(const scene::Scene& scene,
+                                       const pipeline::RenderOutputs& outputs,
+                                       const std::string& folder, const std::string& resume) {
+  RenderProgress progress;
   pipeline::RenderReport report;
   try {
-#ifdef SPP_HAVE_MPI
-    // Under mpirun: one contiguous range of frames a rank (src/distributed).
-    auto renderTo = distributed::active() ? distributed::render : pipeline::renderToOutputs;
-#else
-    auto renderTo = pipeline::renderToOutputs;
-#endif
-    report = renderTo(
-        scene, outputs,
-        [&](std::int64_t k, std::int64_t n) {
-          if (done == 0) transient.finish();
-          done = k, total = n;
-          progress.setTotal(static_cast<double>(n));
-          progress.update(static_cast<double>(k));
-        },
-        [&](const pipeline::RenderStart& start) {
-          writing = true;
-          if (start.resumedAt > 0 && !output::Progress::quiet()) {
-            std::fprintf(stderr, "spp: resuming at frame %lld (the frames before it are kept)\n",
-                         static_cast<long long>(start.resumedAt));
-          }
-        },
-        [&](double t, double until) {
-          transient.setTotal(until);
-          transient.update(t);
-        });
+    report = renderWith(scene, outputs, progress);
   } catch (const util::Stopped& e) {
     progress.finish();
-    throw util::Stopped(e.signal(), stoppedAt(done, total, folder, resume));
+    throw util::Stopped(e.signal(), stoppedAt(progress.done(), progress.total(), folder, resume));
   } catch (const output::IoError& e) {
     progress.finish();
     // ffmpeg, in the same process group, took the same Ctrl-C and closed its pipe.
     if (const int signal = util::stopSignal())
-      throw util::Stopped(signal, stoppedAt(done, total, folder, resume));
-    if (!writing || outputs.directory.empty()) throw;
+      throw util::Stopped(signal, stoppedAt(progress.done(), progress.total(), folder, resume));
+    if (!progress.writing() || outputs.directory.empty()) throw;
     throw output::IoError(std::string(e.what()) + "; " + folder +
                           " holds whole frames only; once that is fixed, continue with: " + resume);
   }
   progress.finish();
-  if (output::Progress::quiet()) return 0;
-  const std::int64_t made = report.frames - report.resumedAt;
+  return report;
+}
+
+std::string wroteWhat(const pipeline::RenderOutputs& outputs, std::int64_t made) {
+  if (!outputs.stillPath.empty()) return outputs.stillPath;
   std::string wrote;
-  if (!outputs.stillPath.empty()) {
-    wrote = outputs.stillPath;
-  } else {
-    if (!outputs.directory.empty())
-      wrote = std::to_string(made) + (made == 1 ? " frame" : " frames") +
-              ", scene.toml and run.json to " + outputs.directory;
-    if (!outputs.videoPath.empty()) wrote += (wrote.empty() ? "" : " and ") + outputs.videoPath;
+  if (!outputs.directory.empty())
+    wrote = std::to_string(made) + (made == 1 ? " frame" : " frames") +
+            ", scene.toml and run.json to " + outputs.directory;
+  if (!outputs.videoPath.empty()) wrote += (wrote.empty() ? "" : " and ") + outputs.videoPath;
+  return wrote;
+}
+
+std::string rateOf(const pipeline::RenderReport& report, std::int64_t made) {
+  // One frame has no rate worth the name.
+  if (made <= 1) return "";
+  char text[96];
+  std::snprintf(text, sizeof text, ", %.1f frames/s", report.framesPerSecond);
+  std::string rate = text;
+  if (report.prepassSeconds > 0) {
+    // The fit camera and the portrait layouts simulate the run once before drawing.
+    std::snprintf(text, sizeof text, ", of which %.2f s a first pass for the whole path",
+                  report.prepassSeconds);
+    rate += text;
   }
-  std::string rate;
-  if (made > 1) {
-    char text[96];
-    std::snprintf(text, sizeof text, ", %.1f frames/s", report.framesPerSecond);
-    rate = text;
-    if (report.prepassSeconds > 0) {
-      // The fit camera and the portrait layouts simulate the run once before drawing.
-      std::snprintf(text, sizeof text, ", of which %.2f s a first pass for the whole path",
-                    report.prepassSeconds);
-      rate += text;
-    }
-  }
-  std::printf("spp: wrote %s (%dx%d%s)\n", wrote.c_str(), scene.render.width, scene.render.height,
-              rate.c_str());
-  return 0;
+  return rate;
+}
+
+void printSummary(const scene::Scene& scene, const pipeline::RenderOutputs& outputs,
+                  const pipeline::RenderReport& report) {
+  const std::int64_t made = report.frames - report.resumedAt;
+  std::printf("spp: wrote %s (%dx%d%s)\n", wroteWhat(outputs, made).c_str(), scene.render.width,
+              scene.render.height, rateOf(report, made).c_str());
+}
+
+int runRender(const RenderOptions& o) {
+  checkCombinations(o);
+  const std::string scenePath = scenePathOf(o.scenePath);
+  const scene::Scene scene = sceneOf(o, scenePath);
+  const std::string folder = o.output.empty() ? defaultOutputFolder(scenePath) : o.output;
+  const pipeline::RenderOutputs outputs = outputsOf(o, folder);
+  const std::string resume = "spp render " + o.scenePath + " -o " + folder + " --resume";
+  const pipeline::RenderReport report = renderResumably(scene, outputs, folder, resume);
+  if (!output::Progress::quiet()) printSummary(scene, outputs, report);
+  return util::kExitOk;
 }
 
 }  // namespace
