@@ -11,6 +11,7 @@
 #include "scene/input_error.h"
 #include "scene/limits.h"
 #include "scene/scene_loader.h"
+#include "util/exit_codes.h"
 #ifdef SPP_HAVE_MPI
 #include "distributed/session.h"
 #include "distributed/sweeps.h"
@@ -101,7 +102,7 @@ int runBasins(const BasinsOptions& o) {
                  basins.failed > 0
                      ? (", " + std::to_string(basins.failed) + " failed numerically").c_str()
                      : "");
-  return 0;
+  return util::kExitOk;
 }
 
 }  // namespace

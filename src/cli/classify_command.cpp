@@ -8,6 +8,7 @@
 #include "pipeline/classify_run.h"
 #include "pipeline/run_limits.h"
 #include "scene/scene_loader.h"
+#include "util/exit_codes.h"
 
 namespace spp::cli {
 namespace {
@@ -34,7 +35,7 @@ int runClassify(const ClassifyOptions& o) {
                  std::string(analysis::toString(c.motion)).c_str(),
                  c.settled ? "" : ", not settled", c.reason.c_str());
   }
-  return 0;
+  return util::kExitOk;
 }
 
 }  // namespace

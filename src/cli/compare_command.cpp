@@ -7,6 +7,7 @@
 #include "compare/compare_report.h"
 #include "output/progress.h"
 #include "scene/input_error.h"
+#include "util/exit_codes.h"
 
 namespace spp::cli {
 namespace {
@@ -45,7 +46,8 @@ int runCompare(const CompareOptions& o) {
   } else {
     std::printf("spp compare: %zu of %zu images differ\n", differing, results.size());
   }
-  return differing == 0 ? 0 : 1;
+  // docs/commands.md: 1 when the images differ.
+  return differing == 0 ? util::kExitOk : util::kExitFailure;
 }
 
 }  // namespace

@@ -11,6 +11,7 @@
 #include "pipeline/run_limits.h"
 #include "scene/limits.h"
 #include "scene/scene_loader.h"
+#include "util/exit_codes.h"
 
 namespace spp::cli {
 namespace {
@@ -48,7 +49,7 @@ int runPortrait(const PortraitOptions& o) {
     std::printf("spp: wrote %s (%dx%d, %zu panel%s)\n", o.output.c_str(), width, height,
                 scenes.size(), scenes.size() == 1 ? "" : "s");
   }
-  return 0;
+  return util::kExitOk;
 }
 
 }  // namespace

@@ -11,6 +11,7 @@
 #include "scene/limits.h"
 #include "scene/scene_loader.h"
 #include "simulation/run.h"
+#include "util/exit_codes.h"
 
 namespace spp::cli {
 namespace {
@@ -53,7 +54,7 @@ int runSimulate(const SimulateOptions& o) {
   progress.finish();
   writer.finish(file ? o.csvPath.c_str() : "standard output");
   if (file) file->commit();
-  return 0;
+  return util::kExitOk;
 }
 
 }  // namespace
