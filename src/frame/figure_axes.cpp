@@ -67,35 +67,45 @@ void describeAxes(const PixelRect& plot, const AxisSpec& x, const AxisSpec& y, c
     const Vec2 at(plot.x + across(t.at, x, plot.width), plot.y + plot.height);
     marks.shapes.emplace_back(
         solidLine({toWorld(at), toWorld(at + Vec2(0, tick))}, palette::kText, l.lineWidth * u));
-    out.labels.push_back({t.label, at + Vec2(0, tick + l.tickLabelDrop * u), l.tickLabelSize * u,
-                          palette::kText, Anchor::kCenter});
+    out.labels.push_back({.text = t.label,
+                          .position = at + Vec2(0, tick + l.tickLabelDrop * u),
+                          .sizePx = l.tickLabelSize * u,
+                          .color = palette::kText,
+                          .anchor = Anchor::kCenter});
   }
   for (const Tick& t : y.ticks) {
     const Vec2 at(plot.x, plot.y + plot.height - across(t.at, y, plot.height));
     marks.shapes.emplace_back(
         solidLine({toWorld(at), toWorld(at - Vec2(tick, 0))}, palette::kText, l.lineWidth * u));
     // The baseline a third of the size below the tick: the digits' middle on it.
-    out.labels.push_back({t.label,
-                          at + Vec2(-tick - l.tickLabelGap * u, 0.36 * l.tickLabelSize * u),
-                          l.tickLabelSize * u, palette::kText, Anchor::kRight});
+    out.labels.push_back(
+        {.text = t.label,
+         .position = at + Vec2(-tick - l.tickLabelGap * u, 0.36 * l.tickLabelSize * u),
+         .sizePx = l.tickLabelSize * u,
+         .color = palette::kText,
+         .anchor = Anchor::kRight});
   }
-  out.labels.push_back({x.label,
-                        {plot.x + 0.5 * plot.width, plot.y + plot.height + tick + l.xLabelDrop * u},
-                        l.axisLabelSize * u,
-                        palette::kText,
-                        Anchor::kCenter});
   out.labels.push_back(
-      {y.label,
-       {plot.x - tick - l.yLabelShift * u, plot.y + 0.5 * plot.height + 0.36 * l.axisLabelSize * u},
-       l.axisLabelSize * u,
-       palette::kText,
-       Anchor::kCenter});
+      {.text = x.label,
+       .position = {plot.x + 0.5 * plot.width, plot.y + plot.height + tick + l.xLabelDrop * u},
+       .sizePx = l.axisLabelSize * u,
+       .color = palette::kText,
+       .anchor = Anchor::kCenter});
+  out.labels.push_back({.text = y.label,
+                        .position = {plot.x - tick - l.yLabelShift * u,
+                                     plot.y + 0.5 * plot.height + 0.36 * l.axisLabelSize * u},
+                        .sizePx = l.axisLabelSize * u,
+                        .color = palette::kText,
+                        .anchor = Anchor::kCenter});
 }
 
 void describeTitle(const std::string& title, const PixelRect& plot, const AxesLayout& l, double u,
                    Frame& out) {
-  Label label{
-      title, {plot.x, plot.y - l.titleRise * u}, l.titleSize * u, palette::kText, Anchor::kLeft};
+  Label label{.text = title,
+              .position = {plot.x, plot.y - l.titleRise * u},
+              .sizePx = l.titleSize * u,
+              .color = palette::kText,
+              .anchor = Anchor::kLeft};
   label.maxWidthPx = plot.width;
   out.labels.push_back(std::move(label));
 }
@@ -154,7 +164,11 @@ int describeLegendRows(const std::vector<LegendEntry>& entries, const Vec2& orig
       marks.shapes.emplace_back(
           Box{toWorld({x, middle + 6 * u}), toWorld({x + 16 * u, middle - 6 * u}), *e.box});
     }
-    out.labels.push_back({e.text, {x + symbolWidth(e, u), y}, size, e.textColor, Anchor::kLeft});
+    out.labels.push_back({.text = e.text,
+                          .position = {x + symbolWidth(e, u), y},
+                          .sizePx = size,
+                          .color = e.textColor,
+                          .anchor = Anchor::kLeft});
     x += w;
   }
   return rows;

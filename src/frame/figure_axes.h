@@ -88,14 +88,27 @@ struct LegendEntry {
   std::optional<Color> box;  // a shaded region's colour
 };
 
+inline constexpr Color kLegendText{0.133f, 0.133f, 0.133f, 1};
 inline LegendEntry markerEntry(const Marker& m, std::string text) {
-  return {m, std::nullopt, std::move(text), Color{0.133f, 0.133f, 0.133f, 1}, std::nullopt};
+  return {.marker = m,
+          .line = std::nullopt,
+          .text = std::move(text),
+          .textColor = kLegendText,
+          .box = std::nullopt};
 }
 inline LegendEntry lineEntry(const Polyline& l, std::string text) {
-  return {std::nullopt, l, std::move(text), Color{0.133f, 0.133f, 0.133f, 1}, std::nullopt};
+  return {.marker = std::nullopt,
+          .line = l,
+          .text = std::move(text),
+          .textColor = kLegendText,
+          .box = std::nullopt};
 }
 inline LegendEntry boxEntry(const Color& c, std::string text) {
-  return {std::nullopt, std::nullopt, std::move(text), Color{0.133f, 0.133f, 0.133f, 1}, c};
+  return {.marker = std::nullopt,
+          .line = std::nullopt,
+          .text = std::move(text),
+          .textColor = kLegendText,
+          .box = c};
 }
 
 // How wide a legend entry's text is, near enough to lay entries out in rows

@@ -65,8 +65,12 @@ std::optional<View> forceInset(const model::Parameters& p, const PixelRect& rect
       const double magnitude = std::abs(strength) * unit.norm();
       const double l = std::max(0.2, magnitude / (magnitude + 1.0)) * 0.8 * side;
       const Vec2 along = unit.normalized() * (strength > 0 ? 1.0 : -1.0);
-      view.shapes.emplace_back(Arrow{centre + (-0.5 * l) * along, centre + (0.5 * l) * along,
-                                     palette::kForce, 3.0 * u, 14.0 * u, 11.0 * u, false});
+      view.shapes.emplace_back(Arrow{.from = centre + (-0.5 * l) * along,
+                                     .to = centre + (0.5 * l) * along,
+                                     .color = palette::kForce,
+                                     .widthPx = 3.0 * u,
+                                     .headLengthPx = 14.0 * u,
+                                     .headWidthPx = 11.0 * u});
     }
     if (f.actsOnDeformation()) {
       // The axis of the tensor (Q11, Q12) = q (cos 2a, sin 2a) / 2 is at angle a.
@@ -79,9 +83,13 @@ std::optional<View> forceInset(const model::Parameters& p, const PixelRect& rect
           static_cast<float>(0.35 + 0.65 * std::abs(strength) / (std::abs(strength) + 1.0));
       for (double y : {-0.22 * side, 0.0, 0.22 * side}) {
         const Vec2 middle = centre + y * across;
-        view.shapes.emplace_back(Arrow{middle - 0.5 * l * along, middle + 0.5 * l * along,
-                                       palette::kForce.withAlpha(alpha), 2.0 * u, 10.0 * u, 8.0 * u,
-                                       true});
+        view.shapes.emplace_back(Arrow{.from = middle - 0.5 * l * along,
+                                       .to = middle + 0.5 * l * along,
+                                       .color = palette::kForce.withAlpha(alpha),
+                                       .widthPx = 2.0 * u,
+                                       .headLengthPx = 10.0 * u,
+                                       .headWidthPx = 8.0 * u,
+                                       .doubleHeaded = true});
       }
     }
   }
@@ -138,8 +146,13 @@ View particleView(const ParticleViewInput& in, const PixelRect& viewport) {
 
   const BodyShape body =
       bodyShape(in.now.polar.s, in.now.polar.theta, r.bodyRadius, r.deformationScale);
-  view.shapes.emplace_back(Ellipse{position, body.semiMajor, body.semiMinor, body.angle,
-                                   palette::kBodyFill, palette::kBodyEdge, 1.5 * u});
+  view.shapes.emplace_back(Ellipse{.center = position,
+                                   .semiMajor = body.semiMajor,
+                                   .semiMinor = body.semiMinor,
+                                   .angle = body.angle,
+                                   .fill = palette::kBodyFill,
+                                   .stroke = palette::kBodyEdge,
+                                   .strokePx = 1.5 * u});
   // The long axis n, a little beyond the body on both sides.
   const Vec2 n(std::cos(body.angle), std::sin(body.angle));
   const double reach = 1.3 * body.semiMajor;
@@ -149,8 +162,12 @@ View particleView(const ParticleViewInput& in, const PixelRect& viewport) {
   const Vec2 velocity(in.now.v1, in.now.v2);
   const Vec2 tip = position + r.velocityScale * velocity;
   if ((tip - position).norm() * view.camera.pixelsPerUnit > 14.0 * u) {
-    view.shapes.emplace_back(
-        Arrow{position, tip, palette::kVelocity, 3.0 * u, 14.0 * u, 11.0 * u, false});
+    view.shapes.emplace_back(Arrow{.from = position,
+                                   .to = tip,
+                                   .color = palette::kVelocity,
+                                   .widthPx = 3.0 * u,
+                                   .headLengthPx = 14.0 * u,
+                                   .headWidthPx = 11.0 * u});
   }
   return view;
 }
@@ -175,7 +192,11 @@ void appendParticleView(const ParticleViewInput& in, const PixelRect& rect, Fram
   frame.views.push_back(std::move(panels));
 
   const Label time = timeLabel(in.now.t, {right, top + (narrow ? 24.0 * u : 0.0)}, timeSize);
-  Label title{in.caption.title, {left, top}, titleSize, palette::kText, Anchor::kLeft};
+  Label title{.text = in.caption.title,
+              .position = {left, top},
+              .sizePx = titleSize,
+              .color = palette::kText,
+              .anchor = Anchor::kLeft};
   title.maxWidthPx =
       right - left - (narrow ? 0.0 : estimatedTextWidth(time.text, timeSize) + margin);
   frame.labels.push_back(std::move(title));
@@ -183,14 +204,20 @@ void appendParticleView(const ParticleViewInput& in, const PixelRect& rect, Fram
   const bool forces = !model::activeForces(p).empty();
   const std::string legend = forces ? forceLegend(p) : std::string();
   const double legendSize = 14.0 * u;
-  Label parameters{
-      parameterLine(in.caption), {left, bottom}, 16.0 * u, palette::kText, Anchor::kLeft};
+  Label parameters{.text = parameterLine(in.caption),
+                   .position = {left, bottom},
+                   .sizePx = 16.0 * u,
+                   .color = palette::kText,
+                   .anchor = Anchor::kLeft};
   parameters.maxWidthPx =
       right - left - (forces ? estimatedTextWidth(legend, legendSize) + margin : 0.0);
   frame.labels.push_back(std::move(parameters));
   if (forces) {
-    frame.labels.push_back(
-        {legend, {right, bottom}, legendSize, palette::kSubtleText, Anchor::kRight});
+    frame.labels.push_back({.text = legend,
+                            .position = {right, bottom},
+                            .sizePx = legendSize,
+                            .color = palette::kSubtleText,
+                            .anchor = Anchor::kRight});
   }
 }
 

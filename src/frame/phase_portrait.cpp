@@ -79,7 +79,12 @@ void directionField(const PhasePortrait& p, const Camera& camera, View& view, do
       if (d.norm() < 1e-12) continue;
       d = d.normalized() * (0.32 * cellPx);  // half the arrow, pixels
       const Vec2 half(d.x() / sx, d.y() / sy);
-      view.shapes.emplace_back(Arrow{at - half, at + half, gray, 1.2 * u, 7.0 * u, 6.0 * u, false});
+      view.shapes.emplace_back(Arrow{.from = at - half,
+                                     .to = at + half,
+                                     .color = gray,
+                                     .widthPx = 1.2 * u,
+                                     .headLengthPx = 7.0 * u,
+                                     .headWidthPx = 6.0 * u});
     }
   }
 }
@@ -202,7 +207,11 @@ AxisSpec angleAxis(double to, int quarters, const char* label) {
 }
 
 Marker fixedPointMark(analysis::Stability s, double u) {
-  return {Vec2::Zero(), markerOf(s), 11 * u, palette::kText, 1.8 * u};
+  return {.center = Vec2::Zero(),
+          .kind = markerOf(s),
+          .sizePx = 11 * u,
+          .color = palette::kText,
+          .strokePx = 1.8 * u};
 }
 
 // The legend: the fixed points' marks, the attractors by name, the
@@ -283,7 +292,11 @@ void describePhasePortrait(const PhasePortrait& p, const PixelRect& rect, double
     if (extent < 1e-6 && !c.points.empty()) {
       const Vec2 at(model::wrap(c.points.back().x(), kTwoPi),
                     model::wrap(c.points.back().y(), kPi));
-      view.shapes.emplace_back(Marker{at, Marker::Kind::kFilledCircle, 9 * u, c.color, 0});
+      view.shapes.emplace_back(Marker{.center = at,
+                                      .kind = Marker::Kind::kFilledCircle,
+                                      .sizePx = 9 * u,
+                                      .color = c.color,
+                                      .strokePx = 0});
       continue;
     }
     for (const std::vector<Vec2>& piece : pieces)
@@ -307,8 +320,11 @@ void describePhasePortrait(const PhasePortrait& p, const PixelRect& rect, double
   }
   if (p.current) {
     const Vec2 now(model::wrap(p.current->x(), kTwoPi), model::wrap(p.current->y(), kPi));
-    marks.shapes.emplace_back(
-        Marker{now, Marker::Kind::kFilledCircle, 11 * u, palette::kVelocity, 0});
+    marks.shapes.emplace_back(Marker{.center = now,
+                                     .kind = Marker::Kind::kFilledCircle,
+                                     .sizePx = 11 * u,
+                                     .color = palette::kVelocity,
+                                     .strokePx = 0});
   }
   out.views.push_back(std::move(view));
   out.views.push_back(std::move(marks));
@@ -321,7 +337,11 @@ void describePhasePortrait(const PhasePortrait& p, const PixelRect& rect, double
   double y = plot.y + plot.height + (layout.tickLength + layout.xLabelDrop) * u +
              layout.legendRowHeight * u;
   if (!p.subtitle.empty()) {
-    Label line{p.subtitle, {plot.x, y}, layout.legendSize * u, palette::kSubtleText, Anchor::kLeft};
+    Label line{.text = p.subtitle,
+               .position = {plot.x, y},
+               .sizePx = layout.legendSize * u,
+               .color = palette::kSubtleText,
+               .anchor = Anchor::kLeft};
     line.maxWidthPx = rect.x + rect.width - plot.x;
     out.labels.push_back(std::move(line));
     y += layout.legendRowHeight * u;

@@ -138,18 +138,22 @@ void view(std::string& out, const frame::View& v, int index) {
             polyline(out, item, v.camera);
           } else if constexpr (std::is_same_v<T, frame::Ellipse>) {
             const Vec2 axis(std::cos(item.angle), -std::sin(item.angle));
-            shape(out, {ShapeKind::kEllipse, v.camera.toPixels(item.center), axis,
-                        Vec2(item.semiMajor, item.semiMinor) * v.camera.pixelsPerUnit, item.fill,
-                        item.stroke, item.strokePx});
+            shape(out, {.kind = ShapeKind::kEllipse,
+                        .center = v.camera.toPixels(item.center),
+                        .axis = axis,
+                        .size = Vec2(item.semiMajor, item.semiMinor) * v.camera.pixelsPerUnit,
+                        .fill = item.fill,
+                        .stroke = item.stroke,
+                        .strokePx = item.strokePx});
           } else if constexpr (std::is_same_v<T, frame::Box>) {
             const Vec2 a = v.camera.toPixels(item.min), c = v.camera.toPixels(item.max);
-            shape(out, {ShapeKind::kBox,
-                        0.5 * (a + c),
-                        {1, 0},
-                        0.5 * (c - a).cwiseAbs(),
-                        item.fill,
-                        item.fill,
-                        0.0});
+            shape(out, {.kind = ShapeKind::kBox,
+                        .center = 0.5 * (a + c),
+                        .axis = {1, 0},
+                        .size = 0.5 * (c - a).cwiseAbs(),
+                        .fill = item.fill,
+                        .stroke = item.fill,
+                        .strokePx = 0.0});
           } else if constexpr (std::is_same_v<T, frame::Marker>) {
             parts(out, markerParts(item, v.camera));
           } else {
@@ -186,7 +190,8 @@ std::string svgDocument(const frame::Frame& frame, GlyphAtlas& atlas) {
   for (std::size_t i = 0; i < frame.views.size(); ++i)
     view(out, frame.views[i], static_cast<int>(i));
   // xml:space keeps the spaces of a run that begins or ends with one.
-  out += "<g font-family=\"" + util::markupEscaped(atlas.familyName()) + "\" xml:space=\"preserve\">\n";
+  out += "<g font-family=\"" + util::markupEscaped(atlas.familyName()) +
+         "\" xml:space=\"preserve\">\n";
   for (const frame::Label& l : frame.labels) label(out, l, atlas);
   out += "</g>\n</svg>\n";
   return out;

@@ -128,7 +128,13 @@ MarkerParts markerParts(const frame::Marker& m, const frame::Camera& camera) {
   MarkerParts parts;
   auto shape = [&](ShapeKind kind, const Vec2& center, const Vec2& axis, const Vec2& size,
                    const Color& fill, double strokePx) {
-    parts.shapes.push_back({kind, center, axis.normalized(), size, fill, m.color, strokePx});
+    parts.shapes.push_back({.kind = kind,
+                            .center = center,
+                            .axis = axis.normalized(),
+                            .size = size,
+                            .fill = fill,
+                            .stroke = m.color,
+                            .strokePx = strokePx});
   };
   using Kind = frame::Marker::Kind;
   switch (m.kind) {
@@ -158,8 +164,10 @@ MarkerParts markerParts(const frame::Marker& m, const frame::Camera& camera) {
     }
     case Kind::kCross: {
       const double d = half / std::sqrt(2.0);
-      parts.strokes.push_back({{c + Vec2(-d, -d), c + Vec2(d, d)}, m.color, m.strokePx});
-      parts.strokes.push_back({{c + Vec2(-d, d), c + Vec2(d, -d)}, m.color, m.strokePx});
+      parts.strokes.push_back(
+          {.points = {c + Vec2(-d, -d), c + Vec2(d, d)}, .color = m.color, .widthPx = m.strokePx});
+      parts.strokes.push_back(
+          {.points = {c + Vec2(-d, d), c + Vec2(d, -d)}, .color = m.color, .widthPx = m.strokePx});
       break;
     }
   }
@@ -180,13 +188,25 @@ MarkerParts arrowParts(const frame::Arrow& arrow, const frame::Camera& camera) {
   const double into = arrow.color.a < 1.0f ? 1.0 : 0.6;
   const Vec2 shaftStart = arrow.doubleHeaded ? from + d * (into * head) : from;
   const Vec2 shaftEnd = to - d * (into * head);
-  parts.strokes.push_back({{shaftStart, shaftEnd}, arrow.color, arrow.widthPx});
+  parts.strokes.push_back(
+      {.points = {shaftStart, shaftEnd}, .color = arrow.color, .widthPx = arrow.widthPx});
   const Color none{0, 0, 0, 0};
   const Vec2 size(head, 0.5 * headWidth);
-  parts.shapes.push_back({ShapeKind::kTriangle, to - d * head, d, size, arrow.color, none, 0.0});
+  parts.shapes.push_back({.kind = ShapeKind::kTriangle,
+                          .center = to - d * head,
+                          .axis = d,
+                          .size = size,
+                          .fill = arrow.color,
+                          .stroke = none,
+                          .strokePx = 0.0});
   if (arrow.doubleHeaded) {
-    parts.shapes.push_back(
-        {ShapeKind::kTriangle, from + d * head, -d, size, arrow.color, none, 0.0});
+    parts.shapes.push_back({.kind = ShapeKind::kTriangle,
+                            .center = from + d * head,
+                            .axis = -d,
+                            .size = size,
+                            .fill = arrow.color,
+                            .stroke = none,
+                            .strokePx = 0.0});
   }
   return parts;
 }
