@@ -157,7 +157,7 @@ std::optional<Identified> AttractorWatch::closedOrbit(double t) {
                            late <= std::pow(kContraction, kPeriods - 1) * early;
     if (settled || shrinking) {
       const double period = (returns_[n - 1].t - returns_[n - 1 - kPeriods * k].t) / kPeriods;
-      return Identified{Attractor::kClosedOrbit, t, period, k};
+      return Identified{.kind = Attractor::kClosedOrbit, .time = t, .period = period, .returns = k};
     }
   }
   return std::nullopt;
@@ -170,7 +170,7 @@ std::optional<Identified> AttractorWatch::observe(double t0, const State& y0, co
   const double scale = std::max(1.0, c.lpNorm<Eigen::Infinity>());
   const double rate = coreOf(f1).lpNorm<Eigen::Infinity>();
   if (rate < kNearRate * scale && nearStableFixedPoint(c, scale))
-    return Identified{Attractor::kFixedPoint, t1, 0, 0};
+    return Identified{.kind = Attractor::kFixedPoint, .time = t1};
   // Once the state leaves the neighbourhood of a rotation that failed the
   // test, a later approach is tested again.
   if (rate > 1e-5 * scale) rotationTried_ = false;
@@ -187,7 +187,7 @@ std::optional<Identified> AttractorWatch::observe(double t0, const State& y0, co
     if (std::hypot(v1, v2) > 1e-3 * scale && std::abs(speed) < kNearRate * s2 &&
         std::abs(shape) < kNearRate * s2 && std::abs(coupling) < kNearRate * s2 * scale) {
       rotationTried_ = true;
-      if (stableRotation(y1, f1)) return Identified{Attractor::kRotation, t1, 0, 0};
+      if (stableRotation(y1, f1)) return Identified{.kind = Attractor::kRotation, .time = t1};
     }
   }
   lo_ = lo_.cwiseMin(c);
@@ -195,7 +195,8 @@ std::optional<Identified> AttractorWatch::observe(double t0, const State& y0, co
   if (!(speedRise(y0, f0) > 0.0 && speedRise(y1, f1) <= 0.0)) return std::nullopt;
   State at;
   const double t = locateMaximum(t0, t1, stateAt, at);
-  returns_.push_back({t, coreOf(at), lo_.cwiseMin(coreOf(at)), hi_.cwiseMax(coreOf(at))});
+  returns_.push_back(
+      {.t = t, .core = coreOf(at), .lo = lo_.cwiseMin(coreOf(at)), .hi = hi_.cwiseMax(coreOf(at))});
   lo_ = hi_ = coreOf(at);
   if (returns_.size() > static_cast<std::size_t>((kPeriods + 1) * kMaxReturns + 1))
     returns_.pop_front();

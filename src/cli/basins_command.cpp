@@ -48,7 +48,7 @@ int runBasins(const BasinsOptions& o) {
   if (o.samples) {
     // Checked here, so that the error names the option the user gave.
     if (*o.samples < 1 || static_cast<double>(*o.samples) > scene::kMaxBasinSamples) {
-      throw scene::InputError({"--samples", 0, 0}, "",
+      throw scene::InputError({.origin = "--samples"}, "",
                               "must be from 1 to " + scene::formatCount(scene::kMaxBasinSamples) +
                                   ", got " + std::to_string(*o.samples));
     }
@@ -56,7 +56,7 @@ int runBasins(const BasinsOptions& o) {
   }
   if (o.seed) overrides.push_back({"basins.seed", std::to_string(*o.seed)});
   if (o.threads > scene::kMaxThreads) {
-    throw scene::InputError({"--threads", 0, 0}, "",
+    throw scene::InputError({.origin = "--threads"}, "",
                             "must be at most " + std::to_string(scene::kMaxThreads));
   }
   const scene::Scene scene = scene::loadScene(o.scenePath, overrides);

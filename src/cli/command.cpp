@@ -28,7 +28,7 @@ void checkFigurePath(const std::string& path) {
   std::string extension = std::filesystem::path(path).extension().string();
   for (char& c : extension) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
   if (extension != ".png" && extension != ".svg") {
-    throw scene::InputError({"-o", 0, 0}, "",
+    throw scene::InputError({.origin = "-o"}, "",
                             "figures are written as PNG or SVG (FILE.png, FILE.svg), got " + path);
   }
 }
@@ -43,14 +43,14 @@ void addScaleOption(CLI::App& command, double& scale) {
 
 void checkFigureScale(double scale) {
   if (const auto problem = scene::rangeProblem(scale, scene::kFigureScale)) {
-    throw scene::InputError({"--scale", 0, 0}, "", *problem);
+    throw scene::InputError({.origin = "--scale"}, "", *problem);
   }
 }
 
 std::pair<int, int> parseSize(const std::string& text, const char* option) {
   const std::size_t x = text.find('x');
   const auto bad = [&](const std::string& why) {
-    throw scene::InputError({option, 0, 0}, "", why + ", got \"" + text + "\"");
+    throw scene::InputError({.origin = option}, "", why + ", got \"" + text + "\"");
   };
   if (x == std::string::npos || x == 0 || x + 1 >= text.size() ||
       text.find_first_not_of("0123456789x") != std::string::npos ||

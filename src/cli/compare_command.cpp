@@ -23,11 +23,11 @@ struct CompareOptions {
 int runCompare(const CompareOptions& o) {
   const compare::Thresholds& t = o.thresholds;
   if (t.maxDiff < 0 || t.maxDiff > 255)
-    throw scene::InputError({"--max-diff", 0, 0}, "", "must be from 0 to 255");
+    throw scene::InputError({.origin = "--max-diff"}, "", "must be from 0 to 255");
   if (!(t.fraction >= 0.0 && t.fraction <= 1.0))
-    throw scene::InputError({"--fraction", 0, 0}, "", "must be from 0 to 1");
+    throw scene::InputError({.origin = "--fraction"}, "", "must be from 0 to 1");
   if (!(t.rms >= 0.0 && t.rms <= 255.0))
-    throw scene::InputError({"--rms", 0, 0}, "", "must be from 0 to 255");
+    throw scene::InputError({.origin = "--rms"}, "", "must be from 0 to 255");
   const std::vector<compare::FileComparison> results =
       compare::comparePaths(o.expected, o.actual, {t, o.diffDirectory});
   std::size_t differing = 0;

@@ -46,21 +46,21 @@ int runDiagram(const DiagramOptions& o) {
   if (!o.size.empty()) std::tie(width, height) = parseSize(o.size, "--size");
   checkFigurePath(o.output);
   checkFigureScale(o.scale);
-  const pipeline::FigureSize size{width, height, o.scale};
+  const pipeline::FigureSize size{.width = width, .height = height, .scale = o.scale};
   if (o.threads > scene::kMaxThreads) {
-    throw scene::InputError({"--threads", 0, 0}, "",
+    throw scene::InputError({.origin = "--threads"}, "",
                             "must be at most " + std::to_string(scene::kMaxThreads) + ", got " +
                                 std::to_string(o.threads));
   }
   if (o.refine < 0 || o.refine > 12) {
-    throw scene::InputError({"--refine", 0, 0}, "",
+    throw scene::InputError({.origin = "--refine"}, "",
                             "must be from 0 to 12 bisections, got " + std::to_string(o.refine));
   }
   const scene::Sweep sweep = scene::loadSweep(o.sweepPath, parseOverrides(o.sets));
   pipeline::checkClassifiable(sweep.base);
   if (o.refine > 0 && sweep.isScan()) {
     throw scene::InputError(
-        {"--refine", 0, 0}, "",
+        {.origin = "--refine"}, "",
         "refines the region boundaries of a two-parameter diagram; " + sweep.path + " is a scan");
   }
   // Where the results go is checked before the runs, not after them.
@@ -75,10 +75,11 @@ int runDiagram(const DiagramOptions& o) {
   if (distributed::active()) classify = distributed::classifySweep;
 #endif
   const std::vector<pipeline::SweepPoint> points =
-      classify(sweep, {o.threads, o.exact, o.table}, [&](std::int64_t done, std::int64_t total) {
-        progress.setTotal(static_cast<double>(total));
-        progress.update(static_cast<double>(done));
-      });
+      classify(sweep, {.threads = o.threads, .exact = o.exact, .table = o.table},
+               [&](std::int64_t done, std::int64_t total) {
+                 progress.setTotal(static_cast<double>(total));
+                 progress.update(static_cast<double>(done));
+               });
   progress.finish();
   const double seconds = util::secondsSince(start);
   std::vector<frame::DiagramLine> lines;

@@ -44,7 +44,8 @@ int runPortrait(const PortraitOptions& o) {
   int width = side(o.width, scenes.front().portrait.width, "--width");
   int height = side(o.height, scenes.front().portrait.height, "--height");
   if (!o.size.empty()) std::tie(width, height) = parseSize(o.size, "--size");
-  pipeline::writePortraitFigure(scenes, o.output, {width, height, o.scale});
+  pipeline::writePortraitFigure(scenes, o.output,
+                                {.width = width, .height = height, .scale = o.scale});
   if (!output::Progress::quiet()) {
     std::printf("spp: wrote %s (%dx%d, %zu panel%s)\n", o.output.c_str(), width, height,
                 scenes.size(), scenes.size() == 1 ? "" : "s");

@@ -63,7 +63,7 @@ std::string stoppedAt(std::int64_t done, std::int64_t total, const std::string& 
 // A time given as an option, checked as a scene's times are.
 double timeOption(const char* option, double t) {
   if (const auto problem = scene::rangeProblem(t, scene::kTimeSpan))
-    throw scene::InputError({option, 0, 0}, "", *problem);
+    throw scene::InputError({.origin = option}, "", *problem);
   return t;
 }
 
@@ -72,7 +72,7 @@ std::vector<scene::Override> overridesOf(const RenderOptions& o) {
   std::vector<scene::Override> overrides = parseOverrides(o.sets);
   if (o.pngLevel) {
     if (*o.pngLevel < 0 || *o.pngLevel > 9) {
-      throw scene::InputError({"--png-level", 0, 0}, "",
+      throw scene::InputError({.origin = "--png-level"}, "",
                               "must be from 0 to 9, got " + std::to_string(*o.pngLevel));
     }
     overrides.push_back({"render.png_level", std::to_string(*o.pngLevel)});
@@ -84,7 +84,7 @@ std::vector<scene::Override> overridesOf(const RenderOptions& o) {
   }
   if (o.fps) {
     if (const auto problem = scene::rangeProblem(*o.fps, scene::kFps))
-      throw scene::InputError({"--fps", 0, 0}, "", *problem);
+      throw scene::InputError({.origin = "--fps"}, "", *problem);
     overrides.push_back({"render.fps", number(*o.fps)});
   }
   if (o.still) {
@@ -94,11 +94,11 @@ std::vector<scene::Override> overridesOf(const RenderOptions& o) {
   }
   if (o.from || o.to) {
     if (!o.from || !o.to)
-      throw scene::InputError({o.from ? "--from" : "--to", 0, 0}, "",
+      throw scene::InputError({.origin = o.from ? "--from" : "--to"}, "",
                               "a time window needs both --from and --to");
     const double from = timeOption("--from", *o.from), to = timeOption("--to", *o.to);
     if (!(to >= from)) {
-      throw scene::InputError({"--to", 0, 0}, "",
+      throw scene::InputError({.origin = "--to"}, "",
                               "must be at least --from (" + number(from) + "), got " + number(to));
     }
     overrides.push_back({"time.transient", number(from)});
@@ -117,15 +117,16 @@ std::string scenePathOf(const std::string& given) {
 // The combinations of options that no option's own check sees.
 void checkCombinations(const RenderOptions& o) {
   if (o.still && (o.from || o.to || !o.video.empty() || o.noFrames || o.resume || o.force)) {
-    throw scene::InputError({"--still", 0, 0}, "",
+    throw scene::InputError({.origin = "--still"}, "",
                             "renders one frame to one PNG: it takes none of --from, --to, "
                             "--video, --no-frames, --resume, --force");
   }
   if (o.noFrames && o.video.empty())
-    throw scene::InputError({"--no-frames", 0, 0}, "", "writes only the video: give --video FILE");
+    throw scene::InputError({.origin = "--no-frames"}, "",
+                            "writes only the video: give --video FILE");
   if (!o.video.empty() && !output::videoFormatOf(o.video)) {
     throw scene::InputError(
-        {"--video", 0, 0}, "",
+        {.origin = "--video"}, "",
         "writes .mp4 (H.264), .webm (VP9) or .gif, by the extension; got " + o.video);
   }
   if (o.still && !o.output.empty()) {

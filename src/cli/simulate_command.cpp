@@ -25,7 +25,7 @@ struct SimulateOptions {
 
 int runSimulate(const SimulateOptions& o) {
   if (!(o.every > 0.0) || !std::isfinite(o.every)) {
-    throw scene::InputError({"--every", 0, 0}, "", "must be a finite number > 0");
+    throw scene::InputError({.origin = "--every"}, "", "must be a finite number > 0");
   }
   // Everything is validated before anything is opened for writing.
   const scene::Scene scene = scene::loadScene(o.scenePath, parseOverrides(o.sets));

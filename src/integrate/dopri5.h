@@ -112,9 +112,11 @@ class Dopri5Stepper {
   // Checkpoints (the run's first sample still to come is `sample`): where
   // the stepper is now, and where the last step started. Every accepted step
   // leaves the stepper with nothing else: no rejection is carried over.
-  Checkpoint<State> checkpoint(std::int64_t sample) const { return {t_, y_, k1_, h_, 0, sample}; }
+  Checkpoint<State> checkpoint(std::int64_t sample) const {
+    return {.t = t_, .y = y_, .slope = k1_, .h = h_, .sample = sample};
+  }
   Checkpoint<State> lastStepCheckpoint(std::int64_t sample) const {
-    return {t0_, y0_, f0_, hTried_, 0, sample};
+    return {.t = t0_, .y = y0_, .slope = f0_, .h = hTried_, .sample = sample};
   }
 
   // The state at ts within the last step, from the dense output.

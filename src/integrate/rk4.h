@@ -37,7 +37,7 @@ void rk4Run(const Model& model, typename Model::State y, typename Model::State f
     const double t1 = t0 + static_cast<double>(k + 1) * dt;
     // This step gives the sample asked for: the checkpoint is where it begins.
     while (recorder && recorder->wantedBy(clock, t1)) {
-      if (!recorder->take({t, y, f0, 0, k, next})) return;
+      if (!recorder->take({.t = t, .y = y, .slope = f0, .step = k, .sample = next})) return;
     }
     rk4Step(model, y, f0, dt, y1);
     stats.evaluations += 3;
@@ -80,7 +80,7 @@ StepStatistics integrateRk4(const Model& model, typename Model::State y, double 
   model.derivative(y, f0);
   ++stats.evaluations;
   while (recorder && recorder->wantedBy(clock, t0)) {
-    if (!recorder->take({t0, y, f0, 0, 0, 0})) return stats;
+    if (!recorder->take({.t = t0, .y = y, .slope = f0})) return stats;
   }
   std::int64_t next = 0;
   while (next < clock.count() && clock.time(next) <= t0) sink.sample(clock.time(next++), y);

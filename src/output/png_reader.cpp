@@ -9,7 +9,7 @@
 namespace spp::output {
 
 Image fromBottomUp(const std::vector<std::uint8_t>& pixels, int width, int height) {
-  Image image{width, height, std::vector<std::uint8_t>(pixels.size())};
+  Image image{.width = width, .height = height, .rgba = std::vector<std::uint8_t>(pixels.size())};
   const std::size_t row = static_cast<std::size_t>(width) * 4;
   for (int y = 0; y < height; ++y) {
     std::copy_n(pixels.begin() + static_cast<std::ptrdiff_t>((height - 1 - y) * row), row,

@@ -73,7 +73,7 @@ Basins groupBasins(const std::vector<simulation::InitialState>& starts,
       return sameAttractor(a.motion, *results[i]);
     });
     if (group == b.attractors.end()) {
-      b.attractors.push_back({*results[i], starts[i], 0, 0.0});
+      b.attractors.push_back({.motion = *results[i], .initial = starts[i]});
       group = b.attractors.end() - 1;
     }
     ++group->count;

@@ -84,7 +84,8 @@ void writePortraitFigure(const std::vector<scene::Scene>& scenes, const std::str
     const scene::Scene& s = scenes[static_cast<std::size_t>(i)];
     frame::PhasePortrait p = scenePortrait(s);
     if (n > 1) p.panelLabel = std::string("(") + static_cast<char>('a' + i) + ")";
-    p.subtitle = frame::parameterLine({s.displayTitle(), s.run.parameters, s.run.equations});
+    p.subtitle = frame::parameterLine(
+        {.title = s.displayTitle(), .parameters = s.run.parameters, .equations = s.run.equations});
     int& most = rowLegend[static_cast<std::size_t>(i / cols)];
     most = std::max(most, frame::portraitLegendRows(p, rectOf(i), size.scale));
     panels.push_back(std::move(p));

@@ -122,8 +122,9 @@ RenderReport renderScene(const scene::Scene& scene, const std::vector<output::Fr
     frame::PhasePortrait still;
     if (frame::showsPortrait(r.layout))
       still = frame::animationPortrait(scene.run.parameters, scene.portrait.elements);
-    const frame::RunCaption caption{scene.displayTitle(), scene.run.parameters,
-                                    scene.run.equations};
+    const frame::RunCaption caption{.title = scene.displayTitle(),
+                                    .parameters = scene.run.parameters,
+                                    .equations = scene.run.equations};
     const auto recent =
         static_cast<std::size_t>(std::ceil(r.particle.trail / timing.sampleEvery()));
 
@@ -148,7 +149,13 @@ RenderReport renderScene(const scene::Scene& scene, const std::vector<output::Fr
         if (onFrame) onFrame(k + 1, timing.frames);
         return;
       }
-      const frame::ParticleViewInput in{s, trail, r.particle, caption, r.width, r.height, fit};
+      const frame::ParticleViewInput in{.now = s,
+                                        .trail = trail,
+                                        .style = r.particle,
+                                        .caption = caption,
+                                        .frameWidth = r.width,
+                                        .frameHeight = r.height,
+                                        .fitBounds = fit};
       std::optional<frame::PhasePortrait> live;
       if (pre && frame::showsPortrait(r.layout)) {
         live = frame::livePortrait(still, pre->phasePath, static_cast<std::size_t>(timing.leadIn),

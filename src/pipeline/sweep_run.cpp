@@ -82,7 +82,11 @@ std::vector<SweepPoint> runSweep(const scene::Sweep& sweep, const SweepSettings&
   for (int k = 0; k < sweep.rows(); ++k) {
     for (int i = 0; i < sweep.x.steps; ++i) {
       for (std::size_t init = 0; init < sweep.initialCount(); ++init) {
-        points.push_back({i, k, init, sweep.x.value(i), sweep.y ? sweep.y->value(k) : NAN, {}, {}});
+        points.push_back({.i = i,
+                          .k = k,
+                          .init = init,
+                          .x = sweep.x.value(i),
+                          .y = sweep.y ? sweep.y->value(k) : NAN});
       }
     }
   }
@@ -186,7 +190,12 @@ std::vector<SweepPoint> runScan(const scene::Sweep& sweep, const SweepSettings& 
     const int first = firstOf(branch), count = countOf(branch);
     for (int step = 0; step < count; ++step) {
       const int i = first + branch.direction * step;
-      SweepPoint p{i, 0, branch.init, sweep.x.value(i), NAN, {}, {}, branch.direction};
+      SweepPoint p{.i = i,
+                   .k = 0,
+                   .init = branch.init,
+                   .x = sweep.x.value(i),
+                   .y = NAN,
+                   .branch = branch.direction};
       simulation::RunSpec run = sweep.runAt(i, 0, branch.init);
       if (carried) run.initial = *carried;
       simulation::InitialState end;

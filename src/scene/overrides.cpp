@@ -11,7 +11,7 @@ namespace spp::scene {
 namespace {
 
 SourceLocation overrideOrigin(const std::string& key) {
-  return SourceLocation{std::string(kOverrideOrigin) + key, 0, 0};
+  return SourceLocation{.origin = std::string(kOverrideOrigin) + key};
 }
 
 std::vector<std::string> splitPath(const std::string& key) {
@@ -39,7 +39,7 @@ bool isBareKey(std::string_view part) {
 Override parseOverride(const std::string& argument) {
   const std::size_t eq = argument.find('=');
   if (eq == std::string::npos || eq == 0) {
-    throw InputError(SourceLocation{"--set " + argument, 0, 0}, "",
+    throw InputError(SourceLocation{.origin = "--set " + argument}, "",
                      "expected KEY=VALUE, for instance --set model.g=0.5");
   }
   Override o{argument.substr(0, eq), argument.substr(eq + 1)};

@@ -60,7 +60,7 @@ struct Scene {
   // Where a dotted key was given; the file itself for a default.
   SourceLocation where(std::string_view key) const {
     const auto it = locations.find(key);
-    return it != locations.end() ? it->second : SourceLocation{path, 0, 0};
+    return it != locations.end() ? it->second : SourceLocation{.origin = path};
   }
   // Of several keys that together make a value too large, the first one the
   // scene gives (the first one named where it gives none): the one to blame.

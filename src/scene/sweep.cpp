@@ -119,10 +119,12 @@ Sweep sweepFromDocument(toml::table doc, const std::string& path,
   for (const Override& o : overrides) applyOverride(doc, o);
   Sweep s;
   s.path = path;
-  TableReader root(&doc, "", SourceLocation{path, 1, 1});
+  TableReader root(&doc, "", SourceLocation{.origin = path, .line = 1, .column = 1});
   root.expectOnly({"base", "title", "sweep", "time", "integrator", "basins", "diagram"});
   const auto base = root.string("base");
-  if (!base) throw InputError(SourceLocation{path, 1, 1}, "base", "required key is missing");
+  if (!base)
+    throw InputError(SourceLocation{.origin = path, .line = 1, .column = 1}, "base",
+                     "required key is missing");
   s.title = root.string("title").value_or("");
   s.basePath = (std::filesystem::path(path).parent_path() / *base).lexically_normal().string();
   std::error_code error;
@@ -148,7 +150,8 @@ Sweep sweepFromDocument(toml::table doc, const std::string& path,
   {
     TableReader sweep = root.table("sweep");
     if (!root.has("sweep"))
-      throw InputError(SourceLocation{path, 1, 1}, "sweep", "required table is missing");
+      throw InputError(SourceLocation{.origin = path, .line = 1, .column = 1}, "sweep",
+                       "required table is missing");
     s.x = readAxis(sweep, "x");
     checkAxis(s.x, s.base.run.parameters, sweep, "x");
     if (sweep.has("y")) {

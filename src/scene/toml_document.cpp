@@ -30,11 +30,11 @@ toml::table parseToml(std::string_view text, const std::string& path) {
 toml::table readToml(const std::string& path, std::string_view what) {
   std::error_code error;
   if (std::filesystem::is_directory(path, error)) {
-    throw InputError(SourceLocation{path, 0, 0}, "", "is a folder, not a " + std::string(what));
+    throw InputError(SourceLocation{.origin = path}, "", "is a folder, not a " + std::string(what));
   }
   std::ifstream in(path, std::ios::binary);
   if (!in) {
-    throw InputError(SourceLocation{path, 0, 0}, "",
+    throw InputError(SourceLocation{.origin = path}, "",
                      "cannot read the " + std::string(what) + ": " + std::strerror(errno));
   }
   std::ostringstream text;

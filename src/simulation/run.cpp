@@ -129,20 +129,20 @@ RunResult integrate(const Model& model, const typename Model::State& y0,
                     const RunCallbacks& callbacks, const CheckpointRequest* record,
                     const Checkpoint* from) {
   using State = typename Model::State;
-  Sink<Model> sink{model, callbacks, {}, 0, 0};
+  Sink<Model> sink{.model = model, .callbacks = callbacks, .view = {}};
   std::optional<integrate::CheckpointRecorder<State>> recorder;
   if (record) {
     sink.tracking = true;
     recorder.emplace(record->beforeSamples,
                      [&](std::size_t i, const integrate::Checkpoint<State>& c) {
-                       Checkpoint out{c.t,
-                                      integrate::toVector(c.y),
-                                      integrate::toVector(c.slope),
-                                      c.h,
-                                      c.step,
-                                      c.sample,
-                                      sink.lastV,
-                                      sink.lastS};
+                       Checkpoint out{.t = c.t,
+                                      .y = integrate::toVector(c.y),
+                                      .slope = integrate::toVector(c.slope),
+                                      .h = c.h,
+                                      .step = c.step,
+                                      .sample = c.sample,
+                                      .lastV = sink.lastV,
+                                      .lastS = sink.lastS};
                        return !record->onCheckpoint || record->onCheckpoint(i, out);
                      });
   }
@@ -165,7 +165,8 @@ RunResult integrate(const Model& model, const typename Model::State& y0,
       result.steps = start ? integrate::integrateRk4From(model, *start, 0.0, in.dt, clock, sink)
                            : integrate::integrateRk4(model, y0, 0.0, in.dt, clock, sink, rec);
     } else {
-      const integrate::Dopri5Settings settings{in.rtol, in.atol, in.dt};
+      const integrate::Dopri5Settings settings{
+          .rtol = in.rtol, .atol = in.atol, .firstStep = in.dt};
       result.steps = start ? integrate::integrateDopri5From(model, *start, settings, clock, sink)
                            : integrate::integrateDopri5(model, y0, 0.0, settings, clock, sink, rec);
     }

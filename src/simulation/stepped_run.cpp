@@ -19,8 +19,9 @@ SteppedRun::State SteppedRun::initialState(const RunSpec& spec) {
 SteppedRun::SteppedRun(const RunSpec& spec)
     : model_(spec.parameters),
       stepper_(model_, initialState(spec), 0.0,
-               integrate::Dopri5Settings{spec.integrator.rtol, spec.integrator.atol,
-                                         spec.integrator.dt}) {}
+               integrate::Dopri5Settings{.rtol = spec.integrator.rtol,
+                                         .atol = spec.integrator.atol,
+                                         .firstStep = spec.integrator.dt}) {}
 
 void SteppedRun::step(double tEnd) {
   try {
