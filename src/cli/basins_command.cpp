@@ -11,6 +11,7 @@
 #include "scene/input_error.h"
 #include "scene/limits.h"
 #include "scene/scene_loader.h"
+#include "util/exit_codes.h"
 #ifdef SPP_HAVE_MPI
 #include "distributed/session.h"
 #include "distributed/sweeps.h"
@@ -47,7 +48,7 @@ int runBasins(const BasinsOptions& o) {
   if (o.samples) {
     // Checked here, so that the error names the option the user gave.
     if (*o.samples < 1 || static_cast<double>(*o.samples) > scene::kMaxBasinSamples) {
-      throw scene::InputError({"--samples", 0, 0}, "",
+      throw scene::InputError({.origin = "--samples"}, "",
                               "must be from 1 to " + scene::formatCount(scene::kMaxBasinSamples) +
                                   ", got " + std::to_string(*o.samples));
     }
@@ -55,7 +56,7 @@ int runBasins(const BasinsOptions& o) {
   }
   if (o.seed) overrides.push_back({"basins.seed", std::to_string(*o.seed)});
   if (o.threads > scene::kMaxThreads) {
-    throw scene::InputError({"--threads", 0, 0}, "",
+    throw scene::InputError({.origin = "--threads"}, "",
                             "must be at most " + std::to_string(scene::kMaxThreads));
   }
   const scene::Scene scene = scene::loadScene(o.scenePath, overrides);
@@ -101,7 +102,7 @@ int runBasins(const BasinsOptions& o) {
                  basins.failed > 0
                      ? (", " + std::to_string(basins.failed) + " failed numerically").c_str()
                      : "");
-  return 0;
+  return util::kExitOk;
 }
 
 }  // namespace

@@ -7,6 +7,7 @@
 #include "compare/compare_report.h"
 #include "output/progress.h"
 #include "scene/input_error.h"
+#include "util/exit_codes.h"
 
 namespace spp::cli {
 namespace {
@@ -22,11 +23,11 @@ struct CompareOptions {
 int runCompare(const CompareOptions& o) {
   const compare::Thresholds& t = o.thresholds;
   if (t.maxDiff < 0 || t.maxDiff > 255)
-    throw scene::InputError({"--max-diff", 0, 0}, "", "must be from 0 to 255");
+    throw scene::InputError({.origin = "--max-diff"}, "", "must be from 0 to 255");
   if (!(t.fraction >= 0.0 && t.fraction <= 1.0))
-    throw scene::InputError({"--fraction", 0, 0}, "", "must be from 0 to 1");
+    throw scene::InputError({.origin = "--fraction"}, "", "must be from 0 to 1");
   if (!(t.rms >= 0.0 && t.rms <= 255.0))
-    throw scene::InputError({"--rms", 0, 0}, "", "must be from 0 to 255");
+    throw scene::InputError({.origin = "--rms"}, "", "must be from 0 to 255");
   const std::vector<compare::FileComparison> results =
       compare::comparePaths(o.expected, o.actual, {t, o.diffDirectory});
   std::size_t differing = 0;
@@ -45,7 +46,8 @@ int runCompare(const CompareOptions& o) {
   } else {
     std::printf("spp compare: %zu of %zu images differ\n", differing, results.size());
   }
-  return differing == 0 ? 0 : 1;
+  // docs/commands.md: 1 when the images differ.
+  return differing == 0 ? util::kExitOk : util::kExitFailure;
 }
 
 }  // namespace

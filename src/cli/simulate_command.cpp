@@ -11,6 +11,7 @@
 #include "scene/limits.h"
 #include "scene/scene_loader.h"
 #include "simulation/run.h"
+#include "util/exit_codes.h"
 
 namespace spp::cli {
 namespace {
@@ -24,7 +25,7 @@ struct SimulateOptions {
 
 int runSimulate(const SimulateOptions& o) {
   if (!(o.every > 0.0) || !std::isfinite(o.every)) {
-    throw scene::InputError({"--every", 0, 0}, "", "must be a finite number > 0");
+    throw scene::InputError({.origin = "--every"}, "", "must be a finite number > 0");
   }
   // Everything is validated before anything is opened for writing.
   const scene::Scene scene = scene::loadScene(o.scenePath, parseOverrides(o.sets));
@@ -53,7 +54,7 @@ int runSimulate(const SimulateOptions& o) {
   progress.finish();
   writer.finish(file ? o.csvPath.c_str() : "standard output");
   if (file) file->commit();
-  return 0;
+  return util::kExitOk;
 }
 
 }  // namespace

@@ -1,8 +1,5 @@
 #include "pipeline/render_run.h"
 
-#include <malloc.h>
-
-#include <chrono>
 #include <cmath>
 #include <optional>
 
@@ -12,18 +9,16 @@
 #include "pipeline/frame_timing.h"
 #include "render/renderer.h"
 #include "simulation/run.h"
+#include "util/elapsed.h"
 #include "util/stop.h"
 
 namespace spp::pipeline {
 namespace {
 
-using Clock = std::chrono::steady_clock;
+using util::secondsSince;
+using util::SteadyClock;
 
 frame::Vec2 positionOf(const simulation::Sample& s) { return {s.x, s.y}; }
-
-double secondsSince(Clock::time_point start) {
-  return std::chrono::duration<double>(Clock::now() - start).count();
-}
 
 // The trail the frames draw: what of the run it holds before a frame is
 // drawn fixes where a loop taken up at a checkpoint has to begin.
@@ -70,7 +65,7 @@ SharedPass sharedPass(
     const scene::Scene& scene, const std::vector<std::int64_t>& firstFrames,
     const std::function<void(std::size_t, const simulation::Checkpoint&)>& onCheckpoint,
     const TimeProgress& onTime) {
-  const auto start = Clock::now();
+  const auto start = SteadyClock::now();
   const FrameTiming timing = FrameTiming::of(scene);
   SharedPass out;
   const bool whole = needsPrepass(scene);
@@ -108,10 +103,7 @@ SharedPass sharedPass(
 RenderReport renderScene(const scene::Scene& scene, const std::vector<output::FrameSink*>& sinks,
                          const FrameProgress& onFrame, const TimeProgress& onTime,
                          const RenderFrom& from) {
-  // glibc hands freed heap back to the OS after each frame and llvmpipe faults
-  // it in again: keeping it made rendering about 3x faster here.
-  mallopt(M_TRIM_THRESHOLD, 512 << 20);
-  const auto start = Clock::now();
+  const auto start = SteadyClock::now();
   const FrameTiming timing = FrameTiming::of(scene);
   const scene::RenderSettings& r = scene.render;
   RenderReport report;
@@ -131,8 +123,9 @@ RenderReport renderScene(const scene::Scene& scene, const std::vector<output::Fr
     frame::PhasePortrait still;
     if (frame::showsPortrait(r.layout))
       still = frame::animationPortrait(scene.run.parameters, scene.portrait.elements);
-    const frame::RunCaption caption{scene.displayTitle(), scene.run.parameters,
-                                    scene.run.equations};
+    const frame::RunCaption caption{.title = scene.displayTitle(),
+                                    .parameters = scene.run.parameters,
+                                    .equations = scene.run.equations};
     const auto recent =
         static_cast<std::size_t>(std::ceil(r.particle.trail / timing.sampleEvery()));
 
@@ -161,7 +154,13 @@ RenderReport renderScene(const scene::Scene& scene, const std::vector<output::Fr
         if (onFrame) onFrame(k + 1, timing.frames);
         return;
       }
-      const frame::ParticleViewInput in{s, trail, r.particle, caption, r.width, r.height, fit};
+      const frame::ParticleViewInput in{.now = s,
+                                        .trail = trail,
+                                        .style = r.particle,
+                                        .caption = caption,
+                                        .frameWidth = r.width,
+                                        .frameHeight = r.height,
+                                        .fitBounds = fit};
       std::optional<frame::PhasePortrait> live;
       if (pre && frame::showsPortrait(r.layout)) {
         live = frame::livePortrait(still, pre->phasePath, static_cast<std::size_t>(timing.leadIn),
