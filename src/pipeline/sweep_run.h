@@ -15,8 +15,8 @@ struct SweepPoint {
   int i = 0, k = 0;      // grid indices
   std::size_t init = 0;  // which initial state
   double x = 0, y = 0;
-  analysis::Classification result;
-  std::string failure;  // a numerical failure at this point, if any
+  analysis::Classification result = {};
+  std::string failure = {};  // a numerical failure at this point, if any
   int branch = 0;       // scans with continuation: +1 followed upward in x, -1 downward
 };
 
