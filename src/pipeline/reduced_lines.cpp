@@ -180,22 +180,13 @@ simulation::RunSpec reducedRunAt(const scene::Sweep& sweep, int i, double y) {
 }
 
 const std::vector<simulation::InitialState>& reducedInitialStates() {
-  // phi = 0 and psi = 1.2, pi - 1.2: one state for each sense of rotation
-  // (dphi/dt has the sign of -a s sin 2psi), close to the free particle's two
-  // circular orbits (psi0 = 0.87 ... 1.14 for the papers' kappa at gamma 3),
-  // from which the circular and circular-drift branches continue as the
-  // force grows. psi inside (pi/4, 3pi/4), where s > 0 for b < 0 (the
-  // reduced gravity equations need it); phi = 0, across the gravity-like
-  // force, where the start is always regular for gamma > 0 (sin phi = 0, so
-  // v^2 = gamma / (1 + B cos^2 2psi) > 0, whereas moving against a large g
-  // the cubic has no positive root and a run fails at t = 0: 3 of the 72
-  // starts below at phi = 1.8, psi near pi/2, gamma 3.5, g 1.79, kappa 0.2).
-  // Two, not one: each sense of rotation has its own orbit, and the second
-  // still counts where the first's run fails. Checked against 72 starts over
-  // the whole (phi, psi) cell at y* -+ 1e-5, 1e-3, 1e-2 on every third or
-  // fourth column of Figs 1(a), 1(b) and 6: the same motions were found,
-  // except in Fig 6's narrow circular + zigzag-1 coexistence (see
-  // reducedMotionAt).
+  // One start for each sense of rotation (dphi/dt has the sign of
+  // -a s sin 2psi), near the free particle's two circular orbits, from which
+  // the circular and circular-drift branches continue as the force grows.
+  // psi in (pi/4, 3pi/4) keeps s > 0 for b < 0; phi = 0, across the gravity-
+  // like force, keeps the start regular for gamma > 0 (against a large g the
+  // cubic for v has no positive root). Two, because the second still counts
+  // where the first's run fails.
   static const std::vector<simulation::InitialState> states{
       reducedState(0.0, 1.2),
       reducedState(0.0, model::kPi - 1.2),
