@@ -1,15 +1,12 @@
 #include "distributed/sweeps.h"
 
-#include <chrono>
 #include <cmath>
-#include <cstdio>
 #include <optional>
 
 #include "distributed/farm.h"
 #include "distributed/session.h"
 #include "distributed/wire.h"
 #include "output/csv_format.h"
-#include "output/growing_file.h"
 #include "output/io_error.h"
 #include "scene/resolved_scene.h"
 #include "util/stop.h"
@@ -67,52 +64,25 @@ std::string encode(const analysis::Classification& c, const std::string& failure
 std::vector<pipeline::SweepPoint> classifyGrid(const scene::Sweep& sweep,
                                                const pipeline::SweepSettings& settings,
                                                const pipeline::SweepProgress& onPoint) {
-  const std::string& table = settings.table;
-  // Point j in runSweep's order (rows of y, x along each, every initial
-  // state), made when needed: a worker holds no grid, at 10^6 points a
-  // quarter of a kilobyte each.
-  const std::size_t inits = sweep.initialCount();
-  const std::size_t count =
-      static_cast<std::size_t>(sweep.rows()) * static_cast<std::size_t>(sweep.x.steps) * inits;
-  // The axes' values once: each is a decimal rounding (SweepAxis::value).
-  std::vector<double> xs, ys;
-  for (int i = 0; i < sweep.x.steps; ++i) xs.push_back(sweep.x.value(i));
-  for (int k = 0; k < sweep.rows(); ++k) ys.push_back(sweep.y ? sweep.y->value(k) : NAN);
-  auto pointAt = [&](std::size_t j) {
-    const std::size_t init = j % inits;
-    const std::size_t i = j / inits % xs.size(), k = j / inits / xs.size();
-    return pipeline::SweepPoint{
-        static_cast<int>(i), static_cast<int>(k), init, xs[i], ys[k], {}, {}};
-  };
-  const bool scan = sweep.isScan();
+  // A worker makes only the points it is dealt.
+  const pipeline::SweepGrid grid(sweep);
   // Results (rank 0's) apart from the inputs: a task dealt twice reads its
   // point while rank 0 stores another's.
   std::vector<pipeline::SweepPoint> points;
   if (isRoot()) {
-    points.reserve(count);
-    for (std::size_t j = 0; j < count; ++j) points.push_back(pointAt(j));
+    points.reserve(grid.size());
+    for (std::size_t j = 0; j < grid.size(); ++j) points.push_back(grid.at(j));
   }
-  std::vector<bool> known(count, false);
-  // As runSweep writes it: whole rows in grid order, under TABLE.partial
-  // until the last one.
-  std::optional<output::GrowingFile> rows;
-  if (!table.empty() && isRoot()) {
-    rows.emplace(table);
-    pipeline::writeTableHeader(rows->handle(), scan);
-    rows->flush();
-  }
-  std::size_t written = 0, done = 0;
-  constexpr std::chrono::milliseconds kFlushEvery{500};
-  auto flushed = std::chrono::steady_clock::now();
-  std::size_t flushedRows = 0;
+  pipeline::GridTable table(isRoot() ? settings.table : "", sweep.isScan(), points);
+  std::size_t done = 0;
 
   Farm farm;
-  farm.count = count;
+  farm.count = grid.size();
   farm.fingerprint = sweepFingerprint(sweep, settings.exact);
   farm.run = [&](std::size_t j) {
-    pipeline::SweepPoint p = pointAt(j);
+    pipeline::SweepPoint p = grid.at(j);
     pipeline::classifySweepPoint(sweep, p, settings.exact);
-    // As runSweep's points: the classifier's reason is `spp classify`'s alone.
+    // Only `spp classify` shows the reason: it need not travel.
     p.result.reason.clear();
     return encode(p.result, p.failure);
   };
@@ -120,42 +90,20 @@ std::vector<pipeline::SweepPoint> classifyGrid(const scene::Sweep& sweep,
     Reader in(result);
     points[j].result = getClassification(in);
     points[j].failure = in.str();
-    known[j] = true;
-    if (rows) {
-      const std::size_t before = written;
-      while (written < points.size() && known[written])
-        pipeline::writeTableRow(rows->handle(), points[written++], scan);
-      // To the file twice a second at most: a flush a row would be most of
-      // rank 0's time at 10^6 rows; a stop loses half a second's rows at worst.
-      if (written > before && std::chrono::steady_clock::now() - flushed > kFlushEvery) {
-        rows->flush();
-        flushedRows = written;
-        flushed = std::chrono::steady_clock::now();
-      }
-    }
+    table.finished(j);
     if (onPoint)
       onPoint(static_cast<std::int64_t>(++done), static_cast<std::int64_t>(points.size()));
   };
-  farm.describe = [&](std::size_t j) { return pointInWords(sweep, pointAt(j)); };
+  farm.describe = [&](std::size_t j) { return pointInWords(sweep, grid.at(j)); };
   try {
     runFarm(farm, settings.threads);
-    if (rows) rows->commit();
-  } catch (const WorkerDone&) {
-    throw;
+    table.commit();
   } catch (...) {
-    // The rows held back by the flushes' spacing, whole rows all of them.
-    std::size_t kept = flushedRows;
-    try {
-      if (rows) rows->flush();
-      kept = written;
-    } catch (const output::IoError&) {
-      // The table's own failure is the one reported.
-    }
-    rethrowWith(rows && rows->partialPath() != table
-                    ? "; " + rows->partialPath() + " holds the rows of the first " +
-                          std::to_string(kept) + " of " + std::to_string(points.size()) +
-                          " runs, in grid order"
-                    : "");
+    const std::size_t kept = table.keep();
+    rethrowWith(table.keepsRows() ? "; " + table.partialPath() + " holds the rows of the first " +
+                                        std::to_string(kept) + " of " +
+                                        std::to_string(points.size()) + " runs, in grid order"
+                                  : "");
   }
   return points;
 }
@@ -177,7 +125,7 @@ std::vector<pipeline::SweepPoint> classifyBranches(const scene::Sweep& sweep,
     if (!sweep.initial.empty()) one.initial = {sweep.initial[j]};
     // Two threads: one a branch, as runScan runs them.
     const std::vector<pipeline::SweepPoint> points =
-        pipeline::runScan(one, {2, settings.exact, ""}, {});
+        pipeline::runScan(one, {.threads = 2, .exact = settings.exact, .table = {}}, {});
     Writer out;
     out.u64(points.size());
     for (const pipeline::SweepPoint& p : points) {

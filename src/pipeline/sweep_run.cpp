@@ -11,6 +11,7 @@
 #include "output/atomic_file.h"
 #include "output/csv_format.h"
 #include "output/growing_file.h"
+#include "output/io_error.h"
 #include "pipeline/classify_run.h"
 #include "pipeline/early_classify.h"
 #include "simulation/run.h"
@@ -76,55 +77,104 @@ void classifySweepPoint(const scene::Sweep& sweep, SweepPoint& p, bool exact) {
   }
 }
 
+SweepGrid::SweepGrid(const scene::Sweep& sweep) : inits_(sweep.initialCount()) {
+  for (int i = 0; i < sweep.x.steps; ++i) xs_.push_back(sweep.x.value(i));
+  for (int k = 0; k < sweep.rows(); ++k) ys_.push_back(sweep.y ? sweep.y->value(k) : NAN);
+}
+
+SweepPoint SweepGrid::at(std::size_t j) const {
+  const std::size_t i = j / inits_ % xs_.size(), k = j / inits_ / xs_.size();
+  return {.i = static_cast<int>(i),
+          .k = static_cast<int>(k),
+          .init = j % inits_,
+          .x = xs_[i],
+          .y = ys_[k],
+          .result = {},
+          .failure = {}};
+}
+
+GridTable::GridTable(const std::string& path, bool scan, std::vector<SweepPoint>& points)
+    : path_(path), scan_(scan), points_(points), finished_(points.size(), false) {
+  if (path.empty()) return;
+  file_.emplace(path);
+  writeTableHeader(file_->handle(), scan);
+  flush();
+}
+
+void GridTable::finished(std::size_t j) {
+  finished_[j] = true;
+  while (inOrder_ < points_.size() && finished_[inOrder_]) {
+    if (file_) writeTableRow(file_->handle(), points_[inOrder_], scan_);
+    std::string().swap(points_[inOrder_].result.reason);
+    ++inOrder_;
+  }
+  // The one flush policy of both sweeps, one process or many: at most twice
+  // a second, since at rank 0's 200,000 rows a second (docs/mpi.md) a write
+  // call a row would take most of its time; and before 2,048 rows wait, so
+  // that they stay within GrowingFile's 1 MiB buffer (rows are under 256
+  // bytes) and stdio never hands the file half a row itself. A stop or a
+  // failure flushes the rest (keep()); a SIGKILL loses the rows written since
+  // the last flush.
+  constexpr auto kFlushEvery = std::chrono::milliseconds(500);
+  constexpr std::size_t kRowsBuffered = 2048;
+  if (file_ && inOrder_ > flushedRows_ &&
+      (inOrder_ - flushedRows_ >= kRowsBuffered ||
+       std::chrono::steady_clock::now() - flushedAt_ >= kFlushEvery))
+    flush();
+}
+
+void GridTable::flush() {
+  file_->flush();
+  flushedRows_ = inOrder_;
+  flushedAt_ = std::chrono::steady_clock::now();
+}
+
+bool GridTable::keepsRows() const { return file_ && file_->partialPath() != path_; }
+
+const std::string& GridTable::partialPath() const { return file_->partialPath(); }
+
+std::size_t GridTable::keep() {
+  if (!file_) return 0;
+  try {
+    flush();
+  } catch (const output::IoError&) {
+    // The table's own failure is the one reported; the file holds what the
+    // last flush gave it.
+  }
+  return flushedRows_;
+}
+
+void GridTable::commit() {
+  if (file_) file_->commit();
+}
+
 std::vector<SweepPoint> runSweep(const scene::Sweep& sweep, const SweepSettings& settings,
                                  const SweepProgress& onPoint) {
+  const SweepGrid grid(sweep);
   std::vector<SweepPoint> points;
-  for (int k = 0; k < sweep.rows(); ++k) {
-    for (int i = 0; i < sweep.x.steps; ++i) {
-      for (std::size_t init = 0; init < sweep.initialCount(); ++init) {
-        points.push_back({i, k, init, sweep.x.value(i), sweep.y ? sweep.y->value(k) : NAN, {}, {}});
-      }
-    }
-  }
-  std::optional<output::GrowingFile> table;
-  if (!settings.table.empty()) {
-    table.emplace(settings.table);
-    writeTableHeader(table->handle(), false);
-    table->flush();
-  }
+  points.reserve(grid.size());
+  for (std::size_t j = 0; j < grid.size(); ++j) points.push_back(grid.at(j));
+  GridTable table(settings.table, false, points);
   ProgressCounter progress(onPoint, static_cast<std::int64_t>(points.size()));
-  // Rows go out in grid order: each finished point waits for the ones before it.
   std::mutex mutex;
   std::condition_variable written;
-  std::vector<bool> finished(points.size(), false);
-  std::size_t rows = 0;  // points written (or passed on, without a table)
   bool aborted = false;  // a task failed: stop handing out points
-  auto finish = [&](std::size_t j) {
-    std::lock_guard lock(mutex);
-    finished[j] = true;
-    const std::size_t before = rows;
-    while (rows < points.size() && finished[rows]) {
-      if (table) writeTableRow(table->handle(), points[rows], false);
-      // The reason is the classifier's explanation, for `spp classify`; the
-      // figure needs none of it.
-      std::string().swap(points[rows].result.reason);
-      ++rows;
-    }
-    if (table && rows > before) table->flush();
-    written.notify_all();
-  };
   try {
     util::WorkerPool pool(settings.threads);
     for (std::size_t j = 0; j < points.size(); ++j) {
       {
         std::unique_lock lock(mutex);
-        written.wait(lock, [&] { return aborted || j < rows + kReorderWindow; });
+        written.wait(lock, [&] { return aborted || j < table.inOrder() + kReorderWindow; });
         if (aborted) break;
       }
       pool.submit([&, j] {
         try {
           classifySweepPoint(sweep, points[j], settings.exact);
-          finish(j);
+          {
+            std::lock_guard lock(mutex);
+            table.finished(j);
+          }
+          written.notify_all();
           progress.done();
         } catch (...) {
           // A stop request or a table that cannot be written: no more points.
@@ -137,12 +187,16 @@ std::vector<SweepPoint> runSweep(const scene::Sweep& sweep, const SweepSettings&
     }
     pool.wait();
   } catch (const util::Stopped& e) {
-    if (!table || table->partialPath() == settings.table) throw;
-    throw util::Stopped(e.signal(), "after " + std::to_string(rows) + " of " +
+    const std::size_t kept = table.keep();
+    if (!table.keepsRows()) throw;
+    throw util::Stopped(e.signal(), "after " + std::to_string(kept) + " of " +
                                         std::to_string(points.size()) + " runs; " +
-                                        table->partialPath() + " holds their rows, in grid order");
+                                        table.partialPath() + " holds their rows, in grid order");
+  } catch (...) {
+    table.keep();
+    throw;
   }
-  if (table) table->commit();
+  table.commit();
   return points;
 }
 
@@ -186,7 +240,14 @@ std::vector<SweepPoint> runScan(const scene::Sweep& sweep, const SweepSettings& 
     const int first = firstOf(branch), count = countOf(branch);
     for (int step = 0; step < count; ++step) {
       const int i = first + branch.direction * step;
-      SweepPoint p{i, 0, branch.init, sweep.x.value(i), NAN, {}, {}, branch.direction};
+      SweepPoint p{.i = i,
+                   .k = 0,
+                   .init = branch.init,
+                   .x = sweep.x.value(i),
+                   .y = NAN,
+                   .result = {},
+                   .failure = {},
+                   .branch = branch.direction};
       simulation::RunSpec run = sweep.runAt(i, 0, branch.init);
       if (carried) run.initial = *carried;
       simulation::InitialState end;

@@ -1,12 +1,15 @@
 #pragma once
 
+#include <chrono>
 #include <cstdint>
 #include <cstdio>
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "analysis/motion_classifier.h"
+#include "output/growing_file.h"
 #include "scene/sweep.h"
 
 namespace spp::pipeline {
@@ -37,6 +40,60 @@ struct SweepSettings {
 // that a distributed sweep (src/distributed) deals to other processes, so
 // that they give the same rows.
 void classifySweepPoint(const scene::Sweep& sweep, SweepPoint& p, bool exact);
+
+// The points of a grid sweep (and of a scan run without continuation) in
+// runSweep's order: rows of y, x along each row, every initial state at each
+// (x, y). A point is made when asked for, so that a rank of a distributed
+// sweep needs no list of them: at 10^6 points that is a quarter of a
+// gigabyte.
+class SweepGrid {
+ public:
+  explicit SweepGrid(const scene::Sweep& sweep);
+  std::size_t size() const { return xs_.size() * ys_.size() * inits_; }
+  // Point j, its result still to come.
+  SweepPoint at(std::size_t j) const;
+
+ private:
+  // Each axis value once: SweepAxis::value rounds to a decimal, slowly.
+  std::vector<double> xs_, ys_;
+  std::size_t inits_;
+};
+
+// A grid's table, written as its points finish in whatever order: whole rows
+// in grid order, each point's as soon as every point before it is done, under
+// TABLE.partial until commit() (output::GrowingFile). With no path it writes
+// nothing and only keeps count. One caller at a time.
+class GridTable {
+ public:
+  // `points`: the grid's, in its order; each row is written from there.
+  GridTable(const std::string& path, bool scan, std::vector<SweepPoint>& points);
+  // Point j has its result: the rows now whole in grid order go out, and the
+  // points passed drop the classifier's reason (held by none but `spp
+  // classify`).
+  void finished(std::size_t j);
+  // The points before the first unfinished one.
+  std::size_t inOrder() const { return inOrder_; }
+  // Whether a stopped sweep leaves its rows behind: a table, at a path that
+  // is not a device.
+  bool keepsRows() const;
+  const std::string& partialPath() const;
+  // On the way out of a stop or failure: every row written goes to the file.
+  // Returns how many rows the file holds.
+  std::size_t keep();
+  void commit();
+
+ private:
+  void flush();
+
+  std::string path_;
+  std::optional<output::GrowingFile> file_;
+  bool scan_;
+  std::vector<SweepPoint>& points_;
+  std::vector<bool> finished_;
+  std::size_t inOrder_ = 0;
+  std::size_t flushedRows_ = 0;
+  std::chrono::steady_clock::time_point flushedAt_;
+};
 
 // Classifies every grid point from every initial state. The result is in
 // grid order whatever the threads did. The table grows in grid order as
