@@ -2,15 +2,14 @@
 //   mpirun -n 2 build/spp_bench_mpi
 // rank 0 sends a message of each size to rank 1, which answers with the same
 // bytes, many times over; the time of a round trip is printed for spp's own
-// send() and poll(), spinning or with a 0.2 ms wait between polls (as the
-// farm's loops wait) and for MPI_Send / MPI_Recv alone. Not Google Benchmark:
+// send() and poll(), spinning or through receive() (the back-off with which
+// every rank waits) and for MPI_Send / MPI_Recv alone. Not Google Benchmark:
 // two processes time one exchange together.
 #include <mpi.h>
 
 #include <chrono>
 #include <cstdio>
 #include <string>
-#include <thread>
 
 #include "distributed/session.h"
 
@@ -36,14 +35,6 @@ double rawRoundTrip(std::size_t bytes, int rounds) {
   return std::chrono::duration<double>(Clock::now() - start).count() / rounds;
 }
 
-// As the farm waits: poll, and wait 0.2 ms when nothing came.
-std::string awaitMessage(int source) {
-  while (true) {
-    if (auto m = d::poll(source)) return m->bytes;
-    std::this_thread::sleep_for(std::chrono::microseconds(200));
-  }
-}
-
 double sppRoundTrip(std::size_t bytes, int rounds, bool sleeping) {
   const std::string payload(bytes, 'x');
   MPI_Barrier(MPI_COMM_WORLD);
@@ -53,7 +44,7 @@ double sppRoundTrip(std::size_t bytes, int rounds, bool sleeping) {
     if (d::rank() == 0) d::send(1, d::kPing, payload);
     std::string got;
     if (sleeping) {
-      got = awaitMessage(other);
+      got = d::receive(other)->bytes;
     } else {
       while (true) {
         if (auto m = d::poll(other)) {
@@ -77,7 +68,7 @@ int main(int argc, char** argv) {
   }
   d::markJobStarted();
   if (d::rank() == 0)
-    std::printf("%10s %14s %14s %20s\n", "bytes", "MPI us", "spp poll us", "spp poll+wait us");
+    std::printf("%10s %14s %14s %20s\n", "bytes", "MPI us", "spp poll us", "spp receive us");
   for (const std::size_t bytes : {8u, 300u, 4096u, 65536u}) {
     const double raw = rawRoundTrip(bytes, 2000);
     const double spin = sppRoundTrip(bytes, 2000, false);

@@ -151,6 +151,7 @@ target_compile_definitions(spp_pipeline PRIVATE SPP_VERSION="${PROJECT_VERSION}"
 if(SPP_WITH_MPI)
   add_library(spp_distributed STATIC
     distributed/farm.cpp
+    distributed/peers.cpp
     distributed/render.cpp
     distributed/session.cpp
     distributed/sweeps.cpp

@@ -19,13 +19,9 @@ int main(int argc, char** argv) {
   // their work (src/distributed); started otherwise, nothing of MPI runs.
   spp::distributed::Session session(argc, argv);
   if (session.sitsOut(argc, argv)) return session.finish(0);
-  int code;
-  try {
-    code = spp::cli::runApp(argc, argv);
-  } catch (const spp::distributed::WorkerDone& done) {
-    code = done.code;
-  }
-  return session.finish(code);
+  // A worker rank's process ends within a shared command, once its part is
+  // done (distributed::leave).
+  return session.finish(spp::cli::runApp(argc, argv));
 #else
   return spp::cli::runApp(argc, argv);
 #endif

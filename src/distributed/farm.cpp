@@ -11,20 +11,21 @@
 #include <thread>
 #include <vector>
 
+#include "distributed/peers.h"
 #include "distributed/session.h"
 #include "distributed/wire.h"
 #include "output/io_error.h"
 #include "output/progress.h"
+#include "util/elapsed.h"
+#include "util/exit_codes.h"
 #include "util/stop.h"
+#include "util/warn.h"
 
 namespace spp::distributed {
 namespace {
 
-using Clock = std::chrono::steady_clock;
-
-double secondsSince(Clock::time_point t) {
-  return std::chrono::duration<double>(Clock::now() - t).count();
-}
+using Clock = util::SteadyClock;
+using util::secondsSince;
 
 // This rank's threads. Not util::WorkerPool: the main thread must never
 // block on a full queue, since it is the one that answers MPI.
@@ -89,7 +90,7 @@ class LocalRunner {
         queue_.pop_front();
         ++running_;
       }
-      Finished f{task, {}, 0};
+      Finished f{.task = task, .result = {}, .seconds = 0};
       std::exception_ptr failure;
       const auto start = Clock::now();
       try {
@@ -119,24 +120,17 @@ class LocalRunner {
   std::vector<std::thread> threads_;  // last: they stop before the rest goes
 };
 
-struct Peer {
-  bool joined = false;
-  bool lost = false;
+// A rank's part of the farm, beside what Peer says of it.
+struct Share {
   bool wants = false;
-  bool bye = false;
   bool failed = false;  // said why it leaves: never dealt to again
-  unsigned threads = 1;
-  std::string where = "?";
   std::set<std::size_t> holding;
   // For the summary: tasks it ran first, their seconds, and (its own count,
   // sent with its goodbye) the seconds its threads all stood idle for work.
   std::size_t ran = 0;
   double busy = 0;
   double idle = 0;
-  Clock::time_point heard;
 };
-
-void warn(const std::string& line) { std::fprintf(stderr, "spp: %s\n", line.c_str()); }
 
 std::string fixed(double seconds) {
   char text[32];
@@ -144,34 +138,29 @@ std::string fixed(double seconds) {
   return text;
 }
 
-std::string rankName(int r, const Peer& p) {
-  return "rank " + std::to_string(r) + " (" + p.where + ")";
-}
-
 class Dealer {
  public:
   Dealer(const Farm& farm, unsigned threads)
       : farm_(farm),
         threads_(threads),
-        peers_(static_cast<std::size_t>(size())),
+        shares_(static_cast<std::size_t>(size())),
         done_(farm.count, false) {
-    peers_[0].joined = true;
     peers_[0].threads = threads;
-    peers_[0].where = whereAmI();
   }
 
   void run() {
     markJobStarted();
     const auto start = Clock::now();
-    for (Peer& p : peers_) p.heard = start;
+    for (int r = 0; r < size(); ++r) peers_[r].heard = start;
     LocalRunner local(threads_, farm_.run);
     auto lastPing = start;
+    Backoff backoff;
     while (accepted_ < farm_.count) {
       util::throwIfStopped();
       bool busy = false;
       for (LocalRunner::Finished& f : local.take()) {
         busy = true;
-        peers_[0].holding.erase(f.task);
+        shares_[0].holding.erase(f.task);
         finish(0, f.task, f.result, f.seconds);
       }
       // Rank 0's own threads: a chunk in hand beyond what runs.
@@ -179,7 +168,7 @@ class Dealer {
         const std::vector<std::size_t> chunk = takeChunk(threads_);
         if (chunk.empty()) break;
         for (const std::size_t t : chunk) {
-          peers_[0].holding.insert(t);
+          shares_[0].holding.insert(t);
           local.add(t);
         }
       }
@@ -195,33 +184,43 @@ class Dealer {
           if (peers_[r].joined && !peers_[r].lost) send(r, kPing, "");
         }
       }
-      if (!busy) local.waitFor(std::chrono::microseconds(200));
+      // A task of rank 0's that finishes wakes it at once; a message waits
+      // for the next look.
+      if (busy) {
+        backoff.reset();
+      } else {
+        local.waitFor(backoff.next());
+      }
     }
-    farewell();
+    // A worker's goodbye carries its idle seconds, for the summary.
+    peers_.farewell(kDone, "", std::min(30.0, silenceLimit(longest_).count()),
+                    [&](const Message& m) {
+                      Reader in(m.bytes);
+                      if (m.tag == kBye && !in.done()) shares_[m.source].idle = in.f64();
+                    });
   }
 
   // After a failure here: the workers leave (they would wait for work),
-  // also one whose kReady was not read yet.
+  // also one whose kReady was not read yet. They write nothing, so none is
+  // waited for.
   void quit(int code) {
     Writer out;
     out.i64(code);
-    for (int r = 1; r < size(); ++r) {
-      if (!peers_[static_cast<std::size_t>(r)].lost) send(r, kQuit, out.bytes());
-    }
+    peers_.tell(kQuit, out.bytes());
   }
 
   // What every rank held unfinished, for a message.
   std::string unfinished() const {
     std::string text;
-    for (std::size_t r = 0; r < peers_.size(); ++r) {
+    for (int r = 0; r < size(); ++r) {
       std::vector<std::size_t> held;
-      for (const std::size_t t : peers_[r].holding) {
+      for (const std::size_t t : shares_[r].holding) {
         if (!done_[t]) held.push_back(t);
       }
       if (held.empty()) continue;
-      text += (text.empty() ? "" : "; ") + rankName(static_cast<int>(r), peers_[r]) + " held " +
-              std::to_string(held.size()) + " " + farm_.unit + " unfinished, " + indexRanges(held) +
-              " (" + farm_.describe(held.front()) +
+      text += (text.empty() ? "" : "; ") + peers_.name(r) + " held " + std::to_string(held.size()) +
+              " " + farm_.unit + " unfinished, " + indexRanges(held) + " (" +
+              farm_.describe(held.front()) +
               (held.size() > 1 ? " ... " + farm_.describe(held.back()) : "") + ")";
     }
     std::size_t undealt = farm_.count - next_;
@@ -240,15 +239,16 @@ class Dealer {
                        std::to_string(size()) + " ranks:";
     double busy = 0;
     std::size_t ran = 0;
-    for (std::size_t r = 0; r < peers_.size(); ++r) {
+    for (int r = 0; r < size(); ++r) {
       const Peer& p = peers_[r];
+      const Share& s = shares_[r];
       char line[160];
-      std::snprintf(line, sizeof line, "%s rank %zu %zu (%u thread%s, %.2f s of runs%s)",
-                    r ? "," : "", r, p.ran, p.threads, p.threads == 1 ? "" : "s", p.busy,
-                    r && p.bye ? (", " + fixed(p.idle) + " s idle for work").c_str() : "");
+      std::snprintf(line, sizeof line, "%s rank %d %zu (%u thread%s, %.2f s of runs%s)",
+                    r ? "," : "", r, s.ran, p.threads, p.threads == 1 ? "" : "s", s.busy,
+                    r && p.bye ? (", " + fixed(s.idle) + " s idle for work").c_str() : "");
       text += line;
-      busy += p.busy;
-      ran += p.ran;
+      busy += s.busy;
+      ran += s.ran;
     }
     char tail[160];
     std::snprintf(tail, sizeof tail,
@@ -263,9 +263,9 @@ class Dealer {
     busy_ += seconds;
     ++finished_;
     if (done_[task]) return;  // a task dealt again and finished twice
-    Peer& p = peers_[static_cast<std::size_t>(r)];
-    ++p.ran;
-    p.busy += seconds;
+    Share& s = shares_[r];
+    ++s.ran;
+    s.busy += seconds;
     const auto start = Clock::now();
     farm_.accept(task, result);
     accepting_ += secondsSince(start);
@@ -275,8 +275,8 @@ class Dealer {
 
   unsigned liveThreads() const {
     unsigned n = 0;
-    for (const Peer& p : peers_) {
-      if (p.joined && !p.lost) n += p.threads;
+    for (int r = 0; r < size(); ++r) {
+      if (peers_[r].joined && !peers_[r].lost) n += peers_[r].threads;
     }
     return std::max(1u, n);
   }
@@ -304,46 +304,39 @@ class Dealer {
   }
 
   void deal(int r) {
-    Peer& p = peers_[static_cast<std::size_t>(r)];
-    if (!p.joined || p.lost || p.failed || !p.wants) return;
+    Peer& p = peers_[r];
+    Share& s = shares_[r];
+    if (!p.joined || p.lost || s.failed || !s.wants) return;
     const std::vector<std::size_t> chunk = takeChunk(p.threads);
     if (chunk.empty()) return;
     Writer out;
     out.u64(chunk.size());
     for (const std::size_t t : chunk) {
       out.u64(t);
-      p.holding.insert(t);
+      s.holding.insert(t);
     }
     send(r, kWork, out.bytes());
-    p.wants = false;
+    s.wants = false;
     // Silence counts from the deal, not from the last word before it.
     p.heard = Clock::now();
   }
 
   void handle(const Message& m) {
-    Peer& p = peers_[static_cast<std::size_t>(m.source)];
+    Peer& p = peers_[m.source];
+    Share& s = shares_[m.source];
     p.heard = Clock::now();
     Reader in(m.bytes);
-    if (p.lost && !p.failed && m.tag != kFailed) {
+    if (p.lost && !s.failed && m.tag != kFailed) {
       p.lost = false;
-      warn(rankName(m.source, p) + " answers again: it gets work again");
+      util::warn(peers_.name(m.source) + " answers again: it gets work again");
     }
     switch (m.tag) {
-      case kReady: {
-        const std::uint64_t fp = in.u64();
-        p.threads = static_cast<unsigned>(std::max<std::uint64_t>(1, in.u64()));
-        p.where = in.str();
-        if (fp != farm_.fingerprint) {
-          throw output::IoError(rankName(m.source, p) +
-                                " read other inputs than rank 0 (another copy of a file, or "
-                                "another spp): every rank must see the same files");
-        }
-        p.joined = true;
-        p.wants = true;
+      case kReady:
+        peers_.admit(m, farm_.fingerprint, "other inputs");
+        s.wants = true;
         break;
-      }
       case kWant:
-        p.wants = true;
+        s.wants = true;
         break;
       case kResult: {
         for (std::size_t n = in.u64(); n > 0; --n) {
@@ -351,15 +344,15 @@ class Dealer {
           const double seconds = in.f64();
           const std::string result = in.str();
           if (task >= farm_.count) throw WireError("a task out of range");
-          p.holding.erase(task);
+          s.holding.erase(task);
           finish(m.source, task, result, seconds);
         }
         break;
       }
       case kFailed: {
         const std::string why = in.str();
-        p.failed = true;
-        lose(m.source, rankName(m.source, p) + " failed: " + why);
+        s.failed = true;
+        lose(m.source, peers_.name(m.source) + " failed: " + why);
         break;
       }
       default:
@@ -368,74 +361,43 @@ class Dealer {
   }
 
   void lose(int r, const std::string& why) {
-    Peer& p = peers_[static_cast<std::size_t>(r)];
+    Share& s = shares_[r];
     std::vector<std::size_t> held;
-    for (const std::size_t t : p.holding) {
+    for (const std::size_t t : s.holding) {
       if (!done_[t]) held.push_back(t);
     }
-    p.lost = true;
-    p.wants = false;
-    p.holding.clear();
+    peers_[r].lost = true;
+    s.wants = false;
+    s.holding.clear();
     // Dealt again before anything new: these are the oldest unfinished.
     for (auto it = held.rbegin(); it != held.rend(); ++it) again_.push_front(*it);
-    warn(why + (held.empty() ? ""
-                             : "; its " + std::to_string(held.size()) + " " + farm_.unit +
-                                   " unfinished (" + indexRanges(held) + ") are dealt again"));
+    util::warn(why + (held.empty()
+                          ? ""
+                          : "; its " + std::to_string(held.size()) + " " + farm_.unit +
+                                " unfinished (" + indexRanges(held) + ") are dealt again"));
   }
 
   void checkSilence(Clock::time_point start) {
     const double limit = silenceLimit(longest_).count();
     for (int r = 1; r < size(); ++r) {
-      Peer& p = peers_[static_cast<std::size_t>(r)];
+      Peer& p = peers_[r];
       if (p.lost) continue;
       if (!p.joined && secondsSince(start) > limit) {
         p.lost = true;
-        warn(rankName(r, p) + " did not join within " + std::to_string(static_cast<int>(limit)) +
-             " s: the others share its part");
-      } else if (p.joined && !p.holding.empty() && secondsSince(p.heard) > limit) {
+        util::warn(peers_.name(r) + " did not join within " +
+                   std::to_string(static_cast<int>(limit)) + " s: the others share its part");
+      } else if (p.joined && !shares_[r].holding.empty() && secondsSince(p.heard) > limit) {
         char text[64];
         std::snprintf(text, sizeof text, "%.0f s", secondsSince(p.heard));
-        lose(r, rankName(r, p) + " silent for " + text + " while holding work (dead or hung)");
+        lose(r, peers_.name(r) + " silent for " + text + " while holding work (dead or hung)");
       }
-    }
-  }
-
-  // Every rank that answers is told the work is done and says goodbye; one
-  // that does not (dead, hung) leaves the job to MPI_Abort at the end.
-  void farewell() {
-    for (int r = 1; r < size(); ++r) {
-      Peer& p = peers_[static_cast<std::size_t>(r)];
-      if (p.joined && !p.lost) send(r, kDone, "");
-    }
-    const auto start = Clock::now();
-    const double limit = std::min(30.0, silenceLimit(longest_).count());
-    auto waiting = [&] {
-      for (int r = 1; r < size(); ++r) {
-        const Peer& p = peers_[static_cast<std::size_t>(r)];
-        if (p.joined && !p.lost && !p.bye) return true;
-      }
-      return false;
-    };
-    while (waiting() && secondsSince(start) < limit) {
-      if (const std::optional<Message> m = poll()) {
-        if (m->tag == kBye) {
-          Peer& p = peers_[static_cast<std::size_t>(m->source)];
-          p.bye = true;
-          Reader in(m->bytes);
-          if (!in.done()) p.idle = in.f64();
-        }
-      } else {
-        std::this_thread::sleep_for(std::chrono::milliseconds(1));
-      }
-    }
-    for (int r = 1; r < size(); ++r) {
-      if (!peers_[static_cast<std::size_t>(r)].bye) markRankLost();
     }
   }
 
   const Farm& farm_;
   unsigned threads_;
-  std::vector<Peer> peers_;
+  Peers peers_;
+  std::vector<Share> shares_;  // a rank's, by its number
   std::vector<bool> done_;
   std::deque<std::size_t> again_;
   std::size_t next_ = 0;
@@ -446,16 +408,14 @@ class Dealer {
   std::size_t finished_ = 0;
 };
 
-void serve(const Farm& farm, unsigned threads) {
-  Writer ready;
-  ready.u64(farm.fingerprint).u64(threads).str(whereAmI());
-  send(0, kReady, ready.bytes());
-  markJobStarted();
+// A worker's part, until rank 0 says the work is done: the exit code.
+int serveTasks(const Farm& farm, unsigned threads) {
   try {
     LocalRunner local(threads, farm.run);
     bool wanting = true;  // kReady asks for the first chunk
     double idle = 0;      // seconds with every thread waiting for work
     auto since = Clock::now();
+    Backoff backoff;
     while (true) {
       if (local.pending() == 0) idle += secondsSince(since);
       since = Clock::now();
@@ -488,23 +448,34 @@ void serve(const Farm& farm, unsigned threads) {
           Writer bye;
           bye.f64(idle);
           send(0, kBye, bye.bytes());
-          throw WorkerDone{0};
+          return util::kExitOk;
         } else if (m->tag == kQuit) {
-          throw WorkerDone{static_cast<int>(in.i64())};
+          return static_cast<int>(in.i64());
         }
       }
-      if (!busy) local.waitFor(std::chrono::microseconds(200));
+      if (busy) {
+        backoff.reset();
+      } else {
+        local.waitFor(backoff.next());
+      }
     }
   } catch (const util::Stopped&) {
     throw;
   } catch (const std::exception& e) {
-    // Rank 0 deals this rank's tasks again; the job goes on without it.
+    // Rank 0 deals this rank's tasks again and the job goes on: the job's
+    // exit code is rank 0's.
     Writer out;
     out.str(e.what());
     send(0, kFailed, out.bytes());
     workerLog(std::string(e.what()) + " (rank 0 deals its work again)");
-    throw WorkerDone{0};
+    return util::kExitOk;
   }
+}
+
+// Its threads are joined before the process ends.
+[[noreturn]] void serve(const Farm& farm, unsigned threads) {
+  joinJob(farm.fingerprint, threads);
+  leave(serveTasks(farm, threads));
 }
 
 }  // namespace
@@ -530,15 +501,15 @@ void runFarm(const Farm& farm, unsigned threads) {
     takeWholeNode();
     if (!output::Progress::quiet()) std::fprintf(stderr, "%s\n", dealer.summary().c_str());
   } catch (const util::Stopped& e) {
-    dealer.quit(128 + e.signal());
+    dealer.quit(util::exitCodeOfSignal(e.signal()));
     throw util::Stopped(e.signal(), "after " + std::to_string(dealer.accepted()) + " of " +
                                         std::to_string(farm.count) + " " + farm.unit + "; " +
                                         dealer.unfinished());
   } catch (const output::IoError& e) {
-    dealer.quit(1);
+    dealer.quit(util::kExitFailure);
     throw output::IoError(std::string(e.what()) + "; " + dealer.unfinished());
   } catch (...) {
-    dealer.quit(1);
+    dealer.quit(util::kExitFailure);
     throw;
   }
 }

@@ -35,9 +35,9 @@ struct Farm {
 };
 
 // Every rank calls it with the same tasks. Rank 0 returns once every task
-// is accepted; a worker throws WorkerDone when told that all are. On rank 0
-// a stop (SIGINT, SIGTERM: mpirun's, when a rank died and the job ends) or
-// a failure rethrows with what each rank held unfinished.
+// is accepted; a worker's process ends there (leave()) once told that all
+// are. On rank 0 a stop (SIGINT, SIGTERM: mpirun's, when a rank died and the
+// job ends) or a failure rethrows with what each rank held unfinished.
 void runFarm(const Farm& farm, unsigned threads);
 
 // "#3-7, #9": task indices in ranges.

@@ -6,9 +6,9 @@
 #include <deque>
 #include <filesystem>
 #include <optional>
-#include <thread>
 #include <vector>
 
+#include "distributed/peers.h"
 #include "distributed/session.h"
 #include "distributed/wire.h"
 #include "output/frame_sequence.h"
@@ -19,17 +19,17 @@
 #include "pipeline/render_run.h"
 #include "scene/resolved_scene.h"
 #include "simulation/run.h"
+#include "util/elapsed.h"
+#include "util/exit_codes.h"
 #include "util/stop.h"
+#include "util/warn.h"
 
 namespace spp::distributed {
 namespace {
 
 namespace fs = std::filesystem;
-using Clock = std::chrono::steady_clock;
-
-double secondsSince(Clock::time_point t) {
-  return std::chrono::duration<double>(Clock::now() - t).count();
-}
+using Clock = util::SteadyClock;
+using util::secondsSince;
 
 struct Range {
   std::int64_t first = 0;
@@ -98,22 +98,12 @@ std::string framesInWords(const Range& r) {
   return "frames " + std::to_string(r.first) + "-" + std::to_string(r.end - 1);
 }
 
-// How a worker's render loop ends once its range is drawn, or rank 0 asks it
-// to leave: not std::exceptions, so that nothing on the way takes them for
-// failures.
-struct RangeDrawn {};
-struct QuitAsked {
-  int code;
-};
-
 std::uint64_t renderFingerprint(const scene::Scene& scene, const pipeline::RenderOutputs& o) {
   Writer w;
   w.str(scene::resolvedSceneJson(scene)).str(o.directory).str(o.videoPath).str(o.stillPath);
   w.u64(static_cast<std::uint64_t>(o.policy));
   return fingerprint(w.bytes());
 }
-
-void warn(const std::string& line) { std::fprintf(stderr, "spp: %s\n", line.c_str()); }
 
 // Rank 0's side: the sink its render loop draws into (its own range, handed
 // to the sinks renderToOutputs made), and the workers' ranges.
@@ -127,13 +117,13 @@ class Coordinator : public output::FrameSink {
         directory_(std::move(directory)),
         video_(std::move(video)),
         onTime_(std::move(onTime)),
-        workers_(static_cast<std::size_t>(size())) {}
+        drawings_(static_cast<std::size_t>(size())) {}
 
   ~Coordinator() override {
     // A failure on the way (a stop, a write error): the workers leave.
     if (started_ && !finished_ && !quitSent_) {
       try {
-        quitWorkers(1);
+        quitWorkers(util::kExitFailure);
       } catch (...) {
         // Already failing; the first error is the one reported.
       }
@@ -157,7 +147,9 @@ class Coordinator : public output::FrameSink {
     const std::int64_t left = frames_ - first;
     std::vector<Range> ranges;
     for (int r = 0; r < size(); ++r)
-      ranges.push_back({first + left * r / size(), first + left * (r + 1) / size(), {}});
+      ranges.push_back({.first = first + left * r / size(),
+                        .end = first + left * (r + 1) / size(),
+                        .from = std::nullopt});
     own_ = ranges[0];
     // The last frame kept is drawn again, by rank 0, to check it.
     check_ = resumedAt > 0 ? resumedAt - 1 : -1;
@@ -165,19 +157,21 @@ class Coordinator : public output::FrameSink {
     const double limit = silenceLimit(0).count();
     auto joined = [&] {
       for (int r = 1; r < size(); ++r) {
-        const Worker& w = workers_[static_cast<std::size_t>(r)];
-        if (!w.joined && !w.lost) return false;
+        if (!peers_[r].joined && !peers_[r].lost) return false;
       }
       return true;
     };
-    while (!joined() && secondsSince(begin) < limit) {
-      if (!receive()) std::this_thread::sleep_for(std::chrono::milliseconds(1));
+    while (!joined()) {
+      const std::optional<Message> m =
+          receive(-1, std::chrono::duration<double>(limit - secondsSince(begin)));
+      if (!m) break;
+      handle(*m);
     }
     for (int r = 1; r < size(); ++r) {
-      Worker& w = workers_[static_cast<std::size_t>(r)];
-      if (!w.joined && !w.lost) {
-        warn(name(r) + " did not join: the others draw its frames");
-        w.lost = true;
+      Peer& p = peers_[r];
+      if (!p.joined && !p.lost) {
+        util::warn(peers_.name(r) + " did not join: the others draw its frames");
+        p.lost = true;
       }
     }
     // The pass: a checkpoint for each range that is not empty, rank 0's
@@ -200,8 +194,7 @@ class Coordinator : public output::FrameSink {
     std::vector<bool> dealt(static_cast<std::size_t>(size()), false);
     auto dealOrKeep = [&](int r) {
       dealt[static_cast<std::size_t>(r)] = true;
-      const Worker& w = workers_[static_cast<std::size_t>(r)];
-      if (w.joined && !w.lost) {
+      if (peers_[r].joined && !peers_[r].lost) {
         deal(r, ranges[static_cast<std::size_t>(r)]);
       } else {
         pending_.push_back(ranges[static_cast<std::size_t>(r)]);
@@ -261,13 +254,13 @@ class Coordinator : public output::FrameSink {
   void finish() override {
     for (output::FrameSink* s : inner_) s->finish();
     waitForRanges();
-    farewell();
+    peers_.farewell(kDone, "", byeLimit(), [&](const Message& m) { handle(m); });
     encodeVideo();
     finished_ = true;
   }
   void discard() override {
     // A numerical failure: every rank's frames go.
-    quitWorkers(3);
+    quitWorkers(util::kExitNumerical);
     for (output::FrameSink* s : inner_) s->discard();
     std::error_code error;
     for (std::int64_t k = std::max<std::int64_t>(own_.first, 0); k < frames_; ++k) {
@@ -277,24 +270,16 @@ class Coordinator : public output::FrameSink {
   }
 
  private:
-  struct Worker {
-    bool joined = false;
-    bool lost = false;
-    bool bye = false;
+  // A rank's part of the render, beside what Peer says of it.
+  struct Drawing {
     bool hasPrepass = false;  // sent it already
     std::optional<Range> range;
-    Clock::time_point heard;
     Clock::time_point lastFrame;
     int framesSeen = 0;
-    std::string where = "?";
   };
 
-  std::string name(int r) const {
-    return "rank " + std::to_string(r) + " (" + workers_[static_cast<std::size_t>(r)].where + ")";
-  }
-
   void deal(int r, const Range& range) {
-    Worker& w = workers_[static_cast<std::size_t>(r)];
+    Drawing& w = drawings_[static_cast<std::size_t>(r)];
     Writer out;
     out.i64(range.first).i64(range.end).str(directory_);
     out.flag(range.from.has_value());
@@ -305,44 +290,33 @@ class Coordinator : public output::FrameSink {
     send(r, kWork, out.bytes());
     w.hasPrepass = w.hasPrepass || prepass;
     w.range = range;
-    w.heard = Clock::now();
+    peers_[r].heard = Clock::now();
   }
 
   void lose(int r, const std::string& why) {
-    Worker& w = workers_[static_cast<std::size_t>(r)];
-    w.lost = true;
-    std::string text = name(r) + " " + why;
+    Drawing& w = drawings_[static_cast<std::size_t>(r)];
+    peers_[r].lost = true;
+    std::string text = peers_.name(r) + " " + why;
     if (w.range) {
       text += "; its " + framesInWords(*w.range) + " are dealt again";
       pending_.push_back(*w.range);
-      lostWhile_ += (lostWhile_.empty() ? "" : "; ") + name(r) + " " + why + " with " +
+      lostWhile_ += (lostWhile_.empty() ? "" : "; ") + peers_.name(r) + " " + why + " with " +
                     framesInWords(*w.range) + " to draw";
       w.range.reset();
     }
-    warn(text);
+    util::warn(text);
   }
 
-  // One message, if any came.
-  bool receive() {
-    const std::optional<Message> m = poll();
-    if (!m) return false;
-    Worker& w = workers_[static_cast<std::size_t>(m->source)];
-    w.heard = Clock::now();
-    Reader in(m->bytes);
-    switch (m->tag) {
-      case kReady: {
-        const std::uint64_t fp = in.u64();
-        in.u64();  // threads: a render loop takes what the renderer takes
-        w.where = in.str();
-        if (fp != fingerprint_) {
-          throw output::IoError(name(m->source) +
-                                " read another scene than rank 0 (another copy of a file, or "
-                                "another spp): every rank must see the same files");
-        }
-        w.joined = true;
-        w.lost = false;
+  void handle(const Message& m) {
+    Drawing& w = drawings_[static_cast<std::size_t>(m.source)];
+    peers_[m.source].heard = Clock::now();
+    Reader in(m.bytes);
+    switch (m.tag) {
+      case kReady:
+        // Its threads go unused: a render loop takes what the renderer takes.
+        peers_.admit(m, fingerprint_, "another scene");
+        peers_[m.source].lost = false;
         break;
-      }
       case kResult: {
         const double gap = secondsSince(w.lastFrame);
         if (w.range && w.framesSeen++ > 0) longest_ = std::max(longest_, gap);
@@ -361,35 +335,30 @@ class Coordinator : public output::FrameSink {
         if (numerical) {
           w.range.reset();
         } else {
-          lose(m->source, "failed: " + why);
+          lose(m.source, "failed: " + why);
         }
         break;
       }
-      case kBye:
-        w.bye = true;
-        break;
       default:
-        break;
+        break;  // a goodbye: Peers::farewell reads it
     }
-    return true;
   }
 
   void service() {
-    while (receive()) {
-    }
+    while (const std::optional<Message> m = poll()) handle(*m);
     const double limit = silenceLimit(longest_).count();
     for (int r = 1; r < size(); ++r) {
-      Worker& w = workers_[static_cast<std::size_t>(r)];
-      if (!w.lost && w.range && secondsSince(w.heard) > limit) {
+      const Peer& p = peers_[r];
+      if (!p.lost && drawings_[static_cast<std::size_t>(r)].range &&
+          secondsSince(p.heard) > limit) {
         char text[64];
-        std::snprintf(text, sizeof text, "was silent for %.0f s", secondsSince(w.heard));
+        std::snprintf(text, sizeof text, "was silent for %.0f s", secondsSince(p.heard));
         lose(r, text);
       }
     }
     // A range dealt again goes to a worker that has finished its own.
     for (int r = 1; r < size() && !pending_.empty(); ++r) {
-      Worker& w = workers_[static_cast<std::size_t>(r)];
-      if (w.joined && !w.lost && !w.range) {
+      if (peers_[r].joined && !peers_[r].lost && !drawings_[static_cast<std::size_t>(r)].range) {
         deal(r, pending_.front());
         pending_.pop_front();
       }
@@ -402,9 +371,9 @@ class Coordinator : public output::FrameSink {
       service();
       bool drawing = false, alive = false;
       for (int r = 1; r < size(); ++r) {
-        const Worker& w = workers_[static_cast<std::size_t>(r)];
-        drawing = drawing || (!w.lost && w.range);
-        alive = alive || (w.joined && !w.lost);
+        const Peer& p = peers_[r];
+        drawing = drawing || (!p.lost && drawings_[static_cast<std::size_t>(r)].range);
+        alive = alive || (p.joined && !p.lost);
       }
       if (!drawing && pending_.empty()) return;
       if (!alive) {
@@ -413,45 +382,23 @@ class Coordinator : public output::FrameSink {
         throw output::IoError(missing + " not drawn: " + lostWhile_ + ", and no rank is left to " +
                               "draw them");
       }
-      std::this_thread::sleep_for(std::chrono::milliseconds(1));
+      // Woken by the next message; a stop is seen within kStopLatency.
+      if (const std::optional<Message> m = receive(-1, kStopLatency)) handle(*m);
     }
   }
 
-  void farewell() {
-    for (int r = 1; r < size(); ++r) {
-      const Worker& w = workers_[static_cast<std::size_t>(r)];
-      if (w.joined && !w.lost) send(r, kDone, "");
-    }
-    waitForByes();
-  }
-
+  // A worker told to leave says goodbye once its frames are on disk (or
+  // removed): only then may rank 0 encode or remove them.
   void quitWorkers(int code) {
     quitSent_ = true;
     Writer out;
     out.i64(code);
-    for (int r = 1; r < size(); ++r) {
-      if (!workers_[static_cast<std::size_t>(r)].lost) send(r, kQuit, out.bytes());
-    }
-    waitForByes();
+    peers_.farewell(kQuit, out.bytes(), byeLimit(), [&](const Message& m) { handle(m); });
   }
 
-  void waitForByes() {
-    const auto begin = Clock::now();
-    const double limit = std::min(30.0, silenceLimit(longest_).count());
-    auto waiting = [&] {
-      for (int r = 1; r < size(); ++r) {
-        const Worker& w = workers_[static_cast<std::size_t>(r)];
-        if (w.joined && !w.lost && !w.bye) return true;
-      }
-      return false;
-    };
-    while (waiting() && secondsSince(begin) < limit) {
-      if (!receive()) std::this_thread::sleep_for(std::chrono::milliseconds(1));
-    }
-    for (int r = 1; r < size(); ++r) {
-      if (!workers_[static_cast<std::size_t>(r)].bye) markRankLost();
-    }
-  }
+  double byeLimit() const { return std::min(30.0, silenceLimit(longest_).count()); }
+
+  static constexpr std::chrono::milliseconds kStopLatency{250};
 
   // From the frames on disk, in order: the video one process would pipe.
   void encodeVideo() {
@@ -489,7 +436,8 @@ class Coordinator : public output::FrameSink {
   pipeline::SharedPass pass_;
   std::optional<simulation::Checkpoint> ownFrom_;
   std::vector<output::FrameSink*> inner_;
-  std::vector<Worker> workers_;
+  Peers peers_;
+  std::vector<Drawing> drawings_;  // a rank's, by its number
   std::deque<Range> pending_;
   std::string lostWhile_;
   Range own_;
@@ -498,50 +446,79 @@ class Coordinator : public output::FrameSink {
   bool started_ = false, finished_ = false, quitSent_ = false;
 };
 
+// Rank 0 learns that a range is on disk: it may encode it, or deal this rank
+// another.
+void reportDrawn(const Range& range) {
+  Writer out;
+  out.i64(range.first).i64(range.end);
+  send(0, kFinished, out.bytes());
+}
+
 // A worker's sink: its range into the shared folder, each frame reported.
+// Once the range is drawn, or rank 0 says to leave, it takes no more frames.
+// A sink cannot end the render loop but by throwing, so the loop runs the
+// rest of the run out without drawing, as rank 0's own loop does after its
+// range (about 15 us a time unit); rank 0 hears of the range at its last frame.
 class RangeSink : public output::FrameSink {
  public:
   RangeSink(output::FrameSequenceWriter& frames, Range range) : frames_(frames), range_(range) {}
 
   void begin(std::int64_t n) override { frames_.begin(n); }
-  bool wants(std::int64_t k) const override { return k >= range_.first && k < range_.end; }
+  bool wants(std::int64_t k) const override {
+    return !over_ && k >= range_.first && k < range_.end;
+  }
   void write(std::int64_t k, const std::vector<std::uint8_t>& pixels) override {
     frames_.write(k, pixels);
     Writer out;
     out.i64(k);
     send(0, kResult, out.bytes());
     while (const std::optional<Message> m = poll(0)) {
-      if (m->tag == kQuit) {
-        Reader in(m->bytes);
-        const int code = static_cast<int>(in.i64());
-        // A numerical failure makes every frame worthless; after a stop or
-        // a write error the whole frames stay, for --resume.
-        if (code == 3) {
-          frames_.discard();
-        } else {
-          frames_.finish();
-        }
-        throw QuitAsked{code};
+      if (m->tag != kQuit) continue;
+      Reader in(m->bytes);
+      quit_ = static_cast<int>(in.i64());
+      // A numerical failure makes every frame worthless; after a stop or a
+      // write error the whole frames stay, for --resume.
+      if (*quit_ == util::kExitNumerical) {
+        frames_.discard();
+      } else {
+        frames_.finish();
       }
+      over_ = true;
+      return;
     }
-    if (k + 1 == range_.end) {
-      frames_.finish();
-      throw RangeDrawn{};
-    }
+    if (k + 1 == range_.end) finish();
   }
-  void finish() override { frames_.finish(); }
-  void discard() override { frames_.discard(); }
+  void finish() override {
+    if (over_) return;
+    frames_.finish();
+    reportDrawn(range_);
+    over_ = true;
+  }
+  // Past the range its frames are rank 0's to keep or remove.
+  void discard() override {
+    if (!over_) frames_.discard();
+  }
+  // Drawn, or rank 0 said to leave.
+  bool over() const { return over_; }
+  // The exit code rank 0 sent, if it said to leave.
+  std::optional<int> quit() const { return quit_; }
 
  private:
   output::FrameSequenceWriter& frames_;
   Range range_;
+  bool over_ = false;
+  std::optional<int> quit_;
 };
 
 // From the range's checkpoint (without one, from t = 0), with the prepass
 // rank 0 sent (without one, the loop makes its own where the scene needs it).
-void drawRange(const scene::Scene& scene, const std::string& directory, const Range& range,
-               const std::optional<pipeline::Prepass>& prepass) {
-  if (range.first >= range.end) return;
+// Returns the exit code rank 0 sent, if it said to leave meanwhile.
+std::optional<int> drawRange(const scene::Scene& scene, const std::string& directory,
+                             const Range& range, const std::optional<pipeline::Prepass>& prepass) {
+  if (range.first >= range.end) {
+    reportDrawn(range);
+    return std::nullopt;
+  }
   const scene::RenderSettings& r = scene.render;
   output::FrameSequenceWriter frames(directory, r.width, r.height, r.pngLevel, range.first);
   RangeSink sink(frames, range);
@@ -550,32 +527,25 @@ void drawRange(const scene::Scene& scene, const std::string& directory, const Ra
   if (prepass) from.prepass = &*prepass;
   try {
     pipeline::renderScene(scene, {&sink}, {}, {}, from);
-  } catch (const RangeDrawn&) {
+  } catch (const simulation::SimulationFailure&) {
+    // Past its range, or after rank 0 said to leave, the rest of the run is
+    // rank 0's: its own loop meets the same failure and tells every rank.
+    if (!sink.over()) throw;
   }
+  return sink.quit();
 }
 
-[[noreturn]] void serveRender(const scene::Scene& scene, std::uint64_t fingerprint) {
-  Writer ready;
-  ready.u64(fingerprint).u64(1).str(whereAmI());
-  send(0, kReady, ready.bytes());
-  markJobStarted();
+// A worker's ranges, until rank 0 says the job is done: the exit code.
+int drawRanges(const scene::Scene& scene) {
   std::optional<pipeline::Prepass> prepass;  // kept for a range dealt again
   while (true) {
-    const std::optional<Message> m = poll(0);
-    if (!m) {
-      std::this_thread::sleep_for(std::chrono::milliseconds(1));
-      continue;
-    }
-    Reader in(m->bytes);
-    if (m->tag == kDone) {
+    const Message m = *receive(0);
+    Reader in(m.bytes);
+    if (m.tag == kDone || m.tag == kQuit) {
       send(0, kBye, "");
-      throw WorkerDone{0};
+      return m.tag == kDone ? util::kExitOk : static_cast<int>(in.i64());
     }
-    if (m->tag == kQuit) {
-      send(0, kBye, "");
-      throw WorkerDone{static_cast<int>(in.i64())};
-    }
-    if (m->tag != kWork) continue;
+    if (m.tag != kWork) continue;
     injectFaultOnWork();
     Range range;
     range.first = in.i64();
@@ -584,13 +554,10 @@ void drawRange(const scene::Scene& scene, const std::string& directory, const Ra
     try {
       if (in.flag()) range.from = getCheckpoint(in);
       if (in.flag()) prepass = getPrepass(in);
-      drawRange(scene, directory, range, prepass);
-      Writer out;
-      out.i64(range.first).i64(range.end);
-      send(0, kFinished, out.bytes());
-    } catch (const QuitAsked& q) {
-      send(0, kBye, "");
-      throw WorkerDone{q.code};
+      if (const std::optional<int> quit = drawRange(scene, directory, range, prepass)) {
+        send(0, kBye, "");
+        return *quit;
+      }
     } catch (const util::Stopped&) {
       throw;
     } catch (const std::exception& e) {
@@ -599,12 +566,18 @@ void drawRange(const scene::Scene& scene, const std::string& directory, const Ra
       out.flag(numerical).str(e.what());
       send(0, kFailed, out.bytes());
       if (!numerical) {
+        // Rank 0 deals its frames again: the job's exit code is rank 0's.
         workerLog(std::string(e.what()) + " (rank 0 deals its frames again)");
-        throw WorkerDone{0};
+        return util::kExitOk;
       }
       // Rank 0 meets the same failure and tells every rank to leave.
     }
   }
+}
+
+[[noreturn]] void serveRender(const scene::Scene& scene, std::uint64_t fingerprint) {
+  joinJob(fingerprint, 1);
+  leave(drawRanges(scene));
 }
 
 }  // namespace
@@ -616,7 +589,7 @@ pipeline::RenderReport render(const scene::Scene& scene, const pipeline::RenderO
   pipeline::RenderOutputs outputs = given;
   if (!outputs.stillPath.empty()) {
     // One frame: nothing to share.
-    if (!isRoot()) throw WorkerDone{0};
+    if (!isRoot()) leave(util::kExitOk);
     markJobStarted();
     return pipeline::renderToOutputs(scene, outputs, onFrame, started, onTime);
   }

@@ -27,8 +27,8 @@
 // and leaves the folder as an interrupted run, which --resume continues.
 namespace spp::distributed {
 
-// Called on every rank in place of pipeline::renderToOutputs; a worker
-// throws WorkerDone when the job is done. A still is rank 0's alone.
+// Called on every rank in place of pipeline::renderToOutputs; a worker's
+// process ends there (leave()) when the job is done. A still is rank 0's alone.
 pipeline::RenderReport render(const scene::Scene& scene, const pipeline::RenderOutputs& given,
                               const pipeline::FrameProgress& onFrame,
                               const std::function<void(const pipeline::RenderStart&)>& started,

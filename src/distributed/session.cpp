@@ -11,9 +11,11 @@
 #include <cstdlib>
 #include <cstring>
 #include <string_view>
+#include <thread>
 
 #include "distributed/wire.h"
 #include "output/io_error.h"
+#include "util/elapsed.h"
 #include "util/worker_pool.h"
 
 namespace spp::distributed {
@@ -74,6 +76,36 @@ std::string capturedText() {
   return text;
 }
 
+// Session::finish, also for a worker that leaves from within a command.
+int finishJob(int code) {
+  World& w = world();
+  if (!w.initialized) return code;
+  std::fflush(stdout);
+  std::fflush(stderr);
+  if (w.size > 1 && w.rank == 0 && !w.jobStarted) {
+    // The command ended before dealing anything (bad input, a command that
+    // is not shared): the workers waiting for a job leave with its code.
+    Writer out;
+    out.i64(code);
+    for (int r = 1; r < w.size; ++r)
+      MPI_Send(out.bytes().data(), static_cast<int>(out.bytes().size()), MPI_BYTE, r, kQuit,
+               MPI_COMM_WORLD);
+  }
+  if (w.size > 1 && w.rank != 0 && code != 0 && !w.jobStarted) {
+    // Failed before joining, alone or not: rank 0 tells which.
+    Writer out;
+    out.str(capturedText());
+    MPI_Send(out.bytes().data(), static_cast<int>(out.bytes().size()), MPI_BYTE, 0, kFailed,
+             MPI_COMM_WORLD);
+  }
+  if (w.rankLost) {
+    std::fflush(nullptr);
+    MPI_Abort(MPI_COMM_WORLD, code);
+  }
+  MPI_Finalize();
+  return code;
+}
+
 }  // namespace
 
 Session::Session(int& argc, char**& argv) {
@@ -130,34 +162,9 @@ bool Session::sitsOut(int argc, char** argv) {
   return !isRoot();
 }
 
-int Session::finish(int code) {
-  World& w = world();
-  if (!w.initialized) return code;
-  std::fflush(stdout);
-  std::fflush(stderr);
-  if (w.size > 1 && w.rank == 0 && !w.jobStarted) {
-    // The command ended before dealing anything (bad input, a command that
-    // is not shared): the workers waiting for a job leave with its code.
-    Writer out;
-    out.i64(code);
-    for (int r = 1; r < w.size; ++r)
-      MPI_Send(out.bytes().data(), static_cast<int>(out.bytes().size()), MPI_BYTE, r, kQuit,
-               MPI_COMM_WORLD);
-  }
-  if (w.size > 1 && w.rank != 0 && code != 0 && !w.jobStarted) {
-    // Failed before joining, alone or not: rank 0 tells which.
-    Writer out;
-    out.str(capturedText());
-    MPI_Send(out.bytes().data(), static_cast<int>(out.bytes().size()), MPI_BYTE, 0, kFailed,
-             MPI_COMM_WORLD);
-  }
-  if (w.rankLost) {
-    std::fflush(nullptr);
-    MPI_Abort(MPI_COMM_WORLD, code);
-  }
-  MPI_Finalize();
-  return code;
-}
+int Session::finish(int code) { return finishJob(code); }
+
+void leave(int code) { std::exit(finishJob(code)); }
 
 bool active() { return world().initialized && world().size > 1; }
 int rank() { return world().rank; }
@@ -229,6 +236,23 @@ std::optional<Message> poll(int source) {
       MPI_Recv(m.bytes.data(), count, MPI_BYTE, m.source, m.tag, MPI_COMM_WORLD, MPI_STATUS_IGNORE),
       "receive");
   return m;
+}
+
+std::chrono::microseconds Backoff::next() const {
+  const auto waited =
+      std::chrono::duration_cast<std::chrono::microseconds>(util::SteadyClock::now() - since_);
+  return std::clamp(waited / 4, std::chrono::microseconds(200), std::chrono::microseconds(10000));
+}
+
+std::optional<Message> receive(int source, std::chrono::duration<double> limit) {
+  const auto start = util::SteadyClock::now();
+  Backoff backoff;
+  while (true) {
+    if (std::optional<Message> m = poll(source)) return m;
+    const std::chrono::duration<double> left = limit - (util::SteadyClock::now() - start);
+    if (left <= left.zero()) return std::nullopt;
+    std::this_thread::sleep_for(std::min<std::chrono::duration<double>>(backoff.next(), left));
+  }
 }
 
 void workerLog(const std::string& line) {

@@ -5,19 +5,14 @@
 #include <optional>
 #include <string>
 
+#include "util/elapsed.h"
+
 // spp under mpirun (or srun): every rank runs the same command line; rank 0
 // does what one process does and deals the runs or frames out, the others
 // (workers) take their share and leave once it is done. A process started
 // without an MPI launcher never calls MPI: the MPI build then runs as the
 // one-machine build does.
 namespace spp::distributed {
-
-// Thrown on a worker once its share is done, or when rank 0 ended the job:
-// not a std::exception, so that a command's error handling lets it through
-// to main(), which exits with `code` and prints nothing.
-struct WorkerDone {
-  int code = 0;
-};
 
 // One for the process, made first thing in main().
 class Session {
@@ -39,6 +34,12 @@ class Session {
   // is lost (a hung rank would keep MPI_Finalize waiting).
   int finish(int code);
 };
+
+// A worker whose part is done, or whom rank 0 told to leave, ends the process
+// here with `code`, as main() does after Session::finish: the command it runs
+// has nothing left for a worker (rank 0 writes every output), so it does not
+// return there. Call it with no thread of the worker's own still running.
+[[noreturn]] void leave(int code);
 
 // Several ranks: the commands share their work.
 bool active();
@@ -98,6 +99,28 @@ struct Message {
 };
 // A message from `source` (-1: any), if one has arrived.
 std::optional<Message> poll(int source = -1);
+
+// How long a rank waiting for a message sleeps before its next look: a
+// quarter of the time it has waited so far (since reset(), when something
+// last happened), from 0.2 ms up to 10 ms. Open MPI's blocking probe and
+// receive spin a core for as long as they wait, so a waiting rank looks with
+// MPI_Iprobe and sleeps in between: idle for long, it looks 100 times a
+// second; a message that comes after a wait of T is seen about T / 4 later.
+// Looking more often takes CPU from the threads computing on the same core;
+// sleeping as long as the wait so far lets the two sides of a round trip
+// lengthen each other's waits (30 ms a round trip, measured).
+class Backoff {
+ public:
+  std::chrono::microseconds next() const;
+  void reset() { since_ = util::SteadyClock::now(); }
+
+ private:
+  util::SteadyClock::time_point since_ = util::SteadyClock::now();
+};
+
+// The next message from `source` (-1: any) within `limit`, or none.
+std::optional<Message> receive(
+    int source, std::chrono::duration<double> limit = std::chrono::duration<double>::max());
 
 // A line on the worker's own standard error (its usual one is kept aside).
 void workerLog(const std::string& line);

@@ -9,8 +9,8 @@
 
 // `spp diagram` and `spp basins` over the ranks of a job (distributed/farm.h):
 // the same points, tables and groups as pipeline::runSweep, runScan and
-// findBasins give on one machine. Called on every rank; a worker throws
-// WorkerDone once the work is done, rank 0 returns the results.
+// findBasins give on one machine. Called on every rank; a worker's process
+// ends there (leave()) once the work is done, rank 0 returns the results.
 namespace spp::distributed {
 
 // runSweep and runScan's work, by the same settings: a diagram's grid point
