@@ -2,6 +2,7 @@
 
 #include "cli/app.h"
 #include "util/allocator.h"
+#include "util/exit_codes.h"
 #include "util/stop.h"
 #ifdef SPP_HAVE_MPI
 #include "distributed/session.h"
@@ -20,14 +21,10 @@ int main(int argc, char** argv) {
   // Under mpirun every rank runs this command line and the commands share
   // their work (src/distributed); started otherwise, nothing of MPI runs.
   spp::distributed::Session session(argc, argv);
-  if (session.sitsOut(argc, argv)) return session.finish(0);
-  int code;
-  try {
-    code = spp::cli::runApp(argc, argv);
-  } catch (const spp::distributed::WorkerDone& done) {
-    code = done.code;
-  }
-  return session.finish(code);
+  if (session.sitsOut(argc, argv)) return session.finish(spp::util::kExitOk);
+  // A worker rank's process ends within a shared command, once its part is
+  // done (distributed::leave).
+  return session.finish(spp::cli::runApp(argc, argv));
 #else
   return spp::cli::runApp(argc, argv);
 #endif
