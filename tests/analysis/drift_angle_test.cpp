@@ -9,6 +9,7 @@
 #include "model/forces.h"
 #include "model/full_model.h"
 #include "model/polar_view.h"
+#include "support/parameters.h"
 
 // The drift angle eta of circular-drift motion is measured in the force's own
 // frame: from the axis across the force, positive against it, folded by the
@@ -20,13 +21,7 @@ namespace {
 using model::FullModel;
 
 // Circular drift at gamma = 3, kappa = 0.2, g = 0.7 (scenes/gravity/circular_drift.toml).
-model::Parameters circularDriftParameters() {
-  model::Parameters p;
-  p.gamma = 3.0;
-  p.kappa = 0.2;
-  p.g = 0.7;
-  return p;
-}
+model::Parameters circularDriftParameters() { return test::params(3.0, 0.2, 0.7); }
 
 // A constant force along +x, defined here only: gravity's (0, -1) turned by
 // +90 degrees. Its strength sits in Parameters::g, which the runs below give
