@@ -94,7 +94,7 @@ void setCommandLine(int argc, char** argv) {
 int runApp(int argc, char** argv) {
   CLI::App app(
       "spp: a deformable self-propelled particle under external forcing\n"
-      "(Tarama & Ohta, eqs 1.1-1.2): simulate and render its motion from a scene file.",
+      "(Tarama & Ohta, Eqs. 1-2): simulate and render its motion from a scene file.",
       "spp");
   // The versions of what draws and writes spp's output: what a bug report needs.
   app.set_version_flag("--version", [] {

@@ -23,6 +23,18 @@ void append(std::vector<TextRun>& runs, std::string_view text, Script script) {
   }
 }
 
+// A hyphen that stands for a minus: before a number and after a space, an
+// opening bracket, "=" or the start ("γ = -0.5", "(-1, 0)"), not inside a
+// word or between numbers ("zigzag-1", "1-2").
+bool isMinus(std::string_view text, std::size_t at) {
+  if (text[at] != '-' || at + 1 >= text.size()) return false;
+  const char next = text[at + 1];
+  if (!((next >= '0' && next <= '9') || next == '.')) return false;
+  if (at == 0) return true;
+  const char before = text[at - 1];
+  return before == ' ' || before == '(' || before == '[' || before == '=' || before == '$';
+}
+
 }  // namespace
 
 std::vector<TextRun> parseMathText(std::string_view text) {
@@ -53,6 +65,11 @@ std::vector<TextRun> parseMathText(std::string_view text) {
         append(runs, text.substr(from, to - from), script);
         i = to;
       }
+      continue;
+    }
+    if (isMinus(text, i)) {
+      append(runs, "\u2212", Script::kNormal);
+      ++i;
       continue;
     }
     const std::size_t n = characterLength(text, i);

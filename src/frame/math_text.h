@@ -7,7 +7,9 @@
 // A small markup for the text of figures, as matplotlib's: between dollar
 // signs, `_x` or `_{...}` is a subscript and `^x` or `^{...}` a superscript
 // (ω/ω$_0$, $h_H$, $v_{pf}$, $γ_c$); outside them text is as written, and
-// `\$` is a dollar sign. Greek letters are written as themselves (UTF-8).
+// `\$` is a dollar sign. Greek letters are written as themselves (UTF-8). A
+// hyphen before a number after a space, bracket or "=" is set as a true
+// minus (U+2212): "γ = -0.5" reads as the journal prints it.
 // The renderer and the SVG writer set the runs in the same font.
 namespace spp::frame {
 

@@ -190,6 +190,43 @@ namespace {
 
 // The portrait's place in its panel: room for the title above, tick labels
 // and axis labels left and below, then the parameters and the legend.
+// Arrowheads along an attractor, the way it runs (the curve's points are in
+// time order), as the paper's Figs 3, 8 and 10 show the sense of motion: one
+// every kArrowSpacing pixels of the curve, and none within half that of one
+// already placed, so that an orbit traced many times over the run carries
+// each arrow once.
+constexpr double kArrowSpacing = 420;
+constexpr double kArrowHead = 12;
+
+void directionArrows(const std::vector<std::vector<Vec2>>& pieces, const Camera& camera,
+                     const Color& color, double widthPx, double u, View& view) {
+  std::vector<Vec2> placed;  // in pixels
+  const double spacing = kArrowSpacing * u, head = kArrowHead * u;
+  double travelled = 0.5 * spacing;  // the first arrow half a spacing in
+  for (const std::vector<Vec2>& piece : pieces) {
+    for (std::size_t i = 1; i + 1 < piece.size(); ++i) {
+      const Vec2 at = camera.toPixels(piece[i]);
+      travelled += (at - camera.toPixels(piece[i - 1])).norm();
+      if (travelled < spacing) continue;
+      const Vec2 along = camera.toPixels(piece[i + 1]) - camera.toPixels(piece[i - 1]);
+      if (along.norm() == 0.0) continue;
+      bool near = false;
+      for (const Vec2& q : placed) near = near || (q - at).norm() < 0.5 * spacing;
+      if (near) continue;
+      travelled = 0;
+      placed.push_back(at);
+      const Vec2 d = along.normalized();
+      view.shapes.emplace_back(Arrow{.from = camera.toWorld(at - head * d),
+                                     .to = camera.toWorld(at + head * d),
+                                     .color = color,
+                                     .widthPx = widthPx,
+                                     .headLengthPx = head,
+                                     .headWidthPx = 0.8 * head,
+                                     .doubleHeaded = false});
+    }
+  }
+}
+
 AxesLayout portraitLayout() {
   AxesLayout l;
   l.left = 74;
@@ -301,6 +338,7 @@ void describePhasePortrait(const PhasePortrait& p, const PixelRect& rect, double
     }
     for (const std::vector<Vec2>& piece : pieces)
       view.shapes.emplace_back(solidLine(piece, c.color, c.widthPx * u));
+    directionArrows(pieces, view.camera, c.color, c.widthPx * u, u, view);
   }
   // The frame, over the curves.
   view.shapes.emplace_back(plotFrame({0, 0}, {kTwoPi, kPi}, layout, u));

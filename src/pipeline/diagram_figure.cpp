@@ -66,7 +66,7 @@ std::string measureLabel(analysis::Measure measure) {
     case analysis::Measure::kOmegaRatio:
       return "\u03c9/\u03c9$_0$";
     case analysis::Measure::kEta:
-      return "\u03b7";
+      return "\u03b7 (rad)";
     case analysis::Measure::kVMean:
       return "v";
     case analysis::Measure::kSMean:
@@ -121,14 +121,32 @@ std::vector<frame::DiagramLine> writeScanFigure(const scene::Sweep& sweep,
     frame::DiagramLine line;
     line.color = frame::palette::kText;
     line.widthPx = 1.5;
-    line.label = "$v_{pf}$ (eq 3-2.20)";
+    line.label = "$v_{pf}$ (Eq. 71)";
     line.name = "v_pf";
+    line.dotted = true;  // as in the paper's Fig 11
+    // From the pitchfork itself, (h_p, 0), where v_pf is born: the samples
+    // alone would start where the square root has already risen.
+    const double hp = analysis::pitchforkForce(base);
+    if (std::isfinite(hp) && hp > d.x0 && hp < d.x1) line.points.emplace_back(hp, 0.0);
     for (int i = 0; i <= 600; ++i) {
       model::Parameters p = base;
       p.h = d.x0 + (d.x1 - d.x0) * i / 600;
+      if (std::isfinite(hp) && p.h <= hp) continue;
       line.points.emplace_back(p.h, analysis::pitchforkSpeed(p));
     }
+    d.y0 = std::min(d.y0, -pad);
     d.lines.push_back(std::move(line));
+  }
+  if (sweep.measure == analysis::Measure::kEta) {
+    // The drift's zero, always in view: above it the particle drifts
+    // against the force, below it with it.
+    d.y0 = std::min(d.y0, -pad);
+    d.y1 = std::max(d.y1, pad);
+    frame::DiagramLine zero;
+    zero.color = frame::palette::kGridAxis;
+    zero.widthPx = 1.0;
+    zero.points = {{d.x0, 0.0}, {d.x1, 0.0}};
+    d.lines.insert(d.lines.begin(), std::move(zero));
   }
   renderFigure(d, path, size);
   return d.lines;
@@ -140,15 +158,15 @@ std::vector<frame::DiagramLine> analyticLines(const scene::Sweep& sweep) {
   const model::Parameters p = sweep.runAt(0, 0, 0).parameters;
   if (isKey(*sweep.y, &model::Parameters::g)) {
     lines.push_back(overGamma(sweep, p, analysis::hopfForceGravity, frame::palette::kText, 3.0,
-                              "g* (eq N1.5), Hopf", "g*"));
+                              "g* (Eq. 48), Hopf", "g*"));
   } else if (isKey(*sweep.y, &model::Parameters::h)) {
     lines.push_back(overGamma(sweep, p, analysis::hopfForceElectric, frame::palette::kText, 3.0,
                               "$h_H$ = |b|(\u03b3 \u2212 \u03b3$_c$), Hopf", "h_H"));
     lines.push_back(overGamma(sweep, p, analysis::elongationFlipForce, frame::palette::kText, 3.0,
-                              "h* = |b|\u03b3 (eq 3-2.100)", "h*"));
+                              "h* = |b|\u03b3 (Eq. 67)", "h*"));
     lines.back().dotted = true;  // thick dotted, as in the paper's Fig 6
     lines.push_back(overGamma(sweep, p, analysis::pitchforkForce, frame::palette::kText, 1.2,
-                              "$h_p$ (eq 3-2.19), pitchfork", "h_p"));
+                              "$h_p$ (Eq. 70), pitchfork", "h_p"));
   }
   return lines;
 }
@@ -204,6 +222,7 @@ void writeLinesTable(const std::vector<frame::DiagramLine>& lines, const std::st
   std::FILE* out = file.handle();
   std::fputs("name,x,y\n", out);
   for (const frame::DiagramLine& l : lines) {
+    if (l.name.empty()) continue;  // a reference line (eta's zero), no result
     // A break in a line is a row without numbers, so that plotting tools
     // (NaN) break it there too.
     bool broken = true;

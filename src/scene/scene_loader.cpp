@@ -105,7 +105,7 @@ void readBasins(TableReader r, BasinSettings& b) {
   box.phi = rangeIn(r, "phi", box.phi, 1e3);
   box.psi = rangeIn(r, "psi", box.psi, 1e3);
   box.s = rangeIn(r, "s", box.s, 100.0);
-  if (!(box.s[0] > 0.0)) r.fail("s", "must be > 0 (eqs A1.3 and 3-2.33 divide by s)");
+  if (!(box.s[0] > 0.0)) r.fail("s", "must be > 0 (Eqs. 31 and 63 divide by s)");
   r.finish();
 }
 
@@ -203,7 +203,7 @@ simulation::InitialState readInitialState(TableReader r, Equations equations,
   init.psi = r.number("psi").value_or(init.psi);
   if (equations == Equations::kReducedS) {
     init.s = inRange(r, "s", init.s, {0.0, 1e6, true, "a deformation of order one"},
-                     " (eqs A1.3 and 3-2.33 divide by s)");
+                     " (Eqs. 31 and 63 divide by s)");
     if (!(init.s > 0.0)) {
       r.fail(r.has("v") ? "v" : "S",
              "the polar view of this state has s = 0, where the "

@@ -44,3 +44,18 @@ TEST(MathText, GroupsGreekScriptsAndEscapedDollars) {
 
 }  // namespace
 }  // namespace spp::frame
+
+namespace spp::frame {
+namespace {
+
+TEST(MathText, AHyphenBeforeANumberIsAMinus) {
+  EXPECT_EQ(plainText("\u03b3 = -0.5, (-1, -.5) [-2] x=-3"),
+            "\u03b3 = \u22120.5, (\u22121, \u2212.5) [\u22122] x=\u22123");
+  EXPECT_EQ(plainText("-1 is a minus at the start"), "\u22121 is a minus at the start");
+  // Inside a word, between numbers, before a letter or at the end: a hyphen.
+  EXPECT_EQ(plainText("zigzag-1, Figs 1-2, circular-drift, x -y, -"),
+            "zigzag-1, Figs 1-2, circular-drift, x -y, -");
+}
+
+}  // namespace
+}  // namespace spp::frame

@@ -37,6 +37,44 @@ TEST(PhasePortrait, CurvesAreBrokenWhereTheyWrap) {
   EXPECT_EQ(foldOntoTorus({{1.0, 3.1}, {1.0, 3.13}, {1.0, 3.16}, {1.0, 3.19}}).size(), 2u);
 }
 
+// An attractor carries arrowheads the way it runs: on a loop traced three
+// times, each arrow once (not three times), every one along the motion; the
+// same loop run backwards has them all reversed.
+TEST(PhasePortrait, AttractorsCarryArrowsTheWayTheyRun) {
+  auto arrowsOf = [](double sense) {
+    PhasePortrait p;
+    std::vector<Vec2> loop;
+    for (int i = 0; i <= 3000; ++i) {
+      const double a = sense * kTwoPi * i / 1000.0;
+      loop.emplace_back(kPi + 1.5 * std::cos(a), 0.5 * kPi + 0.8 * std::sin(a));
+    }
+    p.curves.push_back({loop, curveColor(0), "zigzag-1", 2});
+    p.directionField = false;
+    Frame f;
+    f.width = 1600;
+    f.height = 1200;
+    describePhasePortrait(p, {0, 0, 1600, 1200}, 1.0, f);
+    std::vector<std::pair<Vec2, Vec2>> out;  // (where, which way), in the plot's (phi, psi)
+    for (const Arrow* a : shapesOf<Arrow>(f.views.front())) {
+      out.push_back({0.5 * (a->from + a->to), (a->to - a->from).normalized()});
+    }
+    return out;
+  };
+  const auto forward = arrowsOf(1.0), backward = arrowsOf(-1.0);
+  ASSERT_GE(forward.size(), 2u);
+  EXPECT_LE(forward.size(), 8u) << "one set of arrows, not one a lap";
+  ASSERT_EQ(backward.size(), forward.size());
+  for (const auto& [at, d] : forward) {
+    // Counter-clockwise about (pi, pi/2): the tangent is the radius turned by +90 degrees.
+    const Vec2 r = at - Vec2(kPi, 0.5 * kPi);
+    EXPECT_GT(d.dot(Vec2(-r.y() / 0.8, r.x() / 1.5)), 0.0) << at.transpose();
+  }
+  for (const auto& [at, d] : backward) {
+    const Vec2 r = at - Vec2(kPi, 0.5 * kPi);
+    EXPECT_LT(d.dot(Vec2(-r.y() / 0.8, r.x() / 1.5)), 0.0) << at.transpose();
+  }
+}
+
 TEST(PhasePortrait, AxesTicksLabelsAndMarks) {
   PhasePortrait p;
   p.title = "zigzag";
