@@ -9,8 +9,10 @@ namespace spp::frame::palette {
 inline constexpr Color kBackground = Color::rgb(0xffffff);
 inline constexpr Color kGrid = Color::rgb(0xe4e4e4);
 inline constexpr Color kGridAxis = Color::rgb(0xc8c8c8);
-inline constexpr Color kBodyFill = Color::rgb(0x56b4e9, 0.85f);  // sky blue
-inline constexpr Color kBodyEdge = Color::rgb(0x0072b2);         // blue
+// The body in bluish green against the blue trail: told apart by hue, and in
+// greyscale by lightness.
+inline constexpr Color kBodyFill = Color::rgb(0x009e73, 0.8f);  // bluish green
+inline constexpr Color kBodyEdge = Color::rgb(0x005a41);        // its dark edge
 inline constexpr Color kAxis = Color::rgb(0x1a1a1a);             // the long axis n
 inline constexpr Color kVelocity = Color::rgb(0xd55e00);         // vermillion
 inline constexpr Color kTrail = Color::rgb(0x0072b2);

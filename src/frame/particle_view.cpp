@@ -108,6 +108,30 @@ std::string forceLegend(const model::Parameters& p) {
   return out;
 }
 
+// The part of the view that the title and parameter bands and the force
+// inset leave uncovered: where a fit camera places the path.
+PixelRect uncovered(const ParticleViewInput& in, const PixelRect& rect, double u) {
+  PixelRect clear = rect;
+  if (in.style.labels) {
+    clear.y += kTopBand * u;
+    clear.height -= (kTopBand + kBottomBand) * u;
+  }
+  const std::size_t forces = model::activeForces(in.caption.parameters).size();
+  if (forces > 0) clear.width -= (kInsetSide * static_cast<double>(forces) + 24.0) * u;
+  if (clear.width < 0.5 * rect.width || clear.height < 0.5 * rect.height) return rect;
+  return clear;
+}
+
+// The least length of the body on screen, in pixels at 720p.
+constexpr double kMinBodyPx = 40.0;
+
+// How far the body's edge is from its centre along the unit vector d.
+double edgeDistance(const BodyShape& body, const Vec2& d) {
+  const double c = std::cos(body.angle), s = std::sin(body.angle);
+  const double along = d.x() * c + d.y() * s, across = -d.x() * s + d.y() * c;
+  return 1.0 / std::hypot(along / body.semiMajor, across / body.semiMinor);
+}
+
 }  // namespace
 
 double uiScale(int width, int height) {
@@ -139,13 +163,25 @@ View particleView(const ParticleViewInput& in, const PixelRect& viewport) {
   const double u = uiScale(in.frameWidth, in.frameHeight);
   const Vec2 position(in.now.x, in.now.y);
   View view;
-  view.camera = particleCamera(r, position, in.fitBounds, viewport);
+  if (r.camera == CameraMode::kFit) {
+    // The whole path where no band or inset covers it; the view still
+    // draws over the whole rectangle.
+    view.camera = particleCamera(r, position, in.fitBounds, uncovered(in, viewport, u)).over(viewport);
+  } else {
+    view.camera = particleCamera(r, position, in.fitBounds, viewport);
+  }
   if (r.grid) view.shapes = worldGrid(view.camera, 1.0 * u);
   if (auto trail = trailLine(in.trail, in.now.t, 2.5 * u))
     view.shapes.emplace_back(std::move(*trail));
 
-  const BodyShape body =
-      bodyShape(in.now.polar.s, in.now.polar.theta, r.bodyRadius, r.deformationScale);
+  // The body keeps its world size while it reads (the follow camera's 46 px
+  // at 720p); a fit camera over a long path would shrink it to a few
+  // pixels, so there it is drawn at least kMinBodyPx across, a glyph of the
+  // particle, and its velocity arrow with it.
+  const double radius =
+      std::max(r.bodyRadius, 0.5 * kMinBodyPx * u / view.camera.pixelsPerUnit);
+  const double enlarged = radius / r.bodyRadius;
+  const BodyShape body = bodyShape(in.now.polar.s, in.now.polar.theta, radius, r.deformationScale);
   view.shapes.emplace_back(Ellipse{.center = position,
                                    .semiMajor = body.semiMajor,
                                    .semiMinor = body.semiMinor,
@@ -158,11 +194,15 @@ View particleView(const ParticleViewInput& in, const PixelRect& viewport) {
   const double reach = 1.3 * body.semiMajor;
   view.shapes.emplace_back(
       solidLine({position - reach * n, position + reach * n}, palette::kAxis, 1.5 * u));
-  // The velocity, proportional to |v|; left out when shorter than its own head.
+  // The velocity, proportional to |v|, from the body's edge so that the body
+  // hides none of it; left out when shorter than its own head.
   const Vec2 velocity(in.now.v1, in.now.v2);
-  const Vec2 tip = position + r.velocityScale * velocity;
-  if ((tip - position).norm() * view.camera.pixelsPerUnit > 14.0 * u) {
-    view.shapes.emplace_back(Arrow{.from = position,
+  const double speed = velocity.norm();
+  const Vec2 start = speed > 0.0 ? position + edgeDistance(body, velocity / speed) * velocity / speed
+                                 : position;
+  const Vec2 tip = start + enlarged * r.velocityScale * velocity;
+  if ((tip - start).norm() * view.camera.pixelsPerUnit > 14.0 * u) {
+    view.shapes.emplace_back(Arrow{.from = start,
                                    .to = tip,
                                    .color = palette::kVelocity,
                                    .widthPx = 3.0 * u,

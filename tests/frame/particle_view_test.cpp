@@ -72,7 +72,13 @@ TEST(ParticleView, BodyAxisAndArrowStandWhereTheStateSays) {
 
   const auto arrows = shapesOf<Arrow>(view);
   ASSERT_EQ(arrows.size(), 1u);
-  EXPECT_EQ(arrows[0]->from, Vec2(3.0, -2.0)) << "the arrow starts at the centre";
+  // It starts on the body's edge, along v, so that the body hides none of it.
+  const Vec2 out = arrows[0]->from - Vec2(3.0, -2.0);
+  EXPECT_NEAR(std::atan2(out.y(), out.x()), std::atan2(now.v2, now.v1), 1e-12);
+  const double c = std::cos(b.angle), sn = std::sin(b.angle);
+  const double along = out.x() * c + out.y() * sn, across = -out.x() * sn + out.y() * c;
+  EXPECT_NEAR(std::pow(along / b.semiMajor, 2) + std::pow(across / b.semiMinor, 2), 1.0, 1e-12)
+      << "on the ellipse";
   EXPECT_NEAR((arrows[0]->to - arrows[0]->from).norm(), scene.style.velocityScale * now.polar.v,
               1e-12)
       << "its length is proportional to |v|";
@@ -118,6 +124,38 @@ TEST(ParticleView, FitCameraFramesTheWholePath) {
     EXPECT_GT(p.y(), 0.0);
     EXPECT_LT(p.y(), 720.0);
   }
+}
+
+// Over a long path the fit camera keeps the path clear of the title and
+// parameter bands and of the force inset (g is on), and draws the body at
+// least 40 px long; the follow camera keeps the body at its world size.
+TEST(ParticleView, FitCameraKeepsThePathUncoveredAndTheBodyReadable) {
+  Scene scene;
+  scene.style.camera = CameraMode::kFit;
+  PathBounds bounds;
+  bounds.add({-100.0, -40.0});
+  bounds.add({100.0, 40.0});
+  Trail trail(30.0, 0.05);
+  const View view =
+      particleView(scene.input(sampleAt(1.0, 0.0, 0.0), trail, bounds), {0, 0, 1280, 720});
+  for (const Vec2& corner : {Vec2(-100, -40), Vec2(100, 40), Vec2(-100, 40), Vec2(100, -40)}) {
+    const Vec2 p = view.camera.toPixels(corner);
+    EXPECT_GT(p.y(), 44.0) << "below the title band";
+    EXPECT_LT(p.y(), 720.0 - 36.0) << "above the parameter band";
+    EXPECT_LT(p.x(), 1280.0 - 110.0) << "left of the force inset";
+  }
+  const auto body = shapesOf<Ellipse>(view);
+  ASSERT_EQ(body.size(), 1u);
+  EXPECT_GE(2.0 * body[0]->semiMajor * view.camera.pixelsPerUnit, 40.0 - 1e-9);
+  // Its velocity arrow grows with it, starting on its edge.
+  const auto arrows = shapesOf<Arrow>(view);
+  ASSERT_EQ(arrows.size(), 1u);
+  EXPECT_GT((arrows[0]->to - arrows[0]->from).norm() * view.camera.pixelsPerUnit, 14.0);
+
+  scene.style.camera = CameraMode::kFollow;
+  const View follow = particleView(scene.input(sampleAt(1.0, 0.0, 0.0), trail), {0, 0, 1280, 720});
+  const BodyShape b = bodyShape(1.1, 0.4, scene.style.bodyRadius, scene.style.deformationScale);
+  EXPECT_NEAR(shapesOf<Ellipse>(follow)[0]->semiMajor, b.semiMajor, 1e-15) << "to scale";
 }
 
 TEST(ParticleView, TrailRunsFromTheOldestKeptPointToNowAndFades) {
