@@ -30,6 +30,7 @@ add_library(spp_physics STATIC
   analysis/motion_classifier.cpp
   analysis/phase_fixed_points.cpp
   analysis/stability.cpp
+  analysis/equilibrium_continuation.cpp
   analysis/winding_bound.cpp
 )
 target_include_directories(spp_physics PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
@@ -129,6 +130,7 @@ add_library(spp_pipeline STATIC
   pipeline/boundary_refinement.cpp
   pipeline/classify_run.cpp
   pipeline/computed_lines.cpp
+  pipeline/continuation_run.cpp
   pipeline/early_classify.cpp
   pipeline/diagram_figure.cpp
   pipeline/figure_output.cpp
@@ -168,6 +170,7 @@ add_library(spp_cli STATIC
   cli/output_paths.cpp
   cli/classify_command.cpp
   cli/compare_command.cpp
+  cli/continue_command.cpp
   cli/diagram_command.cpp
   cli/portrait_command.cpp
   cli/render_command.cpp

@@ -43,7 +43,7 @@ spp_test(simulation_tests
 spp_test(analysis_tests
   SOURCES analysis/analytic_test.cpp analysis/stability_test.cpp analysis/phase_fixed_points_test.cpp
           analysis/motion_classifier_test.cpp analysis/winding_bound_test.cpp
-          analysis/drift_angle_test.cpp
+          analysis/drift_angle_test.cpp analysis/equilibrium_continuation_test.cpp
   LIBS spp_simulation LABELS analysis)
 
 spp_test(scene_tests
@@ -55,7 +55,7 @@ spp_test(cli_tests
   SOURCES cli/simulate_cli_test.cpp cli/render_cli_test.cpp cli/classify_cli_test.cpp cli/diagram_cli_test.cpp
           cli/compare_cli_test.cpp cli/reliability_cli_test.cpp
           cli/bad_input_test.cpp cli/everyday_cli_test.cpp cli/sweep_table_cli_test.cpp
-          cli/run_folder_cli_test.cpp
+          cli/run_folder_cli_test.cpp cli/continue_cli_test.cpp
   LIBS spp_physics PNG::PNG LABELS cli-gl)
 target_compile_definitions(cli_tests PRIVATE SPP_EXECUTABLE="$<TARGET_FILE:spp>")
 add_dependencies(cli_tests spp)

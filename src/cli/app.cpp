@@ -9,6 +9,7 @@
 #include "cli/classify_command.h"
 #include "cli/command.h"
 #include "cli/compare_command.h"
+#include "cli/continue_command.h"
 #include "cli/diagram_command.h"
 #include "cli/portrait_command.h"
 #include "cli/render_command.h"
@@ -116,6 +117,7 @@ int runApp(int argc, char** argv) {
   addBasinsCommand(app, action);
   addSimulateCommand(app, action);
   addCompareCommand(app, action);
+  addContinueCommand(app, action);
 
   // A mistyped command is named, with the nearest one.
   if (argc > 1 && argv[1][0] != '-') {

@@ -1,0 +1,64 @@
+#pragma once
+
+#include <Eigen/Core>
+#include <string>
+#include <vector>
+
+#include "model/full_model.h"
+#include "model/parameter_info.h"
+
+// Pseudo-arclength continuation of the equilibria of the full model's
+// (v1, v2, S11, S12) equations (straight motions, the motionless state) in
+// any one of the model's numbers, with the eigenvalues at every point and the
+// special points located on the way: Hopf (a complex pair crosses the
+// imaginary axis), fold (the branch turns back in the parameter) and branch
+// point (another branch of equilibria crosses it: the pitchfork from the
+// motionless state at h_p).
+//
+// Unknowns X = (v1, v2, S11, S12, p). Each step predicts along the unit
+// tangent t (the null vector of [J | dF/dp]) and corrects by Newton's method
+// on F(X) = 0 with t . (X - X_predicted) = 0, which passes folds. The step
+// grows after easy corrections and halves after hard ones.
+namespace spp::analysis {
+
+struct ContinuationSettings {
+  double to = 0.0;         // the parameter value to reach
+  double step = 0.01;      // the first arclength step
+  double minStep = 1e-7;   // below it the branch is given up
+  double maxStep = 0.05;   // the largest step, so that no special point is stepped over unseen
+  int maxPoints = 20000;   // a bound on the work, never reached by the paper's branches
+  double tolerance = 1e-11;  // Newton: |F| and the last correction
+};
+
+enum class SpecialType { kHopf, kFold, kBranchPoint };
+std::string_view toString(SpecialType t);  // "hopf", "fold", "branch-point"
+
+struct EquilibriumPoint {
+  double param = 0.0;
+  model::FullModel::Core state = model::FullModel::Core::Zero();
+  Eigen::Vector4cd eigenvalues = Eigen::Vector4cd::Zero();
+  bool stable = false;  // every eigenvalue's real part < 0
+};
+
+struct SpecialPoint {
+  SpecialType type = SpecialType::kHopf;
+  EquilibriumPoint at;
+  std::size_t after = 0;  // the branch point index it lies beyond
+};
+
+struct EquilibriumBranch {
+  std::vector<EquilibriumPoint> points;
+  std::vector<SpecialPoint> special;
+  std::string stop;  // why it ended: "reached 1.5", "no convergence at g = ..."
+};
+
+// The branch through the equilibrium near `start` at base's value of
+// `parameter`, followed towards settings.to. Throws std::invalid_argument
+// where Newton's method finds no equilibrium near `start`, or where it is
+// not isolated (the free particle's straight motion turns with v).
+EquilibriumBranch continueEquilibrium(const model::Parameters& base,
+                                      const model::ParameterInfo& parameter,
+                                      const model::FullModel::Core& start,
+                                      const ContinuationSettings& settings);
+
+}  // namespace spp::analysis

@@ -1,0 +1,98 @@
+#include "cli/continue_command.h"
+
+#include <cstdio>
+#include <memory>
+
+#include "model/parameter_list.h"
+#include "output/output_paths.h"
+#include "output/progress.h"
+#include "pipeline/continuation_run.h"
+#include "pipeline/run_limits.h"
+#include "scene/edit_distance.h"
+#include "scene/input_error.h"
+#include "scene/limits.h"
+#include "scene/scene_loader.h"
+#include "util/exit_codes.h"
+
+namespace spp::cli {
+namespace {
+
+struct ContinueOptions {
+  std::string scenePath;
+  std::string param;
+  double to = 0.0;
+  std::string table, points;
+  std::vector<std::string> sets;
+};
+
+// "model.g": the parameter it names, or an InputError naming --param with
+// the keys there are and the nearest one.
+const model::ParameterInfo& parameterOf(const std::string& key) {
+  std::string names, hint;
+  for (const model::ParameterInfo& p : model::kModelParameters) {
+    const std::string name = "model." + std::string(p.key);
+    if (name == key) return p;
+    names += (names.empty() ? "" : ", ") + name;
+    if (scene::editDistance(name, key) <= 2) hint = "; did you mean \"" + name + "\"?";
+  }
+  throw scene::InputError({.origin = "--param"}, "",
+                          "expected one of " + names + ", got \"" + key + "\"" + hint);
+}
+
+int runContinue(const ContinueOptions& o) {
+  const model::ParameterInfo& parameter = parameterOf(o.param);
+  if (const auto problem = scene::rangeProblem(o.to, parameter.range))
+    throw scene::InputError({.origin = "--to"}, "", *problem);
+  if (!o.table.empty()) output::checkOutputFile(o.table);
+  if (!o.points.empty()) output::checkOutputFile(o.points);
+  const scene::Scene scene = scene::loadScene(o.scenePath, parseOverrides(o.sets));
+  pipeline::checkClassifiable(scene);
+  const pipeline::ContinuationResult r = pipeline::continueAttractor(scene, parameter, o.to);
+  if (!o.table.empty()) pipeline::writeContinuationTable(r, o.table);
+  if (!o.points.empty()) pipeline::writeSpecialPoints(r, o.points);
+  // The special points on stdout, one a line: what the run found.
+  for (const analysis::SpecialPoint& s : r.branch.special) {
+    std::printf("%s model.%s = %.12g\n", std::string(analysis::toString(s.type)).c_str(),
+                std::string(parameter.key).c_str(), s.at.param);
+  }
+  if (!output::Progress::quiet()) {
+    std::fprintf(stderr, "spp: %s followed in %s from %.6g: %zu points, %zu special, %s%s%s\n",
+                 std::string(analysis::toString(r.attractor.motion)).c_str(),
+                 std::string(parameter.key).c_str(), parameter.of(scene.run.parameters),
+                 r.branch.points.size(), r.branch.special.size(), r.branch.stop.c_str(),
+                 o.table.empty() ? "" : ("; wrote " + o.table).c_str(),
+                 o.points.empty() ? "" : ("; wrote " + o.points).c_str());
+  }
+  return util::kExitOk;
+}
+
+}  // namespace
+
+void addContinueCommand(CLI::App& app, Action& action) {
+  auto options = std::make_shared<ContinueOptions>();
+  CLI::App* command = app.add_subcommand(
+      "continue",
+      "Follow the scene's attractor (a straight motion or the motionless state) in one "
+      "parameter, with its stability and special points");
+  command->add_option("SCENE", options->scenePath, "Scene file (TOML)")->required();
+  command->add_option("--param", options->param, "The parameter to follow it in: model.g, ...")
+      ->type_name("KEY")
+      ->required();
+  command->add_option("--to", options->to, "The value to follow it to")
+      ->type_name("VALUE")
+      ->required();
+  command->add_option("--table", options->table, "The branch, a row a point (CSV)")
+      ->type_name("FILE.csv");
+  command->add_option("--points", options->points,
+                      "The special points: Hopf, fold, branch point (JSON)")
+      ->type_name("FILE.json");
+  addOverrideOption(*command, options->sets);
+  addQuietOption(*command);
+  command->footer(helpFooter(
+      "Equilibria of the full equations only, so far: an attractor that is a periodic orbit "
+      "(zigzag, circular) is refused with exit 2.",
+      "continuation.md"));
+  command->callback([&action, options] { action = [options] { return runContinue(*options); }; });
+}
+
+}  // namespace spp::cli

@@ -1,0 +1,61 @@
+// spp continue: the straight-falling scene's Hopf point against the closed
+// form g* (Eq. 48), its outputs, and the inputs it refuses with one line.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <string>
+
+#include "analysis/analytic.h"
+#include "support/parameters.h"
+#include "support/run_program.h"
+
+namespace spp::test {
+namespace {
+
+namespace fs = std::filesystem;
+
+const std::string kFalling = std::string(SPP_SOURCE_DIR) + "/scenes/gravity/straight_falling.toml";
+
+TEST(ContinueCli, FindsTheHopfPointOfTheStraightFallingMotionAtGStar) {
+  TempDir dir;
+  const fs::path table = dir.path() / "branch.csv", points = dir.path() / "points.json";
+  const ProgramResult r = runSpp("continue " + kFalling + " --param model.g --to 0.1 --table " +
+                                 table.string() + " --points " + points.string());
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  // stdout: "hopf model.g = 0.684653196881"
+  ASSERT_EQ(r.out.rfind("hopf model.g = ", 0), 0u) << r.out;
+  const double g = std::stod(r.out.substr(15));
+  EXPECT_NEAR(g, analysis::hopfForceGravity(params(2.0, 0.75)), 1e-10);
+  const std::string csv = readFile(table);
+  EXPECT_EQ(csv.rfind("parameter,branch,stable,motion,period,v_mean,s_mean,omega_over_omega0,eta,"
+                      "leading_eigenvalue,largest_multiplier\n1,0,true,straight,",
+                      0),
+            0u)
+      << csv.substr(0, 200);
+  EXPECT_NE(csv.find("\n0.1,0,false,straight,"), std::string::npos) << "ends at --to, unstable";
+  const std::string json = readFile(points);
+  EXPECT_NE(json.find("\"type\": \"hopf\""), std::string::npos) << json;
+  EXPECT_NE(json.find("\"param\": \"model.g\""), std::string::npos) << json;
+}
+
+TEST(ContinueCli, RefusesWhatItCannotFollowWithOneLine) {
+  const std::string zigzag = std::string(SPP_SOURCE_DIR) + "/scenes/gravity/zigzag1.toml";
+  struct Case {
+    std::string args, says;
+  } cases[] = {
+      {"continue " + zigzag + " --param model.g --to 1", "is zigzag-1, a periodic orbit"},
+      {"continue " + kFalling + " --param model.gg --to 1", "--param: error: expected one of"},
+      {"continue " + kFalling + " --param model.kappa --to -1", "--to: error: must be > 0"},
+      {"continue " + kFalling + " --param model.g", "--to is required"},
+  };
+  for (const Case& c : cases) {
+    const ProgramResult r = runSpp(c.args);
+    EXPECT_EQ(r.exitCode, 2) << c.args << "\n" << r.err;
+    EXPECT_NE(r.err.find(c.says), std::string::npos) << c.args << "\n" << r.err;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+  }
+}
+
+}  // namespace
+}  // namespace spp::test
