@@ -31,6 +31,7 @@ add_library(spp_physics STATIC
   analysis/phase_fixed_points.cpp
   analysis/stability.cpp
   analysis/equilibrium_continuation.cpp
+  analysis/orbit_continuation.cpp
   analysis/winding_bound.cpp
 )
 target_include_directories(spp_physics PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

@@ -463,26 +463,6 @@ double psiMaximaPerPeriod(const Series& series, double from, double to, std::siz
   return static_cast<double>(maxima) / static_cast<double>(periods);
 }
 
-// The drift's angle in the force's own frame, eqs (A2.1)-(A2.2): from the
-// axis perpendicular to the force, positive against the force, folded by the
-// mirror through the force's line into [-pi/2, pi/2] (mirror-image orbits
-// drift at mirror-image angles). Under gravity, (0, -g), the frame is the
-// paper's (x, y) itself, and the components are the drift's own bits.
-double driftAngle(double driftX, double driftY, const model::ForceTerms& terms) {
-  Eigen::Vector2d up(0.0, 1.0);  // no force on v: the field's axis, or the paper's x
-  if (terms.onVelocity) {
-    up = -Eigen::Vector2d(terms.force[0], terms.force[1]).normalized();
-  } else if (terms.onDeformation) {
-    // The tensor's axis, at half the angle of (Q11, Q12), is the frame's x.
-    const double axis = 0.5 * std::atan2(terms.tensor[1], terms.tensor[0]);
-    up = Eigen::Vector2d(-std::sin(axis), std::cos(axis));
-  }
-  const Eigen::Vector2d across(up.y(), -up.x());
-  const double along = driftX * up.x() + driftY * up.y();
-  const double sideways = driftX * across.x() + driftY * across.y();
-  return std::atan2(along, std::abs(sideways));
-}
-
 // A periodic orbit named: circular or circular-drift when it winds once a
 // period; zigzag-1 or zigzag-2 when it is a loop with phi in a range
 // narrower than 2 pi around a straight fixed point, with one or three psi
@@ -541,6 +521,23 @@ void nameOrbit(Classification& c, const Series& series, const Orbit& o, bool win
 }
 
 }  // namespace
+
+// Under gravity, (0, -g), the frame is the paper's (x, y) itself, and the
+// components are the drift's own bits.
+double driftAngle(double driftX, double driftY, const model::ForceTerms& terms) {
+  Eigen::Vector2d up(0.0, 1.0);  // no force on v: the field's axis, or the paper's x
+  if (terms.onVelocity) {
+    up = -Eigen::Vector2d(terms.force[0], terms.force[1]).normalized();
+  } else if (terms.onDeformation) {
+    // The tensor's axis, at half the angle of (Q11, Q12), is the frame's x.
+    const double axis = 0.5 * std::atan2(terms.tensor[1], terms.tensor[0]);
+    up = Eigen::Vector2d(-std::sin(axis), std::cos(axis));
+  }
+  const Eigen::Vector2d across(up.y(), -up.x());
+  const double along = driftX * up.x() + driftY * up.y();
+  const double sideways = driftX * across.x() + driftY * across.y();
+  return std::atan2(along, std::abs(sideways));
+}
 
 std::string_view toString(Motion m) {
   switch (m) {

@@ -79,6 +79,13 @@ struct Classification {
   }
 };
 
+// The drift (X, Y) of circular-drift motion as the angle eta, eqs (A2.1)-(A2.2),
+// in the force's own frame: from the axis across the force, positive against
+// it, folded by the mirror through the force's line into [-pi/2, pi/2], so
+// that mirror-image orbits give one eta. Without a force on v, the frame of
+// the tensor field's axis (E = (1, 0): the paper's x).
+double driftAngle(double driftX, double driftY, const model::ForceTerms& forces);
+
 // Samples evenly spaced in time over the analysis window.
 Classification classifyTrajectory(const std::vector<TrajectorySample>& samples,
                                   const model::Parameters& parameters);

@@ -51,15 +51,12 @@ int runContinue(const ContinueOptions& o) {
   if (!o.table.empty()) pipeline::writeContinuationTable(r, o.table);
   if (!o.points.empty()) pipeline::writeSpecialPoints(r, o.points);
   // The special points on stdout, one a line: what the run found.
-  for (const analysis::SpecialPoint& s : r.branch.special) {
-    std::printf("%s model.%s = %.12g\n", std::string(analysis::toString(s.type)).c_str(),
-                std::string(parameter.key).c_str(), s.at.param);
-  }
+  for (const std::string& line : r.specialLines()) std::printf("%s\n", line.c_str());
   if (!output::Progress::quiet()) {
     std::fprintf(stderr, "spp: %s followed in %s from %.6g: %zu points, %zu special, %s%s%s\n",
                  std::string(analysis::toString(r.attractor.motion)).c_str(),
                  std::string(parameter.key).c_str(), parameter.of(scene.run.parameters),
-                 r.branch.points.size(), r.branch.special.size(), r.branch.stop.c_str(),
+                 r.points(), r.specialLines().size(), r.stop().c_str(),
                  o.table.empty() ? "" : ("; wrote " + o.table).c_str(),
                  o.points.empty() ? "" : ("; wrote " + o.points).c_str());
   }
@@ -72,8 +69,8 @@ void addContinueCommand(CLI::App& app, Action& action) {
   auto options = std::make_shared<ContinueOptions>();
   CLI::App* command = app.add_subcommand(
       "continue",
-      "Follow the scene's attractor (a straight motion or the motionless state) in one "
-      "parameter, with its stability and special points");
+      "Follow the scene's attractor (a straight motion, the motionless state or a periodic "
+      "orbit) in one parameter, with its stability and special points");
   command->add_option("SCENE", options->scenePath, "Scene file (TOML)")->required();
   command->add_option("--param", options->param, "The parameter to follow it in: model.g, ...")
       ->type_name("KEY")
@@ -84,13 +81,14 @@ void addContinueCommand(CLI::App& app, Action& action) {
   command->add_option("--table", options->table, "The branch, a row a point (CSV)")
       ->type_name("FILE.csv");
   command->add_option("--points", options->points,
-                      "The special points: Hopf, fold, branch point (JSON)")
+                      "The special points: Hopf, fold, branch point; fold of cycles, period "
+                      "doubling, torus, homoclinic (JSON)")
       ->type_name("FILE.json");
   addOverrideOption(*command, options->sets);
   addQuietOption(*command);
   command->footer(helpFooter(
-      "Equilibria of the full equations only, so far: an attractor that is a periodic orbit "
-      "(zigzag, circular) is refused with exit 2.",
+      "The full equations: equilibria by Newton's method, periodic orbits by shooting, both "
+      "by pseudo-arclength continuation through folds.",
       "continuation.md"));
   command->callback([&action, options] { action = [options] { return runContinue(*options); }; });
 }

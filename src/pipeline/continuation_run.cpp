@@ -4,6 +4,8 @@
 #include <cstdio>
 #include <stdexcept>
 
+#include "analysis/analytic.h"
+#include "model/forces.h"
 #include "output/atomic_file.h"
 #include "output/csv_format.h"
 #include "output/json_writer.h"
@@ -24,6 +26,21 @@ const char* motionOf(const analysis::EquilibriumPoint& p) {
 }
 
 std::string number(double x) { return output::JsonObject::number(x); }
+std::string csv(double x) { return std::isfinite(x) ? output::csvNumber(x) : ""; }
+
+std::string complexList(const auto& values) {
+  std::string out = "[";
+  for (int i = 0; i < values.size(); ++i) {
+    out += (i ? ", " : "") + std::string("[") + number(values[i].real()) + ", " +
+           number(values[i].imag()) + "]";
+  }
+  return out + "]";
+}
+
+std::string stateList(const model::FullModel::Core& c) {
+  return "[" + number(c[0]) + ", " + number(c[1]) + ", " + number(c[2]) + ", " + number(c[3]) +
+         "]";
+}
 
 // The period of the orbit a Hopf point gives birth to: 2 pi over its pair's
 // frequency.
@@ -31,36 +48,60 @@ double hopfPeriod(const analysis::EquilibriumPoint& p) {
   return 2.0 * M_PI / p.eigenvalues.imag().cwiseAbs().maxCoeff();
 }
 
+std::string line(std::string_view type, const model::ParameterInfo& parameter, double value) {
+  char text[96];
+  std::snprintf(text, sizeof text, "%s model.%s = %.12g", std::string(type).c_str(),
+                std::string(parameter.key).c_str(), value);
+  return text;
+}
+
 }  // namespace
+
+std::vector<std::string> ContinuationResult::specialLines() const {
+  std::vector<std::string> out;
+  if (equilibria) {
+    for (const analysis::SpecialPoint& s : equilibria->special)
+      out.push_back(line(analysis::toString(s.type), *parameter, s.at.param));
+  } else {
+    for (const analysis::OrbitSpecialPoint& s : orbits->special)
+      out.push_back(line(analysis::toString(s.type), *parameter, s.at.param));
+  }
+  return out;
+}
 
 ContinuationResult continueAttractor(const scene::Scene& scene,
                                      const model::ParameterInfo& parameter, double to) {
   if (scene.run.equations != simulation::Equations::kFull) {
     throw scene::InputError(scene.where("model.equations"), "model.equations",
-                            "continuation follows the full equations' equilibria; this scene "
-                            "uses the reduced ones");
+                            "continuation follows the full equations; this scene uses the "
+                            "reduced ones");
   }
   ContinuationResult result;
   result.parameter = &parameter;
   simulation::InitialState end;
   result.attractor = classifyRun(scene.run, kClassifyTimeLimit, &end);
-  const Motion m = result.attractor.motion;
-  if (m != Motion::kStraight && m != Motion::kMotionless) {
-    throw scene::InputError(
-        scene.where("initial"), "initial",
-        "the attractor from this state is " + std::string(analysis::toString(m)) +
-            (result.attractor.periodic ? ", a periodic orbit" : "") +
-            ": spp continue follows equilibria (straight motions, the motionless state); "
-            "periodic orbits are not followed yet");
-  }
+  const analysis::Classification& c = result.attractor;
   model::FullModel::Core start;
   start << end.v[0], end.v[1], end.S[0], end.S[1];
+  const analysis::ContinuationSettings settings{.to = to};
   try {
-    result.branch = analysis::continueEquilibrium(scene.run.parameters, parameter, start,
-                                                  {.to = to});
+    if (c.motion == Motion::kStraight || c.motion == Motion::kMotionless) {
+      result.equilibria =
+          analysis::continueEquilibrium(scene.run.parameters, parameter, start, settings);
+    } else if (c.periodic && c.period) {
+      result.orbits =
+          analysis::continueOrbit(scene.run.parameters, parameter, start, *c.period, settings);
+    } else {
+      throw scene::InputError(scene.where("initial"), "initial",
+                              "the attractor from this state is " +
+                                  std::string(analysis::toString(c.motion)) +
+                                  ", neither an equilibrium nor a periodic orbit: nothing to "
+                                  "follow (" + c.reason + ")");
+    }
   } catch (const std::invalid_argument& e) {
     throw scene::InputError(scene.where("model"), "model",
-                            std::string("the attractor cannot be followed: ") + e.what());
+                            "the attractor (" + std::string(analysis::toString(c.motion)) +
+                                ") cannot be followed: " + e.what());
   }
   return result;
 }
@@ -72,14 +113,24 @@ void writeContinuationTable(const ContinuationResult& result, const std::string&
       "parameter,branch,stable,motion,period,v_mean,s_mean,omega_over_omega0,eta,"
       "leading_eigenvalue,largest_multiplier\n",
       out);
-  for (const analysis::EquilibriumPoint& p : result.branch.points) {
-    const double speed = p.state.head<2>().norm();
-    // S = s (n n - I/2): |(S11, S12)| = s / 2.
-    const double s = 2.0 * p.state.tail<2>().norm();
-    std::fprintf(out, "%s,0,%s,%s,,%s,%s,,,%s,\n", output::csvNumber(p.param).c_str(),
-                 p.stable ? "true" : "false", motionOf(p), output::csvNumber(speed).c_str(),
-                 output::csvNumber(s).c_str(),
-                 output::csvNumber(p.eigenvalues.real().maxCoeff()).c_str());
+  if (result.equilibria) {
+    for (const analysis::EquilibriumPoint& p : result.equilibria->points) {
+      // S = s (n n - I/2): |(S11, S12)| = s / 2.
+      std::fprintf(out, "%s,0,%s,%s,,%s,%s,,,%s,\n", csv(p.param).c_str(),
+                   p.stable ? "true" : "false", motionOf(p), csv(p.state.head<2>().norm()).c_str(),
+                   csv(2.0 * p.state.tail<2>().norm()).c_str(),
+                   csv(p.eigenvalues.real().maxCoeff()).c_str());
+    }
+  } else {
+    for (const analysis::OrbitPoint& p : result.orbits->points) {
+      const analysis::Classification& m = p.motion;
+      const double omegaRatio = m.omega0 ? 2.0 * M_PI / p.period / *m.omega0 : NAN;
+      const double eta = m.motion == Motion::kCircularDrift && m.eta ? *m.eta : NAN;
+      std::fprintf(out, "%s,0,%s,%s,%s,%s,%s,%s,%s,,%s\n", csv(p.param).c_str(),
+                   p.stable ? "true" : "false", std::string(analysis::toString(m.motion)).c_str(),
+                   csv(p.period).c_str(), csv(p.vMean).c_str(), csv(p.sMean).c_str(),
+                   csv(omegaRatio).c_str(), csv(eta).c_str(), csv(p.largestMultiplier()).c_str());
+    }
   }
   file.commit();
 }
@@ -87,23 +138,29 @@ void writeContinuationTable(const ContinuationResult& result, const std::string&
 void writeSpecialPoints(const ContinuationResult& result, const std::string& path) {
   std::string list = "[";
   int id = 0;
-  for (const analysis::SpecialPoint& s : result.branch.special) {
-    std::string eigenvalues = "[";
-    for (int i = 0; i < 4; ++i) {
-      eigenvalues += (i ? ", " : "") + std::string("[") + number(s.at.eigenvalues[i].real()) +
-                     ", " + number(s.at.eigenvalues[i].imag()) + "]";
-    }
-    eigenvalues += "]";
+  auto add = [&](std::string_view type, double value, const std::string& period,
+                 const char* key, const std::string& values, const model::FullModel::Core& state) {
     output::JsonObject o;
     o.field("id", ++id)
-        .field("type", analysis::toString(s.type))
+        .field("type", type)
         .field("param", "model." + std::string(result.parameter->key))
-        .field("value", s.at.param)
-        .raw("period", s.type == analysis::SpecialType::kHopf ? number(hopfPeriod(s.at)) : "null")
-        .raw("eigenvalues", eigenvalues)
-        .raw("state", "[" + number(s.at.state[0]) + ", " + number(s.at.state[1]) + ", " +
-                          number(s.at.state[2]) + ", " + number(s.at.state[3]) + "]");
+        .field("value", value)
+        .raw("period", period)
+        .raw(key, values)
+        .raw("state", stateList(state));
     list += (id > 1 ? ",\n " : "") + o.str();
+  };
+  if (result.equilibria) {
+    for (const analysis::SpecialPoint& s : result.equilibria->special) {
+      add(analysis::toString(s.type), s.at.param,
+          s.type == analysis::SpecialType::kHopf ? number(hopfPeriod(s.at)) : "null",
+          "eigenvalues", complexList(s.at.eigenvalues), s.at.state);
+    }
+  } else {
+    for (const analysis::OrbitSpecialPoint& s : result.orbits->special) {
+      add(analysis::toString(s.type), s.at.param, number(s.at.period), "multipliers",
+          complexList(s.at.multipliers), s.at.state);
+    }
   }
   list += "]\n";
   output::AtomicFile file(path);

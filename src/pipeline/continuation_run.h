@@ -2,26 +2,38 @@
 
 #include <string>
 
+#include <optional>
+
 #include "analysis/equilibrium_continuation.h"
 #include "analysis/motion_classifier.h"
+#include "analysis/orbit_continuation.h"
 #include "model/parameter_info.h"
 #include "scene/scene.h"
 
 // `spp continue`: the scene's attractor, simulated past its transient and
-// named, converged by Newton's method and followed in one of the model's
-// numbers (analysis/equilibrium_continuation.h), with its table and special
-// points written as docs/continuation.md describes.
+// named, converged by Newton's method (an equilibrium) or by shooting (a
+// periodic orbit) and followed in one of the model's numbers
+// (analysis/equilibrium_continuation.h, orbit_continuation.h), with its table
+// and special points written as docs/continuation.md describes.
 namespace spp::pipeline {
 
 struct ContinuationResult {
   analysis::Classification attractor;  // what the scene's run ended in
   const model::ParameterInfo* parameter = nullptr;
-  analysis::EquilibriumBranch branch;
+  std::optional<analysis::EquilibriumBranch> equilibria;  // one of the two
+  std::optional<analysis::OrbitBranch> orbits;
+  std::string stop() const { return equilibria ? equilibria->stop : orbits->stop; }
+  std::size_t points() const {
+    return equilibria ? equilibria->points.size() : orbits->points.size();
+  }
+  // "hopf model.g = 0.68465...", one a special point.
+  std::vector<std::string> specialLines() const;
 };
 
 // Throws scene::InputError (naming the scene's keys) where the attractor is
-// not an equilibrium of the full equations, SimulationFailure where the run
-// blows up.
+// neither an equilibrium nor a periodic orbit of the full equations (a
+// quasi-periodic one, the free particle's circle that turns with v),
+// SimulationFailure where the run blows up.
 ContinuationResult continueAttractor(const scene::Scene& scene,
                                      const model::ParameterInfo& parameter, double to);
 
@@ -29,8 +41,9 @@ ContinuationResult continueAttractor(const scene::Scene& scene,
 // leading_eigenvalue,largest_multiplier: one row a point of the branch.
 void writeContinuationTable(const ContinuationResult& result, const std::string& path);
 
-// A JSON list of {id, type, param, value, period, eigenvalues, state}: the
-// period is that of the orbit born at a Hopf point (2 pi / omega), else null.
+// A JSON list of {id, type, param, value, period, eigenvalues or
+// multipliers, state}: for a Hopf point the period of the orbit born there
+// (2 pi / omega); for a homoclinic end the period reached.
 void writeSpecialPoints(const ContinuationResult& result, const std::string& path);
 
 }  // namespace spp::pipeline

@@ -1,0 +1,66 @@
+#pragma once
+
+#include <Eigen/Core>
+#include <complex>
+#include <string>
+#include <vector>
+
+#include "analysis/equilibrium_continuation.h"
+#include "analysis/motion_classifier.h"
+#include "model/full_model.h"
+#include "model/parameter_info.h"
+
+// Pseudo-arclength continuation of periodic orbits of the full model's
+// (v1, v2, S11, S12) equations (zigzag-1, zigzag-2, circular-drift; the
+// position drifts and is left out) by single shooting, with the Floquet
+// multipliers of every orbit and the special points of a branch of cycles:
+// fold of cycles, period doubling, torus (Neimark-Sacker), and the approach
+// to a homoclinic orbit, where the period grows without bound.
+//
+// Unknowns Y = (u0, T, p): a point of the orbit, its period, the parameter.
+// Equations: phi_T(u0; p) - u0 = 0, the phase condition f(u0*) . (u0 - u0*) = 0
+// against the previous orbit's point u0*, and the arclength condition. The
+// flow phi_T and its derivatives (the monodromy matrix M = d phi / d u0, and
+// d phi / d p) come from one RK4 integration of the variational equations
+// with a fixed number of steps; the derivatives are those of the discrete
+// map, so Newton's method converges on it as on the exact one.
+namespace spp::analysis {
+
+struct OrbitPoint {
+  double param = 0.0;
+  model::FullModel::Core state = model::FullModel::Core::Zero();  // u0, on the orbit
+  double period = 0.0;
+  // The nontrivial multipliers (the trivial one, closest to 1, apart).
+  Eigen::Vector3cd multipliers = Eigen::Vector3cd::Zero();
+  std::complex<double> trivial = 1.0;
+  bool stable = false;  // every nontrivial |mu| < 1
+  double vMean = 0.0, sMean = 0.0;
+  // The centre's displacement over a period, (X, Y): the drift.
+  Eigen::Vector2d drift = Eigen::Vector2d::Zero();
+  Classification motion;  // the classifier's name for the orbit, run for a few periods
+  double largestMultiplier() const { return multipliers.cwiseAbs().maxCoeff(); }
+};
+
+enum class OrbitSpecialType { kFoldOfCycles, kPeriodDoubling, kTorus, kHomoclinic };
+std::string_view toString(OrbitSpecialType t);  // "fold-of-cycles", "period-doubling", ...
+
+struct OrbitSpecialPoint {
+  OrbitSpecialType type = OrbitSpecialType::kFoldOfCycles;
+  OrbitPoint at;  // for a homoclinic end: the last orbit, with param the extrapolated end
+  std::size_t after = 0;
+};
+
+struct OrbitBranch {
+  std::vector<OrbitPoint> points;
+  std::vector<OrbitSpecialPoint> special;
+  std::string stop;
+};
+
+// The branch through the periodic orbit near (start, period) at base's value
+// of `parameter`, followed towards settings.to. Throws std::invalid_argument
+// where shooting finds no orbit there.
+OrbitBranch continueOrbit(const model::Parameters& base, const model::ParameterInfo& parameter,
+                          const model::FullModel::Core& start, double period,
+                          const ContinuationSettings& settings);
+
+}  // namespace spp::analysis
