@@ -70,6 +70,7 @@ add_library(spp_frame STATIC
   frame/phase_portrait.cpp
   frame/phase_diagram.cpp
   frame/text_format.cpp
+  frame/trace_figure.cpp
   frame/trail.cpp
 )
 target_link_libraries(spp_frame PUBLIC spp_simulation PRIVATE spp_warnings)
@@ -142,6 +143,7 @@ add_library(spp_pipeline STATIC
   pipeline/run_limits.cpp
   pipeline/run_report.cpp
   pipeline/sweep_run.cpp
+  pipeline/trace_figure.cpp
 )
 target_link_libraries(spp_pipeline PUBLIC spp_scene spp_render spp_output PRIVATE spp_warnings)
 target_compile_definitions(spp_pipeline PRIVATE SPP_VERSION="${PROJECT_VERSION}")
@@ -172,6 +174,7 @@ add_library(spp_cli STATIC
   cli/portrait_command.cpp
   cli/render_command.cpp
   cli/simulate_command.cpp
+  cli/trace_command.cpp
 )
 target_link_libraries(spp_cli PUBLIC spp_pipeline spp_compare CLI11::CLI11 PRIVATE spp_warnings)
 if(SPP_WITH_MPI)

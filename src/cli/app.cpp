@@ -13,6 +13,7 @@
 #include "cli/portrait_command.h"
 #include "cli/render_command.h"
 #include "cli/simulate_command.h"
+#include "cli/trace_command.h"
 #include "compare/compare_files.h"
 #include "output/io_error.h"
 #include "output/png_writer.h"
@@ -111,6 +112,7 @@ int runApp(int argc, char** argv) {
   Action action;
   addRenderCommand(app, action);
   addPortraitCommand(app, action);
+  addTraceCommand(app, action);
   addClassifyCommand(app, action);
   addDiagramCommand(app, action);
   addBasinsCommand(app, action);
