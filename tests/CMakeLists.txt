@@ -55,7 +55,7 @@ spp_test(cli_tests
   SOURCES cli/simulate_cli_test.cpp cli/render_cli_test.cpp cli/classify_cli_test.cpp cli/diagram_cli_test.cpp
           cli/compare_cli_test.cpp cli/reliability_cli_test.cpp
           cli/bad_input_test.cpp cli/everyday_cli_test.cpp cli/sweep_table_cli_test.cpp
-          cli/run_folder_cli_test.cpp
+          cli/run_folder_cli_test.cpp cli/trace_cli_test.cpp
   LIBS spp_physics PNG::PNG LABELS cli-gl)
 target_compile_definitions(cli_tests PRIVATE SPP_EXECUTABLE="$<TARGET_FILE:spp>")
 add_dependencies(cli_tests spp)
@@ -66,6 +66,7 @@ spp_test(output_tests
 
 spp_test(frame_tests
   SOURCES frame/particle_view_test.cpp frame/phase_portrait_test.cpp frame/math_text_test.cpp
+          frame/trace_figure_test.cpp
   LIBS spp_frame LABELS frame)
 
 spp_test(render_tests

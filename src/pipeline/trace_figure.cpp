@@ -46,21 +46,23 @@ std::pair<double, double> traceWindow(const scene::Scene& scene, const TraceWind
       throw scene::InputError({.origin = "--to"}, "", *problem);
   }
   if (!(to > from)) {
-    throw scene::InputError({.origin = toOption}, "",
-                            w.to ? "must be after --from (" + number(from) + "), got " + number(to)
-                                 : "must be before the scene's end, transient + duration = " +
-                                       number(to) + ", got " + number(from));
+    throw scene::InputError(
+        {.origin = toOption}, "",
+        !w.to ? "must be before the scene's end, transient + duration = " + number(to) + ", got " +
+                    number(from)
+        : w.from
+            ? "must be after --from (" + number(from) + "), got " + number(to)
+            : "must be after the scene's time.transient (" + number(from) + "), got " + number(to));
   }
   const double samples = (to - from) / spacingOf(from, to);
   if (samples > scene::kMaxStoredSamples) {
-    throw scene::InputError({.origin = w.to     ? "--to"
-                                       : w.from ? "--from"
-                                                : "time.duration"},
-                            "",
-                            "a trace keeps a sample every " + number(kTraceSpacing) + ": " +
+    const std::string message = "a trace keeps a sample every " + number(kTraceSpacing) + ": " +
                                 scene::formatCount(samples) + " samples from " + number(from) +
                                 " to " + number(to) + ", more than " +
-                                scene::formatCount(scene::kMaxStoredSamples));
+                                scene::formatCount(scene::kMaxStoredSamples);
+    if (!w.from && !w.to)
+      throw scene::InputError(scene.where("time.duration"), "time.duration", message);
+    throw scene::InputError({.origin = w.to ? "--to" : "--from"}, "", message);
   }
   return {from, to};
 }

@@ -12,7 +12,7 @@ namespace spp::test {
 // there (relative to OUT, or empty when OUT is the PNG itself).
 struct GoldenCase {
   std::string name;  // tests/golden/NAME.png
-  std::string kind;  // frame, layout, portrait, diagram, scan, text
+  std::string kind;  // frame, layout, portrait, diagram, scan, trace, text
   std::string args;
   std::string produced;
 };
@@ -64,6 +64,11 @@ inline std::vector<GoldenCase> goldenCases() {
                    "diagram " + here + "sweeps/diagram_coarse.toml -o OUT" + figure, ""});
   cases.push_back(
       {"scan_coarse", "scan", "diagram " + here + "sweeps/scan_coarse.toml -o OUT" + figure, ""});
+  // The real-space trace of Fig 2(d): loops that cross, snapshots, arrows
+  // turning, the force with its strength.
+  cases.push_back({"trace_circular_drift", "trace",
+                   "trace " + scenes + "paper/fig2d_trace_circular_drift.toml -o OUT" + figure,
+                   ""});
   cases.push_back({"text_sample", "text",
                    "render " + here + "scenes/text_sample.toml -o OUT --png-level 9",
                    "frame_00000.png"});
