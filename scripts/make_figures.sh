@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
-# Every figure of the paper that spp reproduces, as PNG and SVG, into one
-# folder with an index page (index.md) that shows each beside what the
-# paper's caption says and the command that made it.
+# Every figure of the paper that spp reproduces, as PNG and SVG (the
+# real-space traces as PNG), into one folder with an index page (index.md)
+# that shows each beside what the paper's caption says and the command that
+# made it.
 #   bash scripts/make_figures.sh [DIR]     (DIR: media/, the README's figures)
 # after bash scripts/setup.sh build. The same checkout gives the same bytes:
 # rebuilding media/ leaves git status clean.
@@ -20,7 +21,8 @@ cat > "$index" <<'HEAD'
 Tarama & Ohta, *Dynamics of a deformable self-propelled particle under
 external forcing*. Each figure below was made by the command under it (run
 from the repository's root after `bash scripts/setup.sh build`); all of them
-by `bash scripts/make_figures.sh`. Each is here as PNG and as SVG.
+by `bash scripts/make_figures.sh`. Each is here as PNG and as SVG (the
+real-space traces as PNG).
 
 HEAD
 
@@ -51,21 +53,42 @@ figure() {
   echo "$dir/$name.png, $dir/$name.svg"
 }
 
-# A still after the scene's transient with a long trail: a real-space trace.
+# A real-space trace (spp trace) over a trace scene's [time] window, as PNG:
+# the path at one scale on x and y, snapshots, direction arrows, the force.
 trace() {
+  local name="$1" caption="$2" scene="$3"
+  "$spp" trace "$scene" -o "$dir/$name.png" -q
+  {
+    echo "## $name"
+    echo
+    echo "$caption"
+    echo
+    echo "![$name]($name.png)"
+    echo
+    echo '```'
+    echo "spp trace $scene -o $dir/$name.png"
+    echo '```'
+    echo
+  } >> "$index"
+  echo "$dir/$name.png"
+}
+
+# A still after the scene's transient with a long trail (Fig 7(d), which
+# has no trace scene).
+still() {
   local name="$1" caption="$2" scene="$3" at="$4"
   figure "$name" "$caption" render "$scene" --still "$at" -o OUT --size 960x540 \
     --set render.view=22 --set render.trail=80
 }
 
-trace fig2a "Fig 2(a): straight-falling motion under a gravity-like force, γ = 2, κ = 0.75, g = 1." \
-  scenes/gravity/straight_falling.toml 1080
-trace fig2b "Fig 2(b): zigzag-1 under a gravity-like force, γ = 3, κ = 0.2." \
-  scenes/gravity/zigzag1.toml 580
-trace fig2c "Fig 2(c): zigzag-2 under a gravity-like force, γ = 3, κ = 0.2." \
-  scenes/gravity/zigzag2.toml 1080
-trace fig2d "Fig 2(d): circular-drift motion under a gravity-like force, γ = 3, κ = 0.2." \
-  scenes/gravity/circular_drift.toml 1080
+trace fig2a "Fig 2(a): straight-falling motion under a gravity-like force, γ = 2, κ = 0.75, g = 1: a segment of 10 time units, n across the fall. The arrows indicate the direction of migration." \
+  scenes/paper/fig2a_trace_straight_falling.toml
+trace fig2b "Fig 2(b): zigzag-1 under a gravity-like force, γ = 3, κ = 0.2, g = 1.2: three periods." \
+  scenes/paper/fig2b_trace_zigzag1.toml
+trace fig2c "Fig 2(c): zigzag-2 under a gravity-like force, γ = 3, κ = 0.2, g = 1: three periods." \
+  scenes/paper/fig2c_trace_zigzag2.toml
+trace fig2d "Fig 2(d): circular-drift motion under a gravity-like force, γ = 3, κ = 0.2, g = 0.7: three turns, the circle's centre drifting nearly across the force." \
+  scenes/paper/fig2d_trace_circular_drift.toml
 
 figure fig3 "Fig 3: the four motions of Fig 2 as attractors in the φ-ψ plane, over the reduced equations' direction field and fixed points (filled square stable, open circle unstable, cross saddle)." \
   portrait scenes/gravity/straight_falling.toml scenes/gravity/zigzag1.toml \
@@ -85,13 +108,13 @@ figure fig5 "Fig 5: the drift angle η of the circular-drift motion against g, �
 figure fig6 "Fig 6: the dynamical phase diagram on the γ-h plane under an electric-like force, κ = 0.5, with h_H (thick), h* (thick dotted) and h_p (thin)." \
   diagram scenes/paper/fig6_electric_kappa05.toml -o OUT
 
-trace fig7a "Fig 7(a): straight motion along E, n perpendicular to E, γ = 3, h = 1.3." \
-  scenes/electric/straight.toml 1080
-trace fig7b "Fig 7(b): zigzag-1 under an electric-like force, γ = 3, h = 0.6." \
-  scenes/electric/zigzag1.toml 580
-trace fig7c "Fig 7(c): zigzag-2 under an electric-like force, γ = 3, h = 0.5." \
-  scenes/electric/zigzag2.toml 1080
-trace fig7d "Fig 7(d): circular motion under an electric-like force, γ = 3, h = 0.3." \
+trace fig7a "Fig 7(a): straight motion along E, n perpendicular to E, γ = 3, h = 1.3: a segment of 10 time units." \
+  scenes/paper/fig7a_trace_straight.toml
+trace fig7b "Fig 7(b): zigzag-1 under an electric-like force, γ = 3, h = 0.6: three periods along E." \
+  scenes/paper/fig7b_trace_zigzag1.toml
+trace fig7c "Fig 7(c): zigzag-2 under an electric-like force, γ = 3, h = 0.5: three periods, drifting across E." \
+  scenes/paper/fig7c_trace_zigzag2.toml
+still fig7d "Fig 7(d): circular motion under an electric-like force, γ = 3, h = 0.3." \
   scenes/electric/circular.toml 1080
 
 figure fig8 "Fig 8: the four motions of Fig 7 in the φ-ψ plane." \
@@ -103,8 +126,8 @@ figure fig9a "Fig 9(a): ω/ω₀ of circular, zigzag-1 and zigzag-2 against h, �
 figure fig9b "Fig 9(b): the same at γ = 4." \
   diagram scenes/paper/fig9b_frequency_electric_gamma4.toml -o OUT
 
-trace fig10a "Fig 10(a): the full model near the circular-drift / zigzag-1 boundary, γ = 3, κ = 0.75, g = 0.232, in real space." \
-  scenes/paper/fig10a_full_g0232.toml 2080
+trace fig10a "Fig 10(a): the full model near the circular-drift / zigzag-1 boundary, γ = 3, κ = 0.75, g = 0.232, in real space: two periods of an orbit that mixes circular drift and zigzag swings." \
+  scenes/paper/fig10a_trace_full_g0232.toml
 figure fig10b "Fig 10(b): the same in the φ-ψ plane (spp names it unclassified: φ swings over more than 2π without winding); (c), (d): the reduced equations on either side of the saddle-homoclinic threshold, circular-drift at g = 0.245132 and zigzag-1 at g = 0.245133." \
   portrait scenes/paper/fig10a_full_g0232.toml scenes/paper/fig10c_reduced_g0245132.toml \
   scenes/paper/fig10d_reduced_g0245133.toml -o OUT --size 1800x600

@@ -117,8 +117,13 @@ Plan plan(const TraceFigure& t) {
 }
 
 // The plot's place: the figure's rect after the margins, the parameter line under it.
+// Whole pixels, so that the frame's edges fall on the same pixels as the
+// viewport's.
 PixelRect tracePlot(const PixelRect& rect, const AxesLayout& l, double u) {
-  return plotArea(rect, l, u, l.legendRowHeight * u);
+  const PixelRect r = plotArea(rect, l, u, l.legendRowHeight * u);
+  const double x = std::ceil(r.x), y = std::ceil(r.y);
+  return {x, y, std::max(1.0, std::floor(r.x + r.width) - x),
+          std::max(1.0, std::floor(r.y + r.height) - y)};
 }
 
 // The forces, each once, in a column right of the plot: an arrow along a
@@ -318,11 +323,12 @@ void describeTraceFigure(const TraceFigure& t, const PixelRect& rect, double u, 
     view.shapes.emplace_back(solidLine({at - reach * n, at + reach * n}, palette::kAxis, 1.4 * u));
   }
   describeDirection(t, p.choices, view.camera.pixelsPerUnit, u, view);
-  const auto [lo, hi] = view.camera.visibleWorld();
-  view.shapes.emplace_back(plotFrame(lo, hi, layout, u));
   out.views.push_back(std::move(view));
 
+  // The frame over the path, in a view that does not clip its outer half.
   View marks = pixelView(rect);
+  marks.shapes.emplace_back(plotFrame(toWorld({plot.x, plot.y + plot.height}),
+                                      toWorld({plot.x + plot.width, plot.y}), layout, u));
   describeAxes(plot, x, y, layout, u, marks, out);
   if (forces) describeForces(t.caption.parameters, plot, u, marks, out);
   out.views.push_back(std::move(marks));

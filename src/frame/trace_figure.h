@@ -43,7 +43,7 @@ std::pair<int, int> traceFigureSize(const TraceFigure& trace, std::optional<int>
 // The figure within `rect`. What goes into `out`, in order: a view of the
 // plot (its camera maps x-y at one scale on both axes onto the plot: the
 // path as one Polyline, each snapshot as an Ellipse and its long axis n as a
-// Polyline, the direction arrows, the plot's frame); a view in pixels with
+// Polyline, the direction arrows); a view in pixels with the plot's frame,
 // the tick marks and the forces (an Arrow for a force on v, double-headed
 // Arrows along the axis of a tensor on S), and the labels (tick labels, "x"
 // and "y", the title above the plot, a label "g = 1.2" under each force, and

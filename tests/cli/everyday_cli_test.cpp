@@ -237,7 +237,7 @@ TEST(Everyday, AMistypedCommandIsNamedWithTheNearestOne) {
 
 TEST(Everyday, EveryCommandsHelpListsExitCodesAndPointsToTheDocs) {
   for (const char* command :
-       {"render", "portrait", "classify", "diagram", "basins", "simulate", "compare"}) {
+       {"render", "portrait", "trace", "classify", "diagram", "basins", "simulate", "compare"}) {
     const ProgramResult r = runSpp(std::string(command) + " --help");
     EXPECT_EQ(r.exitCode, 0) << command;
     EXPECT_NE(r.out.find("Exit codes"), std::string::npos) << command;
