@@ -64,6 +64,7 @@ add_library(spp_frame STATIC
   frame/animation_frame.cpp
   frame/captions.cpp
   frame/figure_axes.cpp
+  frame/force_glyph.cpp
   frame/grid.cpp
   frame/math_text.cpp
   frame/particle_view.cpp

@@ -5,6 +5,7 @@
 
 #include "frame/body.h"
 #include "frame/figure_axes.h"
+#include "frame/force_glyph.h"
 #include "frame/grid.h"
 #include "frame/palette.h"
 #include "frame/shapes.h"
@@ -61,10 +62,9 @@ std::optional<View> forceInset(const model::Parameters& p, const PixelRect& rect
         toWorld({inset.x + (static_cast<double>(i) + 0.5) * side, inset.y + 0.5 * side});
     if (f.actsOnVelocity()) {
       // Length grows with the force and saturates: F / (F + 1) of the cell.
-      const Vec2 unit = Vec2(f.force[0], f.force[1]);
-      const double magnitude = std::abs(strength) * unit.norm();
+      const double magnitude = std::abs(strength) * Vec2(f.force[0], f.force[1]).norm();
       const double l = std::max(0.2, magnitude / (magnitude + 1.0)) * 0.8 * side;
-      const Vec2 along = unit.normalized() * (strength > 0 ? 1.0 : -1.0);
+      const Vec2 along = forceDirection(f, strength);
       view.shapes.emplace_back(Arrow{.from = centre + (-0.5 * l) * along,
                                      .to = centre + (0.5 * l) * along,
                                      .color = palette::kForce,
@@ -73,24 +73,10 @@ std::optional<View> forceInset(const model::Parameters& p, const PixelRect& rect
                                      .headWidthPx = 11.0 * u});
     }
     if (f.actsOnDeformation()) {
-      // The axis of the tensor (Q11, Q12) = q (cos 2a, sin 2a) / 2 is at angle a.
-      // Three lines 0.7 of the cell long, 0.22 of it apart: their far corners
-      // stay within 0.42 of the centre, inside the cell at every angle.
-      const double angle = 0.5 * std::atan2(f.tensor[1], f.tensor[0]);
-      const Vec2 along(std::cos(angle), std::sin(angle)), across(-along.y(), along.x());
-      const double l = 0.7 * side;
+      // Fainter for a weaker field.
       const float alpha =
           static_cast<float>(0.35 + 0.65 * std::abs(strength) / (std::abs(strength) + 1.0));
-      for (double y : {-0.22 * side, 0.0, 0.22 * side}) {
-        const Vec2 middle = centre + y * across;
-        view.shapes.emplace_back(Arrow{.from = middle - 0.5 * l * along,
-                                       .to = middle + 0.5 * l * along,
-                                       .color = palette::kForce.withAlpha(alpha),
-                                       .widthPx = 2.0 * u,
-                                       .headLengthPx = 10.0 * u,
-                                       .headWidthPx = 8.0 * u,
-                                       .doubleHeaded = true});
-      }
+      appendFieldLines(f, centre, side, palette::kForce.withAlpha(alpha), u, view);
     }
   }
   return view;
@@ -146,18 +132,8 @@ View particleView(const ParticleViewInput& in, const PixelRect& viewport) {
 
   const BodyShape body =
       bodyShape(in.now.polar.s, in.now.polar.theta, r.bodyRadius, r.deformationScale);
-  view.shapes.emplace_back(Ellipse{.center = position,
-                                   .semiMajor = body.semiMajor,
-                                   .semiMinor = body.semiMinor,
-                                   .angle = body.angle,
-                                   .fill = palette::kBodyFill,
-                                   .stroke = palette::kBodyEdge,
-                                   .strokePx = 1.5 * u});
-  // The long axis n, a little beyond the body on both sides.
-  const Vec2 n(std::cos(body.angle), std::sin(body.angle));
-  const double reach = 1.3 * body.semiMajor;
-  view.shapes.emplace_back(
-      solidLine({position - reach * n, position + reach * n}, palette::kAxis, 1.5 * u));
+  // The body and its long axis n, a little beyond it on both sides.
+  appendBody(position, body, 1.5 * u, view);
   // The velocity, proportional to |v|; left out when shorter than its own head.
   const Vec2 velocity(in.now.v1, in.now.v2);
   const Vec2 tip = position + r.velocityScale * velocity;

@@ -5,6 +5,7 @@
 
 #include "frame/body.h"
 #include "frame/figure_axes.h"
+#include "frame/force_glyph.h"
 #include "frame/grid.h"
 #include "frame/palette.h"
 #include "frame/shapes.h"
@@ -27,7 +28,6 @@ namespace {
 //   snapshots (so that none falls on one where the speed is even), k the
 //   smallest that keeps them at most a third of the extent apart.
 constexpr double kBodyShare = 1.0 / 45.0;
-constexpr double kAxisReach = 1.3;  // the long axis beyond the body, as in the animation
 constexpr double kSnapshotGap = 3.0;
 constexpr int kMinSnapshots = 3, kMaxSnapshots = 14;
 constexpr double kArrowSpacingShare = 1.0 / 3.0;
@@ -138,7 +138,7 @@ void describeForces(const model::Parameters& p, const PixelRect& plot, double u,
     const double strength = f->strengthIn(p);
     const Vec2 centre = toWorld({x + 0.5 * kKeyWidth * u, top + 0.5 * side});
     if (f->actsOnVelocity()) {
-      const Vec2 along = Vec2(f->force[0], f->force[1]).normalized() * (strength > 0 ? 1.0 : -1.0);
+      const Vec2 along = forceDirection(*f, strength);
       const double l = 0.8 * side;
       marks.shapes.emplace_back(Arrow{.from = centre - 0.5 * l * along,
                                       .to = centre + 0.5 * l * along,
@@ -147,22 +147,7 @@ void describeForces(const model::Parameters& p, const PixelRect& plot, double u,
                                       .headLengthPx = 14.0 * u,
                                       .headWidthPx = 11.0 * u});
     }
-    if (f->actsOnDeformation()) {
-      // The tensor (Q11, Q12) = q (cos 2a, sin 2a) / 2 has its axis at angle a.
-      const double angle = 0.5 * std::atan2(f->tensor[1], f->tensor[0]);
-      const Vec2 along(std::cos(angle), std::sin(angle)), across(-along.y(), along.x());
-      const double l = 0.7 * side;
-      for (const double y : {-0.22 * side, 0.0, 0.22 * side}) {
-        const Vec2 middle = centre + y * across;
-        marks.shapes.emplace_back(Arrow{.from = middle - 0.5 * l * along,
-                                        .to = middle + 0.5 * l * along,
-                                        .color = palette::kForce,
-                                        .widthPx = 2.0 * u,
-                                        .headLengthPx = 10.0 * u,
-                                        .headWidthPx = 8.0 * u,
-                                        .doubleHeaded = true});
-      }
-    }
+    if (f->actsOnDeformation()) appendFieldLines(*f, centre, side, palette::kForce, u, marks);
     out.labels.push_back(
         {.text = std::string(f->strength.symbol) + " = " + formatNumber(strength, 4),
          .position = {x + 0.5 * kKeyWidth * u, top + side + kKeyLabelDrop * u},
@@ -310,17 +295,7 @@ void describeTraceFigure(const TraceFigure& t, const PixelRect& rect, double u, 
   for (const std::size_t i : p.snapshots) {
     const simulation::Sample& s = t.samples[i];
     const BodyShape body = snapshotShape(s, p.choices.bodyRadius, t.deformationScale);
-    const Vec2 at = positionOf(s);
-    view.shapes.emplace_back(Ellipse{.center = at,
-                                     .semiMajor = body.semiMajor,
-                                     .semiMinor = body.semiMinor,
-                                     .angle = body.angle,
-                                     .fill = palette::kBodyFill,
-                                     .stroke = palette::kBodyEdge,
-                                     .strokePx = 1.2 * u});
-    const Vec2 n(std::cos(body.angle), std::sin(body.angle));
-    const double reach = kAxisReach * body.semiMajor;
-    view.shapes.emplace_back(solidLine({at - reach * n, at + reach * n}, palette::kAxis, 1.4 * u));
+    appendBody(positionOf(s), body, 1.3 * u, view);
   }
   describeDirection(t, p.choices, view.camera.pixelsPerUnit, u, view);
   out.views.push_back(std::move(view));
