@@ -31,6 +31,7 @@ constexpr double kBodyShare = 1.0 / 45.0;
 constexpr double kSnapshotGap = 3.0;
 constexpr int kMinSnapshots = 3, kMaxSnapshots = 14;
 constexpr double kArrowSpacingShare = 1.0 / 3.0;
+constexpr double kRestExtent = 1e-3;
 
 // The plot's sizes at scale 1 (frame/figure_axes.h): the usual margins, and
 // a column to the right of the plot for the forces.
@@ -53,8 +54,10 @@ AxesLayout traceLayout(bool forces) {
 AxisSpec lengthAxis(double from, double to, double targetCount, const char* label) {
   const double step = niceStep(to - from, targetCount);
   const double largest = std::max({std::abs(from), std::abs(to), step});
-  const int digits = std::max(
-      1, static_cast<int>(std::floor(std::log10(largest)) - std::floor(std::log10(step))) + 1);
+  // Every integer digit too: %g would write 950 to two digits as 9.5e+02.
+  const double magnitude = std::floor(std::log10(largest));
+  const int digits = std::max({1, static_cast<int>(magnitude - std::floor(std::log10(step))) + 1,
+                               static_cast<int>(magnitude) + 1});
   return {from, to, niceTicks(from, to, targetCount, digits), label};
 }
 
@@ -149,7 +152,7 @@ void describeForces(const model::Parameters& p, const PixelRect& plot, double u,
     }
     if (f->actsOnDeformation()) appendFieldLines(*f, centre, side, palette::kForce, u, marks);
     out.labels.push_back(
-        {.text = std::string(f->strength.symbol) + " = " + formatNumber(strength, 4),
+        {.text = std::string(f->strength.symbol) + " = " + formatNumber(strength, 6),
          .position = {x + 0.5 * kKeyWidth * u, top + side + kKeyLabelDrop * u},
          .sizePx = 15.0 * u,
          .color = palette::kText,
@@ -205,13 +208,14 @@ TraceChoices traceChoices(const TraceFigure& t) {
     stretch = std::max(stretch, snapshotShape(s, 1.0, t.deformationScale).semiMajor);
   }
   const double extent = (hi - lo).maxCoeff();
-  // A particle at rest: the plot is its body, a unit across.
-  c.bodyRadius = extent > 0 ? kBodyShare * extent : 0.5;
-  if (!(c.pathLength > 1e-9 * std::max(1.0, extent))) {
-    c.pathLength = 0;
+  // A particle at rest (a path within a thousandth of a unit, as a
+  // motionless state decays): the plot is its body, a unit across.
+  if (!(extent > kRestExtent)) {
+    c.bodyRadius = 0.5;
     c.snapshots = 1;
     return c;
   }
+  c.bodyRadius = kBodyShare * extent;
   const double reach = kAxisReach * c.bodyRadius * stretch;
   const double fit = std::floor(c.pathLength / (kSnapshotGap * reach)) + 1;
   c.snapshots = static_cast<int>(std::clamp(fit, double{kMinSnapshots}, double{kMaxSnapshots}));

@@ -60,19 +60,12 @@ TraceFigure circularDrift() {
       33.0, test::params(3, 0.2, 0.7));
 }
 
-struct Described {
-  Frame frame;
-  const View* plot = nullptr;
-  const View* marks = nullptr;
-};
-
-Described describe(const TraceFigure& t, int width = 1100, int height = 700) {
-  Described d;
-  d.frame.width = width;
-  d.frame.height = height;
-  describeTraceFigure(t, {0, 0, static_cast<double>(width), static_cast<double>(height)}, 1.0,
-                      d.frame);
-  return d;
+Frame describe(const TraceFigure& t, int width = 1100, int height = 700) {
+  Frame f;
+  f.width = width;
+  f.height = height;
+  describeTraceFigure(t, {0, 0, static_cast<double>(width), static_cast<double>(height)}, 1.0, f);
+  return f;
 }
 
 bool inside(const PixelRect& r, const Vec2& p) {
@@ -90,7 +83,7 @@ std::size_t labelsWithText(const Frame& f, const std::string& text) {
 TEST(TraceFigure, OneUnitOfLengthIsTheSameOnBothAxes) {
   for (const TraceFigure& t : {straightFall(), circularDrift()}) {
     for (const auto& [w, h] : {std::pair{1100, 700}, std::pair{600, 1000}}) {
-      const Frame f = describe(t, w, h).frame;
+      const Frame f = describe(t, w, h);
       ASSERT_GE(f.views.size(), 2u);
       const Camera& c = f.views[0].camera;
       const Vec2 o = c.toPixels({0, 0}), ex = c.toPixels({1, 0}), ey = c.toPixels({0, 1});
@@ -103,7 +96,7 @@ TEST(TraceFigure, OneUnitOfLengthIsTheSameOnBothAxes) {
 TEST(TraceFigure, TheWholePathAndEverySnapshotAreInsideThePlot) {
   for (const TraceFigure& t : {straightFall(), circularDrift()}) {
     for (const auto& [w, h] : {std::pair{1100, 700}, std::pair{500, 900}, std::pair{1600, 400}}) {
-      const Frame f = describe(t, w, h).frame;
+      const Frame f = describe(t, w, h);
       const Camera& c = f.views[0].camera;
       const PixelRect plot = c.viewport;
       for (const simulation::Sample& s : t.samples) {
@@ -134,7 +127,7 @@ TEST(TraceFigure, TheWholePathAndEverySnapshotAreInsideThePlot) {
 TEST(TraceFigure, SnapshotsAndArrowsAsTheChoicesSay) {
   for (const TraceFigure& t : {straightFall(), circularDrift()}) {
     const TraceChoices c = traceChoices(t);
-    const Frame f = describe(t).frame;
+    const Frame f = describe(t);
     EXPECT_GE(c.snapshots, 3) << "several snapshots even of a straight motion";
     EXPECT_LE(c.snapshots, 14);
     EXPECT_GE(c.arrows, c.snapshots - 1);
@@ -158,7 +151,7 @@ TEST(TraceFigure, SnapshotsAndArrowsAsTheChoicesSay) {
   }
   // At even time steps, the first and last sample among them.
   const TraceFigure t = circularDrift();
-  const auto ellipses = shapesOf<Ellipse>(describe(t).frame.views[0]);
+  const auto ellipses = shapesOf<Ellipse>(describe(t).views[0]);
   EXPECT_NEAR(ellipses.front()->center.x(), t.samples.front().x, 1e-12);
   EXPECT_NEAR(ellipses.back()->center.y(), t.samples.back().y, 1e-12);
 }
@@ -166,14 +159,14 @@ TEST(TraceFigure, SnapshotsAndArrowsAsTheChoicesSay) {
 TEST(TraceFigure, SnapshotsHaveTheAnimationsShapeRule) {
   const TraceFigure t = straightFall();
   const TraceChoices c = traceChoices(t);
-  for (const Ellipse* e : shapesOf<Ellipse>(describe(t).frame.views[0])) {
+  for (const Ellipse* e : shapesOf<Ellipse>(describe(t).views[0])) {
     EXPECT_NEAR(e->semiMajor * e->semiMinor, c.bodyRadius * c.bodyRadius, 1e-12) << "constant area";
     EXPECT_NEAR(e->semiMajor / e->semiMinor, std::exp(t.deformationScale * 0.8), 1e-12)
         << "aspect exp(k s)";
     EXPECT_NEAR(std::cos(e->angle), 1.0, 1e-12) << "long axis n across the fall";
   }
   // Neighbouring snapshots along the straight path do not touch.
-  const auto ellipses = shapesOf<Ellipse>(describe(t).frame.views[0]);
+  const auto ellipses = shapesOf<Ellipse>(describe(t).views[0]);
   for (std::size_t i = 1; i < ellipses.size(); ++i) {
     EXPECT_GT((ellipses[i]->center - ellipses[i - 1]->center).norm(), 2 * ellipses[i]->semiMajor);
   }
@@ -193,7 +186,7 @@ const simulation::Sample& atArcLength(const TraceFigure& t, double at) {
 TEST(TraceFigure, ArrowsAreTangentAndPointTheWayTheParticleGoes) {
   for (const TraceFigure& t : {straightFall(), circularDrift()}) {
     const TraceChoices c = traceChoices(t);
-    const auto arrows = directionArrows(describe(t).frame);
+    const auto arrows = directionArrows(describe(t));
     for (std::size_t j = 0; j < arrows.size(); ++j) {
       const Arrow* a = arrows[j];
       const Vec2 d = (a->to - a->from).normalized();
@@ -210,7 +203,7 @@ TEST(TraceFigure, ArrowsAreTangentAndPointTheWayTheParticleGoes) {
 TEST(TraceFigure, ArrowsAtEvenArcLengthIntervals) {
   const TraceFigure t = circularDrift();
   const TraceChoices c = traceChoices(t);
-  const auto arrows = directionArrows(describe(t).frame);
+  const auto arrows = directionArrows(describe(t));
   ASSERT_GE(arrows.size(), 2u);
   // Between neighbours along the path: the path's length over their count
   // (a chord of a circle of radius >= 2.8 a little shorter than the arc).
@@ -227,7 +220,7 @@ TEST(TraceFigure, ArrowsAtEvenArcLengthIntervals) {
 TEST(TraceFigure, AStraightMotionAndACircularDriftComeOutDifferently) {
   auto directions = [](const TraceFigure& t) {
     std::vector<double> out;
-    for (const Arrow* a : directionArrows(describe(t).frame)) {
+    for (const Arrow* a : directionArrows(describe(t))) {
       out.push_back(std::atan2(a->to.y() - a->from.y(), a->to.x() - a->from.x()));
     }
     return out;
@@ -244,7 +237,7 @@ TEST(TraceFigure, AStraightMotionAndACircularDriftComeOutDifferently) {
 
 TEST(TraceFigure, TheForceIsDrawnOnceWithItsStrength) {
   {
-    const Frame f = describe(circularDrift()).frame;
+    const Frame f = describe(circularDrift());
     ASSERT_EQ(f.views.size(), 2u);
     std::size_t force = 0;
     for (const Arrow* a : shapesOf<Arrow>(f.views[1])) {
@@ -260,7 +253,7 @@ TEST(TraceFigure, TheForceIsDrawnOnceWithItsStrength) {
     // The electric-like field: an axis, double-headed lines along E = (1, 0).
     TraceFigure t = circularDrift();
     t.caption.parameters = test::params(3, 0.5, 0.0, 0.6);
-    const Frame f = describe(t).frame;
+    const Frame f = describe(t);
     const auto lines = shapesOf<Arrow>(f.views[1]);
     ASSERT_EQ(lines.size(), 3u);
     for (const Arrow* a : lines) {
@@ -274,7 +267,7 @@ TEST(TraceFigure, TheForceIsDrawnOnceWithItsStrength) {
     // No force: nothing drawn for one.
     TraceFigure t = circularDrift();
     t.caption.parameters = test::params(3, 0.5);
-    EXPECT_TRUE(shapesOf<Arrow>(describe(t).frame.views[1]).empty());
+    EXPECT_TRUE(shapesOf<Arrow>(describe(t).views[1]).empty());
   }
 }
 
@@ -296,7 +289,7 @@ TEST(TraceFigure, AxisLabelsTitleAndParametersWithNoTextTouchingOtherTextOrTheEd
   for (const TraceFigure& t : {straightFall(), circularDrift()}) {
     const TraceFigure* trace = &t;
     const auto [w, h] = traceFigureSize(*trace, std::nullopt, std::nullopt, 1.0);
-    const Frame f = describe(t, w, h).frame;
+    const Frame f = describe(t, w, h);
     EXPECT_EQ(labelsWithText(f, "x"), 1u);
     EXPECT_EQ(labelsWithText(f, "y"), 1u);
     EXPECT_EQ(labelsWithText(f, "a trace"), 1u);
@@ -317,6 +310,22 @@ TEST(TraceFigure, AxisLabelsTitleAndParametersWithNoTextTouchingOtherTextOrTheEd
       }
     }
   }
+}
+
+TEST(TraceFigure, AParticleAtRestIsOneSnapshotInAPlotAUnitAcross) {
+  // A motionless state, still creeping by 1e-12.
+  const TraceFigure t =
+      traceOf([](double s) { return Vec2(0.58 + 1e-14 * s, 0.17); },
+              [](double) { return Vec2(1e-14, 0); }, 50.0, test::params(-0.5, 0.5));
+  const TraceChoices c = traceChoices(t);
+  EXPECT_EQ(c.snapshots, 1);
+  EXPECT_EQ(c.arrows, 0);
+  const Frame f = describe(t);
+  EXPECT_EQ(shapesOf<Ellipse>(f.views[0]).size(), 1u);
+  EXPECT_TRUE(directionArrows(f).empty());
+  const auto [lo, hi] = f.views[0].camera.visibleWorld();
+  EXPECT_GT((hi - lo).minCoeff(), 1.0);
+  EXPECT_LT((hi - lo).minCoeff(), 3.0);
 }
 
 TEST(TraceFigure, TheSizeFollowsThePathWhereNotGiven) {
