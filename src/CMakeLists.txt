@@ -66,12 +66,14 @@ add_library(spp_frame STATIC
   frame/animation_frame.cpp
   frame/captions.cpp
   frame/figure_axes.cpp
+  frame/force_glyph.cpp
   frame/grid.cpp
   frame/math_text.cpp
   frame/particle_view.cpp
   frame/phase_portrait.cpp
   frame/phase_diagram.cpp
   frame/text_format.cpp
+  frame/trace_figure.cpp
   frame/trail.cpp
 )
 target_link_libraries(spp_frame PUBLIC spp_simulation PRIVATE spp_warnings)
@@ -145,6 +147,7 @@ add_library(spp_pipeline STATIC
   pipeline/run_limits.cpp
   pipeline/run_report.cpp
   pipeline/sweep_run.cpp
+  pipeline/trace_figure.cpp
 )
 target_link_libraries(spp_pipeline PUBLIC spp_scene spp_render spp_output PRIVATE spp_warnings)
 target_compile_definitions(spp_pipeline PRIVATE SPP_VERSION="${PROJECT_VERSION}")
@@ -176,6 +179,7 @@ add_library(spp_cli STATIC
   cli/portrait_command.cpp
   cli/render_command.cpp
   cli/simulate_command.cpp
+  cli/trace_command.cpp
 )
 target_link_libraries(spp_cli PUBLIC spp_pipeline spp_compare CLI11::CLI11 PRIVATE spp_warnings)
 if(SPP_WITH_MPI)

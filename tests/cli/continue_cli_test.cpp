@@ -40,11 +40,12 @@ TEST(ContinueCli, FindsTheHopfPointOfTheStraightFallingMotionAtGStar) {
 }
 
 TEST(ContinueCli, RefusesWhatItCannotFollowWithOneLine) {
-  const std::string zigzag = std::string(SPP_SOURCE_DIR) + "/scenes/gravity/zigzag1.toml";
+  const std::string reduced =
+      std::string(SPP_SOURCE_DIR) + "/scenes/paper/fig10c_reduced_g0245132.toml";
   struct Case {
     std::string args, says;
   } cases[] = {
-      {"continue " + zigzag + " --param model.g --to 1", "is zigzag-1, a periodic orbit"},
+      {"continue " + reduced + " --param model.g --to 0.3", "follows the full equations"},
       {"continue " + kFalling + " --param model.gg --to 1", "--param: error: expected one of"},
       {"continue " + kFalling + " --param model.kappa --to -1", "--to: error: must be > 0"},
       {"continue " + kFalling + " --param model.g", "--to is required"},
