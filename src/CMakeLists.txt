@@ -87,6 +87,7 @@ add_custom_command(
 
 # The only layer that knows GL: OSMesa (never libGL as well), FreeType.
 add_library(spp_render STATIC
+  render/dashes.cpp
   render/gl_api.cpp
   render/glyph_atlas.cpp
   render/svg_document.cpp

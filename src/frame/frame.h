@@ -80,6 +80,10 @@ struct Polyline {
   std::vector<Vec2> points;
   std::vector<Color> colors;  // one per point, or one for all
   double widthPx = 1;
+  // Dashes along the whole path, in pixels: on, off, on, off, ... from its
+  // start, running on across its bends; empty: solid. One shape however many
+  // dashes, so that a vector figure strokes it as one dashed path.
+  std::vector<double> dashPx;
 };
 
 struct Arrow {

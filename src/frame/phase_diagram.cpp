@@ -159,9 +159,8 @@ void describePhaseDiagram(const PhaseDiagram& d, const PixelRect& rect, double u
         // Dots 2.5 widths apart, and at least 4 px between a thin line's
         // dots, which antialiasing would otherwise join into a solid line.
         const double period = std::max(2.5 * l.widthPx, l.widthPx + 4.0) * u;
-        for (Polyline& p : l.dotted ? dottedLine(piece, l.color, l.widthPx * u, period)
-                                    : std::vector{solidLine(piece, l.color, l.widthPx * u)})
-          view.shapes.emplace_back(std::move(p));
+        view.shapes.emplace_back(l.dotted ? dottedLine(piece, l.color, l.widthPx * u, period)
+                                          : solidLine(piece, l.color, l.widthPx * u));
       }
       piece.clear();
     };

@@ -1,7 +1,6 @@
 #pragma once
 
-#include <algorithm>
-#include <cmath>
+#include <utility>
 #include <vector>
 
 #include "frame/frame.h"
@@ -18,23 +17,14 @@ inline Polyline solidLine(std::vector<Vec2> points, const Color& color, double w
 }
 
 // A dotted line through points in pixels: dots `widthPx` long, `periodPx`
-// apart, along the whole path (the dots run on across its bends).
-inline std::vector<Polyline> dottedLine(const std::vector<Vec2>& points, const Color& color,
-                                        double widthPx, double periodPx) {
-  std::vector<Polyline> dots;
-  double phase = 0;  // distance along the path from the start of the current period
-  for (std::size_t i = 0; i + 1 < points.size(); ++i) {
-    const Vec2 a = points[i], b = points[i + 1];
-    const double length = (b - a).norm();
-    if (length <= 0) continue;
-    const Vec2 d = (b - a) / length;
-    for (double at = -phase; at < length; at += periodPx) {
-      const double from = std::max(at, 0.0), to = std::min(at + widthPx, length);
-      if (to > from) dots.push_back(solidLine({a + from * d, a + to * d}, color, widthPx));
-    }
-    phase = std::fmod(phase + length, periodPx);
-  }
-  return dots;
+// apart, along the whole path (the dots run on across its bends). One
+// polyline with a dash pattern: the renderer cuts the dots, a vector figure
+// strokes one dashed path.
+inline Polyline dottedLine(std::vector<Vec2> points, const Color& color, double widthPx,
+                           double periodPx) {
+  Polyline p = solidLine(std::move(points), color, widthPx);
+  if (periodPx > widthPx) p.dashPx = {widthPx, periodPx - widthPx};
+  return p;
 }
 
 // A view over `rect` whose world unit is a pixel, y up: pixel (x, y) is world

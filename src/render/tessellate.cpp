@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "render/dashes.h"
+
 namespace spp::render {
 
 using frame::Color;
@@ -68,10 +70,17 @@ void appendPixelPolyline(const std::vector<Vec2>& input, const std::vector<Color
 
 void appendPolyline(const frame::Polyline& line, const frame::Camera& camera,
                     std::vector<StrokeVertex>& out) {
-  std::vector<Vec2> pixels;
-  pixels.reserve(line.points.size());
-  for (const Vec2& p : line.points) pixels.push_back(camera.toPixels(p));
-  appendPixelPolyline(pixels, line.colors, line.widthPx, out);
+  PixelPath pixels;
+  pixels.points.reserve(line.points.size());
+  for (const Vec2& p : line.points) pixels.points.push_back(camera.toPixels(p));
+  if (line.dashPx.empty()) {
+    appendPixelPolyline(pixels.points, line.colors, line.widthPx, out);
+    return;
+  }
+  // Each dash a polyline of its own, with its own ends.
+  pixels.colors = line.colors;
+  for (const PixelPath& dash : cutDashes(pixels, line.dashPx))
+    appendPixelPolyline(dash.points, dash.colors, line.widthPx, out);
 }
 
 void appendShape(ShapeKind kind, const Vec2& center, const Vec2& axis, const Vec2& size,
