@@ -32,6 +32,8 @@ find_package(Freetype REQUIRED)
 find_package(Threads REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(OSMESA REQUIRED osmesa)
+# Vector figures (PDF, SVG, EPS): cairo with its FreeType fonts.
+pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo cairo-pdf cairo-svg cairo-ps cairo-ft)
 if(SPP_MPI STREQUAL "AUTO")
   find_package(MPI QUIET COMPONENTS CXX)
   set(SPP_WITH_MPI ${MPI_CXX_FOUND})

@@ -35,20 +35,23 @@ cd "$root"
 # Why each package: the compiler and build tools; Eigen (state vectors, small
 # matrices); toml++ (scene files with line and column in errors); CLI11 (the
 # command line); OSMesa (a headless OpenGL 4.5 context on the CPU), libpng
-# (frames), FreeType with DejaVu Sans (text, Greek letters); GoogleTest and
+# (frames), FreeType with DejaVu Sans (text, Greek letters); cairo (PDF, SVG
+# and EPS figures drawn from the same frames, the font embedded); GoogleTest and
 # Google Benchmark (tests, benchmarks); ffmpeg (videos and the README's
 # gallery sheets from frame sequences).
 packages=(
   g++ cmake ninja-build pkg-config
   libeigen3-dev libtomlplusplus-dev libcli11-dev
-  libosmesa6-dev libpng-dev libfreetype-dev fonts-dejavu-core
+  libosmesa6-dev libpng-dev libfreetype-dev fonts-dejavu-core libcairo2-dev
   libgtest-dev libgmock-dev libbenchmark-dev ffmpeg
 )
 # The test job also fuzzes scene input, which needs clang's libFuzzer, and
-# checks the SVG figures: parsed by xmllint (libxml2-utils), drawn back by
-# rsvg-convert (librsvg2-bin) to compare with the PNG.
+# checks the vector figures: SVG parsed by xmllint (libxml2-utils) and drawn
+# back by rsvg-convert (librsvg2-bin), PDF drawn back by pdftoppm and read by
+# pdffonts, pdfimages, pdfinfo and pdftotext (poppler-utils), each drawing
+# compared with the PNG.
 if [[ "$job" == test ]]; then
-  packages+=(clang-14 libclang-rt-14-dev libxml2-utils librsvg2-bin)
+  packages+=(clang-14 libclang-rt-14-dev libxml2-utils librsvg2-bin poppler-utils)
 fi
 # The benchmark's anchor draws the same picture with scipy and matplotlib.
 if [[ "$job" == bench ]]; then

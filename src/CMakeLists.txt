@@ -5,7 +5,7 @@
 #   spp_simulation run description -> sampled trajectory
 #   spp_output     CSV, PNG (+ libpng), JSON, frame sinks, video, atomic files, progress
 #   spp_frame      frame description: samples -> shapes, labels, camera (no GL)
-#   spp_render     OSMesa + GLSL renderer                (+ OSMesa, FreeType)
+#   spp_render     OSMesa + GLSL renderer, vector figures (+ OSMesa, FreeType, cairo)
 #   spp_compare    images compared by decoded pixels, difference images, reports
 #   spp_scene      scene and sweep files -> run descriptions and settings (+ toml++,
 #                  the only layer that compiles it)
@@ -85,21 +85,26 @@ add_custom_command(
   DEPENDS ${SPP_SHADERS} ${PROJECT_SOURCE_DIR}/cmake/embed_shaders.cmake
   COMMENT "Embedding shaders")
 
-# The only layer that knows GL: OSMesa (never libGL as well), FreeType.
+# The only layer that knows GL: OSMesa (never libGL as well), FreeType; and
+# cairo, for the same frames as vector figures.
 add_library(spp_render STATIC
+  render/cairo_document.cpp
+  render/cairo_font.cpp
   render/dashes.cpp
   render/gl_api.cpp
   render/glyph_atlas.cpp
-  render/svg_document.cpp
   render/osmesa_context.cpp
   render/renderer.cpp
   render/shader_program.cpp
+  render/stroke_groups.cpp
   render/tessellate.cpp
+  render/vector_figure.cpp
+  render/vector_format.cpp
   ${SPP_EMBEDDED_SHADERS}
 )
 target_include_directories(spp_render PUBLIC ${OSMESA_INCLUDE_DIRS})
 target_link_libraries(spp_render PUBLIC spp_frame ${OSMESA_LINK_LIBRARIES} Freetype::Freetype
-                      PRIVATE spp_warnings)
+                      PRIVATE PkgConfig::CAIRO spp_warnings)
 target_compile_definitions(spp_render PRIVATE SPP_FONT_PATH="${SPP_FONT_PATH}"
                            PUBLIC GL_GLEXT_PROTOTYPES=1)
 
@@ -133,7 +138,7 @@ add_library(spp_pipeline STATIC
   pipeline/early_classify.cpp
   pipeline/diagram_figure.cpp
   pipeline/figure_output.cpp
-  pipeline/svg_still.cpp
+  pipeline/vector_still.cpp
   pipeline/frame_timing.cpp
   pipeline/portrait_figure.cpp
   pipeline/reduced_lines.cpp

@@ -55,8 +55,8 @@ spp_test(cli_tests
   SOURCES cli/simulate_cli_test.cpp cli/render_cli_test.cpp cli/classify_cli_test.cpp cli/diagram_cli_test.cpp
           cli/compare_cli_test.cpp cli/reliability_cli_test.cpp
           cli/bad_input_test.cpp cli/everyday_cli_test.cpp cli/sweep_table_cli_test.cpp
-          cli/run_folder_cli_test.cpp
-  LIBS spp_physics PNG::PNG LABELS cli-gl)
+          cli/run_folder_cli_test.cpp cli/vector_figure_cli_test.cpp
+  LIBS spp_physics spp_compare PNG::PNG LABELS cli-gl)
 target_compile_definitions(cli_tests PRIVATE SPP_EXECUTABLE="$<TARGET_FILE:spp>")
 add_dependencies(cli_tests spp)
 
@@ -69,12 +69,13 @@ spp_test(frame_tests
   LIBS spp_frame LABELS frame)
 
 spp_test(render_tests
-  SOURCES render/tessellate_test.cpp render/glyph_atlas_test.cpp render/svg_document_test.cpp
+  SOURCES render/tessellate_test.cpp render/glyph_atlas_test.cpp render/vector_figure_test.cpp
+          render/vector_paths_test.cpp
   LIBS spp_render LABELS render)
 
 # Needs a GL context (OSMesa's llvmpipe, no display or GPU): label "gl".
 spp_test(render_gl_tests
-  SOURCES render/renderer_gl_test.cpp render/svg_roundtrip_gl_test.cpp
+  SOURCES render/renderer_gl_test.cpp render/vector_roundtrip_gl_test.cpp
   LIBS spp_render spp_compare PNG::PNG LABELS render-gl)
 
 spp_test(compare_tests

@@ -27,9 +27,10 @@ std::string helpFooter(const std::string& notes, const std::string& doc) {
 void checkFigurePath(const std::string& path) {
   std::string extension = std::filesystem::path(path).extension().string();
   for (char& c : extension) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  if (extension != ".png" && extension != ".svg") {
+  if (extension != ".png" && extension != ".pdf" && extension != ".svg" && extension != ".eps") {
     throw scene::InputError({.origin = "-o"}, "",
-                            "figures are written as PNG or SVG (FILE.png, FILE.svg), got " + path);
+                            "figures are written as PNG, PDF, SVG or EPS (FILE.png, FILE.pdf, "
+                            "FILE.svg, FILE.eps), got " + path);
   }
 }
 

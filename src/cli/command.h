@@ -40,7 +40,8 @@ std::string helpFooter(const std::string& notes, const std::string& doc);
 // the option otherwise.
 std::pair<int, int> parseSize(const std::string& text, const char* option);
 
-// A figure's -o: a PNG or an SVG (InputError naming -o for any other extension).
+// A figure's -o: a PNG, or a PDF, SVG or EPS (vector figures); InputError
+// naming -o for any other extension.
 void checkFigurePath(const std::string& path);
 
 // --scale S, a figure's typographic scale (text, lines and markers; 1 by

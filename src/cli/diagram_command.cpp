@@ -134,9 +134,9 @@ void addDiagramCommand(CLI::App& app, Action& action) {
       "diagram", "Classify a grid of scenes and draw the dynamical phase diagram");
   command->add_option("SWEEP", options->sweepPath, "Sweep file (TOML; docs/sweep-format.md)")
       ->required();
-  command->add_option("-o,--output", options->output, "The figure (PNG, or SVG for FILE.svg)")
+  command->add_option("-o,--output", options->output, "The figure: PNG, or PDF, SVG or EPS (vector) by the extension")
       ->required()
-      ->type_name("FILE.png|FILE.svg");
+      ->type_name("FILE.png|.pdf|.svg|.eps");
   command
       ->add_option("--table", options->table,
                    "Also write x,y,init,motion,period,omega_over_omega0,v_mean,s_mean,eta")

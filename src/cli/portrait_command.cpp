@@ -63,9 +63,9 @@ void addPortraitCommand(CLI::App& app, Action& action) {
       ->add_option("SCENE", options->scenePaths,
                    "Scene files (TOML); several give panels (a), (b), ...")
       ->required();
-  command->add_option("-o,--output", options->output, "The figure (PNG, or SVG for FILE.svg)")
+  command->add_option("-o,--output", options->output, "The figure: PNG, or PDF, SVG or EPS (vector) by the extension")
       ->required()
-      ->type_name("FILE.png|FILE.svg");
+      ->type_name("FILE.png|.pdf|.svg|.eps");
   command
       ->add_option("--size", options->size,
                    "Figure size (portrait.width, portrait.height; 1600x1200)")

@@ -118,7 +118,7 @@ std::string scenePathOf(const std::string& given) {
 void checkCombinations(const RenderOptions& o) {
   if (o.still && (o.from || o.to || !o.video.empty() || o.noFrames || o.resume || o.force)) {
     throw scene::InputError({.origin = "--still"}, "",
-                            "renders one frame to one PNG: it takes none of --from, --to, "
+                            "renders one frame to one figure: it takes none of --from, --to, "
                             "--video, --no-frames, --resume, --force");
   }
   if (o.noFrames && o.video.empty())
@@ -297,14 +297,14 @@ void addRenderCommand(CLI::App& app, Action& action) {
   command
       ->add_option("-o,--output", options->output,
                    "Folder for frame_00000.png ..., scene.toml and run.json (default: out/ and "
-                   "the scene's path below scenes/); with --still, the PNG")
+                   "the scene's path below scenes/); with --still, the figure: PNG, PDF, SVG or EPS")
       ->type_name("DIR");
   command
       ->add_option("--video", options->video,
                    "Also a video through ffmpeg: .mp4 (H.264), .webm (VP9) or .gif, by extension")
       ->type_name("FILE");
   command->add_flag("--no-frames", options->noFrames, "Only the video: no PNG frames, no folder");
-  command->add_option("--still", options->still, "Only the frame at time T, as -o FILE.png")
+  command->add_option("--still", options->still, "Only the frame at time T, as -o FILE.png (or .pdf, .svg, .eps)")
       ->type_name("T");
   command->add_option("--from", options->from, "The first frame's time (with --to)")
       ->type_name("T");

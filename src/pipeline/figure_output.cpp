@@ -1,14 +1,14 @@
 #include "pipeline/figure_output.h"
 
-#include <cctype>
 #include <cstdio>
+#include <optional>
 
 #include "frame/palette.h"
 #include "output/atomic_file.h"
 #include "output/io_error.h"
 #include "output/png_writer.h"
 #include "render/renderer.h"
-#include "render/svg_document.h"
+#include "render/vector_figure.h"
 
 namespace spp::pipeline {
 
@@ -20,24 +20,10 @@ frame::Frame blankFigure(const FigureSize& size) {
   return f;
 }
 
-namespace {
-
-// FILE.svg or FILE.SVG: the command line accepts either case.
-bool endsWith(const std::string& s, const std::string& suffix) {
-  if (s.size() < suffix.size()) return false;
-  for (std::size_t i = 0; i < suffix.size(); ++i) {
-    const auto c = static_cast<unsigned char>(s[s.size() - suffix.size() + i]);
-    if (std::tolower(c) != suffix[i]) return false;
-  }
-  return true;
-}
-
-}  // namespace
-
 void writeFigure(const frame::Frame& figure, const std::string& path) {
-  if (endsWith(path, ".svg")) {
+  if (const std::optional<render::VectorFormat> format = render::vectorFormatOf(path)) {
     render::GlyphAtlas atlas(render::defaultFontPath());
-    const std::string document = render::svgDocument(figure, atlas);
+    const std::string document = render::vectorFigure(figure, {.format = *format}, atlas);
     output::AtomicFile file(path);
     if (std::fwrite(document.data(), 1, document.size(), file.handle()) != document.size()) {
       throw output::IoError("cannot write " + path);

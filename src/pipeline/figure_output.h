@@ -14,8 +14,9 @@ struct FigureSize {
   double scale = 1.0;
 };
 
-// Draws a figure and writes it, atomically: a PNG (zlib level 6, worth it
-// for a still), or an SVG where the path ends in .svg.
+// Draws a figure and writes it, atomically: a PDF, SVG or EPS where the path
+// ends in .pdf, .svg or .eps (any case; render/vector_figure.h, a pixel a
+// point), else a PNG (zlib level 6, worth it for a still).
 void writeFigure(const frame::Frame& figure, const std::string& path);
 
 // A blank figure of that size, white.

@@ -1,6 +1,5 @@
 #include "pipeline/render_outputs.h"
 
-#include <cctype>
 #include <filesystem>
 #include <optional>
 
@@ -12,7 +11,8 @@
 #include "output/video_writer.h"
 #include "pipeline/frame_timing.h"
 #include "pipeline/run_report.h"
-#include "pipeline/svg_still.h"
+#include "pipeline/vector_still.h"
+#include "render/vector_format.h"
 #include "scene/resolved_scene.h"
 
 namespace spp::pipeline {
@@ -102,10 +102,8 @@ RenderReport renderToOutputs(const scene::Scene& scene, const RenderOutputs& out
   if (!outputs.stillPath.empty()) {
     output::checkOutputFile(outputs.stillPath);
     if (started) started({});
-    std::string extension = fs::path(outputs.stillPath).extension().string();
-    for (char& c : extension) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-    if (extension == ".svg") {
-      SvgStillWriter still(outputs.stillPath);
+    if (render::vectorFormatOf(outputs.stillPath)) {
+      VectorStillWriter still(outputs.stillPath);
       return renderScene(scene, {&still}, onFrame, onTime);
     }
     output::StillImageWriter still(outputs.stillPath, r.width, r.height, r.pngLevel);

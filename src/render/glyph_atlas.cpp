@@ -41,7 +41,7 @@ std::string freetypeVersion() {
 }
 
 GlyphAtlas::GlyphAtlas(const std::string& fontPath, int side)
-    : side_(side), pixels_(static_cast<std::size_t>(side) * side, 0) {
+    : fontPath_(fontPath), side_(side), pixels_(static_cast<std::size_t>(side) * side, 0) {
   if (FT_Init_FreeType(&library_) != 0) throw RenderError("FreeType could not start");
   if (FT_New_Face(library_, fontPath.c_str(), 0, &face_) != 0) {
     std::error_code missing;
@@ -57,9 +57,7 @@ GlyphAtlas::~GlyphAtlas() {
   FT_Done_FreeType(library_);
 }
 
-std::string GlyphAtlas::familyName() const {
-  return face_->family_name ? face_->family_name : "sans-serif";
-}
+
 
 bool GlyphAtlas::hasKerning() const { return FT_HAS_KERNING(face_); }
 
@@ -145,9 +143,7 @@ std::u32string decodeUtf8(std::string_view text) {
   return out;
 }
 
-namespace {
-
-std::string encodeUtf8(const std::u32string& text) {
+std::string encodeUtf8(std::u32string_view text) {
   std::string utf8;
   for (const char32_t c : text) {
     if (c < 0x80) {
@@ -168,6 +164,8 @@ std::string encodeUtf8(const std::u32string& text) {
   }
   return utf8;
 }
+
+namespace {
 
 // A run of glyphs at one size and baseline offset.
 struct SizedRun {
@@ -199,7 +197,7 @@ double walk(GlyphAtlas& atlas, const std::vector<SizedRun>& runs, Visit&& visit)
     for (const char32_t cp : run.text) {
       const GlyphAtlas::Glyph& g = atlas.glyph(cp, run.size);
       if (previous) pen += atlas.kerning(*previous, g, run.size);
-      visit(g, pen, run.rise);
+      visit(g, pen, run, cp);
       pen += g.advance;
       previous = &g;
     }
@@ -208,7 +206,7 @@ double walk(GlyphAtlas& atlas, const std::vector<SizedRun>& runs, Visit&& visit)
 }
 
 double width(GlyphAtlas& atlas, const std::vector<SizedRun>& runs) {
-  return walk(atlas, runs, [](const GlyphAtlas::Glyph&, double, double) {});
+  return walk(atlas, runs, [](const GlyphAtlas::Glyph&, double, const SizedRun&, char32_t) {});
 }
 
 // The runs cut short so that they and an ellipsis fit `maxWidth`.
@@ -237,7 +235,13 @@ double labelWidth(GlyphAtlas& atlas, const std::string& text, double sizePx) {
   return width(atlas, sizedRuns(text, sizePx));
 }
 
-std::vector<PlacedGlyph> layoutLabel(GlyphAtlas& atlas, const frame::Label& label) {
+namespace {
+
+// Visits the label's glyphs as they are set: each with its pen position on
+// the baseline (x rounded to whole pixels, so that hinted glyphs stay crisp)
+// and its code point, after the anchor and any ellipsis.
+template <class Visit>
+void setLabel(GlyphAtlas& atlas, const frame::Label& label, Visit&& visit) {
   const std::vector<SizedRun> runs =
       shortened(atlas, sizedRuns(label.text, label.sizePx), label.maxWidthPx);
   const double w = width(atlas, runs);
@@ -245,38 +249,42 @@ std::vector<PlacedGlyph> layoutLabel(GlyphAtlas& atlas, const frame::Label& labe
   if (label.anchor == frame::Anchor::kCenter) originX -= 0.5 * w;
   if (label.anchor == frame::Anchor::kRight) originX -= w;
   const double baseline = std::round(label.position.y());
+  walk(atlas, runs, [&](const GlyphAtlas::Glyph& g, double pen, const SizedRun& run, char32_t cp) {
+    visit(g, cp, run.size, std::round(originX + pen), baseline - run.rise);
+  });
+}
+
+}  // namespace
+
+std::vector<PlacedGlyph> layoutLabel(GlyphAtlas& atlas, const frame::Label& label) {
   const float inv = 1.0f / static_cast<float>(atlas.side());
   std::vector<PlacedGlyph> placed;
-  walk(atlas, runs, [&](const GlyphAtlas::Glyph& g, double pen, double rise) {
-    if (g.width == 0 || g.height == 0) return;  // a space
-    const double x = std::round(originX + pen) + g.left;
-    const double y = baseline - rise - g.top;
-    placed.push_back({static_cast<float>(x), static_cast<float>(y), static_cast<float>(x + g.width),
-                      static_cast<float>(y + g.height), static_cast<float>(g.x) * inv,
-                      static_cast<float>(g.y) * inv, static_cast<float>(g.x + g.width) * inv,
-                      static_cast<float>(g.y + g.height) * inv});
-  });
+  setLabel(atlas, label,
+           [&](const GlyphAtlas::Glyph& g, char32_t, int, double penX, double baselineY) {
+             if (g.width == 0 || g.height == 0) return;  // a space
+             const double x = penX + g.left;
+             const double y = baselineY - g.top;
+             placed.push_back({static_cast<float>(x), static_cast<float>(y),
+                               static_cast<float>(x + g.width), static_cast<float>(y + g.height),
+                               static_cast<float>(g.x) * inv, static_cast<float>(g.y) * inv,
+                               static_cast<float>(g.x + g.width) * inv,
+                               static_cast<float>(g.y + g.height) * inv});
+           });
   return placed;
 }
 
-// The runs of a label as they are set (for the SVG writer, which sets the
-// same runs as text, each at the pen position the renderer gives it).
-std::vector<LabelRun> labelRuns(GlyphAtlas& atlas, const frame::Label& label) {
-  const std::vector<SizedRun> runs =
-      shortened(atlas, sizedRuns(label.text, label.sizePx), label.maxWidthPx);
-  const double w = width(atlas, runs);
-  double originX = label.position.x();
-  if (label.anchor == frame::Anchor::kCenter) originX -= 0.5 * w;
-  if (label.anchor == frame::Anchor::kRight) originX -= w;
-  const double baseline = std::round(label.position.y());
-  std::vector<LabelRun> out;
-  double pen = 0.0;
-  for (const SizedRun& r : runs) {
-    out.push_back({encodeUtf8(r.text), static_cast<double>(r.size), r.rise,
-                   std::round(originX + pen), baseline - r.rise});
-    pen += width(atlas, {r});
-  }
-  return out;
+std::vector<SetGlyph> setGlyphs(GlyphAtlas& atlas, const frame::Label& label) {
+  std::vector<SetGlyph> set;
+  setLabel(atlas, label,
+           [&](const GlyphAtlas::Glyph& g, char32_t codepoint, int sizePx, double penX,
+               double baselineY) {
+             set.push_back({.index = g.index,
+                            .codepoint = codepoint,
+                            .sizePx = sizePx,
+                            .x = penX,
+                            .y = baselineY});
+           });
+  return set;
 }
 
 }  // namespace spp::render

@@ -34,8 +34,8 @@ class GlyphAtlas {
   const Glyph& glyph(char32_t codepoint, int sizePx);
   double kerning(const Glyph& left, const Glyph& right, int sizePx);
   bool hasKerning() const;
-  // The font's family name ("DejaVu Sans"), for text set outside the atlas (SVG).
-  std::string familyName() const;
+  // The font file, for text drawn outside the atlas (vector figures) in the same font.
+  const std::string& fontPath() const { return fontPath_; }
 
   int side() const { return side_; }
   const std::vector<std::uint8_t>& pixels() const { return pixels_; }
@@ -45,6 +45,7 @@ class GlyphAtlas {
  private:
   void setSize(int sizePx);
 
+  std::string fontPath_;
   FT_LibraryRec_* library_ = nullptr;
   FT_FaceRec_* face_ = nullptr;
   int side_;
@@ -62,6 +63,7 @@ struct PlacedGlyph {
 };
 
 std::u32string decodeUtf8(std::string_view text);
+std::string encodeUtf8(std::u32string_view text);
 
 // The label's glyphs on its baseline, kerned, with the anchor applied; pen
 // positions are rounded to whole pixels so that the hinted glyphs stay crisp.
@@ -69,16 +71,15 @@ std::vector<PlacedGlyph> layoutLabel(GlyphAtlas& atlas, const frame::Label& labe
 // The label's advance width in pixels.
 double labelWidth(GlyphAtlas& atlas, const std::string& text, double sizePx);
 
-// A label's text as set: its runs with their sizes and baseline rises, cut
-// short with an ellipsis where the label asks.
-struct LabelRun {
-  std::string text;  // UTF-8
-  double sizePx;
-  double rise;  // above the baseline, pixels
-  double x;     // where the run's pen starts, pixels from the left
-  double y;     // the run's own baseline, pixels from the top
+// A label's glyphs as they are set, for drawing them outside the atlas (a
+// vector figure): the renderer's layout, glyph by glyph.
+struct SetGlyph {
+  unsigned index;        // FreeType's glyph index in the font
+  char32_t codepoint;    // the character it shows
+  int sizePx;            // the em, pixels
+  double x, y;           // the pen on the glyph's own baseline, pixels from the top left
 };
-std::vector<LabelRun> labelRuns(GlyphAtlas& atlas, const frame::Label& label);
+std::vector<SetGlyph> setGlyphs(GlyphAtlas& atlas, const frame::Label& label);
 
 // The font labels are set in: $SPP_FONT if set, else the DejaVu Sans file
 // fontconfig finds (fc-match), else where Debian's fonts-dejavu-core puts it.

@@ -67,6 +67,10 @@ foreach(file IN LISTS files)
     if(line MATCHES "GL/" AND NOT layer STREQUAL "render")
       list(APPEND failures "${file}: GL outside the render layer (${line})")
     endif()
+    # cairo draws the vector figures in render/ and is named nowhere else.
+    if(line MATCHES "^#include <cairo" AND NOT layer STREQUAL "render")
+      list(APPEND failures "${file}: cairo outside the render layer (${line})")
+    endif()
   endforeach()
 endforeach()
 

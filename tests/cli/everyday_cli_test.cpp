@@ -83,21 +83,44 @@ TEST(Everyday, UnknownExtensionsAreRefusedBeforeAnyWork) {
   EXPECT_TRUE(fs::is_empty(dir.path())) << "nothing written";
 }
 
-TEST(Everyday, FiguresAreSvgWhereTheNameSaysSoInEitherCase) {
+TEST(Everyday, FiguresAreVectorWhereTheNameSaysSoInEitherCase) {
   TempDir dir;
   const std::string sweep = std::string(SPP_SOURCE_DIR) + "/tests/golden/sweeps/scan_coarse.toml";
   const fs::path portrait = dir.path() / "p.svg", diagram = dir.path() / "d.SVG",
-                 png = dir.path() / "d.PNG";
+                 pdf = dir.path() / "d.Pdf", eps = dir.path() / "p.EPS", png = dir.path() / "d.PNG",
+                 still = dir.path() / "s.pdf";
   ASSERT_EQ(runSpp("portrait " + kZigzag + " -o " + portrait.string() + " -q").exitCode, 0);
+  ASSERT_EQ(runSpp("portrait " + kZigzag + " -o " + eps.string() + " -q").exitCode, 0);
   ASSERT_EQ(runSpp("diagram " + sweep + " -o " + diagram.string() + " -q").exitCode, 0);
+  ASSERT_EQ(runSpp("diagram " + sweep + " -o " + pdf.string() + " -q").exitCode, 0);
   ASSERT_EQ(runSpp("diagram " + sweep + " -o " + png.string() + " -q").exitCode, 0);
+  ASSERT_EQ(runSpp("render " + kZigzag + " --size 320x180 --still 502 -o " + still.string())
+                .exitCode,
+            0);
   for (const fs::path& svg : {portrait, diagram}) {
     const std::string text = readFile(svg);
     EXPECT_EQ(text.rfind("<?xml", 0), 0u) << svg;
-    EXPECT_NE(text.find("<text"), std::string::npos) << "text as text";
+    EXPECT_NE(text.find("<symbol"), std::string::npos) << "glyphs as outlines";
     EXPECT_EQ(std::system(("xmllint --noout '" + svg.string() + "'").c_str()), 0) << svg;
   }
+  EXPECT_EQ(readFile(pdf).substr(0, 5), "%PDF-");
+  EXPECT_EQ(readFile(still).substr(0, 5), "%PDF-");
+  EXPECT_EQ(readFile(eps).substr(0, 23), "%!PS-Adobe-3.0 EPSF-3.0");
   EXPECT_EQ(readFile(png).substr(1, 3), "PNG");
+  // Nothing but the figures: no temporary left beside them.
+  EXPECT_EQ(std::distance(fs::directory_iterator(dir.path()), fs::directory_iterator()), 6);
+}
+
+TEST(Everyday, AFigureThatCannotBeWrittenLeavesNothing) {
+  TempDir dir;
+  fs::create_directories(dir.path() / "taken.pdf");  // a folder where the figure would go
+  const ProgramResult r =
+      runSpp("portrait " + kZigzag + " -o " + (dir.path() / "taken.pdf").string() + " -q");
+  EXPECT_EQ(r.exitCode, 1) << r.err;
+  EXPECT_NE(r.err.find("taken.pdf"), std::string::npos) << r.err;
+  EXPECT_TRUE(fs::is_directory(dir.path() / "taken.pdf"));
+  EXPECT_EQ(std::distance(fs::directory_iterator(dir.path()), fs::directory_iterator()), 1)
+      << "no temporary left";
 }
 
 TEST(Everyday, NoFramesWritesOnlyTheVideo) {

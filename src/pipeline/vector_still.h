@@ -8,11 +8,12 @@
 
 namespace spp::pipeline {
 
-// One frame as an SVG (`spp render --still T -o FILE.svg`): the description
-// of the frame the PNG still would draw, written as a figure is.
-class SvgStillWriter : public DescriptionSink {
+// One frame as a vector figure (`spp render --still T -o FILE.pdf`, .svg or
+// .eps): the description of the frame the PNG still would draw, written as a
+// figure is (figure_output.h).
+class VectorStillWriter : public DescriptionSink {
  public:
-  explicit SvgStillWriter(std::string path) : path_(std::move(path)) {}
+  explicit VectorStillWriter(std::string path) : path_(std::move(path)) {}
   void describe(std::int64_t index, const frame::Frame& frame) override;
   void write(std::int64_t, const std::vector<std::uint8_t>&) override {}
   void finish() override;
