@@ -71,8 +71,10 @@ TEST_P(VectorFigureCli, ThePdfAndTheSvgDrawTheSamePictureAsThePng) {
     // The golden thresholds (16 levels) see every antialiased edge and glyph
     // that the two rasterisers draw differently (the PNG's glyphs hinted by
     // FreeType, the viewer's its own way; a feather against exact coverage);
-    // printed for the record. What is held: beyond half the contrast, a few
-    // pixels in a thousand, as docs/outputs.md's measurements say.
+    // printed for the record. What is held: beyond half the contrast, about
+    // a pixel in a hundred at most. Measured: PDF (pdftoppm, which snaps thin
+    // strokes to whole pixels) 0.85 % portrait, 0.26 % diagram, 0.05 % still,
+    // 0.013 % text; SVG (rsvg-convert) 0.16, 0.05, 0.004, 0.011 %.
     const compare::Comparison golden = compare::compareImages(expected, drawn, 16);
     const compare::Comparison c = compare::compareImages(expected, drawn, 128);
     std::printf("%s %s: beyond 16: %s; beyond 128: %s\n", GetParam().name, back,
