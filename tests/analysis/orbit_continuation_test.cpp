@@ -44,9 +44,46 @@ TEST(OrbitContinuation, TheZigzag1OrbitsPeriodAndStabilityAgreeWithSimulation) {
   EXPECT_TRUE(o.stable);
   EXPECT_EQ(o.motion.motion, Motion::kZigzag1) << o.motion.reason;
   EXPECT_NEAR(std::abs(o.trivial), 1.0, 1e-7);
-  std::printf("period %.12g, multipliers %g %g %g, stop %s, %zu points\n", o.period,
-              std::abs(o.multipliers[0]), std::abs(o.multipliers[1]), std::abs(o.multipliers[2]),
-              b.stop.c_str(), b.points.size());
+  // The period against a direct run: the orbit's state returns to itself
+  // after T, and not after T +- 1e-3.
+  auto distanceAfter = [&](double t) {
+    simulation::RunSpec run;
+    run.parameters = p;
+    run.initial.v = {o.state[0], o.state[1]};
+    run.initial.S = {o.state[2], o.state[3]};
+    run.integrator.rtol = 1e-12;
+    run.integrator.atol = 1e-14;
+    run.time.transient = t;
+    run.time.duration = 0.0;
+    model::FullModel::Core end;
+    simulation::RunCallbacks callbacks;
+    callbacks.onSample = [&](const simulation::Sample& s) { end << s.v1, s.v2, s.s11, s.s12; };
+    simulation::run(run, 1.0, callbacks);
+    return (end - o.state).norm();
+  };
+  EXPECT_LT(distanceAfter(o.period), 1e-7);
+  EXPECT_GT(distanceAfter(o.period + 1e-3), 1e-4);
+  EXPECT_GT(distanceAfter(o.period - 1e-3), 1e-4);
+}
+
+// Followed down in g, zigzag-1 loses stability where a complex pair of
+// multipliers leaves the unit circle (docs/continuation.md quotes the point
+// to five digits), stable above it and unstable below.
+TEST(OrbitContinuation, TheZigzag1BranchHasATorusPointAtG062833) {
+  const model::Parameters p = test::params(3.0, 0.2, 1.2);
+  const Attractor a = attractorOf(p, 0.5, 0.1);
+  const OrbitBranch b =
+      continueOrbit(p, *model::findParameter("g"), a.state, 8.4, {.to = 0.5, .step = 0.01});
+  ASSERT_EQ(b.special.size(), 1u) << b.stop;
+  const OrbitSpecialPoint& torus = b.special[0];
+  EXPECT_EQ(torus.type, OrbitSpecialType::kTorus);
+  EXPECT_NEAR(torus.at.param, 0.62833, 5e-6);
+  EXPECT_NEAR(torus.at.largestMultiplier(), 1.0, 1e-6);
+  for (const OrbitPoint& q : b.points) {
+    if (std::abs(q.param - torus.at.param) < 1e-3) continue;
+    EXPECT_EQ(q.stable, q.param > torus.at.param) << q.param;
+    EXPECT_EQ(q.motion.motion, Motion::kZigzag1) << q.param << " " << q.motion.reason;
+  }
 }
 
 }  // namespace
