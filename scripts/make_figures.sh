@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
-# Every figure of the paper that spp reproduces, as PNG and SVG (the
-# real-space traces as PNG), into one folder with an index page (index.md)
+# Every figure of the paper that spp reproduces, as PNG, PDF and SVG, into
+# one folder with an index page (index.md)
 # that shows each beside what the paper's caption says and the command that
 # made it.
 #   bash scripts/make_figures.sh [DIR]     (DIR: media/, the README's figures)
@@ -21,18 +21,18 @@ cat > "$index" <<'HEAD'
 Tarama & Ohta, *Dynamics of a deformable self-propelled particle under
 external forcing*. Each figure below was made by the command under it (run
 from the repository's root after `bash scripts/setup.sh build`); all of them
-by `bash scripts/make_figures.sh`. Each is here as PNG and as SVG (the
-real-space traces as PNG).
+by `bash scripts/make_figures.sh`. Each is here as PNG, PDF (fonts
+embedded) and SVG (glyphs as outlines).
 
 HEAD
 
-# figure NAME "CAPTION" spp ARGS... : runs spp twice, for NAME.png and NAME.svg
+# figure NAME "CAPTION" spp ARGS... : runs spp once a format, for NAME.png, .pdf and .svg
 # (-o OUT in ARGS is replaced), and adds the figure to the index.
 figure() {
   local name="$1" caption="$2"
   shift 2
   local args=("$@") shown=()
-  for ext in png svg; do
+  for ext in png pdf svg; do
     local run=()
     for a in "${args[@]}"; do run+=("${a//OUT/$dir/$name.$ext}"); done
     "$spp" "${run[@]}" -q
@@ -43,34 +43,34 @@ figure() {
     echo
     echo "$caption"
     echo
-    echo "![$name]($name.png) ([SVG]($name.svg))"
+    echo "![$name]($name.png) ([PDF]($name.pdf), [SVG]($name.svg))"
     echo
     echo '```'
     echo "spp ${shown[*]}"
     echo '```'
     echo
   } >> "$index"
-  echo "$dir/$name.png, $dir/$name.svg"
+  echo "$dir/$name.png, $dir/$name.pdf, $dir/$name.svg"
 }
 
 # A real-space trace (spp trace) over a trace scene's [time] window, as PNG:
 # the path at one scale on x and y, snapshots, direction arrows, the force.
 trace() {
   local name="$1" caption="$2" scene="$3"
-  "$spp" trace "$scene" -o "$dir/$name.png" -q
+  for ext in png pdf svg; do "$spp" trace "$scene" -o "$dir/$name.$ext" -q; done
   {
     echo "## $name"
     echo
     echo "$caption"
     echo
-    echo "![$name]($name.png)"
+    echo "![$name]($name.png) ([PDF]($name.pdf), [SVG]($name.svg))"
     echo
     echo '```'
     echo "spp trace $scene -o $dir/$name.png"
     echo '```'
     echo
   } >> "$index"
-  echo "$dir/$name.png"
+  echo "$dir/$name.png, $dir/$name.pdf, $dir/$name.svg"
 }
 
 # A still after the scene's transient with a long trail (Fig 7(d), which

@@ -55,6 +55,12 @@ Color colorOf(DiagramSymbol s) {
   return {};
 }
 
+// Dots 2.5 widths apart, and at least 4 px between a thin line's dots, which
+// antialiasing would otherwise join into a solid line.
+double dotPeriod(const DiagramLine& l, double u) {
+  return std::max(2.5 * l.widthPx, l.widthPx + 4.0) * u;
+}
+
 }  // namespace
 
 DiagramSymbol symbolOf(const analysis::Classification& c, bool byElongation) {
@@ -122,7 +128,10 @@ void describePhaseDiagram(const PhaseDiagram& d, const PixelRect& rect, double u
   }
   for (const DiagramLine& l : d.lines) {
     if (l.label.empty()) continue;
-    legend.push_back(lineEntry(solidLine({}, l.color, l.widthPx * u), l.label));
+    // The sample in the line's own dash and width, so a dotted h* is not read as h_H.
+    legend.push_back(lineEntry(l.dotted ? dottedLine({}, l.color, l.widthPx * u, dotPeriod(l, u))
+                                        : solidLine({}, l.color, l.widthPx * u),
+                               l.label));
   }
   const int rows = legendRows(legend, rect.width - (layout.left + layout.right) * u, layout, u);
   const PixelRect plot = plotArea(rect, layout, u, (rows + 0.6) * layout.legendRowHeight * u);
@@ -156,11 +165,9 @@ void describePhaseDiagram(const PhaseDiagram& d, const PixelRect& rect, double u
     std::vector<Vec2> piece;
     auto flush = [&] {
       if (piece.size() > 1) {
-        // Dots 2.5 widths apart, and at least 4 px between a thin line's
-        // dots, which antialiasing would otherwise join into a solid line.
-        const double period = std::max(2.5 * l.widthPx, l.widthPx + 4.0) * u;
-        view.shapes.emplace_back(l.dotted ? dottedLine(piece, l.color, l.widthPx * u, period)
-                                          : solidLine(piece, l.color, l.widthPx * u));
+        view.shapes.emplace_back(l.dotted
+                                     ? dottedLine(piece, l.color, l.widthPx * u, dotPeriod(l, u))
+                                     : solidLine(piece, l.color, l.widthPx * u));
       }
       piece.clear();
     };

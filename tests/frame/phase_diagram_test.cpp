@@ -1,0 +1,50 @@
+#include "frame/phase_diagram.h"
+
+#include <gtest/gtest.h>
+
+#include "support/frame_shapes.h"
+
+namespace spp::frame {
+namespace {
+
+using test::shapesOf;
+
+// A legend's sample is drawn with its line's own dash and width: the dotted
+// h* of Fig 6 must not read as the solid h_H.
+TEST(PhaseDiagram, LegendSamplesCarryTheirLinesDash) {
+  PhaseDiagram d;
+  d.x0 = 0;
+  d.x1 = 4;
+  d.y0 = 0;
+  d.y1 = 3;
+  const Color solidColor = Color::rgb(0x112233), dottedColor = Color::rgb(0x445566);
+  DiagramLine solid{.points = {{0.5, 0.5}, {3.5, 2.5}}, .color = solidColor, .widthPx = 3,
+                    .label = "h_H", .name = "h_H", .dotted = false, .segments = false};
+  DiagramLine dotted{.points = {{0.5, 2.5}, {3.5, 0.5}}, .color = dottedColor, .widthPx = 3,
+                     .label = "h*", .name = "h*", .dotted = true, .segments = false};
+  d.lines = {solid, dotted};
+  Frame f;
+  f.width = 800;
+  f.height = 600;
+  describePhaseDiagram(d, {0, 0, 800, 600}, 1.0, f);
+  int solidSeen = 0, dottedSeen = 0;
+  for (const View& v : f.views) {
+    for (const Polyline* p : shapesOf<Polyline>(v)) {
+      if (p->colors.size() != 1) continue;
+      if (p->colors[0] == solidColor) {
+        ++solidSeen;
+        EXPECT_TRUE(p->dashPx.empty());
+      }
+      if (p->colors[0] == dottedColor) {
+        ++dottedSeen;
+        EXPECT_FALSE(p->dashPx.empty()) << "a dotted line's sample is dotted too";
+        EXPECT_EQ(p->widthPx, 3.0);
+      }
+    }
+  }
+  EXPECT_EQ(solidSeen, 2) << "the line and its legend sample";
+  EXPECT_EQ(dottedSeen, 2);
+}
+
+}  // namespace
+}  // namespace spp::frame
