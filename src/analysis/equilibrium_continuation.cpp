@@ -7,6 +7,7 @@
 #include <optional>
 #include <stdexcept>
 
+#include "analysis/arclength.h"
 #include "analysis/stability.h"
 
 namespace spp::analysis {
@@ -15,7 +16,6 @@ namespace {
 using model::FullModel;
 using Core = FullModel::Core;
 using Vector5d = Eigen::Matrix<double, 5, 1>;
-using Matrix5d = Eigen::Matrix<double, 5, 5>;
 using Matrix45d = Eigen::Matrix<double, 4, 5>;
 
 // Newton's corrections: few are needed near a regular branch; a step that
@@ -25,8 +25,6 @@ constexpr int kNewtonIterations = 8;
 // pair; a sign change of the test function without one is a neutral saddle.
 constexpr double kOnImaginaryAxis = 1e-6;
 constexpr double kNonzeroFrequency = 1e-8;
-// Bisection of a special point along the arclength, to the last digits.
-constexpr int kLocateIterations = 60;
 
 // F(v, S; p) and its derivatives, with the parameter as the fifth unknown.
 class Equations {
@@ -42,6 +40,10 @@ class Equations {
   Core value(const Vector5d& x) const { return at(x[4]).coreDerivative(x.head<4>()); }
   // [J | dF/dp]. Every number of the model enters eqs (1.1)-(1.2) linearly,
   // so the central difference is exact but for rounding, at any step.
+  // The system as arclength.h takes it.
+  std::optional<arclength::Linearisation<5>> operator()(const Vector5d& x) const {
+    return arclength::Linearisation<5>{.residual = value(x), .jacobian = jacobian(x)};
+  }
   Matrix45d jacobian(const Vector5d& x) const {
     Matrix45d m;
     m.leftCols<4>() = at(x[4]).jacobian(x.head<4>());
@@ -58,47 +60,13 @@ class Equations {
   const model::ParameterInfo& parameter_;
 };
 
-Matrix5d bordered(const Matrix45d& a, const Vector5d& t) {
-  Matrix5d m;
-  m.topRows<4>() = a;
-  m.row(4) = t.transpose();
-  return m;
-}
-
-// The unit null vector of [J | dF/dp], oriented along `previous`.
-Vector5d tangent(const Matrix45d& a, const Vector5d& previous) {
-  Vector5d rhs = Vector5d::Zero();
-  rhs[4] = 1.0;
-  const Vector5d t = bordered(a, previous).fullPivLu().solve(rhs);
-  return (t.dot(previous) < 0.0 ? -t : t).normalized();
-}
-
-// Newton's method on F = 0 within the hyperplane through `predicted`
-// normal to `t`.
-std::optional<Vector5d> correct(const Equations& f, Vector5d x, const Vector5d& t,
-                                const Vector5d& predicted, double tolerance, int* iterations) {
-  for (int k = 1; k <= kNewtonIterations; ++k) {
-    Vector5d residual;
-    residual.head<4>() = f.value(x);
-    residual[4] = t.dot(x - predicted);
-    const Vector5d dx = bordered(f.jacobian(x), t).fullPivLu().solve(-residual);
-    if (!dx.allFinite()) return std::nullopt;
-    x += dx;
-    if (dx.norm() < tolerance * (1.0 + x.norm()) && f.value(x).norm() < 1e3 * tolerance) {
-      if (iterations) *iterations = k;
-      return x;
-    }
-  }
-  return std::nullopt;
-}
-
 // The equilibrium at a fixed parameter value, from a guess.
 std::optional<Vector5d> atValue(const Equations& f, Vector5d guess, double value,
                                 double tolerance) {
   Vector5d along = Vector5d::Zero();
   along[4] = 1.0;
   guess[4] = value;
-  return correct(f, guess, along, guess, tolerance, nullptr);
+  return arclength::correct<5>(f, guess, along, guess, tolerance, kNewtonIterations);
 }
 
 EquilibriumPoint pointAt(const Equations& f, const Vector5d& x) {
@@ -137,7 +105,7 @@ struct Tests {
 Tests testsAt(const Equations& f, const Vector5d& x, const Vector5d& t) {
   const Matrix45d a = f.jacobian(x);
   return {.fold = t[4],
-          .branch = bordered(a, t).determinant(),
+          .branch = arclength::bordered<5>(a, t).determinant(),
           .hopf = hopfTest(eigenvalues(f.at(x[4]), x.head<4>()))};
 }
 
@@ -154,28 +122,12 @@ double pick(const Tests& t, SpecialType type) {
 }
 
 // Where the test function of `type` is 0 between x0 (tangent t0) and the
-// point `step` along the arclength: bisection on the arclength, each trial
-// point corrected onto the branch.
+// point `step` along the arclength.
 std::optional<Vector5d> locate(const Equations& f, const Vector5d& x0, const Vector5d& t0,
                                double step, SpecialType type, double tolerance) {
-  const double at0 = pick(testsAt(f, x0, t0), type);
-  double lo = 0.0, hi = step;
-  std::optional<Vector5d> best;
-  for (int k = 0; k < kLocateIterations && hi - lo > 1e-15 * step; ++k) {
-    const double mid = 0.5 * (lo + hi);
-    const Vector5d predicted = x0 + mid * t0;
-    const std::optional<Vector5d> x = correct(f, predicted, t0, predicted, tolerance, nullptr);
-    if (!x) return best;
-    const Vector5d t = tangent(f.jacobian(*x), t0);
-    const double value = pick(testsAt(f, *x, t), type);
-    best = *x;
-    if ((value < 0.0) == (at0 < 0.0)) {
-      lo = mid;
-    } else {
-      hi = mid;
-    }
-  }
-  return best;
+  return arclength::locate<5>(
+      f, x0, t0, step, [&](const Vector5d& x, const Vector5d& t) { return pick(testsAt(f, x, t), type); },
+      tolerance, kNewtonIterations);
 }
 
 std::string describeValue(const model::ParameterInfo& parameter, double value) {
@@ -211,14 +163,14 @@ EquilibriumBranch continueEquilibrium(const model::Parameters& base,
   Vector5d direction = Vector5d::Zero();
   direction[4] = settings.to >= from ? 1.0 : -1.0;
   const Matrix45d a0 = f.jacobian(*first);
-  if (std::abs(bordered(a0, direction).determinant()) < 1e-12 &&
+  if (std::abs(arclength::bordered<5>(a0, direction).determinant()) < 1e-12 &&
       std::abs(a0.leftCols<4>().determinant()) < 1e-12) {
     throw std::invalid_argument(
         "the equilibrium is not isolated (without a force the straight motion turns with v)");
   }
 
   EquilibriumBranch branch;
-  Vector5d x = *first, t = tangent(a0, direction);
+  Vector5d x = *first, t = arclength::tangent<5>(a0, direction);
   branch.points.push_back(pointAt(f, x));
   Tests tests = testsAt(f, x, t);
   double step = settings.step;
@@ -226,8 +178,8 @@ EquilibriumBranch continueEquilibrium(const model::Parameters& base,
   while (static_cast<int>(branch.points.size()) < settings.maxPoints) {
     const Vector5d predicted = x + step * t;
     int iterations = 0;
-    const std::optional<Vector5d> next =
-        correct(f, predicted, t, predicted, settings.tolerance, &iterations);
+    const std::optional<Vector5d> next = arclength::correct<5>(
+        f, predicted, t, predicted, settings.tolerance, kNewtonIterations, &iterations);
     if (!next || (*next - x).norm() > 2.0 * step) {
       step *= 0.5;
       if (step < settings.minStep) {
@@ -236,7 +188,7 @@ EquilibriumBranch continueEquilibrium(const model::Parameters& base,
       }
       continue;
     }
-    const Vector5d tNext = tangent(f.jacobian(*next), t);
+    const Vector5d tNext = arclength::tangent<5>(f.jacobian(*next), t);
     const Tests testsNext = testsAt(f, *next, tNext);
     // Special points between x and next, in the order they lie.
     for (const SpecialType type : {SpecialType::kFold, SpecialType::kBranchPoint,
