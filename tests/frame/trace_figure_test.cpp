@@ -151,7 +151,8 @@ TEST(TraceFigure, SnapshotsAndArrowsAsTheChoicesSay) {
   }
   // At even time steps, the first and last sample among them.
   const TraceFigure t = circularDrift();
-  const auto ellipses = shapesOf<Ellipse>(describe(t).views[0]);
+  const Frame described = describe(t);  // the shapes point into it
+  const auto ellipses = shapesOf<Ellipse>(described.views[0]);
   EXPECT_NEAR(ellipses.front()->center.x(), t.samples.front().x, 1e-12);
   EXPECT_NEAR(ellipses.back()->center.y(), t.samples.back().y, 1e-12);
 }
@@ -159,14 +160,15 @@ TEST(TraceFigure, SnapshotsAndArrowsAsTheChoicesSay) {
 TEST(TraceFigure, SnapshotsHaveTheAnimationsShapeRule) {
   const TraceFigure t = straightFall();
   const TraceChoices c = traceChoices(t);
-  for (const Ellipse* e : shapesOf<Ellipse>(describe(t).views[0])) {
+  const Frame described = describe(t);  // the shapes point into it
+  for (const Ellipse* e : shapesOf<Ellipse>(described.views[0])) {
     EXPECT_NEAR(e->semiMajor * e->semiMinor, c.bodyRadius * c.bodyRadius, 1e-12) << "constant area";
     EXPECT_NEAR(e->semiMajor / e->semiMinor, std::exp(t.deformationScale * 0.8), 1e-12)
         << "aspect exp(k s)";
     EXPECT_NEAR(std::cos(e->angle), 1.0, 1e-12) << "long axis n across the fall";
   }
   // Neighbouring snapshots along the straight path do not touch.
-  const auto ellipses = shapesOf<Ellipse>(describe(t).views[0]);
+  const auto ellipses = shapesOf<Ellipse>(described.views[0]);
   for (std::size_t i = 1; i < ellipses.size(); ++i) {
     EXPECT_GT((ellipses[i]->center - ellipses[i - 1]->center).norm(), 2 * ellipses[i]->semiMajor);
   }
@@ -186,7 +188,8 @@ const simulation::Sample& atArcLength(const TraceFigure& t, double at) {
 TEST(TraceFigure, ArrowsAreTangentAndPointTheWayTheParticleGoes) {
   for (const TraceFigure& t : {straightFall(), circularDrift()}) {
     const TraceChoices c = traceChoices(t);
-    const auto arrows = directionArrows(describe(t));
+    const Frame described = describe(t);  // the shapes point into it
+    const auto arrows = directionArrows(described);
     for (std::size_t j = 0; j < arrows.size(); ++j) {
       const Arrow* a = arrows[j];
       const Vec2 d = (a->to - a->from).normalized();
@@ -203,7 +206,8 @@ TEST(TraceFigure, ArrowsAreTangentAndPointTheWayTheParticleGoes) {
 TEST(TraceFigure, ArrowsAtEvenArcLengthIntervals) {
   const TraceFigure t = circularDrift();
   const TraceChoices c = traceChoices(t);
-  const auto arrows = directionArrows(describe(t));
+  const Frame described = describe(t);  // the shapes point into it
+  const auto arrows = directionArrows(described);
   ASSERT_GE(arrows.size(), 2u);
   // Between neighbours along the path: the path's length over their count
   // (a chord of a circle of radius >= 2.8 a little shorter than the arc).
@@ -220,7 +224,8 @@ TEST(TraceFigure, ArrowsAtEvenArcLengthIntervals) {
 TEST(TraceFigure, AStraightMotionAndACircularDriftComeOutDifferently) {
   auto directions = [](const TraceFigure& t) {
     std::vector<double> out;
-    for (const Arrow* a : directionArrows(describe(t))) {
+    const Frame described = describe(t);  // the shapes point into it
+    for (const Arrow* a : directionArrows(described)) {
       out.push_back(std::atan2(a->to.y() - a->from.y(), a->to.x() - a->from.x()));
     }
     return out;
