@@ -235,7 +235,11 @@ double homoclinicEnd(const std::vector<OrbitPoint>& points) {
   double lo = best / 1.2, hi = best * 1.2;
   for (int k = 0; k < 100; ++k) {
     const double a = lo + 0.382 * (hi - lo), b = lo + 0.618 * (hi - lo);
-    (misfit(a) < misfit(b) ? hi : lo) = misfit(a) < misfit(b) ? b : a;
+    if (misfit(a) < misfit(b)) {
+      hi = b;
+    } else {
+      lo = a;
+    }
   }
   return last + direction * 0.5 * (lo + hi);
 }

@@ -4,8 +4,6 @@
 #include <cstdio>
 #include <stdexcept>
 
-#include "analysis/analytic.h"
-#include "model/forces.h"
 #include "output/atomic_file.h"
 #include "output/csv_format.h"
 #include "output/json_writer.h"
