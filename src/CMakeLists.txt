@@ -116,6 +116,8 @@ target_compile_definitions(spp_render PRIVATE SPP_FONT_PATH="${SPP_FONT_PATH}"
 # It names render/antialias.h, a header without GL, so it links spp_frame only.
 add_library(spp_scene STATIC
   scene/input_error.cpp
+  scene/figure_file.cpp
+  scene/figure_length.cpp
   scene/limits.cpp
   scene/overrides.cpp
   scene/resolved_scene.cpp
@@ -143,6 +145,7 @@ add_library(spp_pipeline STATIC
   pipeline/early_classify.cpp
   pipeline/diagram_figure.cpp
   pipeline/figure_output.cpp
+  pipeline/panel_figure.cpp
   pipeline/vector_still.cpp
   pipeline/frame_timing.cpp
   pipeline/portrait_figure.cpp
@@ -177,6 +180,8 @@ add_library(spp_cli STATIC
   cli/app.cpp
   cli/basins_command.cpp
   cli/command.cpp
+  cli/figure_command.cpp
+  cli/figure_options.cpp
   cli/output_paths.cpp
   cli/classify_command.cpp
   cli/compare_command.cpp

@@ -11,6 +11,7 @@
 #include "cli/compare_command.h"
 #include "cli/continue_command.h"
 #include "cli/diagram_command.h"
+#include "cli/figure_command.h"
 #include "cli/portrait_command.h"
 #include "cli/render_command.h"
 #include "cli/simulate_command.h"
@@ -114,6 +115,7 @@ int runApp(int argc, char** argv) {
   addRenderCommand(app, action);
   addPortraitCommand(app, action);
   addTraceCommand(app, action);
+  addFigureCommand(app, action);
   addClassifyCommand(app, action);
   addDiagramCommand(app, action);
   addBasinsCommand(app, action);

@@ -1,9 +1,9 @@
 #include "cli/diagram_command.h"
 
+#include "cli/figure_options.h"
 #include <cstdio>
 #include <memory>
 #include <optional>
-#include <tuple>
 
 #include "output/output_paths.h"
 #include "output/progress.h"
@@ -32,21 +32,13 @@ struct DiagramOptions {
   int refine = 0;
   unsigned threads = 0;
   bool exact = false;
-  std::optional<int> width;
-  std::optional<int> height;
-  std::string size;
-  double scale = 1;
+  FigureOptions figure;
   std::vector<std::string> sets;
 };
 
 int runDiagram(const DiagramOptions& o) {
-  int width = o.width.value_or(1400), height = o.height.value_or(1000);
-  scene::checkImageSideOption("--width", width);
-  scene::checkImageSideOption("--height", height);
-  if (!o.size.empty()) std::tie(width, height) = parseSize(o.size, "--size");
   checkFigurePath(o.output);
-  checkFigureScale(o.scale);
-  const pipeline::FigureSize size{.width = width, .height = height, .scale = o.scale};
+  const pipeline::FigureSize size = figureSize(o.figure, pipeline::diagramShape());
   if (o.threads > scene::kMaxThreads) {
     throw scene::InputError({.origin = "--threads"}, "",
                             "must be at most " + std::to_string(scene::kMaxThreads) + ", got " +
@@ -154,10 +146,7 @@ void addDiagramCommand(CLI::App& app, Action& action) {
   command->add_flag("--exact", options->exact,
                     "Run every point over its whole transient and window, not stopped once its "
                     "attractor is identified (the same classes, about 10 times slower)");
-  command->add_option("--size", options->size, "Figure size (1400x1000)")->type_name("WxH");
-  command->add_option("--width", options->width, "Figure width alone")->type_name("W");
-  command->add_option("--height", options->height, "Figure height alone")->type_name("H");
-  addScaleOption(*command, options->scale);
+  addFigureOptions(*command, options->figure, "default 8.6cm, a journal's column");
   addOverrideOption(*command, options->sets);
   addQuietOption(*command);
   command->footer(

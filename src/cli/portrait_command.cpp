@@ -1,9 +1,9 @@
 #include "cli/portrait_command.h"
 
+#include "cli/figure_options.h"
 #include <cstdio>
 #include <memory>
 #include <optional>
-#include <tuple>
 
 #include "output/output_paths.h"
 #include "output/progress.h"
@@ -19,10 +19,7 @@ namespace {
 struct PortraitOptions {
   std::vector<std::string> scenePaths;
   std::string output;
-  std::optional<int> width;
-  std::optional<int> height;
-  std::string size;
-  double scale = 1;
+  FigureOptions figure;
   std::vector<std::string> sets;
 };
 
@@ -33,22 +30,16 @@ int runPortrait(const PortraitOptions& o) {
     scenes.push_back(scene::loadScene(path, overrides));
     pipeline::checkPortrait(scenes.back());
   }
-  auto side = [](const std::optional<int>& given, int fallback, const char* name) {
-    if (!given) return fallback;
-    scene::checkImageSideOption(name, *given);
-    return *given;
-  };
   checkFigurePath(o.output);
-  checkFigureScale(o.scale);
+  const pipeline::FigureSize size =
+      figureSize(o.figure, pipeline::portraitShape(scenes.size()), scenes.front().portrait.width,
+                 scenes.front().portrait.height);
   output::checkOutputFile(o.output);
-  int width = side(o.width, scenes.front().portrait.width, "--width");
-  int height = side(o.height, scenes.front().portrait.height, "--height");
-  if (!o.size.empty()) std::tie(width, height) = parseSize(o.size, "--size");
-  pipeline::writePortraitFigure(scenes, o.output,
-                                {.width = width, .height = height, .scale = o.scale});
+  pipeline::writePortraitFigure(scenes, o.output, size);
   if (!output::Progress::quiet()) {
-    std::printf("spp: wrote %s (%dx%d, %zu panel%s)\n", o.output.c_str(), width, height,
-                scenes.size(), scenes.size() == 1 ? "" : "s");
+    std::printf("spp: wrote %s (%s, %zu panel%s)\n", o.output.c_str(),
+                pipeline::describeSize(size).c_str(), scenes.size(),
+                scenes.size() == 1 ? "" : "s");
   }
   return util::kExitOk;
 }
@@ -66,15 +57,9 @@ void addPortraitCommand(CLI::App& app, Action& action) {
   command->add_option("-o,--output", options->output, "The figure: PNG, or PDF, SVG or EPS (vector) by the extension")
       ->required()
       ->type_name("FILE.png|.pdf|.svg|.eps");
-  command
-      ->add_option("--size", options->size,
-                   "Figure size (portrait.width, portrait.height; 1600x1200)")
-      ->type_name("WxH");
-  command->add_option("--width", options->width, "Figure width alone (portrait.width)")
-      ->type_name("W");
-  command->add_option("--height", options->height, "Figure height alone (portrait.height)")
-      ->type_name("H");
-  addScaleOption(*command, options->scale);
+  addFigureOptions(*command, options->figure,
+                   "portrait.width (default 8.6cm, a journal's column; 17.8cm, its page, for "
+                   "several panels)");
   addOverrideOption(*command, options->sets);
   addQuietOption(*command);
   command->footer(helpFooter(

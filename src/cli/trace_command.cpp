@@ -1,9 +1,9 @@
 #include "cli/trace_command.h"
 
+#include "cli/figure_options.h"
 #include <cstdio>
 #include <memory>
 #include <optional>
-#include <tuple>
 
 #include "output/output_paths.h"
 #include "output/progress.h"
@@ -20,26 +20,21 @@ struct TraceOptions {
   std::string output;
   std::optional<double> from;
   std::optional<double> to;
-  std::optional<int> width;
-  std::optional<int> height;
-  std::string size;
-  double scale = 1;
+  FigureOptions figure;
   std::vector<std::string> sets;
 };
 
 int runTrace(const TraceOptions& o) {
   const scene::Scene scene = scene::loadScene(o.scenePath, parseOverrides(o.sets));
   const auto [from, to] = pipeline::traceWindow(scene, {.from = o.from, .to = o.to});
-  std::optional<int> width = o.width, height = o.height;
-  if (width) scene::checkImageSideOption("--width", *width);
-  if (height) scene::checkImageSideOption("--height", *height);
-  if (!o.size.empty()) std::tie(width, height) = parseSize(o.size, "--size");
   checkFigurePath(o.output);
-  checkFigureScale(o.scale);
+  const pipeline::FigureSizeRequest request = figureRequest(o.figure);
   output::checkOutputFile(o.output);
-  const auto [w, h] = pipeline::writeTraceFigure(scene, from, to, o.output, width, height, o.scale);
+  const pipeline::FigureSize size =
+      pipeline::writeTraceFigure(scene, from, to, o.output, request);
   if (!output::Progress::quiet()) {
-    std::printf("spp: wrote %s (%dx%d, t from %g to %g)\n", o.output.c_str(), w, h, from, to);
+    std::printf("spp: wrote %s (%s, t from %g to %g)\n", o.output.c_str(),
+                pipeline::describeSize(size).c_str(), from, to);
   }
   return util::kExitOk;
 }
@@ -51,9 +46,11 @@ void addTraceCommand(CLI::App& app, Action& action) {
   CLI::App* command = app.add_subcommand(
       "trace", "Draw the real-space trace of the motion: path, snapshots, direction, force");
   command->add_option("SCENE", options->scenePath, "Scene file (TOML)")->required();
-  command->add_option("-o,--output", options->output, "The figure (PNG, or SVG for FILE.svg)")
+  command
+      ->add_option("-o,--output", options->output,
+                   "The figure: PNG, or PDF, SVG or EPS (vector) by the extension")
       ->required()
-      ->type_name("FILE.png|FILE.svg");
+      ->type_name("FILE.png|.pdf|.svg|.eps");
   command
       ->add_option("--from", options->from,
                    "Start of the window, in simulated time (the scene's time.transient)")
@@ -62,14 +59,8 @@ void addTraceCommand(CLI::App& app, Action& action) {
       ->add_option("--to", options->to,
                    "End of the window, in simulated time (time.transient + time.duration)")
       ->type_name("T");
-  command->add_option("--size", options->size, "Figure size (default: shaped as the path)")
-      ->type_name("WxH");
-  command->add_option("--width", options->width, "Figure width alone (the height follows the path)")
-      ->type_name("W");
-  command
-      ->add_option("--height", options->height, "Figure height alone (the width follows the path)")
-      ->type_name("H");
-  addScaleOption(*command, options->scale);
+  addFigureOptions(*command, options->figure,
+                   "default 8.6cm, a journal's column; a side alone: the other follows the path");
   addOverrideOption(*command, options->sets);
   addQuietOption(*command);
   command->footer(helpFooter(

@@ -19,13 +19,13 @@ PhasePortrait livePortrait(const PhasePortrait& still, const std::vector<Vec2>& 
   PhaseCurve faint;
   faint.points.assign(path.begin() + static_cast<std::ptrdiff_t>(first), path.end());
   faint.color = curveColor(0).withAlpha(0.25f);
-  faint.widthPx = 1.5;
+  faint.widthPt = 0.75;
   p.curves.push_back(std::move(faint));
   PhaseCurve bold;
   bold.points.assign(path.begin() + static_cast<std::ptrdiff_t>(now - std::min(now, recent)),
                      path.begin() + static_cast<std::ptrdiff_t>(now + 1));
   bold.color = curveColor(0);
-  bold.widthPx = 2.5;
+  bold.widthPt = 1.25;
   p.curves.push_back(std::move(bold));
   p.current = path[now];
   return p;
@@ -41,14 +41,15 @@ Frame describeAnimationFrame(Layout layout, const ParticleViewInput& in,
   const double w = in.frameWidth, h = in.frameHeight, u = uiScale(in.frameWidth, in.frameHeight);
   if (layout == Layout::kBoth) {
     appendParticleView(in, {0, 0, 0.5 * w, h}, f);
-    describePhasePortrait(*live, {0.5 * w, 0.0, 0.5 * w, h}, 0.8 * u, f);
+    describePhasePortrait(*live, {0.5 * w, 0.0, 0.5 * w, h},
+                          {.pixelsPerPoint = 0.8 * u * kScreenPixelsPerPoint}, f);
   } else {
     // The portrait alone keeps the run's title and parameters; the time leads
     // the parameter line, where shortening a long line never cuts it.
     PhasePortrait p = *live;
     p.title = in.caption.title;
     p.subtitle = timeLabel(in.now.t, {0, 0}, 0).text + "    " + parameterLine(in.caption);
-    describePhasePortrait(p, {0, 0, w, h}, u, f);
+    describePhasePortrait(p, {0, 0, w, h}, {.pixelsPerPoint = u * kScreenPixelsPerPoint}, f);
   }
   return f;
 }

@@ -150,6 +150,9 @@ struct Frame {
   int width = 0;
   int height = 0;
   Color background{1, 1, 1, 1};
+  // A figure of a physical size: its pixels per point (dpi / 72), so that a
+  // vector page comes out at that size; 0: a pixel a point.
+  double pagePixelsPerPoint = 0;
   std::vector<View> views;    // drawn in order
   std::vector<Label> labels;  // drawn last, over everything
 };

@@ -57,8 +57,9 @@ Color colorOf(DiagramSymbol s) {
 
 // Dots 2.5 widths apart, and at least 4 px between a thin line's dots, which
 // antialiasing would otherwise join into a solid line.
-double dotPeriod(const DiagramLine& l, double u) {
-  return std::max(2.5 * l.widthPx, l.widthPx + 4.0) * u;
+// Points: dots their own width long, a gap of at least 1.5 pt between them.
+double dotPeriod(const DiagramLine& l, const Typesetting& t) {
+  return t.px(std::max(2.5 * l.widthPt, l.widthPt + 1.5));
 }
 
 }  // namespace
@@ -115,40 +116,55 @@ std::string symbolMeaning(DiagramSymbol s, const PhaseDiagram& d) {
   return "?";
 }
 
-void describePhaseDiagram(const PhaseDiagram& d, const PixelRect& rect, double u, Frame& out) {
-  AxesLayout layout;  // the default: a diagram's margins
+void describePhaseDiagram(const PhaseDiagram& d, const PixelRect& rect, const Typesetting& t,
+                          Frame& out) {
+  const AxesLayout layout;
   // Legend: the symbols found, then the lines, in rows under the plot.
   std::set<DiagramSymbol> used;
-  for (const DiagramPoint& p : d.points) used.insert(p.symbols.begin(), p.symbols.end());
+  bool paired = false;
+  for (const DiagramPoint& p : d.points) {
+    used.insert(p.symbols.begin(), p.symbols.end());
+    paired = paired || p.symbols.size() > 1;
+  }
   std::vector<LegendEntry> legend;
   for (const DiagramSymbol s : used) {
-    const Marker m{Vec2::Zero(), markerOf(s), s == DiagramSymbol::kUnclassified ? 5 * u : 12 * u,
-                   colorOf(s), 1.6 * u};
+    const Marker m{Vec2::Zero(), markerOf(s), t.px(s == DiagramSymbol::kUnclassified ? 2.5 : 6),
+                   colorOf(s), t.px(0.75)};
     legend.push_back(markerEntry(m, symbolMeaning(s, d)));
   }
+  auto lineShape = [&](const DiagramLine& l, std::vector<Vec2> points) {
+    return l.dotted ? dottedLine(std::move(points), l.color, t.px(l.widthPt), dotPeriod(l, t))
+                    : solidLine(std::move(points), l.color, t.px(l.widthPt));
+  };
   for (const DiagramLine& l : d.lines) {
-    if (l.label.empty()) continue;
     // The sample in the line's own dash and width, so a dotted h* is not read as h_H.
-    legend.push_back(lineEntry(l.dotted ? dottedLine({}, l.color, l.widthPx * u, dotPeriod(l, u))
-                                        : solidLine({}, l.color, l.widthPx * u),
-                               l.label));
+    if (!l.label.empty()) legend.push_back(lineEntry(lineShape(l, {}), l.label));
   }
-  const int rows = legendRows(legend, rect.width - (layout.left + layout.right) * u, layout, u);
-  const PixelRect plot = plotArea(rect, layout, u, (rows + 0.6) * layout.legendRowHeight * u);
+  if (paired) {
+    legend.push_back(noteEntry("paired half-size symbols: the initial states reach different "
+                               "motions (coexistence)"));
+  }
+  const AxisSpec x{d.x0, d.x1, niceTicks(d.x0, d.x1, 6), d.xLabel, d.xLabels};
+  const AxisSpec y{d.y0, d.y1, niceTicks(d.y0, d.y1, 6), d.yLabel, d.yLabels};
+  const Margins margins = axesMargins(x, y, titleLines(d.title, rect, layout, t), layout, t);
+  const double left = rect.x + margins.left, right = rect.x + rect.width - t.px(layout.edge);
+  const int rows = legendRows(legend, right - left, layout, t);
+  const PixelRect plot = plotArea(rect, margins, roomForRows(rows, layout, t));
   // The view's world is the plot in pixels, origin at its lower left.
   View view;
   view.camera.viewport = plot;
   view.camera.pixelsPerUnit = 1;
   view.camera.center = {0.5 * plot.width, 0.5 * plot.height};
-  auto toPlot = [&](double x, double y) {
-    return Vec2((x - d.x0) / (d.x1 - d.x0) * plot.width, (y - d.y0) / (d.y1 - d.y0) * plot.height);
+  auto toPlot = [&](double px, double py) {
+    return Vec2((px - d.x0) / (d.x1 - d.x0) * plot.width,
+                (py - d.y0) / (d.y1 - d.y0) * plot.height);
   };
   // Symbols are drawn whole at the plot's edges: in a view of the same map
   // over the whole figure.
   View symbols{view.camera.over(rect), {}};
   const double cellPx =
       std::min(d.cellX / (d.x1 - d.x0) * plot.width, d.cellY / (d.y1 - d.y0) * plot.height);
-  const double symbolPx = std::clamp(0.62 * cellPx, 4.0 * u, 16.0 * u);
+  const double symbolPx = std::clamp(0.62 * cellPx, t.px(2), t.px(layout.markerRoom * 2));
   for (const DiagramPoint& p : d.points) {
     const std::size_t n = p.symbols.size();
     for (std::size_t j = 0; j < n; ++j) {
@@ -158,17 +174,13 @@ void describePhaseDiagram(const PhaseDiagram& d, const PixelRect& rect, double u
       const DiagramSymbol s = p.symbols[j];
       symbols.shapes.emplace_back(Marker{toPlot(p.x, p.y) + Vec2(shift, 0), markerOf(s),
                                          s == DiagramSymbol::kUnclassified ? 0.4 * size : size,
-                                         colorOf(s), 1.4 * u});
+                                         colorOf(s), t.px(0.6)});
     }
   }
   for (const DiagramLine& l : d.lines) {
     std::vector<Vec2> piece;
     auto flush = [&] {
-      if (piece.size() > 1) {
-        view.shapes.emplace_back(l.dotted
-                                     ? dottedLine(piece, l.color, l.widthPx * u, dotPeriod(l, u))
-                                     : solidLine(piece, l.color, l.widthPx * u));
-      }
+      if (piece.size() > 1) view.shapes.emplace_back(lineShape(l, piece));
       piece.clear();
     };
     for (std::size_t i = 0; i < l.points.size(); ++i) {
@@ -182,18 +194,17 @@ void describePhaseDiagram(const PhaseDiagram& d, const PixelRect& rect, double u
     }
     flush();
   }
-  view.shapes.emplace_back(plotFrame({0, 0}, {plot.width, plot.height}, layout, u));
+  // The frame over the lines, under the symbols, its stroke not cut by the plot's edge.
+  symbols.shapes.insert(symbols.shapes.begin(),
+                        plotFrame({0, 0}, {plot.width, plot.height}, layout, t));
   out.views.push_back(std::move(view));
   out.views.push_back(std::move(symbols));
 
   View marks = pixelView(rect);
-  describeAxes(plot, {d.x0, d.x1, niceTicks(d.x0, d.x1, 8), d.xLabel},
-               {d.y0, d.y1, niceTicks(d.y0, d.y1, 6), d.yLabel}, layout, u, marks, out);
-  describeTitle(d.title, plot, layout, u, out);
-  describeLegendRows(legend,
-                     {plot.x, plot.y + plot.height + (layout.tickLength + layout.xLabelDrop) * u +
-                                  layout.legendRowHeight * u},
-                     plot.x + plot.width, layout, u, marks, out);
+  describeAxes(plot, x, y, layout, t, marks, out);
+  describeTitle(d.title, plot, rect, layout, t, out);
+  describeLegendRows(legend, {left, firstRowUnder(plot, x, layout, t)}, right, layout, t, marks,
+                     out);
   out.views.push_back(std::move(marks));
 }
 

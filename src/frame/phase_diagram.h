@@ -6,6 +6,7 @@
 
 #include "analysis/motion_classifier.h"
 #include "frame/frame.h"
+#include "frame/typesetting.h"
 
 namespace spp::frame {
 
@@ -32,7 +33,7 @@ struct DiagramPoint {
 struct DiagramLine {
   std::vector<Vec2> points;
   Color color;
-  double widthPx = 2;
+  double widthPt = 1;  // points
   std::string label;  // in the legend; empty: not listed
   std::string name;   // in the table of lines (spp diagram --lines): "g*", "saddle-homoclinic"
   bool dotted = false;
@@ -53,6 +54,8 @@ struct PhaseDiagram {
   std::string fieldSymbol = "E";          // the tensor field's, for "n ⊥ E"
   // The motions on the diagram: the legend names what each symbol stood for.
   std::set<analysis::Motion> motions;
+  // False: the axis's ticks unlabelled, shared with the panel beside (y) or below (x).
+  bool xLabels = true, yLabels = true;
 };
 
 // The legend's words for a symbol: the motions it stood for on `d`
@@ -61,6 +64,7 @@ std::string symbolMeaning(DiagramSymbol s, const PhaseDiagram& d);
 
 // Axes with numeric ticks, the symbols (side by side where motions coexist),
 // the analytic lines over them, a legend under the plot.
-void describePhaseDiagram(const PhaseDiagram& d, const PixelRect& rect, double uiScale, Frame& out);
+void describePhaseDiagram(const PhaseDiagram& d, const PixelRect& rect, const Typesetting& type,
+                          Frame& out);
 
 }  // namespace spp::frame

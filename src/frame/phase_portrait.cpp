@@ -23,6 +23,8 @@ constexpr Color kNullclineF = Color::rgb(0x8c8c8c);
 constexpr Color kNullclineG = Color::rgb(0xcc79a7);
 // Opaque: drawn first, under everything, so that neighbouring boxes show no seam.
 constexpr Color kUndefinedShade = Color::rgb(0xe3e3e3);
+// Points.
+constexpr double kNullclineWidth = 0.75, kFixedPointSize = 5.5;
 
 // Where the reduced equations have no real solution (no non-negative speed
 // solves the cubic): shaded, on a grid fine enough to show the region's
@@ -65,7 +67,8 @@ void shadeUndefined(const std::vector<UndefinedRun>& runs, const Camera& camera,
 
 // Arrows of the normalised flow on a grid: where the motion goes, not how
 // fast, in the plot's own pixels (its axes may have different scales).
-void directionField(const PhasePortrait& p, const Camera& camera, View& view, double u) {
+void directionField(const PhasePortrait& p, const Camera& camera, View& view,
+                    const Typesetting& t) {
   const int nx = 20, ny = 10;
   const double sx = camera.pixelsPerUnit, sy = camera.pixelsPerUnit * camera.yScale;
   const double cellPx = std::min(kTwoPi / nx * sx, kPi / ny * sy);
@@ -82,16 +85,16 @@ void directionField(const PhasePortrait& p, const Camera& camera, View& view, do
       view.shapes.emplace_back(Arrow{.from = at - half,
                                      .to = at + half,
                                      .color = gray,
-                                     .widthPx = 1.2 * u,
-                                     .headLengthPx = 7.0 * u,
-                                     .headWidthPx = 6.0 * u});
+                                     .widthPx = t.px(0.5),
+                                     .headLengthPx = t.px(2.8),
+                                     .headWidthPx = t.px(2.4)});
     }
   }
 }
 
 // The zero sets of F and G by marching squares. Cells where the flow is large
 // are skipped: a sign change there is a pole (s = 0, tan 2psi), not a zero.
-void nullclines(const PhasePortrait& p, View& view, double u) {
+void nullclines(const PhasePortrait& p, View& view, const Typesetting& t) {
   const int nx = 256, ny = 128;
   std::vector<Eigen::Vector2d> grid(static_cast<std::size_t>((nx + 1) * (ny + 1)));
   auto at = [&](int i, int k) -> Eigen::Vector2d& {
@@ -120,13 +123,13 @@ void nullclines(const PhasePortrait& p, View& view, double u) {
         for (int e = 0; e < 4; ++e) {
           const double a = v[e], b = v[(e + 1) % 4];
           if ((a < 0) != (b < 0)) {
-            const double t = a / (a - b);
-            crossings.push_back(corner[e] + t * (corner[(e + 1) % 4] - corner[e]));
+            const double along = a / (a - b);
+            crossings.push_back(corner[e] + along * (corner[(e + 1) % 4] - corner[e]));
           }
         }
         for (std::size_t s = 0; s + 1 < crossings.size(); s += 2) {
           view.shapes.emplace_back(solidLine({crossings[s], crossings[s + 1]},
-                                             colors[static_cast<std::size_t>(c)], 1.5 * u));
+                                             colors[static_cast<std::size_t>(c)], t.px(kNullclineWidth)));
         }
       }
     }
@@ -192,16 +195,16 @@ namespace {
 // and axis labels left and below, then the parameters and the legend.
 // Arrowheads along an attractor, the way it runs (the curve's points are in
 // time order), as the paper's Figs 3, 8 and 10 show the sense of motion: one
-// every kArrowSpacing pixels of the curve, and none within half that of one
+// every kArrowSpacing points of the curve, and none within half that of one
 // already placed, so that an orbit traced many times over the run carries
 // each arrow once.
-constexpr double kArrowSpacing = 420;
-constexpr double kArrowHead = 12;
+constexpr double kArrowSpacing = 150;  // points
+constexpr double kArrowHead = 4.5;
 
 void directionArrows(const std::vector<std::vector<Vec2>>& pieces, const Camera& camera,
-                     const Color& color, double widthPx, double u, View& view) {
+                     const Color& color, double widthPx, const Typesetting& t, View& view) {
   std::vector<Vec2> placed;  // in pixels
-  const double spacing = kArrowSpacing * u, head = kArrowHead * u;
+  const double spacing = t.px(kArrowSpacing), head = t.px(kArrowHead);
   double travelled = 0.5 * spacing;  // the first arrow half a spacing in
   for (const std::vector<Vec2>& piece : pieces) {
     for (std::size_t i = 1; i + 1 < piece.size(); ++i) {
@@ -227,33 +230,24 @@ void directionArrows(const std::vector<std::vector<Vec2>>& pieces, const Camera&
   }
 }
 
-AxesLayout portraitLayout() {
-  AxesLayout l;
-  l.left = 74;
-  l.right = 16;
-  l.top = 34;
-  l.bottom = 72;  // x tick labels and the axis label; the rest is added below
-  l.yLabelShift = 44;
-  return l;
-}
-
 AxisSpec angleAxis(double to, int quarters, const char* label) {
   AxisSpec axis{0.0, to, {}, label};
   for (int k = 0; k <= quarters; ++k) axis.ticks.push_back({k * kPi / 2, kPhiTicks[k]});
   return axis;
 }
 
-Marker fixedPointMark(analysis::Stability s, double u) {
+Marker fixedPointMark(analysis::Stability s, const Typesetting& t) {
   return {.center = Vec2::Zero(),
           .kind = markerOf(s),
-          .sizePx = 11 * u,
+          .sizePx = t.px(kFixedPointSize),
           .color = palette::kText,
-          .strokePx = 1.8 * u};
+          .strokePx = t.px(0.75)};
 }
 
 // The legend: the fixed points' marks, the attractors by name, the
 // nullclines, the shaded region.
-std::vector<LegendEntry> portraitLegend(const PhasePortrait& p, bool undefined, double u) {
+std::vector<LegendEntry> portraitLegend(const PhasePortrait& p, bool undefined,
+                                       const Typesetting& t) {
   std::vector<LegendEntry> legend;
   // The kinds of fixed point the plot shows, and only those (a neutral one
   // has the unstable one's mark).
@@ -268,15 +262,15 @@ std::vector<LegendEntry> portraitLegend(const PhasePortrait& p, bool undefined, 
                                    [&](const analysis::PhaseFixedPoint& f) {
                                      return markerOf(f.stability) == markerOf(stability);
                                    });
-    if (shown) legend.push_back(markerEntry(fixedPointMark(stability, u), name));
+    if (shown) legend.push_back(markerEntry(fixedPointMark(stability, t), name));
   }
   for (const PhaseCurve& c : p.curves) {
     if (!c.label.empty())
-      legend.push_back(lineEntry(solidLine({}, c.color, c.widthPx * u), c.label));
+      legend.push_back(lineEntry(solidLine({}, c.color, t.px(c.widthPt)), c.label));
   }
   if (p.flow && p.nullclines) {
-    legend.push_back(lineEntry(solidLine({}, kNullclineF, 1.5 * u), "F = 0 (d\u03c6/dt = 0)"));
-    legend.push_back(lineEntry(solidLine({}, kNullclineG, 1.5 * u), "G = 0 (d\u03c8/dt = 0)"));
+    legend.push_back(lineEntry(solidLine({}, kNullclineF, t.px(kNullclineWidth)), "F = 0 (d\u03c6/dt = 0)"));
+    legend.push_back(lineEntry(solidLine({}, kNullclineG, t.px(kNullclineWidth)), "G = 0 (d\u03c8/dt = 0)"));
   }
   if (undefined) {
     legend.push_back(
@@ -285,31 +279,54 @@ std::vector<LegendEntry> portraitLegend(const PhasePortrait& p, bool undefined, 
   return legend;
 }
 
-}  // namespace
-
-int portraitLegendRows(const PhasePortrait& p, const PixelRect& rect, double u) {
-  const bool undefined = !undefinedRuns(p).empty();
-  const AxesLayout layout = portraitLayout();
-  return legendRows(portraitLegend(p, undefined, u), rect.width - (layout.left + layout.right) * u,
-                    layout, u);
+std::string titleOf(const PhasePortrait& p) {
+  if (p.panelLabel.empty()) return p.title;
+  return p.title.empty() ? p.panelLabel : p.panelLabel + " " + p.title;
 }
 
-void describePhasePortrait(const PhasePortrait& p, const PixelRect& rect, double u, Frame& out) {
-  const AxesLayout layout = portraitLayout();
+AxisSpec phiAxis(const PhasePortrait& p) {
+  AxisSpec a = angleAxis(kTwoPi, 4, "\u03c6");
+  a.labelled = p.xLabels;
+  return a;
+}
+AxisSpec psiAxis(const PhasePortrait& p) {
+  AxisSpec a = angleAxis(kPi, 2, "\u03c8");
+  a.labelled = p.yLabels;
+  return a;
+}
+
+int rowsFor(const PhasePortrait& p, const std::vector<LegendEntry>& legend, const PixelRect& rect,
+            const Typesetting& t) {
+  const AxesLayout layout;
+  const Margins m =
+      axesMargins(phiAxis(p), psiAxis(p), titleLines(titleOf(p), rect, layout, t), layout, t);
+  return legendRows(legend, rect.width - m.left - t.px(layout.edge), layout, t);
+}
+
+}  // namespace
+
+int portraitLegendRows(const PhasePortrait& p, const PixelRect& rect, const Typesetting& t) {
+  return rowsFor(p, portraitLegend(p, !undefinedRuns(p).empty(), t), rect, t);
+}
+
+void describePhasePortrait(const PhasePortrait& p, const PixelRect& rect, const Typesetting& t,
+                           Frame& out) {
+  const AxesLayout layout;
   // Shaded where the flow has no value: known before the legend is laid out.
   const std::vector<UndefinedRun> shaded = undefinedRuns(p);
   const bool undefined = !shaded.empty();
-  const std::vector<LegendEntry> legend = portraitLegend(p, undefined, u);
-  const double width = rect.width - (layout.left + layout.right) * u;
-  const int rows = std::max(p.legendRows, legendRows(legend, width, layout, u));
-  const double below =
-      (p.subtitle.empty() ? 0 : layout.legendRowHeight) + rows * layout.legendRowHeight;
+  const std::vector<LegendEntry> legend = portraitLegend(p, undefined, t);
+  const std::string title = titleOf(p);
+  const Margins margins =
+      axesMargins(phiAxis(p), psiAxis(p), titleLines(title, rect, layout, t), layout, t);
+  const int rows = std::max(p.legendRows, rowsFor(p, legend, rect, t));
+  const double below = roomForRows(rows + (p.subtitle.empty() ? 0 : 1), layout, t);
   View view;
   PixelRect plot;
   if (p.aspect > 0) {
-    plot = equalScalePlot(rect, layout, u, below * u, p.aspect, 1.0, view.camera.pixelsPerUnit);
+    plot = equalScalePlot(rect, margins, below, p.aspect, 1.0, view.camera.pixelsPerUnit);
   } else {
-    plot = plotArea(rect, layout, u, below * u);
+    plot = plotArea(rect, margins, below);
   }
   view.camera.viewport = plot;
   view.camera.center = {kPi, 0.5 * kPi};
@@ -317,8 +334,8 @@ void describePhasePortrait(const PhasePortrait& p, const PixelRect& rect, double
   view.camera.yScale = (plot.height / kPi) / view.camera.pixelsPerUnit;
 
   shadeUndefined(shaded, view.camera, view);
-  if (p.flow && p.directionField) directionField(p, view.camera, view, u);
-  if (p.flow && p.nullclines) nullclines(p, view, u);
+  if (p.flow && p.directionField) directionField(p, view.camera, view, t);
+  if (p.flow && p.nullclines) nullclines(p, view, t);
   for (const PhaseCurve& c : p.curves) {
     const std::vector<std::vector<Vec2>> pieces = foldOntoTorus(c.points);
     double extent = 0;
@@ -331,26 +348,26 @@ void describePhasePortrait(const PhasePortrait& p, const PixelRect& rect, double
                     model::wrap(c.points.back().y(), kPi));
       view.shapes.emplace_back(Marker{.center = at,
                                       .kind = Marker::Kind::kFilledCircle,
-                                      .sizePx = 9 * u,
+                                      .sizePx = t.px(4.5),
                                       .color = c.color,
                                       .strokePx = 0});
       continue;
     }
     for (const std::vector<Vec2>& piece : pieces)
-      view.shapes.emplace_back(solidLine(piece, c.color, c.widthPx * u));
-    directionArrows(pieces, view.camera, c.color, c.widthPx * u, u, view);
+      view.shapes.emplace_back(solidLine(piece, c.color, t.px(c.widthPt)));
+    directionArrows(pieces, view.camera, c.color, t.px(c.widthPt), t, view);
   }
-  // The frame, over the curves.
-  view.shapes.emplace_back(plotFrame({0, 0}, {kTwoPi, kPi}, layout, u));
   // Marks that stand on the plot's edges are drawn whole, over the frame: in
-  // a view of the same map over the whole panel.
+  // a view of the same map over the whole panel. The frame first, over the
+  // curves, its stroke not cut by the plot's edge.
   View marks{view.camera.over(rect), {}};
+  marks.shapes.emplace_back(plotFrame({0, 0}, {kTwoPi, kPi}, layout, t));
   // A point on an edge of the periodic plot stands on the opposite edge too.
   for (const analysis::PhaseFixedPoint& f : p.fixedPoints) {
     for (const double phi : {f.phi, f.phi + kTwoPi}) {
       for (const double psi : {f.psi, f.psi + kPi}) {
         if ((phi > kTwoPi && f.phi > 1e-9) || (psi > kPi && f.psi > 1e-9)) continue;
-        Marker m = fixedPointMark(f.stability, u);
+        Marker m = fixedPointMark(f.stability, t);
         m.center = {phi, psi};
         marks.shapes.emplace_back(m);
       }
@@ -360,7 +377,7 @@ void describePhasePortrait(const PhasePortrait& p, const PixelRect& rect, double
     const Vec2 now(model::wrap(p.current->x(), kTwoPi), model::wrap(p.current->y(), kPi));
     marks.shapes.emplace_back(Marker{.center = now,
                                      .kind = Marker::Kind::kFilledCircle,
-                                     .sizePx = 11 * u,
+                                     .sizePx = t.px(kFixedPointSize),
                                      .color = palette::kVelocity,
                                      .strokePx = 0});
   }
@@ -368,24 +385,23 @@ void describePhasePortrait(const PhasePortrait& p, const PixelRect& rect, double
   out.views.push_back(std::move(marks));
 
   View ticks = pixelView(rect);
-  describeAxes(plot, angleAxis(kTwoPi, 4, "\u03c6"), angleAxis(kPi, 2, "\u03c8"), layout, u, ticks,
-               out);
-  describeTitle(p.panelLabel.empty() ? p.title : p.panelLabel + " " + p.title, plot, layout, u,
-                out);
-  double y = plot.y + plot.height + (layout.tickLength + layout.xLabelDrop) * u +
-             layout.legendRowHeight * u;
+  describeAxes(plot, phiAxis(p), psiAxis(p), layout, t, ticks, out);
+  describeTitle(title, plot, rect, layout, t, out);
+  double y = firstRowUnder(plot, phiAxis(p), layout, t);
+  // From the margin, not the plot: a plot centred at one scale keeps the
+  // width the rows were counted in.
+  const double left = rect.x + margins.left, right = rect.x + rect.width - t.px(layout.edge);
   if (!p.subtitle.empty()) {
     Label line{.text = p.subtitle,
-               .position = {plot.x, y},
-               .sizePx = layout.legendSize * u,
+               .position = {left, y},
+               .sizePx = t.px(layout.legendSize),
                .color = palette::kSubtleText,
                .anchor = Anchor::kLeft};
-    line.maxWidthPx = rect.x + rect.width - plot.x;
+    line.maxWidthPx = right - left;
     out.labels.push_back(std::move(line));
-    y += layout.legendRowHeight * u;
+    y += t.px(layout.legendRowHeight);
   }
-  describeLegendRows(legend, {plot.x, y}, rect.x + rect.width - layout.right * u, layout, u, ticks,
-                     out);
+  describeLegendRows(legend, {left, y}, right, layout, t, ticks, out);
   out.views.push_back(std::move(ticks));
 }
 

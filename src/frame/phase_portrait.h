@@ -8,6 +8,7 @@
 
 #include "analysis/phase_fixed_points.h"
 #include "frame/frame.h"
+#include "frame/typesetting.h"
 #include "model/parameters.h"
 
 namespace spp::frame {
@@ -18,7 +19,7 @@ struct PhaseCurve {
   std::vector<Vec2> points;
   Color color;
   std::string label;  // for the legend; empty: not listed
-  double widthPx = 2;
+  double widthPt = 1;  // points
 };
 
 // Which parts of the reduced equations a plot shows, and its shape
@@ -48,16 +49,19 @@ struct PhasePortrait {
   // Room for at least this many legend rows: panels side by side keep their
   // plots aligned when their legends differ.
   int legendRows = 0;
+  // False: the axis's ticks unlabelled, shared with the panel beside (y) or below (x).
+  bool xLabels = true, yLabels = true;
 };
 
 // The plot within `rect` (pixels): frame, ticks at multiples of pi/2 labelled
 // 0, pi/2, pi, 3pi/2, 2pi, axis labels phi and psi, title, legend. The world
 // of its view is the (phi, psi) plane at one scale on both axes.
-void describePhasePortrait(const PhasePortrait& portrait, const PixelRect& rect, double uiScale,
-                           Frame& out);
+void describePhasePortrait(const PhasePortrait& portrait, const PixelRect& rect,
+                           const Typesetting& type, Frame& out);
 
 // The legend rows the plot needs in `rect`.
-int portraitLegendRows(const PhasePortrait& portrait, const PixelRect& rect, double uiScale);
+int portraitLegendRows(const PhasePortrait& portrait, const PixelRect& rect,
+                       const Typesetting& type);
 
 // A plot of the reduced equations at these parameters: their flow (for the
 // direction field and nullclines) and their fixed points, as `show` asks; no

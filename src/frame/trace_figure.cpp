@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <tuple>
 
 #include "frame/body.h"
 #include "frame/figure_axes.h"
@@ -33,19 +34,18 @@ constexpr int kMinSnapshots = 3, kMaxSnapshots = 14;
 constexpr double kArrowSpacingShare = 1.0 / 3.0;
 constexpr double kRestExtent = 1e-3;
 
-// The plot's sizes at scale 1 (frame/figure_axes.h): the usual margins, and
-// a column to the right of the plot for the forces.
-constexpr double kKeyGap = 26, kKeyWidth = 92, kKeyCell = 76, kKeyLabelDrop = 22, kKeyRowGap = 18;
-// The automatic size: the plot's longer side, its shorter side at least this
-// share of it, and the figure at least this wide for its title and captions.
-constexpr double kPlotLongSide = 900, kMinPlotShare = 0.35, kMinFigureWidth = 760;
+// Points (frame/figure_axes.h): a column to the right of the plot for the
+// forces.
+constexpr double kKeyGap = 6, kKeyWidth = 30, kKeyCell = 24, kKeyLabelDrop = 9, kKeyRowGap = 6;
+// The automatic size of a figure sized in pixels: the plot's longer side,
+// its shorter side at least this share of it, and the figure at least this
+// wide for its captions.
+constexpr double kPlotLongSide = 450, kMinPlotShare = 0.35, kMinFigureWidth = 380;
+constexpr double kMaxHeightOverWidth = 1.3;
 
 AxesLayout traceLayout(bool forces) {
   AxesLayout l;
-  l.left = 82;
-  l.right = 24 + (forces ? kKeyGap + kKeyWidth : 0);
-  l.top = 40;
-  l.bottom = 78;
+  if (forces) l.rightReserve = kKeyGap + kKeyWidth;
   return l;
 }
 
@@ -119,11 +119,11 @@ Plan plan(const TraceFigure& t) {
   return p;
 }
 
-// The plot's place: the figure's rect after the margins, the parameter line under it.
-// Whole pixels, so that the frame's edges fall on the same pixels as the
-// viewport's.
-PixelRect tracePlot(const PixelRect& rect, const AxesLayout& l, double u) {
-  const PixelRect r = plotArea(rect, l, u, l.legendRowHeight * u);
+// The plot's place: the figure's rect after the margins, the parameter line
+// under it (where there is one). Whole pixels, so that the frame's edges
+// fall on the same pixels as the viewport's.
+PixelRect tracePlot(const PixelRect& rect, const Margins& m, double below) {
+  const PixelRect r = plotArea(rect, m, below);
   const double x = std::ceil(r.x), y = std::ceil(r.y);
   return {x, y, std::max(1.0, std::floor(r.x + r.width) - x),
           std::max(1.0, std::floor(r.y + r.height) - y)};
@@ -132,42 +132,46 @@ PixelRect tracePlot(const PixelRect& rect, const AxesLayout& l, double u) {
 // The forces, each once, in a column right of the plot: an arrow along a
 // force on v, double-headed lines along the axis of a tensor on S (it does
 // not change with the sign of E), each with its strength under it.
-void describeForces(const model::Parameters& p, const PixelRect& plot, double u, View& marks,
+void describeForces(const model::Parameters& p, const PixelRect& plot, const Typesetting& t,
+                    View& marks,
                     Frame& out) {
   const std::vector<const model::ForceField*> forces = model::activeForces(p);
-  const double side = kKeyCell * u, x = plot.x + plot.width + kKeyGap * u;
+  const double side = t.px(kKeyCell), x = plot.x + plot.width + t.px(kKeyGap);
   double top = plot.y;
   for (const model::ForceField* f : forces) {
     const double strength = f->strengthIn(p);
-    const Vec2 centre = toWorld({x + 0.5 * kKeyWidth * u, top + 0.5 * side});
+    const Vec2 centre = toWorld({x + 0.5 * t.px(kKeyWidth), top + 0.5 * side});
     if (f->actsOnVelocity()) {
       const Vec2 along = forceDirection(*f, strength);
       const double l = 0.8 * side;
       marks.shapes.emplace_back(Arrow{.from = centre - 0.5 * l * along,
                                       .to = centre + 0.5 * l * along,
                                       .color = palette::kForce,
-                                      .widthPx = 3.0 * u,
-                                      .headLengthPx = 14.0 * u,
-                                      .headWidthPx = 11.0 * u});
+                                      .widthPx = t.px(1.2),
+                                      .headLengthPx = t.px(5.5),
+                                      .headWidthPx = t.px(4.5)});
     }
-    if (f->actsOnDeformation()) appendFieldLines(*f, centre, side, palette::kForce, u, marks);
+    if (f->actsOnDeformation()) appendFieldLines(*f, centre, side, palette::kForce, t.px(0.5), marks);
     out.labels.push_back(
         {.text = std::string(f->strength.symbol) + " = " + formatNumber(strength, 6),
-         .position = {x + 0.5 * kKeyWidth * u, top + side + kKeyLabelDrop * u},
-         .sizePx = 15.0 * u,
+         .position = {x + 0.5 * t.px(kKeyWidth), top + side + t.px(kKeyLabelDrop)},
+         .sizePx = t.px(7),
          .color = palette::kText,
          .anchor = Anchor::kCenter});
-    top += side + (kKeyLabelDrop + kKeyRowGap) * u;
+    top += side + t.px(kKeyLabelDrop + kKeyRowGap);
   }
 }
 
 // Arrowheads along the path at even arc-length intervals, tangent to it and
 // pointing the way the particle goes: an arrow of twice its head's length,
 // centred on the path, whose head takes its front half.
-void describeDirection(const TraceFigure& t, const TraceChoices& c, double pixelsPerUnit, double u,
-                       View& view) {
+void describeDirection(const TraceFigure& t, const TraceChoices& c, double pixelsPerUnit,
+                       const Typesetting& type, View& view) {
   if (c.arrows <= 0) return;
-  const double head = 11.0 * u, half = head / pixelsPerUnit;
+  // 4.5 pt, or a third of the arrows' spacing where the plot is small: a
+  // panel of a multi-panel figure keeps its arrows apart.
+  const double spacingPx = c.pathLength / c.arrows * pixelsPerUnit;
+  const double head = std::min(type.px(4.5), spacingPx / 3), half = head / pixelsPerUnit;
   double along = 0;  // arc length at the start of segment i
   std::size_t i = 0;
   for (int j = 0; j < c.arrows; ++j) {
@@ -187,9 +191,9 @@ void describeDirection(const TraceFigure& t, const TraceChoices& c, double pixel
     view.shapes.emplace_back(Arrow{.from = q - half * d,
                                    .to = q + half * d,
                                    .color = palette::kVelocity,
-                                   .widthPx = 1.6 * u,
+                                   .widthPx = std::min(type.px(0.75), 0.2 * head),
                                    .headLengthPx = head,
-                                   .headWidthPx = 9.0 * u});
+                                   .headWidthPx = 0.8 * head});
   }
 }
 
@@ -226,13 +230,40 @@ TraceChoices traceChoices(const TraceFigure& t) {
   return c;
 }
 
+namespace {
+
+// Axes over the plot's world: about a tick every 55 pt across, 45 pt up.
+std::pair<AxisSpec, AxisSpec> traceAxes(const Camera& camera, const Typesetting& t) {
+  const auto [lo, hi] = camera.visibleWorld();
+  return {lengthAxis(lo.x(), hi.x(), std::max(2.0, camera.viewport.width / t.px(55)), "x"),
+          lengthAxis(lo.y(), hi.y(), std::max(2.0, camera.viewport.height / t.px(45)), "y")};
+}
+
+// The room under the axes: the parameter line, where there is one.
+double rowsBelow(const TraceFigure& trace, const AxesLayout& l, const Typesetting& t) {
+  return trace.parameterLine ? roomForRows(1, l, t) : 0;
+}
+
+// Margins for the axes a figure of this box would have: measured on ticks
+// over the box itself.
+Margins boxMargins(const TraceBox& box, int title, const AxesLayout& l, const Typesetting& t) {
+  const AxisSpec x = lengthAxis(box.lo.x(), box.hi.x(), 4, "x");
+  const AxisSpec y = lengthAxis(box.lo.y(), box.hi.y(), 4, "y");
+  return axesMargins(x, y, title, l, t);
+}
+
+}  // namespace
+
 std::pair<int, int> traceFigureSize(const TraceFigure& t, std::optional<int> width,
-                                    std::optional<int> height, double u) {
+                                    std::optional<int> height, const Typesetting& type) {
   if (width && height) return {*width, *height};
   const AxesLayout l = traceLayout(hasForces(t));
-  const double marginW = (l.left + l.right) * u,
-               marginH = (l.top + l.bottom + l.legendRowHeight) * u;
-  const Vec2 size = plan(t).box.size();
+  const Plan p = plan(t);
+  const double guessWidth = width ? *width : type.px(kMinFigureWidth);
+  const int title = titleLines(t.title, {0, 0, guessWidth, 0}, l, type);
+  const Margins m = boxMargins(p.box, title, l, type);
+  const double marginW = m.left + m.right, marginH = m.top + m.bottom + rowsBelow(t, l, type);
+  const Vec2 size = p.box.size();
   const double aspect = size.x() / size.y();  // the plot's width over its height
   auto shorter = [](double longer, double ratio) {
     return longer * std::clamp(ratio, kMinPlotShare, 1.0);
@@ -241,100 +272,91 @@ std::pair<int, int> traceFigureSize(const TraceFigure& t, std::optional<int> wid
   if (width) {
     w = *width;
     const double plotW = std::max(1.0, w - marginW);
-    h = marginH + std::clamp(plotW / aspect, kMinPlotShare * plotW, plotW / kMinPlotShare);
+    // A tall path (a fall) no taller than a column holds: the plot narrower.
+    h = std::min(marginH + std::clamp(plotW / aspect, kMinPlotShare * plotW, plotW / kMinPlotShare),
+                 kMaxHeightOverWidth * w);
   } else if (height) {
     h = *height;
     const double plotH = std::max(1.0, h - marginH);
     w = marginW + std::clamp(plotH * aspect, kMinPlotShare * plotH, plotH / kMinPlotShare);
   } else {
-    const double longer = kPlotLongSide * u;
+    const double longer = type.px(kPlotLongSide);
     const double plotW = aspect >= 1 ? longer : shorter(longer, aspect);
     const double plotH = aspect >= 1 ? shorter(longer, 1 / aspect) : longer;
-    w = std::max(marginW + plotW, kMinFigureWidth * u);
+    w = std::max(marginW + plotW, type.px(kMinFigureWidth));
     h = marginH + plotH;
   }
   auto side = [](double x) { return static_cast<int>(std::clamp(std::round(x), 16.0, 16384.0)); };
   return {side(w), side(h)};
 }
 
-void describeTraceFigure(const TraceFigure& t, const PixelRect& rect, double u, Frame& out) {
+void describeTraceFigure(const TraceFigure& t, const PixelRect& rect, const Typesetting& type,
+                         Frame& out) {
   const bool forces = hasForces(t);
-  AxesLayout layout = traceLayout(forces);
+  const AxesLayout layout = traceLayout(forces);
   const Plan p = plan(t);
+  const int title = titleLines(t.title, rect, layout, type);
 
   // One unit of length the same on both axes; the box centred, the plot's
-  // spare room on one axis showing more of the plane. The left margin
-  // widens where the y tick labels need it (a second pass with it).
+  // spare room on one axis showing more of the plane. The margins are the
+  // ticks' labels measured, and the ticks follow the plot: a second pass
+  // with the margins of the first's ticks.
   View view;
   PixelRect plot;
   AxisSpec x, y;
-  for (int pass = 0; pass < 2; ++pass) {
-    plot = tracePlot(rect, layout, u);
+  Margins margins = boxMargins(p.box, title, layout, type);
+  for (int pass = 0; pass < 3; ++pass) {
+    plot = tracePlot(rect, margins, rowsBelow(t, layout, type));
     view.camera.viewport = plot;
     view.camera.center = p.box.centre();
     view.camera.pixelsPerUnit =
         std::min(plot.width / p.box.size().x(), plot.height / p.box.size().y());
     view.camera.yScale = 1;
-    const auto [lo, hi] = view.camera.visibleWorld();
-    x = lengthAxis(lo.x(), hi.x(), std::max(2.0, plot.width / 110), "x");
-    y = lengthAxis(lo.y(), hi.y(), std::max(2.0, plot.height / 90), "y");
-    // The y label clear of the widest tick label, and the figure's edge
-    // clear of the y label.
-    double widest = 0;
-    for (const Tick& tick : y.ticks)
-      widest = std::max(widest, estimatedTextWidth(tick.label, layout.tickLabelSize * u) / u);
-    layout.yLabelShift =
-        std::max(layout.yLabelShift, layout.tickLabelGap + widest + 0.6 * layout.axisLabelSize);
-    const double left = layout.tickLength + layout.yLabelShift + 0.6 * layout.axisLabelSize + 8;
-    if (left <= layout.left) break;
-    layout.left = left;
+    std::tie(x, y) = traceAxes(view.camera, type);
+    const Margins next = axesMargins(x, y, title, layout, type);
+    if (std::abs(next.left - margins.left) < 0.5 && std::abs(next.right - margins.right) < 0.5)
+      break;
+    margins = next;
   }
 
   if (t.samples.size() > 1) {
     std::vector<Vec2> path;
     path.reserve(t.samples.size());
     for (const simulation::Sample& s : t.samples) path.push_back(positionOf(s));
-    view.shapes.emplace_back(solidLine(std::move(path), palette::kTrail, 1.5 * u));
+    view.shapes.emplace_back(solidLine(std::move(path), palette::kTrail, type.px(0.75)));
   }
   for (const std::size_t i : p.snapshots) {
     const simulation::Sample& s = t.samples[i];
     const BodyShape body = snapshotShape(s, p.choices.bodyRadius, t.deformationScale);
-    appendBody(positionOf(s), body, 1.3 * u, view);
+    appendBody(positionOf(s), body, type.px(0.6), view);
   }
-  describeDirection(t, p.choices, view.camera.pixelsPerUnit, u, view);
+  describeDirection(t, p.choices, view.camera.pixelsPerUnit, type, view);
   out.views.push_back(std::move(view));
 
   // The frame over the path, in a view that does not clip its outer half.
   View marks = pixelView(rect);
   marks.shapes.emplace_back(plotFrame(toWorld({plot.x, plot.y + plot.height}),
-                                      toWorld({plot.x + plot.width, plot.y}), layout, u));
-  describeAxes(plot, x, y, layout, u, marks, out);
-  if (forces) describeForces(t.caption.parameters, plot, u, marks, out);
+                                      toWorld({plot.x + plot.width, plot.y}), layout, type));
+  describeAxes(plot, x, y, layout, type, marks, out);
+  if (forces) describeForces(t.caption.parameters, plot, type, marks, out);
   out.views.push_back(std::move(marks));
 
   // The title over the whole figure's width, not only the plot's: a narrow
   // plot (a straight fall) keeps its title whole.
-  const double right = rect.x + rect.width - 24 * u;
-  Label title{.text = t.title,
-              .position = {plot.x, plot.y - layout.titleRise * u},
-              .sizePx = layout.titleSize * u,
-              .color = palette::kText,
-              .anchor = Anchor::kLeft};
-  title.maxWidthPx = right - plot.x;
-  out.labels.push_back(std::move(title));
+  describeTitle(t.title, plot, rect, layout, type, out);
+  if (!t.parameterLine) return;
   std::string line = parameterLine(t.caption);
   if (!t.samples.empty()) {
     line += "    t from " + formatNumber(t.samples.front().t, 6) + " to " +
             formatNumber(t.samples.back().t, 6);
   }
-  Label parameters{
-      .text = line,
-      .position = {plot.x, plot.y + plot.height + (layout.tickLength + layout.xLabelDrop) * u +
-                               layout.legendRowHeight * u},
-      .sizePx = layout.legendSize * u,
-      .color = palette::kSubtleText,
-      .anchor = Anchor::kLeft};
-  parameters.maxWidthPx = right - plot.x;
+  const double left = rect.x + margins.left;
+  Label parameters{.text = line,
+                   .position = {left, firstRowUnder(plot, x, layout, type)},
+                   .sizePx = type.px(layout.legendSize),
+                   .color = palette::kSubtleText,
+                   .anchor = Anchor::kLeft};
+  parameters.maxWidthPx = rect.x + rect.width - type.px(layout.edge) - left;
   out.labels.push_back(std::move(parameters));
 }
 

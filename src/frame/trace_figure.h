@@ -7,6 +7,7 @@
 
 #include "frame/captions.h"
 #include "frame/frame.h"
+#include "frame/typesetting.h"
 #include "simulation/run.h"
 
 // The real-space trace (the paper's Figs 2, 7 and 10(a)): the path of the
@@ -23,6 +24,9 @@ struct TraceFigure {
   // render.deformation_scale: the snapshots' aspect ratio is exp(k s), as
   // the animation draws the body (frame/body.h).
   double deformationScale = 0.5;
+  // The parameter line and time window under the plot; off in a journal's
+  // figure, whose caption says them.
+  bool parameterLine = true;
 };
 
 // How the trace's elements are spread over the path, from its length and
@@ -38,7 +42,7 @@ TraceChoices traceChoices(const TraceFigure& trace);
 // The figure's size in pixels when the command line gives one side or none:
 // the plot shaped as the path's box (within limits), the sides given kept.
 std::pair<int, int> traceFigureSize(const TraceFigure& trace, std::optional<int> width,
-                                    std::optional<int> height, double uiScale);
+                                    std::optional<int> height, const Typesetting& type);
 
 // The figure within `rect`. What goes into `out`, in order: a view of the
 // plot (its camera maps x-y at one scale on both axes onto the plot: the
@@ -48,7 +52,7 @@ std::pair<int, int> traceFigureSize(const TraceFigure& trace, std::optional<int>
 // Arrows along the axis of a tensor on S), and the labels (tick labels, "x"
 // and "y", the title above the plot, a label "g = 1.2" under each force, and
 // the parameter line and the time window under the plot).
-void describeTraceFigure(const TraceFigure& trace, const PixelRect& rect, double uiScale,
+void describeTraceFigure(const TraceFigure& trace, const PixelRect& rect, const Typesetting& type,
                          Frame& out);
 
 }  // namespace spp::frame

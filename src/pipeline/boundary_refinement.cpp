@@ -50,7 +50,7 @@ Refinement refineBoundaries(const scene::Sweep& sweep, const std::vector<SweepPo
   r.boundaries.name = "boundary";
   r.boundaries.segments = true;
   r.boundaries.color = frame::Color::rgb(0x444444, 0.85f);
-  r.boundaries.widthPx = 1.4;
+  r.boundaries.widthPt = 0.7;
   r.boundaries.label = "region boundaries (bisected)";
   if (!sweep.y) return r;
   const scene::SweepAxis& xa = sweep.x;

@@ -14,7 +14,7 @@ std::vector<frame::DiagramLine> computedLines(const scene::Sweep& sweep, unsigne
     frame::DiagramLine line;
     line.color = frame::palette::kText;
     // Thin, as h_p: the thick lines are the closed forms.
-    line.widthPx = 1.2;
+    line.widthPt = 0.75;
     line.dotted = !homoclinic;
     line.label = homoclinic ? "saddle-homoclinic (reduced eqs)" : "circular/zigzag-1 (reduced eqs)";
     line.name = computed.name;

@@ -49,7 +49,7 @@ frame::DiagramLine overGamma(const scene::Sweep& sweep, const model::Parameters&
                              double width, std::string label, std::string name) {
   frame::DiagramLine line;
   line.color = color;
-  line.widthPx = width;
+  line.widthPt = width;
   line.label = std::move(label);
   line.name = std::move(name);
   const int n = 600;
@@ -79,17 +79,18 @@ std::string measureLabel(analysis::Measure measure) {
 
 void renderFigure(const frame::PhaseDiagram& d, const std::string& path, const FigureSize& size) {
   frame::Frame figure = blankFigure(size);
+  const FigureType type;
   frame::describePhaseDiagram(
-      d, {0, 0, static_cast<double>(size.width), static_cast<double>(size.height)}, size.scale,
+      d, {0, 0, static_cast<double>(size.width), static_cast<double>(size.height)}, type.at(size),
       figure);
   writeFigure(figure, path);
 }
 
 }  // namespace
 
-std::vector<frame::DiagramLine> writeScanFigure(const scene::Sweep& sweep,
-                                                const std::vector<SweepPoint>& points,
-                                                const std::string& path, const FigureSize& size) {
+FigureShape diagramShape() { return {.widthPt = scene::kColumnWidthPt, .heightOverWidth = 0.95}; }
+
+frame::PhaseDiagram describeScan(const scene::Sweep& sweep, const std::vector<SweepPoint>& points) {
   const model::Parameters base = sweep.runAt(0, 0, 0).parameters;
   frame::PhaseDiagram d = diagramFor(sweep, base);
   d.title = sweep.displayTitle();
@@ -120,7 +121,7 @@ std::vector<frame::DiagramLine> writeScanFigure(const scene::Sweep& sweep,
   if (isKey(sweep.x, &model::Parameters::h) && sweep.measure == analysis::Measure::kVMean) {
     frame::DiagramLine line;
     line.color = frame::palette::kText;
-    line.widthPx = 1.5;
+    line.widthPt = 1.0;
     line.label = "$v_{pf}$ (Eq. 71)";
     line.name = "v_pf";
     line.dotted = true;  // as in the paper's Fig 11
@@ -144,10 +145,17 @@ std::vector<frame::DiagramLine> writeScanFigure(const scene::Sweep& sweep,
     d.y1 = std::max(d.y1, pad);
     frame::DiagramLine zero;
     zero.color = frame::palette::kGridAxis;
-    zero.widthPx = 1.0;
+    zero.widthPt = 0.5;
     zero.points = {{d.x0, 0.0}, {d.x1, 0.0}};
     d.lines.insert(d.lines.begin(), std::move(zero));
   }
+  return d;
+}
+
+std::vector<frame::DiagramLine> writeScanFigure(const scene::Sweep& sweep,
+                                                const std::vector<SweepPoint>& points,
+                                                const std::string& path, const FigureSize& size) {
+  const frame::PhaseDiagram d = describeScan(sweep, points);
   renderFigure(d, path, size);
   return d.lines;
 }
@@ -157,15 +165,15 @@ std::vector<frame::DiagramLine> analyticLines(const scene::Sweep& sweep) {
   if (!sweep.y || !isKey(sweep.x, &model::Parameters::gamma)) return lines;
   const model::Parameters p = sweep.runAt(0, 0, 0).parameters;
   if (isKey(*sweep.y, &model::Parameters::g)) {
-    lines.push_back(overGamma(sweep, p, analysis::hopfForceGravity, frame::palette::kText, 3.0,
+    lines.push_back(overGamma(sweep, p, analysis::hopfForceGravity, frame::palette::kText, 1.5,
                               "g* (Eq. 48), Hopf", "g*"));
   } else if (isKey(*sweep.y, &model::Parameters::h)) {
-    lines.push_back(overGamma(sweep, p, analysis::hopfForceElectric, frame::palette::kText, 3.0,
+    lines.push_back(overGamma(sweep, p, analysis::hopfForceElectric, frame::palette::kText, 1.5,
                               "$h_H$ = |b|(\u03b3 \u2212 \u03b3$_c$), Hopf", "h_H"));
-    lines.push_back(overGamma(sweep, p, analysis::elongationFlipForce, frame::palette::kText, 3.0,
+    lines.push_back(overGamma(sweep, p, analysis::elongationFlipForce, frame::palette::kText, 1.5,
                               "h* = |b|\u03b3 (Eq. 67)", "h*"));
     lines.back().dotted = true;  // thick dotted, as in the paper's Fig 6
-    lines.push_back(overGamma(sweep, p, analysis::pitchforkForce, frame::palette::kText, 1.2,
+    lines.push_back(overGamma(sweep, p, analysis::pitchforkForce, frame::palette::kText, 0.75,
                               "$h_p$ (Eq. 70), pitchfork", "h_p"));
   }
   return lines;

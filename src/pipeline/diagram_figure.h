@@ -12,7 +12,7 @@
 namespace spp::pipeline {
 
 // The analytic lines of the sweep's plane: over gamma-g the Hopf line g* of
-// eq N1.5; over gamma-h h_H, h* and h_p. Each has its name for the table.
+// Eq. 48; over gamma-h h_H, h* and h_p. Each has its name for the table.
 std::vector<frame::DiagramLine> analyticLines(const scene::Sweep& sweep);
 
 // The distinct motions found at each grid point (i, k), as diagram symbols.
@@ -28,10 +28,16 @@ frame::PhaseDiagram describeDiagram(const scene::Sweep& sweep,
 void writeDiagramFigure(const frame::PhaseDiagram& diagram, const std::string& path,
                         const FigureSize& size);
 
+// A diagram's or scan's default size: a journal's column, the plot and
+// the legend's rows under it.
+FigureShape diagramShape();
+
 // A one-parameter scan (the paper's Figs 4, 5, 9, 11): the sweep's measure
-// against x, a symbol for the motion at each run; over h, v_pf (eq 3-2.20)
-// where the measure is the speed.
-// Returns the lines it drew.
+// against x, a symbol for the motion at each run; over h, v_pf (Eq. 71)
+// where the measure is the speed; for eta, its zero.
+frame::PhaseDiagram describeScan(const scene::Sweep& sweep, const std::vector<SweepPoint>& points);
+
+// That plot, written; returns the lines it drew.
 std::vector<frame::DiagramLine> writeScanFigure(const scene::Sweep& sweep,
                                                 const std::vector<SweepPoint>& points,
                                                 const std::string& path, const FigureSize& size);

@@ -67,11 +67,25 @@ frame::PhasePortrait scenePortrait(const scene::Scene& scene) {
   return p;
 }
 
+std::pair<int, int> portraitGrid(std::size_t count) {
+  const int n = std::max(1, static_cast<int>(count));
+  const int cols = n <= 3 ? n : static_cast<int>(std::ceil(std::sqrt(static_cast<double>(n))));
+  return {cols, (n + cols - 1) / cols};
+}
+
+FigureShape portraitShape(std::size_t count) {
+  const auto [cols, rows] = portraitGrid(count);
+  // A panel's plot, its axes and a legend row or two under it.
+  constexpr double kPanelHeightOverWidth = 0.85;
+  return {.widthPt = count > 1 ? scene::kPageWidthPt : scene::kColumnWidthPt,
+          .heightOverWidth = kPanelHeightOverWidth * rows / cols};
+}
+
 void writePortraitFigure(const std::vector<scene::Scene>& scenes, const std::string& path,
                          const FigureSize& size) {
   const int n = static_cast<int>(scenes.size());
-  const int cols = n <= 3 ? n : static_cast<int>(std::ceil(std::sqrt(static_cast<double>(n))));
-  const int rows = (n + cols - 1) / cols;
+  const auto [cols, rows] = portraitGrid(scenes.size());
+  const FigureType type;
   frame::Frame figure = blankFigure(size);
   const double panelW = static_cast<double>(size.width) / cols,
                panelH = static_cast<double>(size.height) / rows;
@@ -87,14 +101,14 @@ void writePortraitFigure(const std::vector<scene::Scene>& scenes, const std::str
     p.subtitle = frame::parameterLine(
         {.title = s.displayTitle(), .parameters = s.run.parameters, .equations = s.run.equations});
     int& most = rowLegend[static_cast<std::size_t>(i / cols)];
-    most = std::max(most, frame::portraitLegendRows(p, rectOf(i), size.scale));
+    most = std::max(most, frame::portraitLegendRows(p, rectOf(i), type.at(size)));
     panels.push_back(std::move(p));
   }
   // Plots side by side share their height, whatever their legends.
   for (int i = 0; i < n; ++i) {
     frame::PhasePortrait& p = panels[static_cast<std::size_t>(i)];
     p.legendRows = rowLegend[static_cast<std::size_t>(i / cols)];
-    frame::describePhasePortrait(p, rectOf(i), size.scale, figure);
+    frame::describePhasePortrait(p, rectOf(i), type.at(size), figure);
   }
   writeFigure(figure, path);
 }

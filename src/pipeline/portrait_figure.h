@@ -16,6 +16,13 @@ namespace spp::pipeline {
 frame::PhasePortrait scenePortrait(const scene::Scene& scene);
 
 // `spp portrait`: one plot per scene, as panels (a), (b), ... of one figure.
+// The default size of `count` panels: one a journal's column wide, several
+// its page, in a grid of panels each about 4:3.
+FigureShape portraitShape(std::size_t count);
+
+// The panels' grid: columns and rows for `count` panels.
+std::pair<int, int> portraitGrid(std::size_t count);
+
 void writePortraitFigure(const std::vector<scene::Scene>& scenes, const std::string& path,
                          const FigureSize& size);
 

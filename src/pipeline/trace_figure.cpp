@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <charconv>
+#include <cmath>
+#include <tuple>
 
 #include "scene/input_error.h"
 #include "scene/limits.h"
@@ -83,16 +85,37 @@ frame::TraceFigure sceneTrace(const scene::Scene& scene, double from, double to)
   return t;
 }
 
-std::pair<int, int> writeTraceFigure(const scene::Scene& scene, double from, double to,
-                                     const std::string& path, std::optional<int> width,
-                                     std::optional<int> height, double scale) {
+FigureSize traceFigureSize(const frame::TraceFigure& trace, const FigureSizeRequest& r,
+                           const FigureType& type) {
+  // Lengths unless a side is given in pixels.
+  const bool physical =
+      !(r.width && !r.width->physical) && !(r.height && !r.height->physical);
+  const double perPoint = physical ? r.dpi / 72.0 : 1.0;
+  auto pixels = [&](const std::optional<scene::FigureLength>& side) -> std::optional<int> {
+    if (!side) return std::nullopt;
+    return static_cast<int>(std::lround(side->value * perPoint));
+  };
+  std::optional<int> width = pixels(r.width), height = pixels(r.height);
+  if (!width && !height) width = static_cast<int>(std::lround(scene::kColumnWidthPt * perPoint));
+  FigureSize size;
+  size.pixelsPerPoint = (physical ? perPoint : frame::kScreenPixelsPerPoint) * r.scale;
+  size.pagePixelsPerPoint = physical ? perPoint : 0;
+  std::tie(size.width, size.height) =
+      frame::traceFigureSize(trace, width, height, type.at(size));
+  return size;
+}
+
+FigureSize writeTraceFigure(const scene::Scene& scene, double from, double to,
+                            const std::string& path, const FigureSizeRequest& request) {
   const frame::TraceFigure trace = sceneTrace(scene, from, to);
-  const auto [w, h] = frame::traceFigureSize(trace, width, height, scale);
-  frame::Frame figure = blankFigure({.width = w, .height = h, .scale = scale});
-  frame::describeTraceFigure(trace, {0, 0, static_cast<double>(w), static_cast<double>(h)}, scale,
-                             figure);
+  const FigureType type;
+  const FigureSize size = traceFigureSize(trace, request, type);
+  frame::Frame figure = blankFigure(size);
+  frame::describeTraceFigure(
+      trace, {0, 0, static_cast<double>(size.width), static_cast<double>(size.height)},
+      type.at(size), figure);
   writeFigure(figure, path);
-  return {w, h};
+  return size;
 }
 
 }  // namespace spp::pipeline

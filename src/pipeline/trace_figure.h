@@ -26,11 +26,15 @@ std::pair<double, double> traceWindow(const scene::Scene& scene, const TraceWind
 // Throws SimulationFailure.
 frame::TraceFigure sceneTrace(const scene::Scene& scene, double from, double to);
 
-// `spp trace`: the figure of that trace, written by writeFigure. Sides not
-// given follow the path's shape (frame::traceFigureSize); returns the size
-// written.
-std::pair<int, int> writeTraceFigure(const scene::Scene& scene, double from, double to,
-                                     const std::string& path, std::optional<int> width,
-                                     std::optional<int> height, double scale);
+// The trace's figure size: what was asked for, a side not given following
+// the path's shape (frame::traceFigureSize); neither given: the journal's
+// column wide.
+FigureSize traceFigureSize(const frame::TraceFigure& trace, const FigureSizeRequest& request,
+                           const FigureType& type);
+
+// `spp trace`: the figure of that trace, written by writeFigure; returns the
+// size written.
+FigureSize writeTraceFigure(const scene::Scene& scene, double from, double to,
+                            const std::string& path, const FigureSizeRequest& request);
 
 }  // namespace spp::pipeline

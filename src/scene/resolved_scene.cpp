@@ -61,6 +61,21 @@ std::vector<Section> sectionsOf(const Scene& s) {
   std::vector<Table> portraitInitial;
   for (const simulation::InitialState& i : s.portrait.initial)
     portraitInitial.push_back(initialFields(i, run.equations));
+  Table portrait = {{"initial", portraitInitial},
+                    {"direction_field", s.portrait.elements.directionField},
+                    {"nullclines", s.portrait.elements.nullclines},
+                    {"fixed_points", s.portrait.elements.fixedPoints},
+                    {"aspect", s.portrait.elements.aspect}};
+  // A side in pixels as the integer it was, a length as its text; unset: absent.
+  for (const auto& [key, side] : {std::pair{"width", &s.portrait.width},
+                                  std::pair{"height", &s.portrait.height}}) {
+    if (!*side) continue;
+    if ((*side)->physical) {
+      portrait.push_back({key, (*side)->text});
+    } else {
+      portrait.push_back({key, static_cast<std::int64_t>((*side)->value)});
+    }
+  }
   return {
       {"", {{"title", s.title}}},
       {"model", model},
@@ -95,14 +110,7 @@ std::vector<Section> sectionsOf(const Scene& s) {
         {"phi", s.basins.box.phi},
         {"psi", s.basins.box.psi},
         {"s", s.basins.box.s}}},
-      {"portrait",
-       {{"initial", portraitInitial},
-        {"direction_field", s.portrait.elements.directionField},
-        {"nullclines", s.portrait.elements.nullclines},
-        {"fixed_points", s.portrait.elements.fixedPoints},
-        {"aspect", s.portrait.elements.aspect},
-        {"width", std::int64_t{s.portrait.width}},
-        {"height", std::int64_t{s.portrait.height}}}},
+      {"portrait", portrait},
   };
 }
 

@@ -2,6 +2,7 @@
 
 #include <cstdint>
 #include <initializer_list>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -9,6 +10,7 @@
 #include "frame/particle_view.h"
 #include "frame/phase_portrait.h"
 #include "render/antialias.h"
+#include "scene/figure_length.h"
 #include "scene/input_error.h"
 #include "simulation/initial_box.h"
 #include "simulation/run_spec.h"
@@ -33,8 +35,10 @@ struct PortraitSettings {
   // [initial] is always the first): coexisting attractors side by side.
   std::vector<simulation::InitialState> initial;
   frame::PortraitElements elements;  // direction field, nullclines, fixed points
-  int width = 1600;                  // the figure of `spp portrait`
-  int height = 1200;
+  // The figure of `spp portrait`; unset: the journal's column (its page
+  // for several panels) and a height in proportion.
+  std::optional<FigureLength> width;
+  std::optional<FigureLength> height;
 };
 
 // [basins]: the initial states `spp basins` draws and classifies.

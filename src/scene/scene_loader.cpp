@@ -70,8 +70,8 @@ void readPortrait(TableReader r, Scene& scene) {
     if (const auto problem = rangeProblem(*aspect, kPlotAspect)) r.fail("aspect", *problem);
     show.aspect = *aspect;
   }
-  p.width = imageSide(r, "width", p.width);
-  p.height = imageSide(r, "height", p.height);
+  p.width = r.figureLength("width");
+  p.height = r.figureLength("height");
   r.finish();
 }
 

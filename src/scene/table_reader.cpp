@@ -163,6 +163,24 @@ std::optional<std::int64_t> TableReader::integer(std::string_view key) {
   return node->value<std::int64_t>().value();
 }
 
+std::optional<FigureLength> TableReader::figureLength(std::string_view key) {
+  const toml::node* node = find(key);
+  if (!node) return std::nullopt;
+  std::string text;
+  if (node->is_integer()) {
+    text = std::to_string(node->value<std::int64_t>().value());
+  } else if (node->is_string()) {
+    text = node->value<std::string>().value();
+  } else {
+    fail(key, "expected pixels (1600) or a length with its unit (\"8.6cm\"), got " +
+                  describeType(*node));
+  }
+  std::string why;
+  const std::optional<FigureLength> length = parseFigureLength(text, why);
+  if (!length) fail(key, why);
+  return length;
+}
+
 std::optional<bool> TableReader::boolean(std::string_view key) {
   const toml::node* node = find(key);
   if (!node) return std::nullopt;

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "scene/edit_distance.h"
+#include "scene/figure_length.h"
 #include "scene/input_error.h"
 #include "util/enum_names.h"
 
@@ -33,6 +34,8 @@ class TableReader {
   std::optional<bool> boolean(std::string_view key);
   std::optional<std::string> string(std::string_view key);
   std::optional<Eigen::Vector2d> pair(std::string_view key);  // [x, y], finite
+  // A figure's side: an integer (pixels) or a string with a unit ("8.6cm").
+  std::optional<FigureLength> figureLength(std::string_view key);
   // One of the names of an enum's table; anything else is an error that lists them.
   template <class E, std::size_t N>
   std::optional<E> enumeration(std::string_view key, const util::NameTable<E, N>& names) {

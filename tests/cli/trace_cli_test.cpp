@@ -19,7 +19,7 @@ TEST(TraceCli, WritesAPngOfTheSizeAskedFor) {
   const ProgramResult r = runSpp("trace " + kScenes + "paper/fig2b_trace_zigzag1.toml -o " +
                                  png.string() + " --width 640 --height 480");
   ASSERT_EQ(r.exitCode, 0) << r.err;
-  EXPECT_EQ(r.out, "spp: wrote " + png.string() + " (640x480, t from 500 to 525)\n");
+  EXPECT_EQ(r.out, "spp: wrote " + png.string() + " (640x480 px, t from 500 to 525)\n");
   EXPECT_EQ(r.err, "");
   Image image;
   ASSERT_TRUE(readPng(png.string(), image));

@@ -18,15 +18,15 @@ TEST(PhaseDiagram, LegendSamplesCarryTheirLinesDash) {
   d.y0 = 0;
   d.y1 = 3;
   const Color solidColor = Color::rgb(0x112233), dottedColor = Color::rgb(0x445566);
-  DiagramLine solid{.points = {{0.5, 0.5}, {3.5, 2.5}}, .color = solidColor, .widthPx = 3,
+  DiagramLine solid{.points = {{0.5, 0.5}, {3.5, 2.5}}, .color = solidColor, .widthPt = 3,
                     .label = "h_H", .name = "h_H", .dotted = false, .segments = false};
-  DiagramLine dotted{.points = {{0.5, 2.5}, {3.5, 0.5}}, .color = dottedColor, .widthPx = 3,
+  DiagramLine dotted{.points = {{0.5, 2.5}, {3.5, 0.5}}, .color = dottedColor, .widthPt = 3,
                      .label = "h*", .name = "h*", .dotted = true, .segments = false};
   d.lines = {solid, dotted};
   Frame f;
   f.width = 800;
   f.height = 600;
-  describePhaseDiagram(d, {0, 0, 800, 600}, 1.0, f);
+  describePhaseDiagram(d, {0, 0, 800, 600}, Typesetting{2.0}, f);
   int solidSeen = 0, dottedSeen = 0;
   for (const View& v : f.views) {
     for (const Polyline* p : shapesOf<Polyline>(v)) {
@@ -38,7 +38,7 @@ TEST(PhaseDiagram, LegendSamplesCarryTheirLinesDash) {
       if (p->colors[0] == dottedColor) {
         ++dottedSeen;
         EXPECT_FALSE(p->dashPx.empty()) << "a dotted line's sample is dotted too";
-        EXPECT_EQ(p->widthPx, 3.0);
+        EXPECT_EQ(p->widthPx, 3.0 * kScreenPixelsPerPoint);
       }
     }
   }

@@ -53,7 +53,7 @@ TEST(PhasePortrait, AttractorsCarryArrowsTheWayTheyRun) {
     Frame f;
     f.width = 1600;
     f.height = 1200;
-    describePhasePortrait(p, {0, 0, 1600, 1200}, 1.0, f);
+    describePhasePortrait(p, {0, 0, 1600, 1200}, Typesetting{2.0}, f);
     std::vector<std::pair<Vec2, Vec2>> out;  // (where, which way), in the plot's (phi, psi)
     for (const Arrow* a : shapesOf<Arrow>(f.views.front())) {
       out.push_back({0.5 * (a->from + a->to), (a->to - a->from).normalized()});
@@ -95,7 +95,7 @@ TEST(PhasePortrait, AxesTicksLabelsAndMarks) {
   Frame f;
   f.width = 1600;
   f.height = 1200;
-  describePhasePortrait(p, {0, 0, 1600, 1200}, 1.0, f);
+  describePhasePortrait(p, {0, 0, 1600, 1200}, Typesetting{2.0}, f);
   ASSERT_EQ(f.views.size(), 3u) << "the plot, the marks over its edges, its ticks";
   const Camera& c = f.views[0].camera;
   // One scale on both axes: the plot is twice as wide as high.
@@ -142,7 +142,7 @@ TEST(PhasePortrait, TheLegendListsOnlyTheKindsOfFixedPointShown) {
   saddle.stability = analysis::Stability::kSaddle;
   p.fixedPoints = {saddle};
   Frame f;
-  describePhasePortrait(p, {0, 0, 800, 600}, 1.0, f);
+  describePhasePortrait(p, {0, 0, 800, 600}, Typesetting{2.0}, f);
   std::vector<std::string> texts;
   for (const Label& l : f.labels) texts.push_back(l.text);
   EXPECT_NE(std::find(texts.begin(), texts.end(), "saddle"), texts.end());
@@ -154,21 +154,21 @@ TEST(PhasePortrait, FillsItsPanelUnlessAnAspectIsAskedAndScalesItsType) {
   PhasePortrait p;
   p.title = "t";
   Frame wide, tall, fixed, twice;
-  describePhasePortrait(p, {0, 0, 1200, 500}, 1.0, wide);
-  describePhasePortrait(p, {0, 0, 800, 900}, 1.0, tall);
+  describePhasePortrait(p, {0, 0, 1200, 500}, Typesetting{2.0}, wide);
+  describePhasePortrait(p, {0, 0, 800, 900}, Typesetting{2.0}, tall);
   const PixelRect a = wide.views[0].camera.viewport, b = tall.views[0].camera.viewport;
   EXPECT_GT(a.width / a.height, 2.2) << "follows the panel";
   EXPECT_LT(b.width / b.height, 1.5);
   EXPECT_GT(b.height, 0.7 * 900) << "no blank band under a fixed 2:1 plot";
   p.aspect = 2;
-  describePhasePortrait(p, {0, 0, 800, 900}, 1.0, fixed);
+  describePhasePortrait(p, {0, 0, 800, 900}, Typesetting{2.0}, fixed);
   const PixelRect c = fixed.views[0].camera.viewport;
   EXPECT_NEAR(c.width / c.height, 2.0, 1e-9);
   // At scale 2 and twice the size: the same figure, every length doubled.
   p.aspect = 0;
   Frame one;
-  describePhasePortrait(p, {0, 0, 800, 600}, 1.0, one);
-  describePhasePortrait(p, {0, 0, 1600, 1200}, 2.0, twice);
+  describePhasePortrait(p, {0, 0, 800, 600}, Typesetting{2.0}, one);
+  describePhasePortrait(p, {0, 0, 1600, 1200}, Typesetting{4.0}, twice);
   const PixelRect r1 = one.views[0].camera.viewport, r2 = twice.views[0].camera.viewport;
   EXPECT_NEAR(r2.x, 2 * r1.x, 1e-9);
   EXPECT_NEAR(r2.width, 2 * r1.width, 1e-9);
@@ -188,7 +188,7 @@ TEST(PhasePortrait, ShadesAndExplainsWhereTheReducedEquationsHaveNoSolution) {
     return r < 1 ? Eigen::Vector2d(NAN, NAN) : Eigen::Vector2d(1, 0);
   };
   Frame f;
-  describePhasePortrait(p, {0, 0, 1000, 700}, 1.0, f);
+  describePhasePortrait(p, {0, 0, 1000, 700}, Typesetting{2.0}, f);
   const auto boxes = shapesOf<Box>(f.views[0]);
   ASSERT_FALSE(boxes.empty());
   for (const Box* b : boxes) {
@@ -201,7 +201,7 @@ TEST(PhasePortrait, ShadesAndExplainsWhereTheReducedEquationsHaveNoSolution) {
   // Everywhere defined: nothing shaded, nothing explained.
   p.flow = [](double, double) { return Eigen::Vector2d(1, 0); };
   Frame g;
-  describePhasePortrait(p, {0, 0, 1000, 700}, 1.0, g);
+  describePhasePortrait(p, {0, 0, 1000, 700}, Typesetting{2.0}, g);
   EXPECT_TRUE(shapesOf<Box>(g.views[0]).empty());
   for (const Label& l : g.labels) EXPECT_EQ(l.text.find("undefined"), std::string::npos);
 }
@@ -213,7 +213,7 @@ TEST(PhasePortrait, APointAttractorIsADotAndTheLegendListsNamedCurves) {
   Frame f;
   f.width = 800;
   f.height = 600;
-  describePhasePortrait(p, {0, 0, 800, 600}, 0.5, f);
+  describePhasePortrait(p, {0, 0, 800, 600}, Typesetting{1.0}, f);
   const auto markers = shapesOf<Marker>(f.views[0]);
   ASSERT_EQ(markers.size(), 1u);
   EXPECT_EQ(markers[0]->kind, Marker::Kind::kFilledCircle);

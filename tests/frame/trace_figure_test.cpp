@@ -64,7 +64,7 @@ Frame describe(const TraceFigure& t, int width = 1100, int height = 700) {
   Frame f;
   f.width = width;
   f.height = height;
-  describeTraceFigure(t, {0, 0, static_cast<double>(width), static_cast<double>(height)}, 1.0, f);
+  describeTraceFigure(t, {0, 0, static_cast<double>(width), static_cast<double>(height)}, Typesetting{2.0}, f);
   return f;
 }
 
@@ -293,7 +293,7 @@ bool overlap(const PixelRect& a, const PixelRect& b) {
 TEST(TraceFigure, AxisLabelsTitleAndParametersWithNoTextTouchingOtherTextOrTheEdge) {
   for (const TraceFigure& t : {straightFall(), circularDrift()}) {
     const TraceFigure* trace = &t;
-    const auto [w, h] = traceFigureSize(*trace, std::nullopt, std::nullopt, 1.0);
+    const auto [w, h] = traceFigureSize(*trace, std::nullopt, std::nullopt, Typesetting{2.0});
     const Frame f = describe(t, w, h);
     EXPECT_EQ(labelsWithText(f, "x"), 1u);
     EXPECT_EQ(labelsWithText(f, "y"), 1u);
@@ -335,15 +335,15 @@ TEST(TraceFigure, AParticleAtRestIsOneSnapshotInAPlotAUnitAcross) {
 
 TEST(TraceFigure, TheSizeFollowsThePathWhereNotGiven) {
   const TraceFigure fall = straightFall(), drift = circularDrift();
-  const auto [fw, fh] = traceFigureSize(fall, std::nullopt, std::nullopt, 1.0);
+  const auto [fw, fh] = traceFigureSize(fall, std::nullopt, std::nullopt, Typesetting{2.0});
   EXPECT_GT(fh, fw) << "a fall: taller than wide";
-  const auto [dw, dh] = traceFigureSize(drift, std::nullopt, std::nullopt, 1.0);
+  const auto [dw, dh] = traceFigureSize(drift, std::nullopt, std::nullopt, Typesetting{2.0});
   EXPECT_GT(dw, dh) << "a drift along x: wider than tall";
-  EXPECT_EQ(traceFigureSize(drift, 800, 600, 1.0), std::make_pair(800, 600));
-  EXPECT_EQ(traceFigureSize(drift, 900, std::nullopt, 1.0).first, 900);
-  EXPECT_EQ(traceFigureSize(drift, std::nullopt, 500, 1.0).second, 500);
+  EXPECT_EQ(traceFigureSize(drift, 800, 600, Typesetting{2.0}), std::make_pair(800, 600));
+  EXPECT_EQ(traceFigureSize(drift, 900, std::nullopt, Typesetting{2.0}).first, 900);
+  EXPECT_EQ(traceFigureSize(drift, std::nullopt, 500, Typesetting{2.0}).second, 500);
   // Twice the scale: twice the size.
-  const auto [w2, h2] = traceFigureSize(drift, std::nullopt, std::nullopt, 2.0);
+  const auto [w2, h2] = traceFigureSize(drift, std::nullopt, std::nullopt, Typesetting{4.0});
   EXPECT_NEAR(w2, 2 * dw, 2);
   EXPECT_NEAR(h2, 2 * dh, 2);
 }

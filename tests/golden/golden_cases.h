@@ -45,11 +45,12 @@ inline std::vector<GoldenCase> goldenCases() {
                    "render " + scenes + "gravity/zigzag1.toml -o OUT" + still + small +
                        " --set render.antialias='\"msaa4\"'",
                    "frame_00000.png"});
-  // The phase-portrait figures of Figs 3 and 8, one for each force: the
-  // default 1600x1200 figure at half its size and scale, the typographic
-  // scale's path.
-  const std::string portrait = " --width 800 --height 600 --scale 0.5";
-  const std::string figure = " --width 640 --height 400";
+  // The phase-portrait figures of Figs 3 and 8, one for each force: four
+  // panels across a journal's page; the single figures at its column's
+  // width. Physical sizes at a low resolution: the layout in points, the
+  // files small.
+  const std::string portrait = " --width 17.8cm --height 12cm --dpi 100";
+  const std::string figure = " --width 8.6cm --height 6cm --dpi 150";
   cases.push_back({"portrait_gravity", "portrait",
                    "portrait " + scenes + "gravity/straight_falling.toml " + scenes +
                        "gravity/zigzag1.toml " + scenes + "gravity/zigzag2.toml " + scenes +

@@ -35,13 +35,13 @@ TEST(ComputedLines, ThinSolidAndThinDottedWithLegendEntries) {
               kColumn + "[diagram]\nlines = [\"saddle-homoclinic\", \"circular-zigzag1\"]\n");
   const std::vector<frame::DiagramLine> lines = computedLines(sweep, 2);
   ASSERT_EQ(lines.size(), 2u);
-  const double analyticWidth = analyticLines(sweep).at(0).widthPx;
+  const double analyticWidth = analyticLines(sweep).at(0).widthPt;
   EXPECT_EQ(lines[0].name, "saddle-homoclinic");
   EXPECT_FALSE(lines[0].dotted);
   EXPECT_EQ(lines[1].name, "circular-zigzag1");
   EXPECT_TRUE(lines[1].dotted);
   for (const frame::DiagramLine& l : lines) {
-    EXPECT_LT(l.widthPx, analyticWidth) << l.name;
+    EXPECT_LT(l.widthPt, analyticWidth) << l.name;
     EXPECT_FALSE(l.label.empty()) << l.name;
     ASSERT_EQ(l.points.size(), 1u) << l.name;
   }
