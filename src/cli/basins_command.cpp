@@ -4,9 +4,9 @@
 #include <memory>
 #include <optional>
 
-#include "output/json_writer.h"
 #include "output/progress.h"
 #include "pipeline/basins.h"
+#include "pipeline/basins_json.h"
 #include "pipeline/run_limits.h"
 #include "scene/input_error.h"
 #include "scene/limits.h"
@@ -27,21 +27,6 @@ struct BasinsOptions {
   unsigned threads = 0;
   std::vector<std::string> sets;
 };
-
-std::string pairJson(const Eigen::Vector2d& v) {
-  return "[" + output::JsonObject::number(v[0]) + ", " + output::JsonObject::number(v[1]) + "]";
-}
-
-std::string initialJson(const simulation::InitialState& s, simulation::Equations equations) {
-  output::JsonObject o;
-  if (equations == simulation::Equations::kFull) {
-    o.raw("v", pairJson(s.v)).raw("S", pairJson(s.S));
-  } else {
-    o.field("phi", s.phi).field("psi", s.psi);
-    if (equations == simulation::Equations::kReducedS) o.field("s", s.s);
-  }
-  return o.str();
-}
 
 int runBasins(const BasinsOptions& o) {
   std::vector<scene::Override> overrides = parseOverrides(o.sets);
@@ -77,24 +62,7 @@ int runBasins(const BasinsOptions& o) {
   const pipeline::Basins basins = pipeline::findBasins(scene.run, starts, o.threads, onRun);
 #endif
   progress.finish();
-  // One entry a line: an array a script reads whole and a person reads by eye.
-  std::printf("[\n");
-  for (std::size_t i = 0; i < basins.attractors.size(); ++i) {
-    const pipeline::Attractor& a = basins.attractors[i];
-    output::JsonObject entry(10);
-    entry.field("motion", analysis::toString(a.motion.motion))
-        .field("period", a.motion.period)
-        .field("fraction", a.fraction)
-        .field("count", static_cast<long long>(a.count))
-        .field("omega_over_omega0", a.motion.omegaRatio())
-        .field("v_mean", a.motion.vMean)
-        .field("eta", a.motion.eta)
-        .field("elongation", a.motion.elongation)
-        .field("settled", a.motion.settled)
-        .raw("initial", initialJson(a.initial, scene.run.equations));
-    std::printf("  %s%s\n", entry.str().c_str(), i + 1 < basins.attractors.size() ? "," : "");
-  }
-  std::printf("]\n");
+  std::fputs(pipeline::basinsJson(basins, scene.run.equations).c_str(), stdout);
   if (!output::Progress::quiet())
     std::fprintf(stderr, "spp basins: %lld states (seed %lld), %zu attractor%s%s\n",
                  static_cast<long long>(basins.samples), static_cast<long long>(b.seed),

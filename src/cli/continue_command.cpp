@@ -3,12 +3,10 @@
 #include <cstdio>
 #include <memory>
 
-#include "model/parameter_list.h"
 #include "output/output_paths.h"
 #include "output/progress.h"
 #include "pipeline/continuation_run.h"
 #include "pipeline/run_limits.h"
-#include "scene/edit_distance.h"
 #include "scene/input_error.h"
 #include "scene/limits.h"
 #include "scene/scene_loader.h"
@@ -25,22 +23,8 @@ struct ContinueOptions {
   std::vector<std::string> sets;
 };
 
-// "model.g": the parameter it names, or an InputError naming --param with
-// the keys there are and the nearest one.
-const model::ParameterInfo& parameterOf(const std::string& key) {
-  std::string names, hint;
-  for (const model::ParameterInfo& p : model::kModelParameters) {
-    const std::string name = "model." + std::string(p.key);
-    if (name == key) return p;
-    names += (names.empty() ? "" : ", ") + name;
-    if (scene::editDistance(name, key) <= 2) hint = "; did you mean \"" + name + "\"?";
-  }
-  throw scene::InputError({.origin = "--param"}, "",
-                          "expected one of " + names + ", got \"" + key + "\"" + hint);
-}
-
 int runContinue(const ContinueOptions& o) {
-  const model::ParameterInfo& parameter = parameterOf(o.param);
+  const model::ParameterInfo& parameter = pipeline::continuationParameter(o.param, "--param");
   if (const auto problem = scene::rangeProblem(o.to, parameter.range))
     throw scene::InputError({.origin = "--to"}, "", *problem);
   if (!o.table.empty()) output::checkOutputFile(o.table);

@@ -4,10 +4,12 @@
 #include <cstdio>
 #include <stdexcept>
 
+#include "model/parameter_list.h"
 #include "output/atomic_file.h"
 #include "output/csv_format.h"
 #include "output/json_writer.h"
 #include "pipeline/classify_run.h"
+#include "scene/edit_distance.h"
 #include "scene/input_error.h"
 
 namespace spp::pipeline {
@@ -65,6 +67,18 @@ std::vector<std::string> ContinuationResult::specialLines() const {
       out.push_back(line(analysis::toString(s.type), *parameter, s.at.param));
   }
   return out;
+}
+
+const model::ParameterInfo& continuationParameter(const std::string& key, const char* origin) {
+  std::string names, hint;
+  for (const model::ParameterInfo& p : model::kModelParameters) {
+    const std::string name = "model." + std::string(p.key);
+    if (name == key) return p;
+    names += (names.empty() ? "" : ", ") + name;
+    if (scene::editDistance(name, key) <= 2) hint = "; did you mean \"" + name + "\"?";
+  }
+  throw scene::InputError({.origin = origin}, "",
+                          "expected one of " + names + ", got \"" + key + "\"" + hint);
 }
 
 ContinuationResult continueAttractor(const scene::Scene& scene,

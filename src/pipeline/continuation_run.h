@@ -30,6 +30,10 @@ struct ContinuationResult {
   std::vector<std::string> specialLines() const;
 };
 
+// "model.g": the parameter it names, or an InputError at `origin` (the
+// option that gave it) listing the keys there are and the nearest one.
+const model::ParameterInfo& continuationParameter(const std::string& key, const char* origin);
+
 // Throws scene::InputError (naming the scene's keys) where the attractor is
 // neither an equilibrium nor a periodic orbit of the full equations (a
 // quasi-periodic one, the free particle's circle that turns with v),

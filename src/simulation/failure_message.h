@@ -4,6 +4,7 @@
 #include <string>
 
 #include "integrate/numerical_failure.h"
+#include "simulation/run.h"
 
 namespace spp::simulation {
 
@@ -19,6 +20,17 @@ std::string describeFailure(const integrate::NumericalFailure& f) {
   }
   out << ")";
   return out.str();
+}
+
+// The SimulationFailure of a NumericalFailure: its message, time and state.
+template <class Model>
+SimulationFailure simulationFailure(const integrate::NumericalFailure& f,
+                                    const std::string& hint = "") {
+  SimulationFailure::State state;
+  for (std::size_t i = 0; i < f.state().size(); ++i) {
+    state.emplace_back(std::string(Model::kNames[i]), f.state()[i]);
+  }
+  return SimulationFailure(describeFailure<Model>(f) + hint, f.time(), std::move(state));
 }
 
 }  // namespace spp::simulation

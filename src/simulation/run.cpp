@@ -174,7 +174,7 @@ RunResult integrate(const Model& model, const typename Model::State& y0,
     std::string hint = in.method == Method::kRk4
                            ? "; a smaller integrator.dt or method = \"dopri5\" may help"
                            : "";
-    throw SimulationFailure(describeFailure<Model>(f) + hint);
+    throw simulationFailure<Model>(f, hint);
   }
   result.samples = sink.samples;
   return result;

@@ -3,8 +3,10 @@
 #include <array>
 #include <cstdint>
 #include <functional>
+#include <limits>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "integrate/sample_clock.h"
@@ -44,6 +46,17 @@ struct RunResult {
 class SimulationFailure : public std::runtime_error {
  public:
   using std::runtime_error::runtime_error;
+  // What a script reads without taking the message apart (the Python
+  // module's NumericalFailure): the time, and the state by variable name.
+  using State = std::vector<std::pair<std::string, double>>;
+  SimulationFailure(const std::string& message, double time, State state)
+      : std::runtime_error(message), time_(time), state_(std::move(state)) {}
+  double time() const { return time_; }  // NaN where not known
+  const State& state() const { return state_; }
+
+ private:
+  double time_ = std::numeric_limits<double>::quiet_NaN();
+  State state_;
 };
 
 struct RunCallbacks {

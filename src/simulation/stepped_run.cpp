@@ -27,7 +27,7 @@ void SteppedRun::step(double tEnd) {
   try {
     stepper_.step(tEnd);
   } catch (const integrate::NumericalFailure& f) {
-    throw SimulationFailure(describeFailure<model::FullModel>(f));
+    throw simulationFailure<model::FullModel>(f);
   }
   // As often as run() looks: a stop request is seen within a millisecond.
   if ((++steps_ & 0x3fff) == 0) util::throwIfStopped();

@@ -23,6 +23,10 @@ void installStopHandlers() {
 
 int stopSignal() { return g_signal.load(std::memory_order_relaxed); }
 
+void requestStop(int signal) { g_signal.store(signal); }
+
+void clearStop() { g_signal.store(0); }
+
 std::string signalName(int signal) {
   switch (signal) {
     case SIGINT:

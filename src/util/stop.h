@@ -16,6 +16,12 @@ void installStopHandlers();
 // The signal that asked the run to stop, or 0.
 int stopSignal();
 
+// For a host that keeps its own signal handlers (the Python module, whose
+// interpreter turns Ctrl-C into KeyboardInterrupt): ask the loops to stop as
+// the handler would, and forget the request once the run has unwound.
+void requestStop(int signal);
+void clearStop();
+
 class Stopped : public std::exception {
  public:
   explicit Stopped(int signal);
