@@ -50,6 +50,48 @@ if(SPP_WITH_MPI)
 else()
   message(STATUS "spp: one-machine build, no MPI layer (SPP_MPI=${SPP_MPI})")
 endif()
+# The Python module (import spp: src/python, docs/python.md): AUTO builds it
+# when an interpreter with its headers and pybind11 are found, ON requires
+# them, OFF leaves it out. Debian's own /usr/bin/python3 is preferred over
+# whatever python3 comes first on PATH (pyenv, a venv), since the module is
+# installed where that one looks; -DPython_EXECUTABLE=... chooses another.
+set(SPP_PYTHON AUTO CACHE STRING "Build the Python module (import spp): AUTO, ON or OFF")
+set_property(CACHE SPP_PYTHON PROPERTY STRINGS AUTO ON OFF)
+if(SPP_PYTHON STREQUAL "AUTO" AND (SPP_SANITIZE OR SPP_BUILD_FUZZERS))
+  # An ASan-instrumented extension cannot be loaded into an uninstrumented
+  # interpreter: the sanitizer builds leave the module out unless asked.
+  set(SPP_WITH_PYTHON OFF)
+  message(STATUS "spp: no Python module in a sanitizer build (SPP_PYTHON=AUTO)")
+elseif(SPP_PYTHON STREQUAL "AUTO" OR SPP_PYTHON)
+  if(NOT DEFINED Python_EXECUTABLE AND EXISTS /usr/bin/python3)
+    set(Python_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "The Python the module is built for")
+  endif()
+  if(SPP_PYTHON STREQUAL "AUTO")
+    find_package(Python 3.9 QUIET COMPONENTS Interpreter Development.Module)
+    if(Python_FOUND)
+      find_package(pybind11 2.6 CONFIG QUIET)
+    endif()
+    set(SPP_WITH_PYTHON OFF)
+    if(Python_FOUND AND pybind11_FOUND)
+      set(SPP_WITH_PYTHON ON)
+    endif()
+  else()
+    # Asked for explicitly (Debian: python3-dev pybind11-dev).
+    find_package(Python 3.9 REQUIRED COMPONENTS Interpreter Development.Module)
+    find_package(pybind11 2.6 CONFIG REQUIRED)
+    set(SPP_WITH_PYTHON ON)
+  endif()
+  if(SPP_WITH_PYTHON)
+    message(STATUS "spp: the Python module is built for ${Python_EXECUTABLE} "
+                   "(Python ${Python_VERSION}, pybind11 ${pybind11_VERSION}; SPP_PYTHON=${SPP_PYTHON})")
+  else()
+    message(STATUS "spp: no Python module (SPP_PYTHON=${SPP_PYTHON}; Python found: "
+                   "${Python_FOUND} at ${Python_EXECUTABLE}, pybind11 found: ${pybind11_FOUND})")
+  endif()
+else()
+  set(SPP_WITH_PYTHON OFF)
+  message(STATUS "spp: no Python module (SPP_PYTHON=${SPP_PYTHON})")
+endif()
 set(SPP_FONT_PATH "/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf" CACHE FILEPATH
     "DejaVu Sans, as Debian's fonts-dejavu-core installs it")
 

@@ -136,6 +136,7 @@ target_link_libraries(spp_compare PUBLIC spp_output PRIVATE spp_warnings)
 
 add_library(spp_pipeline STATIC
   pipeline/basins.cpp
+  pipeline/basins_json.cpp
   pipeline/boundary_refinement.cpp
   pipeline/classify_run.cpp
   pipeline/computed_lines.cpp
@@ -197,3 +198,18 @@ add_executable(spp cli/main.cpp)
 # At the top of the build tree, so that build/spp is the program.
 set_target_properties(spp PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
 target_link_libraries(spp PRIVATE spp_cli spp_warnings)
+
+# import spp: the pipeline as a Python module (SPP_PYTHON; docs/python.md).
+if(SPP_WITH_PYTHON)
+  # The libraries it links go into a shared object too, so they are compiled
+  # position-independent; -fno-semantic-interposition keeps GCC inlining
+  # within a library as it does without -fPIC, so that the program runs as
+  # fast as before. The tests and the command line keep their own flags.
+  foreach(library spp_util spp_physics spp_simulation spp_output spp_frame spp_render
+                  spp_scene spp_pipeline)
+    set_target_properties(${library} PROPERTIES POSITION_INDEPENDENT_CODE ON)
+    target_compile_options(${library} PRIVATE
+                           $<$<CXX_COMPILER_ID:GNU>:-fno-semantic-interposition>)
+  endforeach()
+  add_subdirectory(python)
+endif()

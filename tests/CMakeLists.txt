@@ -141,5 +141,27 @@ add_test(NAME install.RendersFromAnotherFolder
          COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR}
                  -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/install_test
                  -DSCENE=${PROJECT_SOURCE_DIR}/scenes/gravity/zigzag1.toml
+                 "-DPYTHON=$<$<BOOL:${SPP_WITH_PYTHON}>:${Python_EXECUTABLE}>"
+                 -DPYTHON_DIR=${SPP_PYTHON_INSTALL_DIR}
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/install/install_test.cmake)
 set_tests_properties(install.RendersFromAnotherFolder PROPERTIES LABELS "cli-gl")
+
+# The Python module (SPP_PYTHON), by pytest against the spp program: one
+# test, label "python". The package comes from the build tree.
+if(SPP_WITH_PYTHON)
+  execute_process(COMMAND ${Python_EXECUTABLE} -c "import pytest, numpy"
+                  RESULT_VARIABLE SPP_PYTEST_MISSING OUTPUT_QUIET ERROR_QUIET)
+  if(SPP_PYTEST_MISSING)
+    message(STATUS "spp: the Python tests are left out: ${Python_EXECUTABLE} lacks pytest or "
+                   "numpy (Debian: python3-pytest python3-numpy)")
+  else()
+    add_test(NAME python
+             COMMAND ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider -rs
+                     ${CMAKE_CURRENT_SOURCE_DIR}/python
+             WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+    set_tests_properties(python PROPERTIES
+      LABELS python
+      TIMEOUT 900
+      ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;SPP_EXECUTABLE=$<TARGET_FILE:spp>;SPP_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
+  endif()
+endif()

@@ -20,6 +20,9 @@ set(allowed_pipeline pipeline compare scene render frame output simulation analy
 # command line, which names it under #ifdef SPP_HAVE_MPI.
 set(allowed_distributed distributed pipeline compare scene render frame output simulation analysis integrate model util)
 set(allowed_cli cli distributed pipeline compare scene render frame output simulation analysis integrate model util)
+# The Python module (SPP_PYTHON builds only) stands on the pipeline beside the
+# command line, naming neither it nor the MPI layer; only it knows of Python.
+set(allowed_python python pipeline compare scene render frame output simulation analysis integrate model util)
 
 # toml++ is compiled in the scene layer only, through its private headers.
 set(toml_headers "scene/table_reader.h" "scene/toml_document.h")
@@ -54,6 +57,9 @@ foreach(file IN LISTS files)
          AND NOT line MATCHES "render/antialias.h")
         list(APPEND failures "${file}: the scene layer names only render/antialias.h (${line})")
       endif()
+    endif()
+    if(line MATCHES "[<\"](pybind11/|Python\\.h)" AND NOT layer STREQUAL "python")
+      list(APPEND failures "${file}: Python outside the python layer (${line})")
     endif()
     if(line MATCHES "toml\\+\\+" AND NOT layer STREQUAL "scene")
       list(APPEND failures "${file}: toml++ outside the scene layer (${line})")

@@ -17,4 +17,17 @@ if(NOT rendered EQUAL 0 OR NOT EXISTS ${WORK_DIR}/elsewhere/frames/frame_00000.p
   message(FATAL_ERROR "the installed spp did not render: ${rendered} ${out} ${err}")
 endif()
 message(STATUS "installed spp rendered from ${WORK_DIR}/elsewhere: ${out}")
+# With the Python module (PYTHON, PYTHON_DIR: the interpreter and the folder
+# below the prefix), the installed package imports and runs from there too.
+if(PYTHON)
+  set(package ${WORK_DIR}/prefix/${PYTHON_DIR})
+  execute_process(COMMAND ${CMAKE_COMMAND} -E env PYTHONPATH=${package} ${PYTHON} -c
+                          "import spp; assert spp.__file__.startswith('${package}'); print(spp.classify(spp.load_scene('${SCENE}', **{'time.transient': 100.0}))['motion'])"
+                  WORKING_DIRECTORY ${WORK_DIR}/elsewhere RESULT_VARIABLE imported
+                  OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  if(NOT imported EQUAL 0)
+    message(FATAL_ERROR "the installed spp package did not run from ${package}: ${out} ${err}")
+  endif()
+  message(STATUS "installed spp package ran from ${package}: ${out}")
+endif()
 file(REMOVE_RECURSE ${WORK_DIR})
