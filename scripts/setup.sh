@@ -38,20 +38,25 @@ cd "$root"
 # (frames), FreeType with DejaVu Sans (text, Greek letters); cairo (PDF, SVG
 # and EPS figures drawn from the same frames, the font embedded); GoogleTest and
 # Google Benchmark (tests, benchmarks); ffmpeg (videos and the README's
-# gallery sheets from frame sequences).
+# gallery sheets from frame sequences); pybind11 with Python's headers and
+# numpy (the Python module, import spp: docs/python.md).
 packages=(
   g++ cmake ninja-build pkg-config
   libeigen3-dev libtomlplusplus-dev libcli11-dev
   libosmesa6-dev libpng-dev libfreetype-dev fonts-dejavu-core libcairo2-dev
   libgtest-dev libgmock-dev libbenchmark-dev ffmpeg
+  pybind11-dev python3-dev python3-numpy
 )
 # The test job also fuzzes scene input, which needs clang's libFuzzer, and
 # checks the vector figures: SVG parsed by xmllint (libxml2-utils) and drawn
 # back by rsvg-convert (librsvg2-bin), PDF drawn back by pdftoppm and read by
 # pdffonts, pdfimages, pdfinfo and pdftotext (poppler-utils), each drawing
-# compared with the PNG.
+# compared with the PNG; and tests the Python module with pytest
+# (python3-pytest), reading the program's PNGs with Pillow (python3-pil) and
+# running the examples, which draw with matplotlib (python3-matplotlib).
 if [[ "$job" == test ]]; then
   packages+=(clang-14 libclang-rt-14-dev libxml2-utils librsvg2-bin poppler-utils)
+  packages+=(python3-pytest python3-pil python3-matplotlib)
 fi
 # The benchmark's anchor draws the same picture with scipy and matplotlib.
 if [[ "$job" == bench ]]; then
