@@ -3,6 +3,9 @@
 # PYTHONPATH=build/python imports it without installing.
 set(SPP_PYTHON_PACKAGE ${PROJECT_BINARY_DIR}/python/spp)
 
+# No link-time optimization (pybind11's default where this is unset): the
+# libraries it links are compiled without, and its link step only warns.
+set(CMAKE_INTERPROCEDURAL_OPTIMIZATION OFF)
 pybind11_add_module(spp_python MODULE
   analysis_bindings.cpp
   errors.cpp
