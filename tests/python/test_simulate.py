@@ -55,3 +55,18 @@ def test_a_blow_up_raises_numerical_failure_with_time_and_state():
     assert str(failure.value) in cli.stderr  # spp's own message, its prefix aside
     assert failure.value.time > 0
     assert set(failure.value.state) == {"x", "y", "v1", "v2", "S11", "S12"}
+
+
+def test_an_exception_in_progress_stops_the_run_and_is_raised(zigzag):
+    class Enough(Exception):
+        pass
+
+    def progress(done, total):
+        raise Enough(done)
+
+    # A run of minutes without the stop: raised within the first slices.
+    scene = spp.load_scene(zigzag, **{"time.transient": 1e6, "time.duration": 1.0})
+    with pytest.raises(Enough):
+        spp.simulate(scene, progress=progress)
+    # The stop was for that run only: the next one runs whole.
+    assert len(spp.simulate(spp.load_scene(zigzag, **{"time.duration": 1.0}))) == 101

@@ -77,3 +77,11 @@ def test_a_bad_sweep_key_is_a_value_error():
         assert str(e) == cli.stderr.strip()
     else:
         raise AssertionError("no InputError")
+
+
+def test_to_pandas_has_the_same_columns():
+    pandas = __import__("pytest").importorskip("pandas", reason="pandas is not installed (python3-pandas)")
+    table = spp.sweep(SCAN)
+    frame = table.to_pandas()
+    assert isinstance(frame, pandas.DataFrame)
+    assert tuple(frame.columns) == table.columns and len(frame) == len(table)
