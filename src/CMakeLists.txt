@@ -51,6 +51,7 @@ add_library(spp_output STATIC
   output/frame_sequence.cpp
   output/growing_file.cpp
   output/json_writer.cpp
+  output/output_lock.cpp
   output/output_paths.cpp
   output/png_reader.cpp
   output/png_writer.cpp
@@ -186,6 +187,7 @@ add_library(spp_cli STATIC
   cli/render_command.cpp
   cli/simulate_command.cpp
   cli/trace_command.cpp
+  cli/usage_error.cpp
 )
 target_link_libraries(spp_cli PUBLIC spp_pipeline spp_compare CLI11::CLI11 PRIVATE spp_warnings)
 if(SPP_WITH_MPI)

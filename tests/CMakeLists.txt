@@ -57,7 +57,7 @@ spp_test(cli_tests
           cli/compare_cli_test.cpp cli/reliability_cli_test.cpp
           cli/bad_input_test.cpp cli/everyday_cli_test.cpp cli/sweep_table_cli_test.cpp
           cli/run_folder_cli_test.cpp cli/continue_cli_test.cpp cli/trace_cli_test.cpp
-          cli/vector_figure_cli_test.cpp
+          cli/vector_figure_cli_test.cpp cli/daily_use_cli_test.cpp
   LIBS spp_physics spp_compare PNG::PNG LABELS cli-gl)
 target_compile_definitions(cli_tests PRIVATE SPP_EXECUTABLE="$<TARGET_FILE:spp>")
 add_dependencies(cli_tests spp)

@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <exception>
 #include <string>
+#include <vector>
 
 #include "cli/basins_command.h"
 #include "cli/classify_command.h"
@@ -15,6 +16,7 @@
 #include "cli/render_command.h"
 #include "cli/simulate_command.h"
 #include "cli/trace_command.h"
+#include "cli/usage_error.h"
 #include "compare/compare_files.h"
 #include "output/io_error.h"
 #include "output/png_writer.h"
@@ -47,6 +49,11 @@ std::string& storedCommandLine() {
   return line;
 }
 
+std::vector<std::string>& storedArguments() {
+  static std::vector<std::string> arguments;
+  return arguments;
+}
+
 constexpr int exitCodeOf(int signal) { return util::exitCodeOfSignal(signal); }
 
 // The exit code and the one line for the failure being handled.
@@ -76,9 +83,12 @@ int reportFailure() {
 
 const std::string& commandLine() { return storedCommandLine(); }
 
+const std::vector<std::string>& commandArguments() { return storedArguments(); }
+
 void setCommandLine(int argc, char** argv) {
   std::string& line = storedCommandLine();
   line.clear();
+  storedArguments().clear();
   for (int i = 0; i < argc; ++i) {
     std::string arg = argv[i];
     const bool plain = !arg.empty() && arg.find_first_not_of(
@@ -90,6 +100,7 @@ void setCommandLine(int argc, char** argv) {
       arg = quoted + "'";
     }
     line += (i ? " " : "") + arg;
+    if (i > 0) storedArguments().push_back(arg);
   }
 }
 
@@ -106,7 +117,7 @@ int runApp(int argc, char** argv) {
   });
   app.require_subcommand(1);
   app.footer(
-      "Exit codes: 0 success; 2 invalid input; 3 numerical failure; 1 other failure; 130 and 143 "
+      "Exit codes: 0 success; 2 invalid input (and spp alone, which prints this help); 3 numerical failure; 1 other failure; 130 and 143 "
       "stopped by SIGINT and SIGTERM; 141 when a reader closes the output (| "
       "head).\nDocumentation: docs/commands.md, docs/scene-format.md, "
       "docs/sweep-format.md, docs/outputs.md.");
@@ -121,6 +132,12 @@ int runApp(int argc, char** argv) {
   addCompareCommand(app, action);
   addContinueCommand(app, action);
 
+  // No command at all: the help, as git does, with the exit code of bad usage
+  // (a script whose command word came out empty has not succeeded).
+  if (argc == 1) {
+    std::fputs(app.help().c_str(), stdout);
+    return kExitInvalidInput;
+  }
   // A mistyped command is named, with the nearest one.
   if (argc > 1 && argv[1][0] != '-') {
     const std::string given = argv[1];
@@ -148,8 +165,8 @@ int runApp(int argc, char** argv) {
   } catch (const CLI::CallForVersion& e) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
-    return report("spp: error: ", (std::string(e.what()) + " (see spp --help)").c_str(),
-                  kExitInvalidInput);
+    const std::string command = argc > 1 && argv[1][0] != '-' ? argv[1] : "";
+    return report("", usageMessage(e, app, command).c_str(), kExitInvalidInput);
   }
 
   setCommandLine(argc, argv);

@@ -118,7 +118,7 @@ void addBasinsCommand(CLI::App& app, Action& action) {
       ->type_name("N");
   command->add_option("--seed", options->seed, "Seed of the draw (basins.seed, default 1)")
       ->type_name("S");
-  command->add_option("--threads", options->threads, "Worker threads (default: one a core)");
+  command->add_option("--threads", options->threads, "Worker threads (0, the default: one a core)");
   addOverrideOption(*command, options->sets);
   addQuietOption(*command);
   command->footer(helpFooter(

@@ -16,6 +16,9 @@ using Action = std::function<int()>;
 // The command line spp was started with, quoted where needed (run.json keeps it).
 const std::string& commandLine();
 void setCommandLine(int argc, char** argv);
+// The same arguments one by one, quoted, without the program's name: for the
+// command a stopped run prints to continue it.
+const std::vector<std::string>& commandArguments();
 
 // The --set KEY=VALUE option that every command reading a scene takes.
 inline void addOverrideOption(CLI::App& command, std::vector<std::string>& sets) {

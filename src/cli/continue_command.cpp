@@ -4,6 +4,7 @@
 #include <memory>
 
 #include "model/parameter_list.h"
+#include "cli/output_paths.h"
 #include "output/output_paths.h"
 #include "output/progress.h"
 #include "pipeline/continuation_run.h"
@@ -43,8 +44,7 @@ int runContinue(const ContinueOptions& o) {
   const model::ParameterInfo& parameter = parameterOf(o.param);
   if (const auto problem = scene::rangeProblem(o.to, parameter.range))
     throw scene::InputError({.origin = "--to"}, "", *problem);
-  if (!o.table.empty()) output::checkOutputFile(o.table);
-  if (!o.points.empty()) output::checkOutputFile(o.points);
+  const auto locks = lockOutputs({o.table, o.points});
   const scene::Scene scene = scene::loadScene(o.scenePath, parseOverrides(o.sets));
   pipeline::checkClassifiable(scene);
   const pipeline::ContinuationResult r = pipeline::continueAttractor(scene, parameter, o.to);

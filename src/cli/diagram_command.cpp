@@ -5,6 +5,7 @@
 #include <optional>
 #include <tuple>
 
+#include "cli/output_paths.h"
 #include "output/output_paths.h"
 #include "output/progress.h"
 #include "pipeline/boundary_refinement.h"
@@ -64,9 +65,7 @@ int runDiagram(const DiagramOptions& o) {
         "refines the region boundaries of a two-parameter diagram; " + sweep.path + " is a scan");
   }
   // Where the results go is checked before the runs, not after them.
-  output::checkOutputFile(o.output);
-  if (!o.table.empty()) output::checkOutputFile(o.table);
-  if (!o.lines.empty()) output::checkOutputFile(o.lines);
+  const auto locks = lockOutputs({o.output, o.table, o.lines});
   const auto start = util::SteadyClock::now();
   output::Progress progress("diagram", 0.0, "runs");
   auto classify = sweep.isScan() ? pipeline::runScan : pipeline::runSweep;
@@ -150,7 +149,7 @@ void addDiagramCommand(CLI::App& app, Action& action) {
                    "Bisect K times between neighbouring points whose motions differ and draw the "
                    "region boundaries found (0: none)")
       ->type_name("K");
-  command->add_option("--threads", options->threads, "Worker threads (default: one a core)");
+  command->add_option("--threads", options->threads, "Worker threads (0, the default: one a core)");
   command->add_flag("--exact", options->exact,
                     "Run every point over its whole transient and window, not stopped once its "
                     "attractor is identified (the same classes, about 10 times slower)");

@@ -5,6 +5,7 @@
 #include <optional>
 #include <tuple>
 
+#include "cli/output_paths.h"
 #include "output/output_paths.h"
 #include "output/progress.h"
 #include "pipeline/portrait_figure.h"
@@ -40,7 +41,7 @@ int runPortrait(const PortraitOptions& o) {
   };
   checkFigurePath(o.output);
   checkFigureScale(o.scale);
-  output::checkOutputFile(o.output);
+  const auto locks = lockOutputs({o.output});
   int width = side(o.width, scenes.front().portrait.width, "--width");
   int height = side(o.height, scenes.front().portrait.height, "--height");
   if (!o.size.empty()) std::tie(width, height) = parseSize(o.size, "--size");

@@ -54,10 +54,37 @@ std::string number(double x) {
   return s;
 }
 
-std::string stoppedAt(std::int64_t done, std::int64_t total, const std::string& directory,
-                      const std::string& resume) {
-  return "after " + std::to_string(done) + " of " + std::to_string(total) + " frames; " +
-         directory + " holds whole frames only; continue with: " + resume;
+// A word of a command line as a POSIX shell reads it back.
+std::string shellWord(const std::string& word) {
+  if (!word.empty() && word.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ"
+                                              "0123456789_-+=.,/:@%") == std::string::npos)
+    return word;
+  std::string quoted = "'";
+  for (const char c : word) quoted += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return quoted + "'";
+}
+
+// The command line as typed, to run again: with --resume (and without
+// --force) it continues a stopped run, every option that decides the frames
+// kept, so that the folder's mark matches.
+std::string commandAgain(const RenderOptions& o, const std::string& folder, bool resume) {
+  std::string line = "spp";
+  for (const std::string& a : commandArguments())
+    if (!resume || (a != "--force" && a != "--resume")) line += " " + a;
+  if (resume && o.output.empty()) line += " -o " + shellWord(folder);
+  return resume ? line + " --resume" : line;
+}
+
+// What a stopped render leaves, and the command that goes on from there.
+std::string stoppedAt(std::int64_t done, std::int64_t total, const pipeline::RenderOutputs& outputs,
+                      bool writing, const RenderOptions& o, const std::string& folder) {
+  std::string where = "after " + std::to_string(done) + " of " + std::to_string(total) + " frames; ";
+  if (outputs.directory.empty() || !writing)
+    return where + "nothing was kept (files appear only once whole); run it again with: " +
+           commandAgain(o, folder, false);
+  return where + outputs.directory + " keeps the whole frames drawn" +
+         (outputs.videoPath.empty() ? "" : " (the video is made again from the first frame)") +
+         "; continue with: " + commandAgain(o, folder, true);
 }
 
 // A time given as an option, checked as a scene's times are.
@@ -65,6 +92,11 @@ double timeOption(const char* option, double t) {
   if (const auto problem = scene::rangeProblem(t, scene::kTimeSpan))
     throw scene::InputError({.origin = option}, "", *problem);
   return t;
+}
+
+// "--to 1e+06": the option as typed, for the errors of the key it sets.
+std::string typed(const char* option, double value) {
+  return std::string(option) + " " + number(value);
 }
 
 // The options that stand for scene keys, as overrides after the --set ones.
@@ -75,22 +107,23 @@ std::vector<scene::Override> overridesOf(const RenderOptions& o) {
       throw scene::InputError({.origin = "--png-level"}, "",
                               "must be from 0 to 9, got " + std::to_string(*o.pngLevel));
     }
-    overrides.push_back({"render.png_level", std::to_string(*o.pngLevel)});
+    overrides.push_back({"render.png_level", std::to_string(*o.pngLevel), "--png-level"});
   }
   if (!o.size.empty()) {
     const auto [w, h] = parseSize(o.size, "--size");
-    overrides.push_back({"render.width", std::to_string(w)});
-    overrides.push_back({"render.height", std::to_string(h)});
+    overrides.push_back({"render.width", std::to_string(w), "--size " + o.size});
+    overrides.push_back({"render.height", std::to_string(h), "--size " + o.size});
   }
   if (o.fps) {
     if (const auto problem = scene::rangeProblem(*o.fps, scene::kFps))
       throw scene::InputError({.origin = "--fps"}, "", *problem);
-    overrides.push_back({"render.fps", number(*o.fps)});
+    overrides.push_back({"render.fps", number(*o.fps), typed("--fps", *o.fps)});
   }
   if (o.still) {
     // One frame at T: the transient ends at T and nothing follows it.
-    overrides.push_back({"time.transient", number(timeOption("--still", *o.still))});
-    overrides.push_back({"time.duration", "0.0"});
+    overrides.push_back({"time.transient", number(timeOption("--still", *o.still)),
+                         typed("--still", *o.still)});
+    overrides.push_back({"time.duration", "0.0", typed("--still", *o.still)});
   }
   if (o.from || o.to) {
     if (!o.from || !o.to)
@@ -101,8 +134,9 @@ std::vector<scene::Override> overridesOf(const RenderOptions& o) {
       throw scene::InputError({.origin = "--to"}, "",
                               "must be at least --from (" + number(from) + "), got " + number(to));
     }
-    overrides.push_back({"time.transient", number(from)});
-    overrides.push_back({"time.duration", number(to - from)});
+    const std::string window = typed("--from", from) + " " + typed("--to", to);
+    overrides.push_back({"time.transient", number(from), typed("--from", from)});
+    overrides.push_back({"time.duration", number(to - from), window});
   }
   return overrides;
 }
@@ -219,22 +253,25 @@ pipeline::RenderReport renderWith(const scene::Scene& scene, const pipeline::Ren
 // how to continue it.
 pipeline::RenderReport renderResumably(const scene::Scene& scene,
                                        const pipeline::RenderOutputs& outputs,
-                                       const std::string& folder, const std::string& resume) {
+                                       const RenderOptions& o, const std::string& folder) {
   RenderProgress progress;
   pipeline::RenderReport report;
   try {
     report = renderWith(scene, outputs, progress);
   } catch (const util::Stopped& e) {
     progress.finish();
-    throw util::Stopped(e.signal(), stoppedAt(progress.done(), progress.total(), folder, resume));
+    throw util::Stopped(e.signal(), stoppedAt(progress.done(), progress.total(), outputs,
+                                              progress.writing(), o, folder));
   } catch (const output::IoError& e) {
     progress.finish();
     // ffmpeg, in the same process group, took the same Ctrl-C and closed its pipe.
     if (const int signal = util::stopSignal())
-      throw util::Stopped(signal, stoppedAt(progress.done(), progress.total(), folder, resume));
+      throw util::Stopped(signal, stoppedAt(progress.done(), progress.total(), outputs,
+                                            progress.writing(), o, folder));
     if (!progress.writing() || outputs.directory.empty()) throw;
     throw output::IoError(std::string(e.what()) + "; " + folder +
-                          " holds whole frames only; once that is fixed, continue with: " + resume);
+                          " keeps the whole frames drawn; once that is fixed, continue with: " +
+                          commandAgain(o, folder, true));
   }
   progress.finish();
   return report;
@@ -250,11 +287,14 @@ std::string wroteWhat(const pipeline::RenderOutputs& outputs, std::int64_t made)
   return wrote;
 }
 
-std::string rateOf(const pipeline::RenderReport& report, std::int64_t made) {
+std::string rateOf(const scene::Scene& scene, const pipeline::RenderReport& report,
+                   std::int64_t made) {
   // One frame has no rate worth the name.
   if (made <= 1) return "";
   char text[96];
-  std::snprintf(text, sizeof text, ", %.1f frames/s", report.framesPerSecond);
+  // The video's own rate first: the drawing rate is not the one it plays at.
+  std::snprintf(text, sizeof text, " at %g frames/s; rendered at %.1f frames/s",
+                scene.render.fps, report.framesPerSecond);
   std::string rate = text;
   if (report.prepassSeconds > 0) {
     // The fit camera and the portrait layouts simulate the run once before drawing.
@@ -269,7 +309,7 @@ void printSummary(const scene::Scene& scene, const pipeline::RenderOutputs& outp
                   const pipeline::RenderReport& report) {
   const std::int64_t made = report.frames - report.resumedAt;
   std::printf("spp: wrote %s (%dx%d%s)\n", wroteWhat(outputs, made).c_str(), scene.render.width,
-              scene.render.height, rateOf(report, made).c_str());
+              scene.render.height, rateOf(scene, report, made).c_str());
 }
 
 int runRender(const RenderOptions& o) {
@@ -278,8 +318,9 @@ int runRender(const RenderOptions& o) {
   const scene::Scene scene = sceneOf(o, scenePath);
   const std::string folder = o.output.empty() ? defaultOutputFolder(scenePath) : o.output;
   const pipeline::RenderOutputs outputs = outputsOf(o, folder);
-  const std::string resume = "spp render " + o.scenePath + " -o " + folder + " --resume";
-  const pipeline::RenderReport report = renderResumably(scene, outputs, folder, resume);
+  // Held until the run ends, however it ends: no second spp writes here meanwhile.
+  const auto locks = lockOutputs({outputs.videoPath, outputs.stillPath}, outputs.directory);
+  const pipeline::RenderReport report = renderResumably(scene, outputs, o, folder);
   if (!output::Progress::quiet()) printSummary(scene, outputs, report);
   return util::kExitOk;
 }

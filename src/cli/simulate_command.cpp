@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <memory>
 
+#include "cli/output_paths.h"
 #include "output/atomic_file.h"
 #include "output/csv_writer.h"
 #include "output/progress.h"
@@ -38,6 +39,7 @@ int runSimulate(const SimulateOptions& o) {
     throw scene::InputError(scene.where("time.duration"), "time.duration", message);
   }
 
+  const auto locks = lockOutputs({o.csvPath});
   std::unique_ptr<output::AtomicFile> file;
   std::FILE* out = stdout;
   if (o.csvPath != "-") {

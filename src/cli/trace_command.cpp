@@ -5,6 +5,7 @@
 #include <optional>
 #include <tuple>
 
+#include "cli/output_paths.h"
 #include "output/output_paths.h"
 #include "output/progress.h"
 #include "pipeline/trace_figure.h"
@@ -36,7 +37,7 @@ int runTrace(const TraceOptions& o) {
   if (!o.size.empty()) std::tie(width, height) = parseSize(o.size, "--size");
   checkFigurePath(o.output);
   checkFigureScale(o.scale);
-  output::checkOutputFile(o.output);
+  const auto locks = lockOutputs({o.output});
   const auto [w, h] = pipeline::writeTraceFigure(scene, from, to, o.output, width, height, o.scale);
   if (!output::Progress::quiet()) {
     std::printf("spp: wrote %s (%dx%d, t from %g to %g)\n", o.output.c_str(), w, h, from, to);

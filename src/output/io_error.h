@@ -11,6 +11,13 @@ class IoError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// An output is being written by another running spp (exit code 1, with or
+// without --force: it is not this run's to take).
+class OutputBusy : public IoError {
+ public:
+  using IoError::IoError;
+};
+
 // Standard output was closed by its reader (`spp simulate | head`): not a
 // failure of spp's; it stops quietly (exit 141, as a shell expects of SIGPIPE).
 class BrokenPipe : public std::runtime_error {

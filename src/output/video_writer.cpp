@@ -9,6 +9,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
 
 #include "output/io_error.h"
 #include "output/output_paths.h"
@@ -97,12 +98,13 @@ VideoWriter::VideoWriter(std::string path, VideoFormat format, int width, int he
   temporary_ = (p.parent_path() / (prefix + p.filename().string())).string();
   const std::string target = format == VideoFormat::kGif ? temporary_ + ".mkv" : temporary_;
   if (format == VideoFormat::kGif) stage_ = temporary_ + ".mkv";
+  log_ = temporary_ + ".log";
   const bool yuv = takesYuv(format);
   const std::string command =
       "ffmpeg -y -loglevel error -f rawvideo -pix_fmt " + std::string(yuv ? "yuv420p" : "rgba") +
       " -s " + std::to_string(yuv ? evenSide(width) : width) + "x" +
       std::to_string(yuv ? evenSide(height) : height) + " -r " + std::to_string(fps) + " -i - " +
-      encoderFor(format) + " " + shellQuoted(target);
+      encoderFor(format) + " " + shellQuoted(target) + " 2>" + shellQuoted(log_);
   pipe_ = ::popen(command.c_str(), "w");
   if (pipe_ == nullptr) throw IoError("cannot start ffmpeg for " + path_);
   // A frame is megabytes: a pipe of 1 MiB (Linux's default is 64 KiB) takes
@@ -116,10 +118,21 @@ VideoWriter::~VideoWriter() { discard(); }
 void VideoWriter::removeTemporaries() {
   std::error_code error;
   std::filesystem::remove(temporary_, error);
+  std::filesystem::remove(log_, error);
   if (!stage_.empty()) {
     std::filesystem::remove(stage_, error);
     std::filesystem::remove(stage_ + ".palette.png", error);
   }
+}
+
+std::string VideoWriter::failureOf(const std::string& fallback) const {
+  std::ifstream in(log_);
+  std::string line, last;
+  while (std::getline(in, line)) {
+    if (line.find("No space left on device") != std::string::npos) return "no space left on device";
+    if (line.find_first_not_of(" \t\r") != std::string::npos) last = line;
+  }
+  return last.empty() ? fallback : fallback + " (ffmpeg: " + last + ")";
 }
 
 void VideoWriter::drain() {
@@ -156,7 +169,7 @@ void VideoWriter::write(std::int64_t, const std::vector<std::uint8_t>& pixels) {
       out = &yuv_;
     }
     if (std::fwrite(out->data(), 1, out->size(), pipe_) != out->size()) {
-      throw IoError("cannot write " + path_ + ": ffmpeg stopped reading");
+      throw IoError("cannot write " + path_ + ": " + failureOf("ffmpeg stopped reading"));
     }
     std::lock_guard lock(spareMutex_);
     spare_.push_back(std::move(*job));
@@ -169,9 +182,10 @@ void VideoWriter::finish() {
   const int status = ::pclose(pipe_);
   pipe_ = nullptr;
   auto failed = [&](int code) {
+    const std::string why =
+        failureOf("ffmpeg failed (exit status " + std::to_string(code) + ")");
     removeTemporaries();
-    throw IoError("cannot write " + path_ + ": ffmpeg failed (exit status " + std::to_string(code) +
-                  ")");
+    throw IoError("cannot write " + path_ + ": " + why);
   };
   if (!WIFEXITED(status) || WEXITSTATUS(status) != 0)
     failed(WIFEXITED(status) ? WEXITSTATUS(status) : -1);
@@ -180,11 +194,13 @@ void VideoWriter::finish() {
     // the frames in it, error-diffused, looping forever.
     const std::string palette = stage_ + ".palette.png";
     int code = run("ffmpeg -y -loglevel error -i " + shellQuoted(stage_) +
-                   " -vf palettegen=stats_mode=full " + shellQuoted(palette));
+                   " -vf palettegen=stats_mode=full " + shellQuoted(palette) + " 2>>" +
+                   shellQuoted(log_));
     if (code != 0) failed(code);
     code =
         run("ffmpeg -y -loglevel error -i " + shellQuoted(stage_) + " -i " + shellQuoted(palette) +
-            " -lavfi paletteuse=dither=sierra2_4a -loop 0 -f gif " + shellQuoted(temporary_));
+            " -lavfi paletteuse=dither=sierra2_4a -loop 0 -f gif " + shellQuoted(temporary_) +
+            " 2>>" + shellQuoted(log_));
     if (code != 0) failed(code);
   }
   std::error_code error;

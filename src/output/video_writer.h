@@ -58,6 +58,9 @@ class VideoWriter : public FrameSink {
 
  private:
   void removeTemporaries();
+  // Why ffmpeg failed, from what it wrote to its log: "no space left on
+  // device" where it says so, else its last line, else `fallback`.
+  std::string failureOf(const std::string& fallback) const;
   // Waits for the queued frames; rethrows the first failure to write one.
   void drain();
 
@@ -66,6 +69,7 @@ class VideoWriter : public FrameSink {
   int width_, height_;
   std::string temporary_;  // the video before it is complete
   std::string stage_;      // a GIF's lossless frames and palette, before its passes
+  std::string log_;        // ffmpeg's standard error, kept out of the terminal
   std::FILE* pipe_ = nullptr;
   std::mutex spareMutex_;
   std::vector<std::vector<std::uint8_t>> spare_;  // buffers of frames written

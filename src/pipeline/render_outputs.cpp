@@ -63,9 +63,10 @@ std::int64_t planFor(const RunFolder& folder, const std::string& sceneToml,
     }
     if (!folder.interrupted) {
       if (!folder.hasFrames) return 0;
-      throw output::OutputConflict(dir +
-                                   " holds frames but no record of their scene: nothing to "
-                                   "resume (render again with --force)");
+      throw output::OutputConflict(dir + " holds frame_NNNNN.png files but no run of spp's (no "
+                                   "run.json, no " + std::string(kIncompleteMark) +
+                                   "): nothing to resume; start over in it with --force, or "
+                                   "choose another -o");
     }
     if (!sameResolvedScene(folder.interruptedScene, sceneToml))
       throw output::OutputConflict(dir +
@@ -73,10 +74,15 @@ std::int64_t planFor(const RunFolder& folder, const std::string& sceneToml,
                                    "(render again with --force)");
     return folder.firstMissingFrame;
   }
-  if (folder.interrupted || (folder.hasFrames && !folder.complete)) {
+  if (folder.interrupted) {
     throw output::OutputConflict(dir +
-                                 " holds an incomplete run: continue it with --resume or "
-                                 "start over with --force");
+                                 " holds an incomplete run: continue it with --resume (and the "
+                                 "options it was started with) or start over with --force");
+  }
+  if (folder.hasFrames && !folder.complete) {
+    throw output::OutputConflict(dir + " holds frame_NNNNN.png files but no run of spp's (no "
+                                 "run.json, no " + std::string(kIncompleteMark) +
+                                 "): start over in it with --force, or choose another -o");
   }
   if (folder.complete && !completeRunIsThis(folder, sceneToml, sceneJson)) {
     throw output::OutputConflict(dir +

@@ -14,6 +14,10 @@ SourceLocation overrideOrigin(const std::string& key) {
   return SourceLocation{.origin = std::string(kOverrideOrigin) + key};
 }
 
+std::string originOf(const Override& o) {
+  return o.origin.empty() ? std::string(kOverrideOrigin) + o.key : o.origin;
+}
+
 std::vector<std::string> splitPath(const std::string& key) {
   std::vector<std::string> parts;
   std::size_t start = 0;
@@ -58,9 +62,9 @@ Override parseOverride(const std::string& argument) {
 void applyOverride(toml::table& document, const Override& o) {
   toml::table parsed;
   try {
-    parsed = toml::parse("value = " + o.value, std::string(kOverrideOrigin) + o.key);
+    parsed = toml::parse("value = " + o.value, originOf(o));
   } catch (const toml::parse_error& e) {
-    throw InputError(overrideOrigin(o.key), o.key,
+    throw InputError({.origin = originOf(o)}, o.key,
                      "'" + o.value + "' is not a TOML value (strings need quotes: '\"text\"')");
   }
   const std::vector<std::string> path = splitPath(o.key);
@@ -74,7 +78,7 @@ void applyOverride(toml::table& document, const Override& o) {
       child = table->get(path[i]);
     }
     if (!child->is_table()) {
-      throw InputError(overrideOrigin(o.key), o.key, walked + " is not a table");
+      throw InputError({.origin = originOf(o)}, o.key, walked + " is not a table");
     }
     table = child->as_table();
   }

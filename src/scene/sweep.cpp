@@ -3,6 +3,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <set>
 #include <sstream>
 #include <stdexcept>
 
@@ -114,7 +115,30 @@ Sweep parseSweep(std::string_view text, const std::string& path,
 namespace {
 Sweep sweepFromDocument(toml::table doc, const std::string& path,
                         const std::vector<Override>& overrides) {
-  for (const Override& o : overrides) applyOverride(doc, o);
+  // A scene given where a sweep was asked for: say which it is, and the form of a sweep.
+  if (!doc.contains("sweep") && !doc.contains("base") &&
+      (doc.contains("model") || doc.contains("initial") || doc.contains("render"))) {
+    const char* section = doc.contains("model") ? "model" : doc.contains("initial") ? "initial" : "render";
+    throw InputError(sourceLocation(doc.get(section)->source(), path), section,
+                     "is a scene file, not a sweep: a sweep names its scene and axes, as in "
+                     "base = \"zigzag1.toml\" and [sweep] x = { key = \"model.gamma\", from = 0.5, "
+                     "to = 4.0, steps = 8 } (docs/sweep-format.md)");
+  }
+  // An override of a sweep sets a key of the sweep file: one of the scene's
+  // sections is named with the way to reach it.
+  for (const Override& o : overrides) {
+    const std::string section = o.key.substr(0, o.key.find('.'));
+    static const std::set<std::string, std::less<>> kSweepKeys = {
+        "base", "title", "sweep", "time", "integrator", "basins", "diagram"};
+    if (!kSweepKeys.contains(section)) {
+      throw InputError(SourceLocation{.origin = o.origin.empty() ? "--set " + o.key : o.origin},
+                       o.key,
+                       "a sweep file has no [" + section + "]: --set sets the sweep's own keys "
+                       "(base, title, sweep.*, time.*, integrator.*, basins.*, diagram.*); a key "
+                       "of the scene is set in the base scene, or made an axis (sweep.x.key)");
+    }
+    applyOverride(doc, o);
+  }
   Sweep s;
   s.path = path;
   TableReader root(&doc, "", SourceLocation{.origin = path, .line = 1, .column = 1});

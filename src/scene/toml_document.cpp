@@ -12,7 +12,8 @@ SourceLocation sourceLocation(const toml::source_region& region,
                               const std::string& fallbackOrigin) {
   SourceLocation loc;
   loc.origin = region.path ? *region.path : fallbackOrigin;
-  if (loc.origin.starts_with(kOverrideOrigin)) return loc;  // one-line value: no position
+  // An override's or an option's one-line value: no position.
+  if (loc.origin.starts_with("--")) return loc;
   loc.line = static_cast<int>(region.begin.line);
   loc.column = static_cast<int>(region.begin.column);
   return loc;

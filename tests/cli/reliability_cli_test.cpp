@@ -135,7 +135,9 @@ TEST(Reliability, AnUnwritableVideoTargetIsFoundBeforeAnyWork) {
   TempDir dir;
   const fs::path out = dir.path() / "frames";
   fs::create_directories(dir.path() / "folder.mp4");
-  for (const fs::path& target : {dir.path() / "folder.mp4", dir.path() / "no" / "such.mp4"}) {
+  // A missing folder is made (docs/outputs.md); one below a file cannot be.
+  std::ofstream(dir.path() / "file") << "a file";
+  for (const fs::path& target : {dir.path() / "folder.mp4", dir.path() / "file" / "such.mp4"}) {
     const ProgramResult r = runSpp("render " + kScene + " -o " + out.string() +
                                    " --set time.duration=1 --video " + target.string());
     EXPECT_EQ(r.exitCode, 1) << r.err;
@@ -158,16 +160,18 @@ TEST(Reliability, FigureAndTablePathsAreCheckedBeforeTheRuns) {
   TempDir dir;
   const std::string sweep =
       std::string(SPP_SOURCE_DIR) + "/tests/golden/sweeps/diagram_coarse.toml";
+  // A missing folder is made (docs/outputs.md); one below a file cannot be.
+  std::ofstream(dir.path() / "file") << "a file";
   for (const std::string& args :
-       {"diagram " + sweep + " -o " + (dir.path() / "no/d.png").string(),
+       {"diagram " + sweep + " -o " + (dir.path() / "file/d.png").string(),
         "diagram " + sweep + " -o " + (dir.path() / "d.png").string() + " --table " +
             dir.path().string(),
-        "portrait " + kScene + " -o " + (dir.path() / "no/p.png").string()}) {
+        "portrait " + kScene + " -o " + (dir.path() / "file/p.png").string()}) {
     const ProgramResult r = runSpp(args);
     EXPECT_EQ(r.exitCode, 1) << args << ": " << r.err;
     EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
   }
-  EXPECT_TRUE(fs::is_empty(dir.path()));
+  EXPECT_EQ(std::distance(fs::directory_iterator(dir.path()), {}), 1) << "the file alone";
 }
 
 TEST(Reliability, TemporariesOfAKilledProcessAreRemovedByTheNextRun) {

@@ -138,10 +138,10 @@ TEST(SimulateCli, ABlowUpExitsWithCode3AndNamesTheTimeAndState) {
 
 TEST(SimulateCli, AnUnwritableFolderExitsWithCode1) {
   const ProgramResult r =
-      runSpp("simulate " + kScenes + "/free/circular.toml --csv /nonexistent-dir/out.csv");
+      runSpp("simulate " + kScenes + "/free/circular.toml --csv /dev/null/no-dir/out.csv");
   EXPECT_EQ(r.exitCode, 1) << r.err;
   EXPECT_EQ(countLines(r.err), 1u) << r.err;
-  EXPECT_NE(r.err.find("/nonexistent-dir/out.csv"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("/dev/null/no-dir/out.csv"), std::string::npos) << r.err;
 }
 
 TEST(SimulateCli, AFullDiskExitsWithCode1) {
