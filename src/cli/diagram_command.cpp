@@ -88,6 +88,7 @@ int runDiagram(const DiagramOptions& o) {
   } else {
     lines = pipeline::analyticLines(sweep);
     for (frame::DiagramLine& l : pipeline::computedLines(sweep, o.threads)) lines.push_back(l);
+    lines = pipeline::linesInPlot(std::move(lines), sweep);
     const frame::PhaseDiagram grid = pipeline::describeDiagram(sweep, points, lines);
     if (o.refine > 0) {
       output::Progress refining("refine", 0.0, "runs");

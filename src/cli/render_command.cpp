@@ -39,6 +39,8 @@ struct RenderOptions {
   std::optional<double> to;
   std::string size;
   std::optional<double> fps;
+  std::string quality;
+  std::optional<int> crf;
   bool preview = false;
   bool force = false;
   bool resume = false;
@@ -99,6 +101,22 @@ std::string typed(const char* option, double value) {
   return std::string(option) + " " + number(value);
 }
 
+// --quality: a frame size and rate by name, for the everyday choices.
+struct Quality {
+  int width, height;
+  double fps;
+};
+
+Quality qualityOf(const std::string& name) {
+  if (name == "low") return {854, 480, 15};
+  if (name == "medium") return {1280, 720, 30};
+  if (name == "high") return {1920, 1080, 60};
+  if (name == "4k") return {3840, 2160, 60};
+  throw scene::InputError({.origin = "--quality"}, "",
+                          "is low (854x480 at 15 frames/s), medium (1280x720 at 30), high "
+                          "(1920x1080 at 60) or 4k (3840x2160 at 60), got \"" + name + "\"");
+}
+
 // The options that stand for scene keys, as overrides after the --set ones.
 std::vector<scene::Override> overridesOf(const RenderOptions& o) {
   std::vector<scene::Override> overrides = parseOverrides(o.sets);
@@ -108,6 +126,14 @@ std::vector<scene::Override> overridesOf(const RenderOptions& o) {
                               "must be from 0 to 9, got " + std::to_string(*o.pngLevel));
     }
     overrides.push_back({"render.png_level", std::to_string(*o.pngLevel), "--png-level"});
+  }
+  if (!o.quality.empty() && o.size.empty()) {
+    const Quality q = qualityOf(o.quality);
+    overrides.push_back({"render.width", std::to_string(q.width), "--quality " + o.quality});
+    overrides.push_back({"render.height", std::to_string(q.height), "--quality " + o.quality});
+  }
+  if (!o.quality.empty() && !o.fps) {
+    overrides.push_back({"render.fps", number(qualityOf(o.quality).fps), "--quality " + o.quality});
   }
   if (!o.size.empty()) {
     const auto [w, h] = parseSize(o.size, "--size");
@@ -166,6 +192,18 @@ void checkCombinations(const RenderOptions& o) {
   if (o.still && !o.output.empty()) {
     checkFigurePath(o.output);
   }
+  if (o.crf) {
+    const auto format = output::videoFormatOf(o.video);
+    if (!format || *format == output::VideoFormat::kGif)
+      throw scene::InputError({.origin = "--crf"}, "",
+                              "sets the quality of an .mp4 (H.264) or .webm (VP9) --video");
+    const int most = *format == output::VideoFormat::kMp4 ? 51 : 63;
+    if (*o.crf < 0 || *o.crf > most)
+      throw scene::InputError({.origin = "--crf"}, "",
+                              std::string("must be from 0 (best) to ") + std::to_string(most) +
+                                  (most == 51 ? " for H.264" : " for VP9") + ", got " +
+                                  std::to_string(*o.crf));
+  }
 }
 
 // --preview is a fast look: a quarter of the pixels, no antialiasing.
@@ -192,6 +230,7 @@ pipeline::RenderOutputs outputsOf(const RenderOptions& o, const std::string& fol
   } else {
     outputs.directory = o.noFrames ? "" : folder;
     outputs.videoPath = o.video;
+    outputs.crf = o.crf;
   }
   outputs.policy = o.force    ? pipeline::FolderPolicy::kForce
                    : o.resume ? pipeline::FolderPolicy::kResume
@@ -353,6 +392,16 @@ void addRenderCommand(CLI::App& app, Action& action) {
   command->add_option("--size", options->size, "Frame size (render.width, render.height; 1280x720)")
       ->type_name("WxH");
   command->add_option("--fps", options->fps, "Frames per second of video (render.fps; 30)")
+      ->type_name("N");
+  command
+      ->add_option("--quality", options->quality,
+                   "low (854x480 at 15 frames/s), medium (1280x720 at 30), high (1920x1080 at "
+                   "60) or 4k (3840x2160 at 60); --size and --fps win over it")
+      ->type_name("NAME");
+  command
+      ->add_option("--crf", options->crf,
+                   "The video's constant quality, lower is better: 0-51 for .mp4 (23), 0-63 for "
+                   ".webm (33)")
       ->type_name("N");
   command->add_flag("--preview", options->preview,
                     "A fast look: half the width and height, no antialiasing");

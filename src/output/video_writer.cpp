@@ -39,14 +39,15 @@ bool takesYuv(VideoFormat format) { return format != VideoFormat::kGif; }
 // B-frames buy nothing on flat-coloured frames that change little from one
 // to the next, and cost x264 a third of its time: veryfast without them is
 // the smallest file below 8 ms a frame. The VP9 speed likewise.
-std::string encoderFor(VideoFormat format) {
+std::string encoderFor(VideoFormat format, std::optional<int> crf) {
   switch (format) {
     case VideoFormat::kMp4:
-      return "-c:v libx264 -preset veryfast -x264-params bframes=0 -pix_fmt yuv420p "
-             "-movflags +faststart -f mp4";
+      return "-c:v libx264 -preset veryfast -x264-params bframes=0" +
+             (crf ? " -crf " + std::to_string(*crf) : std::string()) +
+             " -pix_fmt yuv420p -movflags +faststart -f mp4";
     case VideoFormat::kWebm:
-      return "-c:v libvpx-vp9 -pix_fmt yuv420p -b:v 0 -crf 33 -deadline realtime -cpu-used 8 "
-             "-row-mt 1 -f webm";
+      return "-c:v libvpx-vp9 -pix_fmt yuv420p -b:v 0 -crf " + std::to_string(crf.value_or(33)) +
+             " -deadline realtime -cpu-used 8 -row-mt 1 -f webm";
     case VideoFormat::kGif:
       // Lossless RGB first: the palette is made from all frames at finish().
       return "-vf vflip -c:v libx264rgb -qp 0 -preset ultrafast -f matroska";
@@ -90,7 +91,8 @@ void checkVideoTarget(const std::string& path) {
   checkOutputFile(path);
 }
 
-VideoWriter::VideoWriter(std::string path, VideoFormat format, int width, int height, double fps)
+VideoWriter::VideoWriter(std::string path, VideoFormat format, int width, int height, double fps,
+                         std::optional<int> crf)
     : path_(std::move(path)), format_(format), width_(width), height_(height) {
   checkVideoTarget(path_);
   const std::filesystem::path p(path_);
@@ -104,7 +106,7 @@ VideoWriter::VideoWriter(std::string path, VideoFormat format, int width, int he
       "ffmpeg -y -loglevel error -f rawvideo -pix_fmt " + std::string(yuv ? "yuv420p" : "rgba") +
       " -s " + std::to_string(yuv ? evenSide(width) : width) + "x" +
       std::to_string(yuv ? evenSide(height) : height) + " -r " + std::to_string(fps) + " -i - " +
-      encoderFor(format) + " " + shellQuoted(target) + " 2>" + shellQuoted(log_);
+      encoderFor(format, crf) + " " + shellQuoted(target) + " 2>" + shellQuoted(log_);
   pipe_ = ::popen(command.c_str(), "w");
   if (pipe_ == nullptr) throw IoError("cannot start ffmpeg for " + path_);
   // A frame is megabytes: a pipe of 1 MiB (Linux's default is 64 KiB) takes

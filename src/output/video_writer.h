@@ -45,7 +45,10 @@ void checkVideoTarget(const std::string& path);
 // fails.
 class VideoWriter : public FrameSink {
  public:
-  VideoWriter(std::string path, VideoFormat format, int width, int height, double fps);
+  // `crf`: the constant-quality factor of H.264 (0-51, x264's default 23)
+  // or VP9 (0-63, 33 here); none for a GIF.
+  VideoWriter(std::string path, VideoFormat format, int width, int height, double fps,
+              std::optional<int> crf = {});
   ~VideoWriter() override;
   VideoWriter(const VideoWriter&) = delete;
   VideoWriter& operator=(const VideoWriter&) = delete;

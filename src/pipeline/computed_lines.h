@@ -15,4 +15,10 @@ namespace spp::pipeline {
 // `threads` threads (0: one a core).
 std::vector<frame::DiagramLine> computedLines(const scene::Sweep& sweep, unsigned threads);
 
+// The lines with a point inside the plotted range of a two-parameter sweep
+// (its grid and half a cell around it): a legend entry or a --lines row for
+// a line that is not drawn there would promise what the figure lacks.
+std::vector<frame::DiagramLine> linesInPlot(std::vector<frame::DiagramLine> lines,
+                                            const scene::Sweep& sweep);
+
 }  // namespace spp::pipeline

@@ -136,7 +136,7 @@ RenderReport renderToOutputs(const scene::Scene& scene, const RenderOutputs& out
   if (sequence) sinks.push_back(&*sequence);
   std::optional<output::VideoWriter> video;
   if (format) {
-    video.emplace(outputs.videoPath, *format, r.width, r.height, r.fps);
+    video.emplace(outputs.videoPath, *format, r.width, r.height, r.fps, outputs.crf);
     sinks.push_back(&*video);
   }
   if (outputs.wrapSinks) sinks = outputs.wrapSinks(sinks);

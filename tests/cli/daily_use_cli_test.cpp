@@ -256,5 +256,75 @@ TEST(DailyUse, AFullDiskIsNamedAndFfmpegKeptQuiet) {
   EXPECT_FALSE(fs::exists(dir.path() / "a.mp4"));
 }
 
+std::string probe(const fs::path& video, const std::string& entries) {
+  TempDir dir;
+  const fs::path out = dir.path() / "probe";
+  const std::string command = "ffprobe -v error -select_streams v:0 -show_entries stream=" +
+                              entries + " -of csv=p=0 '" + video.string() + "' > '" +
+                              out.string() + "'";
+  if (std::system(command.c_str()) != 0) return "";
+  std::string text = readFile(out);
+  while (!text.empty() && (text.back() == '\n' || text.back() == '\r')) text.pop_back();
+  return text;
+}
+
+TEST(DailyUse, QualityLowIs854x480At15FramesASecond) {
+  TempDir dir;
+  const fs::path video = dir.path() / "low.mp4";
+  const ProgramResult r = runSpp("render " + kZigzag +
+                                 " --quality low --set time.duration=2 --no-frames --video " +
+                                 video.string());
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  EXPECT_EQ(probe(video, "width,height,r_frame_rate"), "854,480,15/1");
+  EXPECT_NE(r.out.find("(854x480 at 15 frames/s; rendered at "), std::string::npos) << r.out;
+  // --size and --fps win over it.
+  const ProgramResult own = runSpp("render " + kZigzag +
+                                   " --quality high --size 320x180 --fps 24 --set "
+                                   "time.duration=1 --no-frames --video " + video.string());
+  ASSERT_EQ(own.exitCode, 0) << own.err;
+  EXPECT_EQ(probe(video, "width,height,r_frame_rate"), "320,180,24/1");
+  const ProgramResult bad = runSpp("render " + kZigzag + " --quality best");
+  EXPECT_EQ(bad.exitCode, 2);
+  EXPECT_NE(bad.err.find("--quality: error: is low (854x480"), std::string::npos) << bad.err;
+}
+
+TEST(DailyUse, CrfSetsTheVideosQuality) {
+  TempDir dir;
+  const std::string base = "render " + kZigzag + " --size 320x180 --set time.duration=2 -q --no-frames --video ";
+  const fs::path best = dir.path() / "best.mp4", worst = dir.path() / "worst.mp4";
+  ASSERT_EQ(runSpp(base + best.string() + " --crf 0").exitCode, 0);
+  ASSERT_EQ(runSpp(base + worst.string() + " --crf 51").exitCode, 0);
+  EXPECT_GT(fs::file_size(best), 2 * fs::file_size(worst));
+  const ProgramResult gif = runSpp(base + (dir.path() / "a.gif").string() + " --crf 20");
+  EXPECT_EQ(gif.exitCode, 2);
+  EXPECT_NE(gif.err.find("--crf: error:"), std::string::npos) << gif.err;
+  const ProgramResult far = runSpp(base + best.string() + " --crf 52");
+  EXPECT_EQ(far.exitCode, 2);
+  EXPECT_NE(far.err.find("0 (best) to 51"), std::string::npos) << far.err;
+}
+
+// The legend and --lines list the lines drawn: none where the closed form
+// has no point in the plotted range, every one where it has.
+TEST(DailyUse, LinesOutsideThePlotAreNeitherListedNorWritten) {
+  TempDir dir;
+  const fs::path sweep = dir.path() / "s.toml";
+  std::ofstream(sweep) << "title = \"5x5\"\nbase = \"" << kZigzag
+                       << "\"\n[sweep]\nx = { key = \"model.gamma\", from = 0.5, to = 4.0, steps = "
+                          "5 }\ny = { key = \"model.g\", from = 0.0, to = 0.3, steps = 5 }\n"
+                          "[time]\ntransient = 50.0\nduration = 50.0\n";
+  const fs::path lines = dir.path() / "l.csv";
+  ASSERT_EQ(runSpp("diagram " + sweep.string() + " -q -o " + (dir.path() / "d.png").string() +
+                   " --lines " + lines.string())
+                .exitCode,
+            0);
+  EXPECT_EQ(readFile(lines), "name,x,y\n");
+  const fs::path all = dir.path() / "all.csv";
+  ASSERT_EQ(runSpp("diagram " + kSweep + " -q --set sweep.x.steps=3 --set sweep.y.steps=2 -o " +
+                   (dir.path() / "d2.png").string() + " --lines " + all.string())
+                .exitCode,
+            0);
+  EXPECT_NE(readFile(all).find("\ng*,"), std::string::npos) << "g* crosses that plot";
+}
+
 }  // namespace
 }  // namespace spp::test
