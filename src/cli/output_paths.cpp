@@ -3,6 +3,7 @@
 #include <filesystem>
 
 #include "cli/command.h"
+#include "output/io_error.h"
 #include "output/output_paths.h"
 #include "pipeline/run_folder.h"
 #ifdef SPP_HAVE_MPI
@@ -54,7 +55,16 @@ std::vector<output::OutputLock> lockOutputs(const std::vector<std::string>& file
       const std::string named = (p.has_filename() ? p : p.parent_path()).string();
       std::error_code error;
       std::filesystem::create_directories(std::filesystem::path(named).parent_path(), error);
-      locks.push_back(output::OutputLock::forFile(named, commandLine()));
+      try {
+        locks.push_back(output::OutputLock::forFile(named, commandLine()));
+      } catch (const output::OutputBusy&) {
+        throw;
+      } catch (const output::IoError&) {
+        // A folder that takes files below a parent that does not (-o /data
+        // in a container): the lock inside it, the same for every run.
+        if (!std::filesystem::is_directory(folder, error)) throw;
+        locks.push_back(output::OutputLock::forFolder(folder, commandLine()));
+      }
     }
   }
   for (const std::string& file : files) {

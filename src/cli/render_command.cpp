@@ -376,8 +376,9 @@ void addRenderCommand(CLI::App& app, Action& action) {
       ->required();
   command
       ->add_option("-o,--output", options->output,
-                   "Folder for frame_00000.png ..., scene.toml and run.json (default: out/ and "
-                   "the scene's path below scenes/); with --still, the figure: PNG, PDF, SVG or EPS")
+                   "Folder for frame_00000.png ..., scene.toml and run.json, made when missing "
+                   "(default: out/ and the scene's path below scenes/, else out/ and its name); "
+                   "with --still, the figure: PNG, PDF, SVG or EPS")
       ->type_name("DIR");
   command
       ->add_option("--video", options->video,

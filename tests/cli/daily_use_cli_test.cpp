@@ -21,6 +21,8 @@ const std::string kSweep = kSource + "/tests/golden/sweeps/diagram_coarse.toml";
 const std::string kScan = kSource + "/tests/golden/sweeps/scan_coarse.toml";
 // Long enough at 1280x720 to be stopped halfway on any machine.
 const std::string kLong = " --size 1280x720 --from 500 --to 1500";
+// 601 frames at 640x360: stopped after its first frames, then finished by the advice.
+const std::string kResumable = " --size 640x360 --from 500 --to 540";
 
 // The line after "continue with: " or "run it again with: ", run with the
 // built spp for its first word.
@@ -54,11 +56,11 @@ TEST(DailyUse, StoppedRenderAdviceRunsAsPrinted) {
     const fs::path out = dir.path() / "rv2", video = dir.path() / "vids" / "rv2.mp4";
     const std::string err =
         stopRender("render " + kZigzag + " -o " + out.string() + " --video " + video.string() +
-                       kLong,
+                       kResumable,
                    out / "frame_00002.png", signal);
     EXPECT_NE(err.find(out.string() + " keeps the whole frames drawn"), std::string::npos) << err;
     const std::string again = advisedArguments(err, "continue with: ");
-    ASSERT_NE(again.find("--size 1280x720"), std::string::npos) << err;
+    ASSERT_NE(again.find("--size 640x360"), std::string::npos) << err;
     ASSERT_NE(again.find("--resume"), std::string::npos) << err;
     const ProgramResult r = runSpp(again + " -q");
     ASSERT_EQ(r.exitCode, 0) << again << "\n" << r.err;
