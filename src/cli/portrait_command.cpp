@@ -5,6 +5,7 @@
 #include <memory>
 #include <optional>
 
+#include "cli/output_paths.h"
 #include "output/output_paths.h"
 #include "output/progress.h"
 #include "pipeline/portrait_figure.h"
@@ -34,7 +35,7 @@ int runPortrait(const PortraitOptions& o) {
   const pipeline::FigureSize size =
       figureSize(o.figure, pipeline::portraitShape(scenes.size()), scenes.front().portrait.width,
                  scenes.front().portrait.height);
-  output::checkOutputFile(o.output);
+  const auto locks = lockOutputs({o.output});
   pipeline::writePortraitFigure(scenes, o.output, size);
   if (!output::Progress::quiet()) {
     std::printf("spp: wrote %s (%s, %zu panel%s)\n", o.output.c_str(),

@@ -5,6 +5,7 @@
 #include <memory>
 #include <optional>
 
+#include "cli/output_paths.h"
 #include "output/output_paths.h"
 #include "output/progress.h"
 #include "pipeline/trace_figure.h"
@@ -29,7 +30,7 @@ int runTrace(const TraceOptions& o) {
   const auto [from, to] = pipeline::traceWindow(scene, {.from = o.from, .to = o.to});
   checkFigurePath(o.output);
   const pipeline::FigureSizeRequest request = figureRequest(o.figure);
-  output::checkOutputFile(o.output);
+  const auto locks = lockOutputs({o.output});
   const pipeline::FigureSize size =
       pipeline::writeTraceFigure(scene, from, to, o.output, request);
   if (!output::Progress::quiet()) {

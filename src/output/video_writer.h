@@ -45,7 +45,10 @@ void checkVideoTarget(const std::string& path);
 // fails.
 class VideoWriter : public FrameSink {
  public:
-  VideoWriter(std::string path, VideoFormat format, int width, int height, double fps);
+  // `crf`: the constant-quality factor of H.264 (0-51, x264's default 23)
+  // or VP9 (0-63, 33 here); none for a GIF.
+  VideoWriter(std::string path, VideoFormat format, int width, int height, double fps,
+              std::optional<int> crf = {});
   ~VideoWriter() override;
   VideoWriter(const VideoWriter&) = delete;
   VideoWriter& operator=(const VideoWriter&) = delete;
@@ -58,6 +61,9 @@ class VideoWriter : public FrameSink {
 
  private:
   void removeTemporaries();
+  // Why ffmpeg failed, from what it wrote to its log: "no space left on
+  // device" where it says so, else its last line, else `fallback`.
+  std::string failureOf(const std::string& fallback) const;
   // Waits for the queued frames; rethrows the first failure to write one.
   void drain();
 
@@ -66,6 +72,7 @@ class VideoWriter : public FrameSink {
   int width_, height_;
   std::string temporary_;  // the video before it is complete
   std::string stage_;      // a GIF's lossless frames and palette, before its passes
+  std::string log_;        // ffmpeg's standard error, kept out of the terminal
   std::FILE* pipe_ = nullptr;
   std::mutex spareMutex_;
   std::vector<std::vector<std::uint8_t>> spare_;  // buffers of frames written
