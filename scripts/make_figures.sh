@@ -53,118 +53,72 @@ figure() {
   echo "$dir/$name.png, $dir/$name.pdf, $dir/$name.svg"
 }
 
-# A real-space trace (spp trace) over a trace scene's [time] window, as PNG:
-# the path at one scale on x and y, snapshots, direction arrows, the force.
-trace() {
-  local name="$1" caption="$2" scene="$3"
-  for ext in png pdf svg; do "$spp" trace "$scene" -o "$dir/$name.$ext" -q; done
+# paper NAME "CAPTION": the figure file scenes/figures/NAME.toml as PNG (300
+# dpi), PDF and SVG, shown in the index at its printed width (CSS pixels of
+# 1/96 in: 8.6 cm is 325).
+paper() {
+  local name="$1" caption="$2" file="scenes/figures/$1.toml"
+  for ext in png pdf svg; do "$spp" figure "$file" -o "$dir/$name.$ext" -q; done
+  local points
+  points="$(pdfinfo "$dir/$name.pdf" | sed -n 's/^Page size: *\([0-9.]*\) x.*/\1/p')"
+  local css=$(((${points%.*} * 96 + 36) / 72))
   {
     echo "## $name"
     echo
     echo "$caption"
     echo
-    echo "![$name]($name.png) ([PDF]($name.pdf), [SVG]($name.svg))"
+    echo "<img src=\"$name.png\" width=\"$css\" alt=\"$name\"> ([PDF]($name.pdf), [SVG]($name.svg))"
     echo
     echo '```'
-    echo "spp trace $scene -o $dir/$name.png"
+    echo "spp figure $file -o $dir/$name.pdf"
     echo '```'
     echo
   } >> "$index"
   echo "$dir/$name.png, $dir/$name.pdf, $dir/$name.svg"
 }
 
-# A still after the scene's transient with a long trail (Fig 7(d), which
-# has no trace scene).
-still() {
-  local name="$1" caption="$2" scene="$3" at="$4"
-  figure "$name" "$caption" render "$scene" --still "$at" -o OUT --size 960x540 \
-    --set render.view=22 --set render.trail=80
-}
+# The paper's eleven figures, each from its figure file (scenes/figures/),
+# at the journal's width: 8.6 cm for one column, 17.8 cm for the page.
+paper fig1 "Fig 1: the dynamical phase diagrams on the γ-g plane under a gravity-like force, (a) κ = 0.2, (b) κ = 0.75: circular-drift (cross), zigzag-1 (diamond), zigzag-2 (square), straight-falling (circle); the Hopf line g* (thick) and the saddle-homoclinic line of the reduced equations (thin)."
+paper fig2 "Fig 2: real-space trajectories under a gravity-like force: (a) straight-falling (γ = 2, κ = 0.75, g = 1), (b) zigzag-1 (γ = 3, κ = 0.2, g = 1.2), (c) zigzag-2 (g = 1), (d) circular-drift (g = 0.7). Snapshots of the particle with its long axis n; the arrows indicate the direction of migration; the force with its strength right of each plot."
+paper fig3 "Fig 3: the four motions of Fig 2 as attractors in the φ-ψ plane, with the arrows of their sense of motion, over the reduced equations' direction field and fixed points (filled square stable, open circle unstable, cross saddle)."
+paper fig4 "Fig 4: ω/ω0 of circular-drift, zigzag-1 and zigzag-2 against g, γ = 3, κ = 0.2, each branch followed up and down in g."
+paper fig5 "Fig 5: the drift angle η of the circular-drift motion against g, γ = 3, κ = 0.75; below the zero line the particle drifts with the force."
+paper fig6 "Fig 6: the dynamical phase diagram on the γ-h plane under an electric-like force, κ = 0.5: circular (cross), zigzag-1 (diamond), zigzag-2 (square), motionless (circle), straight with n perpendicular or parallel to E (up, down triangles); h_H (thick), h* (thick dotted), h_p (thin) and the circular/zigzag-1 line of the reduced equations (thin dotted)."
+paper fig7 "Fig 7: real-space trajectories under an electric-like force, γ = 3: (a) straight (h = 1.3), (b) zigzag-1 (h = 0.6), (c) zigzag-2 (h = 0.5), (d) circular (h = 0.3)."
+paper fig8 "Fig 8: the four motions of Fig 7 in the φ-ψ plane."
+paper fig9 "Fig 9: ω/ω0 of circular, zigzag-1 and zigzag-2 against h, κ = 0.5, (a) γ = 1.5, (b) γ = 4."
+paper fig10 "Fig 10: near the circular-drift / zigzag-1 boundary, γ = 3, κ = 0.75: (a) the full model at g = 0.232 in real space and (b) in the φ-ψ plane (spp names it unclassified: φ swings over more than 2π without winding); (c), (d) the reduced equations on either side of the saddle-homoclinic threshold: both circular-drift orbits, left- and right-moving, at g = 0.245132, and zigzag-1 at g = 0.245133."
+paper fig11 "Fig 11: the speed against h near the pitchfork at γ = −0.5, κ = 0.5: simulation (symbols) and v_pf (dotted, from (h_p, 0))."
 
-trace fig2a "Fig 2(a): straight-falling motion under a gravity-like force, γ = 2, κ = 0.75, g = 1: a segment of 10 time units, n across the fall. The arrows indicate the direction of migration." \
-  scenes/paper/fig2a_trace_straight_falling.toml
-trace fig2b "Fig 2(b): zigzag-1 under a gravity-like force, γ = 3, κ = 0.2, g = 1.2: three periods." \
-  scenes/paper/fig2b_trace_zigzag1.toml
-trace fig2c "Fig 2(c): zigzag-2 under a gravity-like force, γ = 3, κ = 0.2, g = 1: three periods." \
-  scenes/paper/fig2c_trace_zigzag2.toml
-trace fig2d "Fig 2(d): circular-drift motion under a gravity-like force, γ = 3, κ = 0.2, g = 0.7: three turns, the circle's centre drifting nearly across the force." \
-  scenes/paper/fig2d_trace_circular_drift.toml
-
-figure fig3 "Fig 3: the four motions of Fig 2 as attractors in the φ-ψ plane, over the reduced equations' direction field and fixed points (filled square stable, open circle unstable, cross saddle)." \
-  portrait scenes/gravity/straight_falling.toml scenes/gravity/zigzag1.toml \
-  scenes/gravity/zigzag2.toml scenes/gravity/circular_drift.toml -o OUT
-
-figure fig1a "Fig 1(a): the dynamical phase diagram on the γ-g plane under a gravity-like force, κ = 0.2, with the Hopf line g* (thick)." \
-  diagram scenes/paper/fig1a_gravity_kappa02.toml -o OUT
 figure fig1a_refined "Fig 1(a) with its region boundaries refined: each pair of neighbouring grid points whose motions differ bisected three times, the boundaries drawn through the bisection points." \
   diagram scenes/paper/fig1a_gravity_kappa02.toml -o OUT --refine 3
-figure fig1b "Fig 1(b): the same at κ = 0.75." \
-  diagram scenes/paper/fig1b_gravity_kappa075.toml -o OUT
-figure fig4 "Fig 4: ω/ω₀ of circular-drift, zigzag-1 and zigzag-2 against g, γ = 3, κ = 0.2, each branch followed up and down in g." \
-  diagram scenes/paper/fig4_frequency_gravity.toml -o OUT
-figure fig5 "Fig 5: the drift angle η of the circular-drift motion against g, γ = 3, κ = 0.75." \
-  diagram scenes/paper/fig5_drift_angle.toml -o OUT
-
-figure fig6 "Fig 6: the dynamical phase diagram on the γ-h plane under an electric-like force, κ = 0.5, with h_H (thick), h* (thick dotted) and h_p (thin)." \
-  diagram scenes/paper/fig6_electric_kappa05.toml -o OUT
-
-trace fig7a "Fig 7(a): straight motion along E, n perpendicular to E, γ = 3, h = 1.3: a segment of 10 time units." \
-  scenes/paper/fig7a_trace_straight.toml
-trace fig7b "Fig 7(b): zigzag-1 under an electric-like force, γ = 3, h = 0.6: three periods along E." \
-  scenes/paper/fig7b_trace_zigzag1.toml
-trace fig7c "Fig 7(c): zigzag-2 under an electric-like force, γ = 3, h = 0.5: three periods, drifting across E." \
-  scenes/paper/fig7c_trace_zigzag2.toml
-still fig7d "Fig 7(d): circular motion under an electric-like force, γ = 3, h = 0.3." \
-  scenes/electric/circular.toml 1080
-
-figure fig8 "Fig 8: the four motions of Fig 7 in the φ-ψ plane." \
-  portrait scenes/electric/straight.toml scenes/electric/zigzag1.toml \
-  scenes/electric/zigzag2.toml scenes/electric/circular.toml -o OUT
-
-figure fig9a "Fig 9(a): ω/ω₀ of circular, zigzag-1 and zigzag-2 against h, γ = 1.5, κ = 0.5." \
-  diagram scenes/paper/fig9a_frequency_electric_gamma15.toml -o OUT
-figure fig9b "Fig 9(b): the same at γ = 4." \
-  diagram scenes/paper/fig9b_frequency_electric_gamma4.toml -o OUT
-
-trace fig10a "Fig 10(a): the full model near the circular-drift / zigzag-1 boundary, γ = 3, κ = 0.75, g = 0.232, in real space: two periods of an orbit that mixes circular drift and zigzag swings." \
-  scenes/paper/fig10a_trace_full_g0232.toml
-figure fig10b "Fig 10(b): the same in the φ-ψ plane (spp names it unclassified: φ swings over more than 2π without winding); (c), (d): the reduced equations on either side of the saddle-homoclinic threshold, circular-drift at g = 0.245132 and zigzag-1 at g = 0.245133." \
-  portrait scenes/paper/fig10a_full_g0232.toml scenes/paper/fig10c_reduced_g0245132.toml \
-  scenes/paper/fig10d_reduced_g0245133.toml -o OUT --size 1800x600
-
-figure fig11 "Fig 11: the speed against h near the pitchfork at γ = −0.5, κ = 0.5: simulation (symbols) and v_pf (line)." \
-  diagram scenes/paper/fig11_pitchfork.toml -o OUT
 
 # Beyond the paper's figures: coexisting attractors of Fig 1(a) in one plot,
 # and an animation frame with the particle and its portrait side by side.
 figure coexistence "Three attractors coexisting at γ = 3, κ = 0.2, g = 1 (Fig 1(a)): circular-drift, zigzag-1 and zigzag-2, with the nullclines of the reduced equations." \
-  portrait scenes/gravity/coexistence.toml -o OUT --size 1200x800 --set portrait.nullclines=true
+  portrait scenes/gravity/coexistence.toml -o OUT --width 8.6cm --set portrait.nullclines=true
 figure layout_both "An animation frame with render.layout = \"both\": the particle, its long axis n, its velocity and trail beside its path in the φ-ψ plane (zigzag-2, gravity)." \
   render scenes/gravity/zigzag2.toml --still 1012 -o OUT --set 'render.layout="both"'
 
-# Each motion as three frames of a short render, evenly spread over 40 time
-# units, tiled by ffmpeg (PNG only): the README's gallery of motions.
+# Each motion as its real-space trace over 40 time units (a fixed camera:
+# snapshots along the path, arrows for the direction), 6 cm wide at 150 dpi:
+# the README's gallery of motions.
 motions=(
   free/motionless free/straight free/circular
   gravity/straight_falling gravity/zigzag1 gravity/zigzag2 gravity/circular_drift
   gravity/circular_drift_kappa075
   electric/straight electric/zigzag1 electric/zigzag2 electric/circular
 )
-work="$(mktemp -d)"
-trap 'rm -f "$index"; rm -rf "$work"' EXIT
 echo "## Motions" >> "$index"
 echo >> "$index"
-echo "Each shipped scene as three frames 20 time units apart (640x360, 20 world units high, a trail of 40):" >> "$index"
+echo "Each shipped scene as its trace over 40 time units after its transient:" >> "$index"
 echo >> "$index"
 for scene in "${motions[@]}"; do
   name="motion_${scene//\//_}"
-  "$spp" render "scenes/$scene.toml" -o "$work/$name" --size 640x360 --set time.duration=40 \
-    --set render.view=20 --set render.trail=40 -q
-  frames=$(find "$work/$name" -name 'frame_*.png' | wc -l)
-  step=$(((frames - 1) / 2))
-  ffmpeg -y -loglevel error -i "$work/$name/frame_%05d.png" \
-    -vf "select='not(mod(n\,$step))',scale=426:240:flags=area,tile=3x1:padding=4:color=white" \
-    -frames:v 1 -map_metadata -1 -fflags +bitexact "$dir/$name.png"
+  from="$(sed -n 's/^transient *= *\([0-9.e+]*\).*/\1/p' "scenes/$scene.toml" | head -1)"
+  "$spp" trace "scenes/$scene.toml" -o "$dir/$name.png" --from "${from:-0}" \
+    --to "$(awk "BEGIN { print ${from:-0} + 40 }")" --width 6cm --dpi 150 -q
   echo "![$scene]($name.png) \`scenes/$scene.toml\`" >> "$index"
   echo >> "$index"
   echo "$dir/$name.png"

@@ -165,3 +165,32 @@ if(SPP_WITH_PYTHON)
       ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;SPP_EXECUTABLE=$<TARGET_FILE:spp>;SPP_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
   endif()
 endif()
+
+# Every shipped figure file (scenes/figures/) as a journal takes it: drawn
+# as PDF, its fonts embedded, its page the size asked for to 0.1 mm, no word
+# under 5 pt and no two words overlapping, no bitmap (poppler-utils reads it
+# back; tests/figures/check_figure_pdf.py says how).
+find_program(SPP_PYTHON3 python3)
+find_program(SPP_PDFFONTS pdffonts)
+if(SPP_PYTHON3 AND SPP_PDFFONTS)
+  file(GLOB SPP_FIGURE_FILES ${PROJECT_SOURCE_DIR}/scenes/figures/*.toml)
+  foreach(figure ${SPP_FIGURE_FILES})
+    get_filename_component(name ${figure} NAME_WE)
+    set(pdf ${CMAKE_CURRENT_BINARY_DIR}/figures/${name}.pdf)
+    add_test(NAME figures.${name}.Pdf
+             COMMAND sh -c "\"$1\" figure \"$2\" -o \"$3\" -q && \"$4\" \"$5\" \"$3\" \"$2\""
+                     sh $<TARGET_FILE:spp> ${figure} ${pdf} ${SPP_PYTHON3}
+                     ${CMAKE_CURRENT_SOURCE_DIR}/figures/check_figure_pdf.py)
+    set_tests_properties(figures.${name}.Pdf PROPERTIES LABELS "figures;gl" TIMEOUT 300)
+  endforeach()
+  # The checks can fail: text at 4.8 pt is found, a page 1 mm narrow too.
+  add_test(NAME figures.CheckFindsSmallTextAndAWrongPage
+           COMMAND sh -c "\"$1\" portrait \"$2\" -o \"$3\" --scale 0.6 -q && ! \"$4\" \"$5\" \"$3\" 8.6cm && ! \"$4\" \"$5\" \"$3\" 8.5cm 7.3cm"
+                   sh $<TARGET_FILE:spp> ${PROJECT_SOURCE_DIR}/scenes/gravity/zigzag1.toml
+                   ${CMAKE_CURRENT_BINARY_DIR}/figures/small.pdf ${SPP_PYTHON3}
+                   ${CMAKE_CURRENT_SOURCE_DIR}/figures/check_figure_pdf.py)
+  set_tests_properties(figures.CheckFindsSmallTextAndAWrongPage PROPERTIES LABELS "figures;gl")
+else()
+  message(STATUS "spp: the figure PDF checks are left out: no python3 or pdffonts "
+                 "(Debian: python3 poppler-utils)")
+endif()

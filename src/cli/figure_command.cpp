@@ -4,6 +4,7 @@
 #include <memory>
 
 #include "cli/figure_options.h"
+#include "cli/output_paths.h"
 #include "output/output_paths.h"
 #include "output/progress.h"
 #include "pipeline/panel_figure.h"
@@ -23,7 +24,7 @@ int runFigure(const FigureCommandOptions& o) {
   const scene::FigureFile file = scene::loadFigureFile(o.path);
   checkFigurePath(o.output);
   const pipeline::FigureSizeRequest request = figureRequest(o.figure);
-  output::checkOutputFile(o.output);
+  const auto locks = lockOutputs({o.output});
   output::Progress progress("figure", static_cast<double>(file.panels.size()), "panels");
   const pipeline::FigureSize size = pipeline::writePanelFigure(
       file, request, o.output, [&](int done, int) { progress.update(done); });

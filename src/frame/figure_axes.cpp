@@ -285,35 +285,60 @@ void describeTitle(const std::string& title, const PixelRect& plot, const PixelR
   }
 }
 
-int legendRows(const std::vector<LegendEntry>& entries, double width, const AxesLayout& l,
-               const Typesetting& t) {
-  if (entries.empty()) return 0;
-  int rows = 1;
+namespace {
+
+struct PlacedEntry {
+  LegendEntry entry;
+  double x = 0;  // from the legend's left edge
+  int row = 0;
+};
+
+// Entries in rows `width` wide: each as wide as its text measures, a new row
+// when one would pass the width. A note (text alone) takes rows of its own,
+// wrapped to the width.
+std::vector<PlacedEntry> placeLegend(const std::vector<LegendEntry>& entries, double width,
+                                     const AxesLayout& l, const Typesetting& t) {
+  std::vector<PlacedEntry> placed;
+  int row = 0;
   double x = 0;
   for (const LegendEntry& e : entries) {
+    const bool note = !e.marker && !e.line && !e.box;
+    if (note) {
+      if (x > 0) ++row;
+      for (const std::string& line : wrapText(e.text, width, l.legendSize, t)) {
+        LegendEntry part = e;
+        part.text = line;
+        placed.push_back({std::move(part), 0, row++});
+      }
+      x = 0;
+      continue;
+    }
     const double w = entryWidth(e, l, t);
     if (x > 0 && x + w - t.px(kEntryGap) > width) {
-      ++rows;
+      ++row;
       x = 0;
     }
+    placed.push_back({e, x, row});
     x += w;
   }
-  return rows;
+  return placed;
+}
+
+}  // namespace
+
+int legendRows(const std::vector<LegendEntry>& entries, double width, const AxesLayout& l,
+               const Typesetting& t) {
+  const std::vector<PlacedEntry> placed = placeLegend(entries, width, l, t);
+  return placed.empty() ? 0 : placed.back().row + 1;
 }
 
 int describeLegendRows(const std::vector<LegendEntry>& entries, const Vec2& origin, double wrapAt,
                        const AxesLayout& l, const Typesetting& t, View& marks, Frame& out) {
-  if (entries.empty()) return 0;
-  double x = origin.x(), y = origin.y();
-  int rows = 1;
+  const std::vector<PlacedEntry> placed = placeLegend(entries, wrapAt - origin.x(), l, t);
   const double size = t.px(l.legendSize);
-  for (const LegendEntry& e : entries) {
-    const double w = entryWidth(e, l, t);
-    if (x > origin.x() && x + w - t.px(kEntryGap) > wrapAt) {
-      x = origin.x();
-      y += t.px(l.legendRowHeight);
-      ++rows;
-    }
+  for (const PlacedEntry& p : placed) {
+    const LegendEntry& e = p.entry;
+    const double x = origin.x() + p.x, y = origin.y() + p.row * t.px(l.legendRowHeight);
     // The symbol's centre at the middle of the text's x-height.
     const double middle = y - 0.33 * size;
     if (e.marker) {
@@ -337,9 +362,8 @@ int describeLegendRows(const std::vector<LegendEntry>& entries, const Vec2& orig
     // An entry wider than the whole row is cut there, not run off the figure.
     text.maxWidthPx = std::max(1.0, wrapAt - text.position.x());
     out.labels.push_back(std::move(text));
-    x += w;
   }
-  return rows;
+  return placed.empty() ? 0 : placed.back().row + 1;
 }
 
 double Typesetting::textWidth(const std::string& text, double sizePt) const {

@@ -22,7 +22,7 @@ struct TextRun {
 
 // Sub- and superscripts: this much of the text's size, their baseline moved
 // by this much of it (down for sub-, up for superscripts).
-inline constexpr double kScriptSize = 0.7;
+inline constexpr double kScriptSize = 0.72;
 inline constexpr double kSubscriptDrop = 0.2;
 inline constexpr double kSuperscriptRise = 0.38;
 

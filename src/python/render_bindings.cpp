@@ -3,13 +3,18 @@
 
 #include <cstring>
 #include <memory>
+#include <optional>
 
 #include "output/frame_sink.h"
 #include "output/output_paths.h"
 #include "pipeline/frame_timing.h"
+#include "pipeline/panel_figure.h"
 #include "pipeline/portrait_figure.h"
+#include "scene/figure_file.h"
 #include "pipeline/render_outputs.h"
 #include "pipeline/run_limits.h"
+#include "scene/figure_length.h"
+#include "scene/input_error.h"
 #include "python/bindings.h"
 #include "python/interruptible.h"
 #include "python/scene_handle.h"
@@ -86,17 +91,51 @@ py::dict render(const SceneHandle& h, const std::string& directory, const std::s
   return out;
 }
 
-void portrait(const std::vector<SceneHandle>& scenes, const std::string& path, int width,
-              int height, double scale, const py::object& progress) {
+// A side as `spp portrait --width` takes it ("8.6cm", "1400"); empty: not given.
+std::optional<scene::FigureLength> sideOf(const std::string& text, const char* name) {
+  if (text.empty()) return std::nullopt;
+  std::string why;
+  std::optional<scene::FigureLength> side = scene::parseFigureLength(text, why);
+  if (!side) throw scene::InputError({.origin = name}, "", why);
+  return side;
+}
+
+void portrait(const std::vector<SceneHandle>& scenes, const std::string& path,
+              const std::string& width, const std::string& height, int dpi, double scale,
+              const py::object& progress) {
   std::vector<scene::Scene> described;
   for (const SceneHandle& h : scenes) {
     pipeline::checkPortrait(h.scene);
     described.push_back(h.scene);
   }
+  pipeline::FigureSizeRequest request{.width = described.front().portrait.width,
+                                      .height = described.front().portrait.height,
+                                      .dpi = dpi,
+                                      .scale = scale};
+  if (!width.empty() || !height.empty()) {
+    request.width = sideOf(width, "width");
+    request.height = sideOf(height, "height");
+  }
+  std::string why;
+  const std::optional<pipeline::FigureSize> size =
+      pipeline::resolveFigureSize(request, pipeline::portraitShape(described.size()), why);
+  if (!size) throw scene::InputError({.origin = "size"}, "", why);
   output::checkOutputFile(path);
-  runInterruptibly(progress, [&](const Report&) {
-    pipeline::writePortraitFigure(described, path,
-                                  {.width = width, .height = height, .scale = scale});
+  runInterruptibly(progress,
+                   [&](const Report&) { pipeline::writePortraitFigure(described, path, *size); });
+}
+
+void figure(const std::string& file, const std::string& path, const std::string& width,
+            const std::string& height, int dpi, double scale, const py::object& progress) {
+  const scene::FigureFile figureFile = scene::loadFigureFile(file);
+  const pipeline::FigureSizeRequest request{.width = sideOf(width, "width"),
+                                            .height = sideOf(height, "height"),
+                                            .dpi = dpi,
+                                            .scale = scale};
+  output::checkOutputFile(path);
+  runInterruptibly(progress, [&](const Report& tell) {
+    pipeline::writePanelFigure(figureFile, request, path,
+                               [&](int done, int total) { tell(double(done), double(total)); });
   });
 }
 
@@ -107,7 +146,9 @@ void bindRender(py::module_& m) {
   m.def("render", &render, py::arg("scene"), py::arg("directory"), py::arg("video"),
         py::arg("force"), py::arg("resume"), py::arg("command_line"), py::arg("progress"));
   m.def("portrait", &portrait, py::arg("scenes"), py::arg("path"), py::arg("width"),
-        py::arg("height"), py::arg("scale"), py::arg("progress"));
+        py::arg("height"), py::arg("dpi"), py::arg("scale"), py::arg("progress"));
+  m.def("figure", &figure, py::arg("file"), py::arg("path"), py::arg("width"), py::arg("height"),
+        py::arg("dpi"), py::arg("scale"), py::arg("progress"));
 }
 
 }  // namespace spp::python

@@ -38,10 +38,6 @@ void bindScene(py::module_& m) {
       .def_property_readonly("path", [](const SceneHandle& h) { return h.path; })
       .def_property_readonly("from_file", &SceneHandle::fromFile)
       .def_property_readonly("title", [](const SceneHandle& h) { return h.scene.title; })
-      .def_property_readonly("portrait_size",
-                             [](const SceneHandle& h) {
-                               return std::pair(h.scene.portrait.width, h.scene.portrait.height);
-                             })
       .def_property_readonly("overrides",
                              [](const SceneHandle& h) {
                                OverrideList out;

@@ -1,10 +1,11 @@
+import os
 import json
 
 import numpy as np
 import pytest
 
 import spp
-from conftest import run_spp, sets
+from conftest import SOURCE, run_spp, sets
 
 Image = pytest.importorskip("PIL.Image", reason="the CLI's PNG is decoded with Pillow (python3-pil)")
 
@@ -53,5 +54,19 @@ def test_portrait_is_the_cli_figure(zigzag, tmp_path):
     run_spp("portrait", zigzag, "-o", str(tmp_path / "cli.png"), "--size", "320x240")
     spp.portrait(spp.load_scene(zigzag), tmp_path / "py.png", size=(320, 240))
     assert (tmp_path / "py.png").read_bytes() == (tmp_path / "cli.png").read_bytes()
+    # A physical size, as the command line takes it.
+    run_spp("portrait", zigzag, "-o", str(tmp_path / "cli_cm.png"), "--width", "8.6cm",
+            "--dpi", "100")
+    spp.portrait(zigzag, tmp_path / "py_cm.png", size=("8.6cm", None), dpi=100)
+    assert (tmp_path / "py_cm.png").read_bytes() == (tmp_path / "cli_cm.png").read_bytes()
+    with pytest.raises(spp.InputError, match="a length with its unit"):
+        spp.portrait(zigzag, tmp_path / "bad.png", size=("8.6furlong", None))
     with pytest.raises(spp.InputError, match="PNG, PDF, SVG or EPS"):
         spp.portrait(zigzag, tmp_path / "figure.jpg")
+
+
+def test_figure_is_the_cli_figure(tmp_path):
+    figure = os.path.join(SOURCE, "scenes", "figures", "fig4.toml")
+    run_spp("figure", figure, "-o", str(tmp_path / "cli.png"), "--dpi", "100")
+    spp.figure(figure, tmp_path / "py.png", dpi=100)
+    assert (tmp_path / "py.png").read_bytes() == (tmp_path / "cli.png").read_bytes()

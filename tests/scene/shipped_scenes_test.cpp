@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "model/angles.h"
+#include "scene/figure_file.h"
 #include "scene/scene_loader.h"
 #include "scene/sweep.h"
 #include "simulation/run.h"
@@ -175,6 +176,11 @@ TEST(ShippedScenes, EveryShippedSceneIsCheckedAndLoads) {
     const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
     if (relative.starts_with("paper/") && text.find("\n[sweep") != std::string::npos) {
       EXPECT_NO_THROW(loadSweep(entry.path().string())) << relative;
+      continue;
+    }
+    // scenes/figures/ holds figure files: each loads, and names files that exist.
+    if (relative.starts_with("figures/")) {
+      EXPECT_NO_THROW(loadFigureFile(entry.path().string())) << relative;
       continue;
     }
     EXPECT_NO_THROW(loadScene(entry.path().string())) << relative;

@@ -24,6 +24,7 @@ from ._tables import Table
 __all__ = [
     "Scene", "Table", "Trajectory", "InputError", "NumericalFailure", "load_scene", "simulate",
     "classify", "basins", "sweep", "continue_branch", "render_still", "render", "portrait",
+    "figure",
 ]
 
 COLUMNS = ("t", "x", "y", "v1", "v2", "S11", "S12", "v", "phi", "s", "theta", "psi")
@@ -211,15 +212,34 @@ def render(scene, out_dir=None, video=None, *, force=False, resume=False, progre
     return _core.render(data, directory, movie, force, resume, line, progress)
 
 
-def portrait(scene, path, size=None, *, scale=1.0, progress=None):
+def portrait(scene, path, size=None, *, dpi=300, scale=1.0, progress=None):
     """The phase portrait of ``spp portrait`` (one scene, or a list of them,
     a panel each) written to ``path``: PNG, PDF, SVG or EPS by the extension.
-    ``size=(W, H)``, by default the scene's [portrait] width and height."""
+    ``size=(W, H)``: each side pixels (1400) or a length ("8.6cm", "86mm",
+    "3.4in", "244pt"), either one None for "in proportion"; by default the
+    scene's [portrait] width and height, else 8.6cm (17.8cm for several
+    panels). ``dpi`` for a PNG of a physical size."""
     scenes = list(scene) if isinstance(scene, (list, tuple)) else [scene]
     data = [_scene(s) for s in scenes]
     path = os.fspath(path)
     if os.path.splitext(path)[1].lower() not in _FIGURE_EXTENSIONS:
         raise InputError(f"{path}: error: figures are written as PNG, PDF, SVG or EPS "
                          f"(FILE.png, FILE.pdf, FILE.svg, FILE.eps)")
-    width, height = size if size is not None else data[0].portrait_size
-    _core.portrait(data, path, int(width), int(height), float(scale), progress)
+    width, height = size if size is not None else (None, None)
+    side = lambda v: "" if v is None else str(v)
+    _core.portrait(data, path, side(width), side(height), int(dpi), float(scale), progress)
+
+
+def figure(path, out, size=None, *, dpi=300, scale=1.0, progress=None):
+    """The multi-panel figure of ``spp figure PATH -o OUT``: the figure file's
+    panels (traces, portraits, diagrams, scans, frames) lettered in a grid,
+    written to ``out`` (PNG, PDF, SVG or EPS by the extension). ``size`` as
+    portrait's; by default the file's width and height."""
+    out = os.fspath(out)
+    if os.path.splitext(out)[1].lower() not in _FIGURE_EXTENSIONS:
+        raise InputError(f"{out}: error: figures are written as PNG, PDF, SVG or EPS "
+                         f"(FILE.png, FILE.pdf, FILE.svg, FILE.eps)")
+    width, height = size if size is not None else (None, None)
+    side = lambda v: "" if v is None else str(v)
+    _core.figure(os.fspath(path), out, side(width), side(height), int(dpi), float(scale),
+                 progress)

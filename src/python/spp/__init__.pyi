@@ -74,5 +74,10 @@ def render_still(scene: SceneLike, t: float, size: Optional[tuple[int, int]] = .
 def render(scene: SceneLike, out_dir: Optional[PathLike] = ..., video: Optional[PathLike] = ...,
            *, force: bool = ..., resume: bool = ..., progress: Progress = ...) -> dict[str, Any]: ...
 def portrait(scene: Union[SceneLike, Sequence[SceneLike]], path: PathLike,
-             size: Optional[tuple[int, int]] = ..., *, scale: float = ...,
+             size: Optional[tuple[Union[int, str, None], Union[int, str, None]]] = ...,
+             *, dpi: int = ..., scale: float = ...,
              progress: Progress = ...) -> None: ...
+
+def figure(path: PathLike, out: PathLike,
+           size: Optional[tuple[Union[int, str, None], Union[int, str, None]]] = ...,
+           *, dpi: int = ..., scale: float = ..., progress: Progress = ...) -> None: ...
