@@ -72,6 +72,7 @@ add_library(spp_frame STATIC
   frame/math_text.cpp
   frame/particle_view.cpp
   frame/phase_portrait.cpp
+  frame/region_outline.cpp
   frame/phase_diagram.cpp
   frame/text_format.cpp
   frame/trace_figure.cpp

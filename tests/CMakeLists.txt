@@ -68,6 +68,7 @@ spp_test(output_tests
 
 spp_test(frame_tests
   SOURCES frame/particle_view_test.cpp frame/phase_portrait_test.cpp frame/phase_diagram_test.cpp frame/math_text_test.cpp
+          frame/region_outline_test.cpp
           frame/trace_figure_test.cpp
   LIBS spp_frame LABELS frame)
 
@@ -88,7 +89,7 @@ spp_test(compare_tests
 spp_test(pipeline_tests
   SOURCES pipeline/classify_run_test.cpp pipeline/basins_test.cpp pipeline/early_classify_test.cpp
           pipeline/boundary_refinement_test.cpp pipeline/computed_lines_test.cpp
-          pipeline/reduced_lines_test.cpp
+          pipeline/reduced_lines_test.cpp pipeline/portrait_figure_test.cpp
   LIBS spp_pipeline LABELS pipeline)
 
 # The render loop taken up at checkpoints, against the loop from t = 0: needs

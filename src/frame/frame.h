@@ -124,7 +124,15 @@ struct Box {
   Color fill;
 };
 
-using Shape = std::variant<Ellipse, Polyline, Arrow, Marker, Box>;
+// A filled region of the world bounded by closed rings, filled even-odd (a
+// ring inside another is a hole): a shaded region with a smooth outline,
+// not a staircase of boxes.
+struct Polygon {
+  std::vector<std::vector<Vec2>> rings;
+  Color fill;
+};
+
+using Shape = std::variant<Ellipse, Polyline, Arrow, Marker, Box, Polygon>;
 
 // A part of the image with its own camera; shapes are clipped to its viewport.
 struct View {

@@ -116,10 +116,15 @@ std::string symbolMeaning(DiagramSymbol s, const PhaseDiagram& d) {
   return "?";
 }
 
-void describePhaseDiagram(const PhaseDiagram& d, const PixelRect& rect, const Typesetting& t,
-                          Frame& out) {
-  const AxesLayout layout;
-  // Legend: the symbols found, then the lines, in rows under the plot.
+namespace {
+
+Polyline lineShape(const DiagramLine& l, std::vector<Vec2> points, const Typesetting& t) {
+  return l.dotted ? dottedLine(std::move(points), l.color, t.px(l.widthPt), dotPeriod(l, t))
+                  : solidLine(std::move(points), l.color, t.px(l.widthPt));
+}
+
+// The legend: the symbols found, then the lines, then what paired symbols mean.
+std::vector<LegendEntry> diagramLegend(const PhaseDiagram& d, const Typesetting& t) {
   std::set<DiagramSymbol> used;
   bool paired = false;
   for (const DiagramPoint& p : d.points) {
@@ -132,23 +137,42 @@ void describePhaseDiagram(const PhaseDiagram& d, const PixelRect& rect, const Ty
                    colorOf(s), t.px(0.75)};
     legend.push_back(markerEntry(m, symbolMeaning(s, d)));
   }
-  auto lineShape = [&](const DiagramLine& l, std::vector<Vec2> points) {
-    return l.dotted ? dottedLine(std::move(points), l.color, t.px(l.widthPt), dotPeriod(l, t))
-                    : solidLine(std::move(points), l.color, t.px(l.widthPt));
-  };
   for (const DiagramLine& l : d.lines) {
     // The sample in the line's own dash and width, so a dotted h* is not read as h_H.
-    if (!l.label.empty()) legend.push_back(lineEntry(lineShape(l, {}), l.label));
+    if (!l.label.empty()) legend.push_back(lineEntry(lineShape(l, {}, t), l.label));
   }
   if (paired) {
     legend.push_back(noteEntry("paired half-size symbols: the initial states reach different "
                                "motions (coexistence)"));
   }
-  const AxisSpec x{d.x0, d.x1, niceTicks(d.x0, d.x1, 6), d.xLabel, d.xLabels};
-  const AxisSpec y{d.y0, d.y1, niceTicks(d.y0, d.y1, 6), d.yLabel, d.yLabels};
+  return legend;
+}
+
+AxisSpec xAxis(const PhaseDiagram& d) {
+  return {d.x0, d.x1, niceTicks(d.x0, d.x1, 6), d.xLabel, d.xLabels};
+}
+AxisSpec yAxis(const PhaseDiagram& d) {
+  return {d.y0, d.y1, niceTicks(d.y0, d.y1, 6), d.yLabel, d.yLabels};
+}
+
+}  // namespace
+
+int diagramLegendRows(const PhaseDiagram& d, const PixelRect& rect, const Typesetting& t) {
+  const AxesLayout layout;
+  const Margins margins =
+      axesMargins(xAxis(d), yAxis(d), titleLines(d.title, rect, layout, t), layout, t);
+  return legendRows(diagramLegend(d, t), rect.width - margins.left - t.px(layout.edge), layout,
+                    t);
+}
+
+void describePhaseDiagram(const PhaseDiagram& d, const PixelRect& rect, const Typesetting& t,
+                          Frame& out) {
+  const AxesLayout layout;
+  const std::vector<LegendEntry> legend = diagramLegend(d, t);
+  const AxisSpec x = xAxis(d), y = yAxis(d);
   const Margins margins = axesMargins(x, y, titleLines(d.title, rect, layout, t), layout, t);
   const double left = rect.x + margins.left, right = rect.x + rect.width - t.px(layout.edge);
-  const int rows = legendRows(legend, right - left, layout, t);
+  const int rows = std::max(d.legendRows, legendRows(legend, right - left, layout, t));
   const PixelRect plot = plotArea(rect, margins, roomForRows(rows, layout, t));
   // The view's world is the plot in pixels, origin at its lower left.
   View view;
@@ -180,7 +204,7 @@ void describePhaseDiagram(const PhaseDiagram& d, const PixelRect& rect, const Ty
   for (const DiagramLine& l : d.lines) {
     std::vector<Vec2> piece;
     auto flush = [&] {
-      if (piece.size() > 1) view.shapes.emplace_back(lineShape(l, piece));
+      if (piece.size() > 1) view.shapes.emplace_back(lineShape(l, piece, t));
       piece.clear();
     };
     for (std::size_t i = 0; i < l.points.size(); ++i) {

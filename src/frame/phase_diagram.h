@@ -56,11 +56,17 @@ struct PhaseDiagram {
   std::set<analysis::Motion> motions;
   // False: the axis's ticks unlabelled, shared with the panel beside (y) or below (x).
   bool xLabels = true, yLabels = true;
+  // Room for at least this many legend rows: panels side by side keep their
+  // plots aligned when their legends differ.
+  int legendRows = 0;
 };
 
 // The legend's words for a symbol: the motions it stood for on `d`
 // ("circular / circular-drift", "straight-falling / motionless").
 std::string symbolMeaning(DiagramSymbol s, const PhaseDiagram& d);
+
+// The legend rows the diagram needs in `rect`.
+int diagramLegendRows(const PhaseDiagram& d, const PixelRect& rect, const Typesetting& type);
 
 // Axes with numeric ticks, the symbols (side by side where motions coexist),
 // the analytic lines over them, a legend under the plot.

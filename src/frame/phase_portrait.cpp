@@ -6,6 +6,7 @@
 
 #include "frame/figure_axes.h"
 #include "frame/palette.h"
+#include "frame/region_outline.h"
 #include "frame/shapes.h"
 #include "model/angles.h"
 #include "model/reduced_model.h"
@@ -21,48 +22,23 @@ const char* const kPhiTicks[] = {"0", "\u03c0/2", "\u03c0", "3\u03c0/2", "2\u03c
 // Not among the curves' colours.
 constexpr Color kNullclineF = Color::rgb(0x8c8c8c);
 constexpr Color kNullclineG = Color::rgb(0xcc79a7);
-// Opaque: drawn first, under everything, so that neighbouring boxes show no seam.
+// Opaque: drawn first, under everything.
 constexpr Color kUndefinedShade = Color::rgb(0xe3e3e3);
 // Points.
 constexpr double kNullclineWidth = 0.75, kFixedPointSize = 5.5;
 
 // Where the reduced equations have no real solution (no non-negative speed
-// solves the cubic): shaded, on a grid fine enough to show the region's
-// shape, as one box per run of cells in a column (phi index, first and end
-// psi index).
-struct UndefinedRun {
-  int column, from, to;
-};
-constexpr int kShadeColumns = 256, kShadeRows = 128;
+// solves the cubic): its outline, as rings to fill, found on a grid fine
+// enough for the region's shape and placed by bisection between the grid's
+// nodes (frame/region_outline.h), one cell beyond the plot so that the view
+// clips it at the edges.
+constexpr int kShadeColumns = 128, kShadeRows = 64;
 
-std::vector<UndefinedRun> undefinedRuns(const PhasePortrait& p) {
-  std::vector<UndefinedRun> runs;
-  if (!p.flow) return runs;
-  for (int i = 0; i < kShadeColumns; ++i) {
-    int runStart = -1;
-    for (int k = 0; k <= kShadeRows; ++k) {
-      const double phi = (i + 0.5) * kTwoPi / kShadeColumns, psi = (k + 0.5) * kPi / kShadeRows;
-      const bool undefined = k < kShadeRows && !p.flow(phi, psi).allFinite();
-      if (undefined && runStart < 0) runStart = k;
-      if (!undefined && runStart >= 0) {
-        runs.push_back({i, runStart, k});
-        runStart = -1;
-      }
-    }
-  }
-  return runs;
-}
-
-// Each box half a pixel wider on every side: neighbours overlap where their
-// feathered edges would otherwise leave a lighter seam (and in SVG viewers).
-void shadeUndefined(const std::vector<UndefinedRun>& runs, const Camera& camera, View& view) {
-  const Vec2 pad(0.5 / camera.pixelsPerUnit, 0.5 / (camera.pixelsPerUnit * camera.yScale));
-  for (const UndefinedRun& r : runs) {
-    view.shapes.emplace_back(
-        Box{Vec2(r.column * kTwoPi / kShadeColumns, r.from * kPi / kShadeRows) - pad,
-            Vec2((r.column + 1) * kTwoPi / kShadeColumns, r.to * kPi / kShadeRows) + pad,
-            kUndefinedShade});
-  }
+std::vector<std::vector<Vec2>> undefinedRegion(const PhasePortrait& p) {
+  if (!p.flow) return {};
+  const double dx = kTwoPi / kShadeColumns, dy = kPi / kShadeRows;
+  return regionOutline([&](double phi, double psi) { return !p.flow(phi, psi).allFinite(); },
+                       {-dx, -dy}, {kTwoPi + dx, kPi + dy}, kShadeColumns + 2, kShadeRows + 2);
 }
 
 // Arrows of the normalised flow on a grid: where the motion goes, not how
@@ -306,14 +282,14 @@ int rowsFor(const PhasePortrait& p, const std::vector<LegendEntry>& legend, cons
 }  // namespace
 
 int portraitLegendRows(const PhasePortrait& p, const PixelRect& rect, const Typesetting& t) {
-  return rowsFor(p, portraitLegend(p, !undefinedRuns(p).empty(), t), rect, t);
+  return rowsFor(p, portraitLegend(p, !undefinedRegion(p).empty(), t), rect, t);
 }
 
 void describePhasePortrait(const PhasePortrait& p, const PixelRect& rect, const Typesetting& t,
                            Frame& out) {
   const AxesLayout layout;
   // Shaded where the flow has no value: known before the legend is laid out.
-  const std::vector<UndefinedRun> shaded = undefinedRuns(p);
+  std::vector<std::vector<Vec2>> shaded = undefinedRegion(p);
   const bool undefined = !shaded.empty();
   const std::vector<LegendEntry> legend = portraitLegend(p, undefined, t);
   const std::string title = titleOf(p);
@@ -333,7 +309,7 @@ void describePhasePortrait(const PhasePortrait& p, const PixelRect& rect, const 
   view.camera.pixelsPerUnit = plot.width / kTwoPi;
   view.camera.yScale = (plot.height / kPi) / view.camera.pixelsPerUnit;
 
-  shadeUndefined(shaded, view.camera, view);
+  if (undefined) view.shapes.emplace_back(Polygon{std::move(shaded), kUndefinedShade});
   if (p.flow && p.directionField) directionField(p, view.camera, view, t);
   if (p.flow && p.nullclines) nullclines(p, view, t);
   for (const PhaseCurve& c : p.curves) {

@@ -239,9 +239,41 @@ std::pair<AxisSpec, AxisSpec> traceAxes(const Camera& camera, const Typesetting&
           lengthAxis(lo.y(), hi.y(), std::max(2.0, camera.viewport.height / t.px(45)), "y")};
 }
 
-// The room under the axes: the parameter line, where there is one.
-double rowsBelow(const TraceFigure& trace, const AxesLayout& l, const Typesetting& t) {
-  return trace.parameterLine ? roomForRows(1, l, t) : 0;
+// The parameter line and the window, in rows no wider than `width`, broken
+// between its groups ("γ = 3    κ = 0.2    t from 500 to 525"), never
+// within one; none where the figure has no parameter line.
+std::vector<std::string> parameterRows(const TraceFigure& trace, double width, const AxesLayout& l,
+                                       const Typesetting& t) {
+  if (!trace.parameterLine) return {};
+  std::vector<std::string> groups;
+  const std::string line = parameterLine(trace.caption);
+  const std::string gap = "    ";
+  for (std::size_t at = 0; at <= line.size();) {
+    const std::size_t next = line.find(gap, at);
+    groups.push_back(line.substr(at, next == std::string::npos ? std::string::npos : next - at));
+    if (next == std::string::npos) break;
+    at = next + gap.size();
+  }
+  if (!trace.samples.empty()) {
+    groups.push_back("t from " + formatNumber(trace.samples.front().t, 6) + " to " +
+                     formatNumber(trace.samples.back().t, 6));
+  }
+  std::vector<std::string> rows;
+  for (const std::string& g : groups) {
+    if (g.empty()) continue;
+    if (!rows.empty() && t.textWidth(rows.back() + gap + g, l.legendSize) <= width) {
+      rows.back() += gap + g;
+    } else {
+      rows.push_back(g);
+    }
+  }
+  return rows;
+}
+
+// The room under the axes: the parameter rows, where there are any.
+double rowsBelow(const TraceFigure& trace, double width, const AxesLayout& l,
+                 const Typesetting& t) {
+  return roomForRows(static_cast<int>(parameterRows(trace, width, l, t).size()), l, t);
 }
 
 // Margins for the axes a figure of this box would have: measured on ticks
@@ -262,7 +294,8 @@ std::pair<int, int> traceFigureSize(const TraceFigure& t, std::optional<int> wid
   const double guessWidth = width ? *width : type.px(kMinFigureWidth);
   const int title = titleLines(t.title, {0, 0, guessWidth, 0}, l, type);
   const Margins m = boxMargins(p.box, title, l, type);
-  const double marginW = m.left + m.right, marginH = m.top + m.bottom + rowsBelow(t, l, type);
+  const double marginW = m.left + m.right,
+               marginH = m.top + m.bottom + rowsBelow(t, guessWidth - m.left, l, type);
   const Vec2 size = p.box.size();
   const double aspect = size.x() / size.y();  // the plot's width over its height
   auto shorter = [](double longer, double ratio) {
@@ -306,7 +339,8 @@ void describeTraceFigure(const TraceFigure& t, const PixelRect& rect, const Type
   AxisSpec x, y;
   Margins margins = boxMargins(p.box, title, layout, type);
   for (int pass = 0; pass < 3; ++pass) {
-    plot = tracePlot(rect, margins, rowsBelow(t, layout, type));
+    plot = tracePlot(rect, margins,
+                     rowsBelow(t, rect.width - margins.left - type.px(layout.edge), layout, type));
     view.camera.viewport = plot;
     view.camera.center = p.box.centre();
     view.camera.pixelsPerUnit =
@@ -344,20 +378,18 @@ void describeTraceFigure(const TraceFigure& t, const PixelRect& rect, const Type
   // The title over the whole figure's width, not only the plot's: a narrow
   // plot (a straight fall) keeps its title whole.
   describeTitle(t.title, plot, rect, layout, type, out);
-  if (!t.parameterLine) return;
-  std::string line = parameterLine(t.caption);
-  if (!t.samples.empty()) {
-    line += "    t from " + formatNumber(t.samples.front().t, 6) + " to " +
-            formatNumber(t.samples.back().t, 6);
+  const double left = rect.x + margins.left, right = rect.x + rect.width - type.px(layout.edge);
+  double baseline = firstRowUnder(plot, x, layout, type);
+  for (const std::string& row : parameterRows(t, right - left, layout, type)) {
+    Label parameters{.text = row,
+                     .position = {left, baseline},
+                     .sizePx = type.px(layout.legendSize),
+                     .color = palette::kSubtleText,
+                     .anchor = Anchor::kLeft};
+    parameters.maxWidthPx = right - left;
+    out.labels.push_back(std::move(parameters));
+    baseline += type.px(layout.legendRowHeight);
   }
-  const double left = rect.x + margins.left;
-  Label parameters{.text = line,
-                   .position = {left, firstRowUnder(plot, x, layout, type)},
-                   .sizePx = type.px(layout.legendSize),
-                   .color = palette::kSubtleText,
-                   .anchor = Anchor::kLeft};
-  parameters.maxWidthPx = rect.x + rect.width - type.px(layout.edge) - left;
-  out.labels.push_back(std::move(parameters));
 }
 
 }  // namespace spp::frame

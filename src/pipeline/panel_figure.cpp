@@ -207,14 +207,7 @@ FigureSize writePanelFigure(const scene::FigureFile& file, const FigureSizeReque
       rects.push_back({c * cellW, y, cellW, rowHeight[static_cast<std::size_t>(row)]});
     y += rowHeight[static_cast<std::size_t>(row)];
   }
-  // Portraits side by side share their legend's rows, so their plots align.
-  std::vector<int> legendRows(static_cast<std::size_t>(rows), 0);
-  for (int i = 0; i < n; ++i) {
-    if (const auto* p = std::get_if<frame::PhasePortrait>(&contents[static_cast<std::size_t>(i)].plot)) {
-      int& most = legendRows[static_cast<std::size_t>(i / cols)];
-      most = std::max(most, frame::portraitLegendRows(*p, rects[static_cast<std::size_t>(i)], t));
-    }
-  }
+  // Letters and shared axes first: they decide the margins, so the legends' rows.
   for (int i = 0; i < n; ++i) {
     const std::size_t k = static_cast<std::size_t>(i);
     const std::string name = file.letters ? letter(k) : "";
@@ -222,22 +215,41 @@ FigureSize writePanelFigure(const scene::FigureFile& file, const FigureSizeReque
     // bottom panel of a column (x).
     const bool yLabels = !file.shareY || i % cols == 0;
     const bool xLabels = !file.shareX || i + cols >= n;
+    if (auto* p = std::get_if<frame::PhasePortrait>(&contents[k].plot)) {
+      p->panelLabel = name;
+      p->xLabels = xLabels;
+      p->yLabels = yLabels;
+    } else if (auto* d = std::get_if<frame::PhaseDiagram>(&contents[k].plot)) {
+      d->title = name;
+      d->xLabels = xLabels;
+      d->yLabels = yLabels;
+    } else if (auto* trace = std::get_if<frame::TraceFigure>(&contents[k].plot)) {
+      trace->title = name;
+    }
+  }
+  // Plots side by side share their legend's rows, so that they align.
+  std::vector<int> legendRows(static_cast<std::size_t>(rows), 0);
+  for (int i = 0; i < n; ++i) {
+    const std::size_t k = static_cast<std::size_t>(i);
+    int& most = legendRows[k / static_cast<std::size_t>(cols)];
+    if (const auto* p = std::get_if<frame::PhasePortrait>(&contents[k].plot))
+      most = std::max(most, frame::portraitLegendRows(*p, rects[k], t));
+    if (const auto* d = std::get_if<frame::PhaseDiagram>(&contents[k].plot))
+      most = std::max(most, frame::diagramLegendRows(*d, rects[k], t));
+  }
+  for (int i = 0; i < n; ++i) {
+    const std::size_t k = static_cast<std::size_t>(i);
+    const int rowLegend = legendRows[k / static_cast<std::size_t>(cols)];
     std::visit(
         [&](auto& plot) {
           using T = std::decay_t<decltype(plot)>;
           if constexpr (std::is_same_v<T, frame::PhasePortrait>) {
-            plot.panelLabel = name;
-            plot.legendRows = legendRows[k / static_cast<std::size_t>(cols)];
-            plot.xLabels = xLabels;
-            plot.yLabels = yLabels;
+            plot.legendRows = rowLegend;
             frame::describePhasePortrait(plot, rects[k], t, figure);
           } else if constexpr (std::is_same_v<T, frame::PhaseDiagram>) {
-            plot.title = name;
-            plot.xLabels = xLabels;
-            plot.yLabels = yLabels;
+            plot.legendRows = rowLegend;
             frame::describePhaseDiagram(plot, rects[k], t, figure);
           } else if constexpr (std::is_same_v<T, frame::TraceFigure>) {
-            plot.title = name;
             frame::describeTraceFigure(plot, rects[k], t, figure);
           } else {
             const scene::Panel& p = file.panels[k];
@@ -245,8 +257,8 @@ FigureSize writePanelFigure(const scene::FigureFile& file, const FigureSizeReque
             placeFrame(stillFrame(p.path, *p.at, static_cast<int>(std::lround(rect.width)),
                                   static_cast<int>(std::lround(rect.height))),
                        rect, figure);
-            if (!name.empty()) {
-              figure.labels.push_back({.text = name,
+            if (file.letters) {
+              figure.labels.push_back({.text = letter(k),
                                        .position = {rect.x + t.px(3), rect.y + t.px(9)},
                                        .sizePx = t.px(8),
                                        .color = frame::palette::kText,

@@ -64,6 +64,20 @@ frame::PhasePortrait scenePortrait(const scene::Scene& scene) {
     if (starts.size() > 1) curve.label = attractorName(run);
     p.curves.push_back(std::move(curve));
   }
+  // Two attractors of one name (the left- and right-moving circular drifts
+  // of Fig 10(c)) are told apart by the way phi winds.
+  std::vector<std::string> names;
+  for (const frame::PhaseCurve& c : p.curves) names.push_back(c.label);
+  for (frame::PhaseCurve& c : p.curves) {
+    const auto same = std::count(names.begin(), names.end(), c.label);
+    if (c.label.empty() || same < 2 || c.points.size() < 2) continue;
+    // The winding of phi, its steps taken the short way round (the points
+    // may be folded onto [0, 2 pi)).
+    double wound = 0;
+    for (std::size_t i = 1; i < c.points.size(); ++i)
+      wound += std::remainder(c.points[i].x() - c.points[i - 1].x(), 2 * M_PI);
+    if (std::abs(wound) > 1.0) c.label += wound > 0 ? ", \u03c6 increasing" : ", \u03c6 decreasing";
+  }
   return p;
 }
 

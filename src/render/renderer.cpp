@@ -177,6 +177,10 @@ void Renderer::drawView(const frame::View& view) {
                      flushStrokes();
                      appendBox(box, view.camera, shapes_);
                    },
+                   [&](const frame::Polygon& polygon) {
+                     flushShapes();
+                     appendPolygon(polygon, view.camera, strokes_);
+                   },
                    // Markers and arrows mix strokes and shapes: drawn at once, in order.
                    [&](const frame::Marker& marker) {
                      flushShapes();

@@ -115,6 +115,62 @@ void appendShape(ShapeKind kind, const Vec2& center, const Vec2& axis, const Vec
   vertex(x0, y1);
 }
 
+void appendPolygon(const frame::Polygon& polygon, const frame::Camera& camera,
+                   std::vector<StrokeVertex>& out) {
+  struct Segment {
+    Vec2 a, b;  // a.y() < b.y()
+  };
+  std::vector<Segment> segments;
+  std::vector<double> heights;
+  std::vector<std::vector<Vec2>> rings;
+  for (const std::vector<Vec2>& ring : polygon.rings) {
+    std::vector<Vec2> pixels;
+    for (const Vec2& p : ring) pixels.push_back(camera.toPixels(p));
+    for (std::size_t i = 0; i < pixels.size(); ++i) {
+      const Vec2 &p = pixels[i], &q = pixels[(i + 1) % pixels.size()];
+      heights.push_back(p.y());
+      if (p.y() != q.y()) segments.push_back(p.y() < q.y() ? Segment{p, q} : Segment{q, p});
+    }
+    rings.push_back(std::move(pixels));
+  }
+  std::sort(heights.begin(), heights.end());
+  heights.erase(std::unique(heights.begin(), heights.end()), heights.end());
+  const Color& c = polygon.fill;
+  // A vertex whose coverage is whole whatever its place: far inside a stroke.
+  auto vertex = [&](const Vec2& p) {
+    out.push_back({static_cast<float>(p.x()), static_cast<float>(p.y()), 0.0f, 1e6f, c.r, c.g,
+                   c.b, c.a});
+  };
+  auto xAt = [](const Segment& s, double y) {
+    return s.a.x() + (s.b.x() - s.a.x()) * (y - s.a.y()) / (s.b.y() - s.a.y());
+  };
+  // Each slab between two consecutive heights: the edges across it, sorted
+  // by x at its middle, bound trapezoids in pairs (even-odd).
+  for (std::size_t h = 0; h + 1 < heights.size(); ++h) {
+    const double y0 = heights[h], y1 = heights[h + 1], mid = 0.5 * (y0 + y1);
+    std::vector<const Segment*> across;
+    for (const Segment& s : segments)
+      if (s.a.y() <= y0 && s.b.y() >= y1) across.push_back(&s);
+    std::sort(across.begin(), across.end(),
+              [&](const Segment* l, const Segment* r) { return xAt(*l, mid) < xAt(*r, mid); });
+    for (std::size_t j = 0; j + 1 < across.size(); j += 2) {
+      const Vec2 a(xAt(*across[j], y0), y0), b(xAt(*across[j + 1], y0), y0);
+      const Vec2 d(xAt(*across[j + 1], y1), y1), e(xAt(*across[j], y1), y1);
+      vertex(a);
+      vertex(b);
+      vertex(d);
+      vertex(a);
+      vertex(d);
+      vertex(e);
+    }
+  }
+  for (std::vector<Vec2>& ring : rings) {
+    if (ring.empty()) continue;
+    ring.push_back(ring.front());
+    appendPixelPolyline(ring, {c}, 1.0, out);
+  }
+}
+
 void appendBox(const frame::Box& b, const frame::Camera& camera, std::vector<ShapeVertex>& out) {
   const Vec2 a = camera.toPixels(b.min), c = camera.toPixels(b.max);
   const Vec2 half = 0.5 * (c - a).cwiseAbs();

@@ -37,6 +37,12 @@ void appendPixelPolyline(const std::vector<frame::Vec2>& pixels,
                          const std::vector<frame::Color>& colors, double widthPx,
                          std::vector<StrokeVertex>& out);
 
+// A filled polygon (world rings, even-odd) as trapezoids between the
+// heights of its vertices, solid, with its outline as a one-pixel stroke of
+// its colour over the edge so that the edge is antialiased as lines are.
+void appendPolygon(const frame::Polygon& polygon, const frame::Camera& camera,
+                   std::vector<StrokeVertex>& out);
+
 // An ellipse (world units) as one quad.
 void appendEllipse(const frame::Ellipse& e, const frame::Camera& camera,
                    std::vector<ShapeVertex>& out);

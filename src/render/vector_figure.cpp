@@ -117,12 +117,33 @@ class Painter {
                               .stroke = box.fill,
                               .strokePx = 0.0});
                      },
+                     [&](const frame::Polygon& polygon) { fillPolygon(polygon, v.camera); },
                      [&](const frame::Marker& m) { parts(markerParts(m, v.camera), clip); },
                      [&](const frame::Arrow& a) { parts(arrowParts(a, v.camera), clip); },
                  },
                  shape);
     }
     cairo_restore(cr_);
+  }
+
+  // One path of every ring, filled even-odd: a region with its smooth edge.
+  void fillPolygon(const frame::Polygon& polygon, const frame::Camera& camera) {
+    cairo_new_path(cr_);
+    for (const std::vector<Vec2>& ring : polygon.rings) {
+      for (std::size_t i = 0; i < ring.size(); ++i) {
+        const Vec2 p = camera.toPixels(ring[i]);
+        if (i == 0) {
+          cairo_move_to(cr_, p.x(), p.y());
+        } else {
+          cairo_line_to(cr_, p.x(), p.y());
+        }
+      }
+      cairo_close_path(cr_);
+    }
+    cairo_set_fill_rule(cr_, CAIRO_FILL_RULE_EVEN_ODD);
+    source(polygon.fill);
+    cairo_fill(cr_);
+    cairo_set_fill_rule(cr_, CAIRO_FILL_RULE_WINDING);
   }
 
   void polyline(const frame::Polyline& line, const frame::Camera& camera,

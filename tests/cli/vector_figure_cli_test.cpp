@@ -24,6 +24,7 @@ struct FigureCase {
   const char* name;
   std::string args;  // the command with OUT for the figure's path
   const char* word;  // a word of the figure's text, for pdftotext
+  int dpi = 72;      // of the PNG, and of the drawings back: a figure of a physical size
 };
 
 void PrintTo(const FigureCase& c, std::ostream* os) { *os << c.name; }
@@ -39,6 +40,15 @@ std::vector<FigureCase> figureCases() {
       {"still_with_trail",
        "render " + kScenes + "gravity/zigzag1.toml --size 640x360 --still 510 -o OUT", "Zigzag"},
       {"text_sample", "render " + kGolden + "scenes/text_sample.toml --still 0 -o OUT", "0123456789"},
+      // Physical sizes: the page the length, the PNG at its dpi.
+      {"trace_physical",
+       "trace " + kScenes + "paper/fig2d_trace_circular_drift.toml -o OUT --width 8.6cm --dpi 144",
+       "x", 144},
+      {"scan_physical",
+       "diagram " + kGolden + "sweeps/scan_coarse.toml -o OUT --width 8.6cm --height 6cm --dpi 144",
+       "circular", 144},
+      {"figure_physical", "figure " + kScenes + "figures/fig8.toml -o OUT --width 12cm --dpi 100",
+       "(a)", 100},
   };
 }
 
@@ -57,10 +67,11 @@ TEST_P(VectorFigureCli, ThePdfAndTheSvgDrawTheSamePictureAsThePng) {
   const std::string png = make(GetParam(), dir.path() / "f.png");
   const std::string pdf = make(GetParam(), dir.path() / "f.pdf");
   const std::string svg = make(GetParam(), dir.path() / "f.svg");
-  ASSERT_EQ(std::system(("pdftoppm -r 72 -png -singlefile " + pdf + " " +
+  const std::string dpi = std::to_string(GetParam().dpi);
+  ASSERT_EQ(std::system(("pdftoppm -r " + dpi + " -png -singlefile " + pdf + " " +
                          (dir.path() / "pdf").string()).c_str()),
             0);
-  ASSERT_EQ(std::system(("rsvg-convert --dpi-x 72 --dpi-y 72 -o " +
+  ASSERT_EQ(std::system(("rsvg-convert --dpi-x " + dpi + " --dpi-y " + dpi + " -o " +
                          (dir.path() / "svg.png").string() + " " + svg).c_str()),
             0);
   const output::Image expected = output::readPng(png);
@@ -96,8 +107,10 @@ TEST_P(VectorFigureCli, ThePdfEmbedsItsFontHasNoImageAndItsTextIsText) {
   const std::string info = commandOutput("pdfinfo " + pdf);
   ASSERT_TRUE(std::regex_search(info, m, std::regex(R"(Page size:\s+([0-9.]+) x ([0-9.]+) pts)")));
   const output::Image png = output::readPng(make(GetParam(), dir.path() / "f.png"));
-  EXPECT_NEAR(std::stod(m[1]), png.width, 0.28) << "a pixel a point, to 0.1 mm";
-  EXPECT_NEAR(std::stod(m[2]), png.height, 0.28);
+  // A pixel a point at 72 dpi; at N dpi the page is the PNG's pixels at N an inch.
+  const double points = 72.0 / GetParam().dpi;
+  EXPECT_NEAR(std::stod(m[1]), png.width * points, 0.28) << "to 0.1 mm";
+  EXPECT_NEAR(std::stod(m[2]), png.height * points, 0.28);
   EXPECT_NE(commandOutput("pdftotext " + pdf + " -").find(GetParam().word), std::string::npos);
   EXPECT_EQ(readFile(pdf), readFile(make(GetParam(), dir.path() / "again.pdf"))) << "same bytes";
 }

@@ -189,12 +189,15 @@ TEST(PhasePortrait, ShadesAndExplainsWhereTheReducedEquationsHaveNoSolution) {
   };
   Frame f;
   describePhasePortrait(p, {0, 0, 1000, 700}, Typesetting{2.0}, f);
-  const auto boxes = shapesOf<Box>(f.views[0]);
-  ASSERT_FALSE(boxes.empty());
-  for (const Box* b : boxes) {
-    const Vec2 mid = 0.5 * (b->min + b->max);
-    EXPECT_LT(std::hypot(mid.x() - kPi, 2 * (mid.y() - kPi / 2)), 1.05);
-  }
+  // One polygon whose outline lies on the disc's edge (not a staircase of
+  // boxes): every point within a thousandth of it.
+  const auto regions = shapesOf<Polygon>(f.views[0]);
+  ASSERT_EQ(regions.size(), 1u);
+  ASSERT_EQ(regions[0]->rings.size(), 1u);
+  EXPECT_GT(regions[0]->rings[0].size(), 40u);
+  for (const Vec2& q : regions[0]->rings[0])
+    EXPECT_NEAR(std::hypot(q.x() - kPi, 2 * (q.y() - kPi / 2)), 1.0, 1e-3) << q.transpose();
+  EXPECT_TRUE(shapesOf<Box>(f.views[0]).empty());
   bool explained = false;
   for (const Label& l : f.labels) explained |= l.text.find("undefined") != std::string::npos;
   EXPECT_TRUE(explained);
@@ -202,7 +205,7 @@ TEST(PhasePortrait, ShadesAndExplainsWhereTheReducedEquationsHaveNoSolution) {
   p.flow = [](double, double) { return Eigen::Vector2d(1, 0); };
   Frame g;
   describePhasePortrait(p, {0, 0, 1000, 700}, Typesetting{2.0}, g);
-  EXPECT_TRUE(shapesOf<Box>(g.views[0]).empty());
+  EXPECT_TRUE(shapesOf<Polygon>(g.views[0]).empty());
   for (const Label& l : g.labels) EXPECT_EQ(l.text.find("undefined"), std::string::npos);
 }
 

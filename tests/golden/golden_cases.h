@@ -12,7 +12,7 @@ namespace spp::test {
 // there (relative to OUT, or empty when OUT is the PNG itself).
 struct GoldenCase {
   std::string name;  // tests/golden/NAME.png
-  std::string kind;  // frame, layout, portrait, diagram, scan, trace, text
+  std::string kind;  // frame, layout, portrait, diagram, scan, trace, figure, text
   std::string args;
   std::string produced;
 };
@@ -70,6 +70,9 @@ inline std::vector<GoldenCase> goldenCases() {
   cases.push_back({"trace_circular_drift", "trace",
                    "trace " + scenes + "paper/fig2d_trace_circular_drift.toml -o OUT" + figure,
                    ""});
+  // A figure file's panels lettered in a grid with shared axes (Fig 8).
+  cases.push_back({"figure_fig8", "figure",
+                   "figure " + scenes + "figures/fig8.toml -o OUT --width 12cm --dpi 100", ""});
   cases.push_back({"text_sample", "text",
                    "render " + here + "scenes/text_sample.toml -o OUT --png-level 9",
                    "frame_00000.png"});
