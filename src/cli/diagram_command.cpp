@@ -2,6 +2,7 @@
 
 #include "cli/figure_options.h"
 #include <cstdio>
+#include <filesystem>
 #include <memory>
 #include <optional>
 
@@ -12,6 +13,7 @@
 #include "pipeline/computed_lines.h"
 #include "pipeline/diagram_figure.h"
 #include "pipeline/run_limits.h"
+#include "pipeline/sweep_resume.h"
 #include "pipeline/sweep_run.h"
 #include "scene/limits.h"
 #include "scene/sweep.h"
@@ -33,6 +35,7 @@ struct DiagramOptions {
   int refine = 0;
   unsigned threads = 0;
   bool exact = false;
+  bool resume = false;
   FigureOptions figure;
   std::vector<std::string> sets;
 };
@@ -56,8 +59,32 @@ int runDiagram(const DiagramOptions& o) {
         {.origin = "--refine"}, "",
         "refines the region boundaries of a two-parameter diagram; " + sweep.path + " is a scan");
   }
+  if (o.resume && o.table.empty())
+    throw scene::InputError({.origin = "--resume"}, "",
+                            "goes on from the rows of a stopped sweep's --table FILE.csv "
+                            "(FILE.csv.partial); give --table");
+  if (o.resume && sweep.isScan())
+    throw scene::InputError({.origin = "--resume"}, "",
+                            sweep.path + " is a scan, whose table is written once every run is "
+                                         "done: nothing to go on from");
+#ifdef SPP_HAVE_MPI
+  if (o.resume && distributed::active())
+    throw scene::InputError({.origin = "--resume"}, "", "runs in one process, not under mpirun");
+#endif
   // Where the results go is checked before the runs, not after them.
   const auto locks = lockOutputs({o.output, o.table, o.lines});
+  std::optional<pipeline::ResumedTable> resumed;
+  if (o.resume) {
+    const std::string partial = o.table + ".partial";
+    if (!std::filesystem::exists(partial))
+      throw scene::InputError({.origin = "--resume"}, "",
+                              "there is no " + partial + " to go on from (a stopped sweep with "
+                              "--table " + o.table + " leaves one); run without --resume");
+    resumed = pipeline::readResumedTable(sweep, o.table, o.threads, o.exact);
+    if (!output::Progress::quiet())
+      std::fprintf(stderr, "spp diagram: going on from %s: %zu runs done\n", partial.c_str(),
+                   resumed->points.size());
+  }
   const auto start = util::SteadyClock::now();
   output::Progress progress("diagram", 0.0, "runs");
   auto classify = sweep.isScan() ? pipeline::runScan : pipeline::runSweep;
@@ -66,7 +93,8 @@ int runDiagram(const DiagramOptions& o) {
   if (distributed::active()) classify = distributed::classifySweep;
 #endif
   const std::vector<pipeline::SweepPoint> points =
-      classify(sweep, {.threads = o.threads, .exact = o.exact, .table = o.table},
+      classify(sweep,
+               {.threads = o.threads, .exact = o.exact, .table = o.table, .resumed = resumed},
                [&](std::int64_t done, std::int64_t total) {
                  progress.setTotal(static_cast<double>(total));
                  progress.update(static_cast<double>(done));
@@ -146,6 +174,10 @@ void addDiagramCommand(CLI::App& app, Action& action) {
   command->add_flag("--exact", options->exact,
                     "Run every point over its whole transient and window, not stopped once its "
                     "attractor is identified (the same classes, about 10 times slower)");
+  command->add_flag("--resume", options->resume,
+                    "Go on from the rows a stopped sweep left in the --table's FILE.csv.partial: "
+                    "run only the points after them; the table and figure come out as an "
+                    "uninterrupted run's");
   addFigureOptions(*command, options->figure, "default 8.6cm, a journal's column");
   addOverrideOption(*command, options->sets);
   addQuietOption(*command);

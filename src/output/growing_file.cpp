@@ -28,6 +28,23 @@ GrowingFile::GrowingFile(std::string path) : path_(std::move(path)) {
   std::setvbuf(file_, nullptr, _IOFBF, 1 << 20);
 }
 
+GrowingFile::GrowingFile(std::string path, long keep) : path_(std::move(path)) {
+  partial_ = path_ + ".partial";
+  if (::truncate(partial_.c_str(), keep) != 0) throw IoError(failure("write", partial_));
+  // Not "ab": ftell, which flush() counts the whole records by, is exact
+  // after a seek.
+  file_ = std::fopen(partial_.c_str(), "r+b");
+  if (file_ == nullptr) throw IoError(failure("write", partial_));
+  std::setvbuf(file_, nullptr, _IOFBF, 1 << 20);
+  if (std::fseek(file_, keep, SEEK_SET) != 0) {
+    const std::string message = failure("write", partial_);
+    std::fclose(file_);
+    file_ = nullptr;
+    throw IoError(message);
+  }
+  whole_ = keep;
+}
+
 GrowingFile::~GrowingFile() {
   if (file_ == nullptr) return;
   // What was not flushed may end inside a record: it never reaches the file.

@@ -16,6 +16,10 @@ namespace spp::output {
 class GrowingFile {
  public:
   explicit GrowingFile(std::string path);
+  // Goes on with the NAME.partial an earlier run left (a resumed sweep):
+  // its first `keep` bytes, the whole records read back, stay and the rest is
+  // cut off; records follow them.
+  GrowingFile(std::string path, long keep);
   ~GrowingFile();
   GrowingFile(const GrowingFile&) = delete;
   GrowingFile& operator=(const GrowingFile&) = delete;

@@ -179,6 +179,10 @@ std::vector<frame::DiagramLine> analyticLines(const scene::Sweep& sweep) {
   return lines;
 }
 
+bool straightByElongation(const scene::Sweep& sweep) {
+  return diagramFor(sweep, sweep.runAt(0, 0, 0).parameters).straightByElongation;
+}
+
 frame::PhaseDiagram describeDiagram(const scene::Sweep& sweep,
                                     const std::vector<SweepPoint>& points,
                                     const std::vector<frame::DiagramLine>& lines) {

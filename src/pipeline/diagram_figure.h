@@ -19,6 +19,10 @@ std::vector<frame::DiagramLine> analyticLines(const scene::Sweep& sweep);
 std::map<std::pair<int, int>, std::vector<frame::DiagramSymbol>> symbolsAtPoints(
     const std::vector<SweepPoint>& points, bool straightByElongation);
 
+// Whether the sweep's diagram tells straight motions apart by the body's
+// elongation against a field (which the table does not hold).
+bool straightByElongation(const scene::Sweep& sweep);
+
 // The dynamical phase diagram of a two-parameter sweep (the paper's Figs 1
 // and 6): a symbol for every motion found at every grid point (side by side
 // where they coexist), and the lines given.

@@ -93,8 +93,17 @@ SweepPoint SweepGrid::at(std::size_t j) const {
           .failure = {}};
 }
 
-GridTable::GridTable(const std::string& path, bool scan, std::vector<SweepPoint>& points)
+GridTable::GridTable(const std::string& path, bool scan, std::vector<SweepPoint>& points,
+                     const ResumedTable* resumed)
     : path_(path), scan_(scan), points_(points), finished_(points.size(), false) {
+  if (resumed) {
+    const std::size_t done = resumed->points.size();
+    std::fill_n(finished_.begin(), done, true);
+    inOrder_ = flushedRows_ = done;
+    flushedAt_ = std::chrono::steady_clock::now();
+    file_.emplace(path, resumed->bytes);
+    return;
+  }
   if (path.empty()) return;
   file_.emplace(path);
   writeTableHeader(file_->handle(), scan);
@@ -154,14 +163,17 @@ std::vector<SweepPoint> runSweep(const scene::Sweep& sweep, const SweepSettings&
   std::vector<SweepPoint> points;
   points.reserve(grid.size());
   for (std::size_t j = 0; j < grid.size(); ++j) points.push_back(grid.at(j));
-  GridTable table(settings.table, false, points);
-  ProgressCounter progress(onPoint, static_cast<std::int64_t>(points.size()));
+  const ResumedTable* resumed = settings.resumed ? &*settings.resumed : nullptr;
+  const std::size_t first = resumed ? resumed->points.size() : 0;
+  if (resumed) std::copy(resumed->points.begin(), resumed->points.end(), points.begin());
+  GridTable table(settings.table, false, points, resumed);
+  ProgressCounter progress(onPoint, static_cast<std::int64_t>(points.size() - first));
   std::mutex mutex;
   std::condition_variable written;
   bool aborted = false;  // a task failed: stop handing out points
   try {
     util::WorkerPool pool(settings.threads);
-    for (std::size_t j = 0; j < points.size(); ++j) {
+    for (std::size_t j = first; j < points.size(); ++j) {
       {
         std::unique_lock lock(mutex);
         written.wait(lock, [&] { return aborted || j < table.inOrder() + kReorderWindow; });

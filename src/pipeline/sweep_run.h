@@ -26,6 +26,13 @@ struct SweepPoint {
 // Called after each run with (runs done, runs in all).
 using SweepProgress = std::function<void(std::int64_t done, std::int64_t total)>;
 
+// The rows a stopped sweep left in TABLE.partial, read back (sweep_resume.h):
+// the grid's first points, already classified.
+struct ResumedTable {
+  std::vector<SweepPoint> points;
+  long bytes = 0;  // of the header and those rows: the rest of the file is cut off
+};
+
 struct SweepSettings {
   unsigned threads = 0;  // 0: one a core
   // Every run over its whole transient and window (classifyRun), not stopped
@@ -33,6 +40,9 @@ struct SweepSettings {
   bool exact = false;
   // The table (writeSweepTable's), written as the points finish; empty: none.
   std::string table;
+  // runSweep goes on from these rows of `table`.partial: their points are not
+  // run again, and the rows of the others follow them.
+  std::optional<ResumedTable> resumed = std::nullopt;
 };
 
 // One grid point's run, as runSweep classifies it (`exact`: SweepSettings's):
@@ -66,7 +76,10 @@ class SweepGrid {
 class GridTable {
  public:
   // `points`: the grid's, in its order; each row is written from there.
-  GridTable(const std::string& path, bool scan, std::vector<SweepPoint>& points);
+  // `resumed`: the first of them are finished already, their rows in the
+  // partial table (which must be `path`.partial).
+  GridTable(const std::string& path, bool scan, std::vector<SweepPoint>& points,
+            const ResumedTable* resumed = nullptr);
   // Point j has its result: the rows now whole in grid order go out, and the
   // points passed drop the classifier's reason (held by none but `spp
   // classify`).
