@@ -157,6 +157,7 @@ add_library(spp_pipeline STATIC
   pipeline/run_folder.cpp
   pipeline/run_limits.cpp
   pipeline/run_report.cpp
+  pipeline/frames_video.cpp
   pipeline/sweep_resume.cpp
   pipeline/sweep_run.cpp
   pipeline/trace_figure.cpp

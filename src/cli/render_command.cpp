@@ -243,6 +243,7 @@ pipeline::RenderOutputs outputsOf(const RenderOptions& o, const std::string& fol
 // render names the frames it left.
 class RenderProgress {
  public:
+  explicit RenderProgress(std::string folder) : folder_(std::move(folder)) {}
   void frame(std::int64_t k, std::int64_t n) {
     if (done_ == 0) transient_.finish();
     done_ = k, total_ = n;
@@ -251,7 +252,12 @@ class RenderProgress {
   }
   void started(const pipeline::RenderStart& start) {
     writing_ = true;
-    if (start.resumedAt > 0 && !output::Progress::quiet()) {
+    reused_ = start.reused;
+    if (start.reused) {
+      if (!output::Progress::quiet())
+        util::warn(folder_ + " holds this run already (" + std::to_string(start.resumedAt) +
+                   " frames); nothing to draw");
+    } else if (start.resumedAt > 0 && !output::Progress::quiet()) {
       util::warn("resuming at frame " + std::to_string(start.resumedAt) +
                  " (the frames before it are kept)");
     }
@@ -266,12 +272,15 @@ class RenderProgress {
   std::int64_t total() const { return total_; }
   // Past the folder's checks: the folder may hold this run's frames.
   bool writing() const { return writing_; }
+  bool reused() const { return reused_; }
 
  private:
+  std::string folder_;
   output::Progress frames_{"render", 0.0, "frames"};
   output::Progress transient_{"render (before the first frame)", 0.0, "t"};
   std::int64_t done_ = 0, total_ = 0;
   bool writing_ = false;
+  bool reused_ = false;
 };
 
 pipeline::RenderReport renderWith(const scene::Scene& scene, const pipeline::RenderOutputs& outputs,
@@ -292,8 +301,9 @@ pipeline::RenderReport renderWith(const scene::Scene& scene, const pipeline::Ren
 // how to continue it.
 pipeline::RenderReport renderResumably(const scene::Scene& scene,
                                        const pipeline::RenderOutputs& outputs,
-                                       const RenderOptions& o, const std::string& folder) {
-  RenderProgress progress;
+                                       const RenderOptions& o, const std::string& folder,
+                                       bool& reused) {
+  RenderProgress progress(outputs.directory);
   pipeline::RenderReport report;
   try {
     report = renderWith(scene, outputs, progress);
@@ -313,6 +323,7 @@ pipeline::RenderReport renderResumably(const scene::Scene& scene,
                           commandAgain(o, folder, true));
   }
   progress.finish();
+  reused = progress.reused();
   return report;
 }
 
@@ -359,8 +370,15 @@ int runRender(const RenderOptions& o) {
   const pipeline::RenderOutputs outputs = outputsOf(o, folder);
   // Held until the run ends, however it ends: no second spp writes here meanwhile.
   const auto locks = lockOutputs({outputs.videoPath, outputs.stillPath}, outputs.directory);
-  const pipeline::RenderReport report = renderResumably(scene, outputs, o, folder);
-  if (!output::Progress::quiet()) printSummary(scene, outputs, report);
+  bool reused = false;
+  const pipeline::RenderReport report = renderResumably(scene, outputs, o, folder, reused);
+  if (output::Progress::quiet()) return util::kExitOk;
+  if (!reused)
+    printSummary(scene, outputs, report);
+  else if (!outputs.videoPath.empty())
+    std::printf("spp: wrote %s (%dx%d) from the %lld frames in %s\n", outputs.videoPath.c_str(),
+                scene.render.width, scene.render.height, static_cast<long long>(report.frames),
+                outputs.directory.c_str());
   return util::kExitOk;
 }
 

@@ -10,6 +10,7 @@
 #include "output/still_image.h"
 #include "output/video_writer.h"
 #include "pipeline/frame_timing.h"
+#include "pipeline/frames_video.h"
 #include "pipeline/run_report.h"
 #include "pipeline/vector_still.h"
 #include "render/vector_format.h"
@@ -48,6 +49,15 @@ bool completeRunIsThis(const RunFolder& folder, const std::string& sceneToml,
   return folder.completeScene == sceneJson;
 }
 
+// Whether the folder holds this very run, whole: its frames need not be
+// drawn again (by the scene and the frame files, not their pixels: --force
+// draws them).
+bool holdsThisRun(const RunFolder& folder, const std::string& sceneToml,
+                  const std::string& sceneJson, std::int64_t frames) {
+  return folder.complete && !folder.interrupted && folder.firstMissingFrame >= frames &&
+         completeRunIsThis(folder, sceneToml, sceneJson);
+}
+
 // What the folder allows, by the policy: the frame to resume at (0: all).
 std::int64_t planFor(const RunFolder& folder, const std::string& sceneToml,
                      const std::string& sceneJson, FolderPolicy policy) {
@@ -59,7 +69,7 @@ std::int64_t planFor(const RunFolder& folder, const std::string& sceneToml,
         throw output::OutputConflict(dir +
                                      " holds a complete run of another scene: nothing to "
                                      "resume (render again with --force)");
-      return 0;  // complete already: rendered again, to the same bytes
+      return 0;  // complete, with frames missing: rendered again, to the same bytes
     }
     if (!folder.interrupted) {
       if (!folder.hasFrames) return 0;
@@ -123,6 +133,20 @@ RenderReport renderToOutputs(const scene::Scene& scene, const RenderOutputs& out
   std::error_code error;
   if (frames) {
     const RunFolder folder = RunFolder::inspect(outputs.directory);
+    // (A render shared by several processes draws as it always did.)
+    if (outputs.policy != FolderPolicy::kForce && !outputs.wrapSinks &&
+        holdsThisRun(folder, sceneToml, sceneJson, timing.frames)) {
+      start.reused = true;
+      start.resumedAt = timing.frames;
+      start.staleTemporaries = removeStaleTemporaries(outputs.directory);
+      if (started) started(start);
+      if (format)
+        encodeVideoFromFrames(outputs.directory, timing.frames, outputs.videoPath, *format,
+                              r.width, r.height, r.fps, outputs.crf);
+      RenderReport report;
+      report.frames = report.resumedAt = timing.frames;
+      return report;
+    }
     start.resumedAt =
         std::min(planFor(folder, sceneToml, sceneJson, outputs.policy), timing.frames);
     sequence.emplace(outputs.directory, r.width, r.height, r.pngLevel, start.resumedAt);

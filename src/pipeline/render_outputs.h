@@ -33,6 +33,9 @@ struct RenderOutputs {
 struct RenderStart {
   std::int64_t resumedAt = 0;  // frames kept from an interrupted run
   int staleTemporaries = 0;    // left by a killed process, removed
+  // The folder held this complete run (scene, settings, every frame): no
+  // frame is drawn, and the video, if asked for, is made from its frames.
+  bool reused = false;
 };
 
 // `spp render`: the scene's frames into the folder (and the video), then
@@ -40,7 +43,8 @@ struct RenderStart {
 // checked, the folder is inspected (another scene's run or an interrupted one
 // is refused, as the policy says: OutputConflict), temporary files of a killed
 // process are removed, and the video's path is checked. `started` is told
-// what was found before the first frame.
+// what was found before the first frame. A folder that holds this run
+// complete is left as it is (unless kForce): RenderStart::reused.
 RenderReport renderToOutputs(const scene::Scene& scene, const RenderOutputs& outputs,
                              const FrameProgress& onFrame,
                              const std::function<void(const RenderStart&)>& started = {},

@@ -6,6 +6,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <regex>
 #include <string>
 
@@ -18,7 +19,7 @@ namespace {
 namespace fs = std::filesystem;
 
 const std::string kScene = std::string(SPP_SOURCE_DIR) + "/scenes/gravity/zigzag1.toml";
-// 31 frames at 320x180.
+// 16 frames at 320x180.
 const std::string kShort =
     " --set time.duration=2 --set render.width=320 --set render.height=180";
 
@@ -98,6 +99,56 @@ TEST(RunFolder, AnInterruptedRunWithAnotherValueIsRefused) {
       runSpp("render " + kScene + " -o " + out.string() + kShort + " --resume");
   EXPECT_EQ(resumed.exitCode, 2);
   EXPECT_NE(resumed.err.find("another scene"), std::string::npos) << resumed.err;
+}
+
+// Every file of a folder with its bytes and time of writing.
+std::map<std::string, std::pair<std::string, fs::file_time_type>> filesOf(const fs::path& dir) {
+  std::map<std::string, std::pair<std::string, fs::file_time_type>> files;
+  for (const auto& entry : fs::directory_iterator(dir))
+    files[entry.path().filename().string()] = {readFile(entry.path()),
+                                               fs::last_write_time(entry.path())};
+  return files;
+}
+
+TEST(RunFolder, AFolderHoldingThisRunIsNotDrawnAgain) {
+  TempDir dir;
+  const fs::path out = renderComplete(dir);
+  const auto before = filesOf(out);
+  ASSERT_EQ(before.count("frame_00015.png"), 1u);
+  ASSERT_EQ(before.count("run.json"), 1u);
+
+  const ProgramResult again = runSpp("render " + kScene + " -o " + out.string() + kShort);
+  ASSERT_EQ(again.exitCode, 0) << again.err;
+  EXPECT_NE(again.err.find("spp: " + out.string() + " holds this run already (16 frames); "
+                           "nothing to draw"),
+            std::string::npos)
+      << again.err;
+  EXPECT_EQ(again.out, "") << "nothing written";
+  EXPECT_TRUE(filesOf(out) == before) << "every file, run.json too, as it was";
+
+  // The video is made from the frames, as the render that draws them makes it.
+  const fs::path video = dir.path() / "v.mp4", drawn = dir.path() / "drawn.mp4";
+  const ProgramResult withVideo =
+      runSpp("render " + kScene + " -o " + out.string() + kShort + " --video " + video.string());
+  ASSERT_EQ(withVideo.exitCode, 0) << withVideo.err;
+  EXPECT_NE(withVideo.out.find("from the 16 frames in " + out.string()), std::string::npos)
+      << withVideo.out;
+  EXPECT_TRUE(filesOf(out) == before);
+  ASSERT_EQ(runSpp("render " + kScene + " --no-frames" + kShort + " --video " + drawn.string())
+                .exitCode,
+            0);
+  EXPECT_EQ(readFile(video), readFile(drawn));
+
+  // Another scene is refused as before; --force draws it.
+  const ProgramResult other =
+      runSpp("render " + kScene + " -o " + out.string() + kShort + " --set model.gamma=2.5");
+  EXPECT_EQ(other.exitCode, 2) << other.err;
+  EXPECT_NE(other.err.find("holds a complete run of another scene"), std::string::npos)
+      << other.err;
+  const ProgramResult forced = runSpp("render " + kScene + " -o " + out.string() + kShort + " --force");
+  ASSERT_EQ(forced.exitCode, 0) << forced.err;
+  EXPECT_EQ(forced.err.find("nothing to draw"), std::string::npos) << forced.err;
+  EXPECT_NE(forced.out.find("wrote 16 frames"), std::string::npos) << forced.out;
 }
 
 }  // namespace
