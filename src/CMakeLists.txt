@@ -71,6 +71,7 @@ add_library(spp_frame STATIC
   frame/grid.cpp
   frame/math_text.cpp
   frame/particle_view.cpp
+  frame/basins_figure.cpp
   frame/phase_portrait.cpp
   frame/phase_diagram.cpp
   frame/text_format.cpp
@@ -139,6 +140,7 @@ target_link_libraries(spp_compare PUBLIC spp_output PRIVATE spp_warnings)
 
 add_library(spp_pipeline STATIC
   pipeline/basins.cpp
+  pipeline/basins_figure.cpp
   pipeline/basins_json.cpp
   pipeline/boundary_refinement.cpp
   pipeline/classify_run.cpp

@@ -4,8 +4,11 @@
 #include <memory>
 #include <optional>
 
+#include "cli/figure_options.h"
+#include "cli/output_paths.h"
 #include "output/progress.h"
 #include "pipeline/basins.h"
+#include "pipeline/basins_figure.h"
 #include "pipeline/basins_json.h"
 #include "pipeline/run_limits.h"
 #include "scene/input_error.h"
@@ -25,6 +28,8 @@ struct BasinsOptions {
   std::optional<std::int64_t> samples;
   std::optional<std::int64_t> seed;
   unsigned threads = 0;
+  std::string output;
+  FigureOptions figure;
   std::vector<std::string> sets;
 };
 
@@ -46,6 +51,13 @@ int runBasins(const BasinsOptions& o) {
   }
   const scene::Scene scene = scene::loadScene(o.scenePath, overrides);
   pipeline::checkClassifiable(scene);
+  std::optional<pipeline::FigureSize> size;
+  if (!o.output.empty()) {
+    checkFigurePath(o.output);
+    size = figureSize(o.figure, pipeline::basinsShape());
+  }
+  // Where the figure goes is checked before the runs, not after them.
+  const auto locks = lockOutputs({o.output});
   const scene::BasinSettings& b = scene.basins;
   const std::vector<simulation::InitialState> starts = simulation::drawInitialStates(
       b.box, scene.run.equations, b.samples, static_cast<std::uint64_t>(b.seed));
@@ -62,14 +74,22 @@ int runBasins(const BasinsOptions& o) {
   const pipeline::Basins basins = pipeline::findBasins(scene.run, starts, o.threads, onRun);
 #endif
   progress.finish();
+  bool writes = size.has_value();
+#ifdef SPP_HAVE_MPI
+  // Rank 0 alone holds every verdict, and the figure's lock.
+  writes = writes && (!distributed::active() || distributed::isRoot());
+#endif
+  if (writes)
+    pipeline::writeBasinsFigure(pipeline::describeBasins(scene, starts, basins), o.output, *size);
   std::fputs(pipeline::basinsJson(basins, scene.run.equations).c_str(), stdout);
   if (!output::Progress::quiet())
-    std::fprintf(stderr, "spp basins: %lld states (seed %lld), %zu attractor%s%s\n",
+    std::fprintf(stderr, "spp basins: %lld states (seed %lld), %zu attractor%s%s%s%s\n",
                  static_cast<long long>(basins.samples), static_cast<long long>(b.seed),
                  basins.attractors.size(), basins.attractors.size() == 1 ? "" : "s",
                  basins.failed > 0
                      ? (", " + std::to_string(basins.failed) + " failed numerically").c_str()
-                     : "");
+                     : "",
+                 o.output.empty() ? "" : "; wrote ", o.output.c_str());
   return util::kExitOk;
 }
 
@@ -87,6 +107,12 @@ void addBasinsCommand(CLI::App& app, Action& action) {
   command->add_option("--seed", options->seed, "Seed of the draw (basins.seed, default 1)")
       ->type_name("S");
   command->add_option("--threads", options->threads, "Worker threads (0, the default: one a core)");
+  command
+      ->add_option("-o,--output", options->output,
+                   "Also a figure of the states in the initial phi-psi plane, coloured by the "
+                   "attractor each reaches: PNG, or PDF, SVG or EPS (vector) by the extension")
+      ->type_name("FILE.png|.pdf|.svg|.eps");
+  addFigureOptions(*command, options->figure, "default 8.6cm, a journal's column");
   addOverrideOption(*command, options->sets);
   addQuietOption(*command);
   command->footer(helpFooter(

@@ -64,6 +64,7 @@ Basins groupBasins(const std::vector<simulation::InitialState>& starts,
   // order of equal basins do not depend on the threads.
   Basins b;
   b.samples = total;
+  std::vector<int> found(starts.size(), -1);  // in order of first appearance
   for (std::size_t i = 0; i < starts.size(); ++i) {
     if (!results[i]) {
       ++b.failed;
@@ -77,11 +78,25 @@ Basins groupBasins(const std::vector<simulation::InitialState>& starts,
       group = b.attractors.end() - 1;
     }
     ++group->count;
+    found[i] = static_cast<int>(group - b.attractors.begin());
   }
   for (Attractor& a : b.attractors)
     a.fraction = static_cast<double>(a.count) / static_cast<double>(total);
-  std::stable_sort(b.attractors.begin(), b.attractors.end(),
-                   [](const Attractor& x, const Attractor& y) { return x.count > y.count; });
+  std::vector<int> order(b.attractors.size());
+  for (std::size_t k = 0; k < order.size(); ++k) order[k] = static_cast<int>(k);
+  std::stable_sort(order.begin(), order.end(), [&](int x, int y) {
+    return b.attractors[static_cast<std::size_t>(x)].count >
+           b.attractors[static_cast<std::size_t>(y)].count;
+  });
+  std::vector<Attractor> sorted;
+  std::vector<int> rank(order.size());
+  for (std::size_t k = 0; k < order.size(); ++k) {
+    sorted.push_back(b.attractors[static_cast<std::size_t>(order[k])]);
+    rank[static_cast<std::size_t>(order[k])] = static_cast<int>(k);
+  }
+  b.attractors = std::move(sorted);
+  b.attractorOf.reserve(found.size());
+  for (const int g : found) b.attractorOf.push_back(g < 0 ? -1 : rank[static_cast<std::size_t>(g)]);
   return b;
 }
 

@@ -23,6 +23,9 @@ struct Basins {
   std::vector<Attractor> attractors;  // the largest basin first
   std::int64_t samples = 0;
   std::int64_t failed = 0;  // runs that failed numerically
+  // Each state's attractor, in drawing order: an index into `attractors`,
+  // -1 where its run failed.
+  std::vector<int> attractorOf;
 };
 
 // The same attractor: the same motion, and for a periodic one the same period

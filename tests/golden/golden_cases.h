@@ -12,7 +12,7 @@ namespace spp::test {
 // there (relative to OUT, or empty when OUT is the PNG itself).
 struct GoldenCase {
   std::string name;  // tests/golden/NAME.png
-  std::string kind;  // frame, layout, portrait, diagram, scan, trace, text
+  std::string kind;  // frame, layout, portrait, diagram, scan, trace, basins, text
   std::string args;
   std::string produced;
 };
@@ -69,6 +69,13 @@ inline std::vector<GoldenCase> goldenCases() {
   // turning, the force with its strength.
   cases.push_back({"trace_circular_drift", "trace",
                    "trace " + scenes + "paper/fig2d_trace_circular_drift.toml -o OUT" + figure,
+                   ""});
+  // The basins of the two zigzags of Fig 1(a) at gamma = 0.7, g = 0.15.
+  cases.push_back({"basins_coexistence", "basins",
+                   "basins " + scenes +
+                       "gravity/zigzag1.toml --set model.gamma=0.7 --set model.g=0.15 "
+                       "--set time.transient=1500 --set time.duration=500 --samples 64 -q -o OUT" +
+                       figure,
                    ""});
   cases.push_back({"text_sample", "text",
                    "render " + here + "scenes/text_sample.toml -o OUT --png-level 9",

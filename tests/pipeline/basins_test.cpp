@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include "scene/scene_loader.h"
 
 namespace spp::pipeline {
@@ -93,6 +95,18 @@ TEST(Basins, FindBothZigzagsWithTheirShares) {
     EXPECT_EQ(one.attractors[i].count, two.attractors[i].count) << "threads change nothing";
     EXPECT_EQ(one.attractors[i].initial.v, two.attractors[i].initial.v);
     EXPECT_EQ(one.attractors[i].motion.period, two.attractors[i].motion.period);
+  }
+  // Each state's attractor, for the figure: as many as each basin counts,
+  // the representative among its own, and the same on two threads.
+  ASSERT_EQ(one.attractorOf.size(), starts.size());
+  EXPECT_EQ(one.attractorOf, two.attractorOf);
+  for (std::size_t i = 0; i < one.attractors.size(); ++i) {
+    EXPECT_EQ(std::count(one.attractorOf.begin(), one.attractorOf.end(), static_cast<int>(i)),
+              one.attractors[i].count);
+    const auto first = std::find(one.attractorOf.begin(), one.attractorOf.end(), static_cast<int>(i));
+    ASSERT_NE(first, one.attractorOf.end());
+    EXPECT_EQ(starts[static_cast<std::size_t>(first - one.attractorOf.begin())].v,
+              one.attractors[i].initial.v);
   }
 }
 
