@@ -12,7 +12,7 @@ namespace spp::test {
 // there (relative to OUT, or empty when OUT is the PNG itself).
 struct GoldenCase {
   std::string name;  // tests/golden/NAME.png
-  std::string kind;  // frame, layout, portrait, diagram, scan, trace, figure, text
+  std::string kind;  // frame, layout, portrait, diagram, scan, trace, figure, basins, text
   std::string args;
   std::string produced;
 };
@@ -73,6 +73,13 @@ inline std::vector<GoldenCase> goldenCases() {
   // A figure file's panels lettered in a grid with shared axes (Fig 8).
   cases.push_back({"figure_fig8", "figure",
                    "figure " + scenes + "figures/fig8.toml -o OUT --width 12cm --dpi 100", ""});
+  // The basins of the two zigzags of Fig 1(a) at gamma = 0.7, g = 0.15.
+  cases.push_back({"basins_coexistence", "basins",
+                   "basins " + scenes +
+                       "gravity/zigzag1.toml --set model.gamma=0.7 --set model.g=0.15 "
+                       "--set time.transient=1500 --set time.duration=500 --samples 64 -q -o OUT" +
+                       figure,
+                   ""});
   cases.push_back({"text_sample", "text",
                    "render " + here + "scenes/text_sample.toml -o OUT --png-level 9",
                    "frame_00000.png"});
