@@ -47,8 +47,10 @@ std::vector<FigureCase> figureCases() {
       {"scan_physical",
        "diagram " + kGolden + "sweeps/scan_coarse.toml -o OUT --width 8.6cm --height 6cm --dpi 144",
        "circular", 144},
-      {"figure_physical", "figure " + kScenes + "figures/fig8.toml -o OUT --width 12cm --dpi 100",
-       "(a)", 100},
+      // 144 dpi: a pixel is half a point, so that the page's size is whole
+      // pixels again in the drawing back (rsvg-convert rounds a fraction up).
+      {"figure_physical", "figure " + kScenes + "figures/fig8.toml -o OUT --width 12cm --dpi 144",
+       "(a)", 144},
   };
 }
 
