@@ -118,7 +118,8 @@ int runApp(int argc, char** argv) {
   });
   app.require_subcommand(1);
   app.footer(
-      "Exit codes: 0 success; 2 invalid input (and spp alone, which prints this help); 3 numerical failure; 1 other failure; 130 and 143 "
+      "Exit codes: 0 success; 2 invalid input (and spp alone, which prints this help); 3 numerical "
+      "failure; 1 other failure; 130 and 143 "
       "stopped by SIGINT and SIGTERM; 141 when a reader closes the output (| "
       "head).\nDocumentation: docs/commands.md, docs/scene-format.md, "
       "docs/sweep-format.md, docs/outputs.md.");

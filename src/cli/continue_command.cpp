@@ -39,8 +39,8 @@ int runContinue(const ContinueOptions& o) {
   if (!output::Progress::quiet()) {
     std::fprintf(stderr, "spp: %s followed in %s from %.6g: %zu points, %zu special, %s%s%s\n",
                  std::string(analysis::toString(r.attractor.motion)).c_str(),
-                 std::string(parameter.key).c_str(), parameter.of(scene.run.parameters),
-                 r.points(), r.specialLines().size(), r.stop().c_str(),
+                 std::string(parameter.key).c_str(), parameter.of(scene.run.parameters), r.points(),
+                 r.specialLines().size(), r.stop().c_str(),
                  o.table.empty() ? "" : ("; wrote " + o.table).c_str(),
                  o.points.empty() ? "" : ("; wrote " + o.points).c_str());
   }
@@ -64,9 +64,10 @@ void addContinueCommand(CLI::App& app, Action& action) {
       ->required();
   command->add_option("--table", options->table, "The branch, a row a point (CSV)")
       ->type_name("FILE.csv");
-  command->add_option("--points", options->points,
-                      "The special points: Hopf, fold, branch point; fold of cycles, period "
-                      "doubling, torus, homoclinic (JSON)")
+  command
+      ->add_option("--points", options->points,
+                   "The special points: Hopf, fold, branch point; fold of cycles, period "
+                   "doubling, torus, homoclinic (JSON)")
       ->type_name("FILE.json");
   addOverrideOption(*command, options->sets);
   addQuietOption(*command);

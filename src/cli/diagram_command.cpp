@@ -1,11 +1,11 @@
 #include "cli/diagram_command.h"
 
-#include "cli/figure_options.h"
 #include <cstdio>
 #include <filesystem>
 #include <memory>
 #include <optional>
 
+#include "cli/figure_options.h"
 #include "cli/output_paths.h"
 #include "output/output_paths.h"
 #include "output/progress.h"
@@ -65,8 +65,9 @@ int runDiagram(const DiagramOptions& o) {
                             "(FILE.csv.partial); give --table");
   if (o.resume && sweep.isScan())
     throw scene::InputError({.origin = "--resume"}, "",
-                            sweep.path + " is a scan, whose table is written once every run is "
-                                         "done: nothing to go on from");
+                            sweep.path +
+                                " is a scan, whose table is written once every run is "
+                                "done: nothing to go on from");
 #ifdef SPP_HAVE_MPI
   if (o.resume && distributed::active())
     throw scene::InputError({.origin = "--resume"}, "", "runs in one process, not under mpirun");
@@ -78,8 +79,10 @@ int runDiagram(const DiagramOptions& o) {
     const std::string partial = o.table + ".partial";
     if (!std::filesystem::exists(partial))
       throw scene::InputError({.origin = "--resume"}, "",
-                              "there is no " + partial + " to go on from (a stopped sweep with "
-                              "--table " + o.table + " leaves one); run without --resume");
+                              "there is no " + partial +
+                                  " to go on from (a stopped sweep with "
+                                  "--table " +
+                                  o.table + " leaves one); run without --resume");
     resumed = pipeline::readResumedTable(sweep, o.table, o.threads, o.exact);
     if (!output::Progress::quiet())
       std::fprintf(stderr, "spp diagram: going on from %s: %zu runs done\n", partial.c_str(),
@@ -92,13 +95,12 @@ int runDiagram(const DiagramOptions& o) {
   // Under mpirun: the runs shared by the ranks, the table written by rank 0.
   if (distributed::active()) classify = distributed::classifySweep;
 #endif
-  const std::vector<pipeline::SweepPoint> points =
-      classify(sweep,
-               {.threads = o.threads, .exact = o.exact, .table = o.table, .resumed = resumed},
-               [&](std::int64_t done, std::int64_t total) {
-                 progress.setTotal(static_cast<double>(total));
-                 progress.update(static_cast<double>(done));
-               });
+  const std::vector<pipeline::SweepPoint> points = classify(
+      sweep, {.threads = o.threads, .exact = o.exact, .table = o.table, .resumed = resumed},
+      [&](std::int64_t done, std::int64_t total) {
+        progress.setTotal(static_cast<double>(total));
+        progress.update(static_cast<double>(done));
+      });
   progress.finish();
   const double seconds = util::secondsSince(start);
   std::vector<frame::DiagramLine> lines;
@@ -154,7 +156,9 @@ void addDiagramCommand(CLI::App& app, Action& action) {
       "diagram", "Classify a grid of scenes and draw the dynamical phase diagram");
   command->add_option("SWEEP", options->sweepPath, "Sweep file (TOML; docs/sweep-format.md)")
       ->required();
-  command->add_option("-o,--output", options->output, "The figure: PNG, or PDF, SVG or EPS (vector) by the extension")
+  command
+      ->add_option("-o,--output", options->output,
+                   "The figure: PNG, or PDF, SVG or EPS (vector) by the extension")
       ->required()
       ->type_name("FILE.png|.pdf|.svg|.eps");
   command

@@ -42,8 +42,9 @@ int runFigure(const FigureCommandOptions& o) {
 void addFigureCommand(CLI::App& app, Action& action) {
   auto options = std::make_shared<FigureCommandOptions>();
   CLI::App* command = app.add_subcommand(
-      "figure", "Draw a figure of several panels (traces, portraits, diagrams, scans, frames) "
-                "from a figure file");
+      "figure",
+      "Draw a figure of several panels (traces, portraits, diagrams, scans, frames) "
+      "from a figure file");
   command->add_option("FILE", options->path, "Figure file (TOML; docs/figure-format.md)")
       ->required();
   command

@@ -18,9 +18,9 @@ std::optional<scene::FigureLength> lengthOption(const std::string& text, const c
 
 void addFigureOptions(CLI::App& command, FigureOptions& o, const std::string& defaults) {
   command
-      .add_option("--width", o.width,
-                  "Figure width: a length (8.6cm, 86mm, 3.4in, 244pt) or pixels (1400); " +
-                      defaults)
+      .add_option(
+          "--width", o.width,
+          "Figure width: a length (8.6cm, 86mm, 3.4in, 244pt) or pixels (1400); " + defaults)
       ->type_name("LENGTH");
   command
       .add_option("--height", o.height,
@@ -44,8 +44,8 @@ pipeline::FigureSizeRequest figureRequest(const FigureOptions& o,
                             "must be from " + std::to_string(scene::kMinDpi) + " to " +
                                 std::to_string(scene::kMaxDpi) + ", got " + std::to_string(o.dpi));
   }
-  pipeline::FigureSizeRequest r{.width = fileWidth, .height = fileHeight, .dpi = o.dpi,
-                                .scale = o.scale};
+  pipeline::FigureSizeRequest r{
+      .width = fileWidth, .height = fileHeight, .dpi = o.dpi, .scale = o.scale};
   const std::optional<scene::FigureLength> w = lengthOption(o.width, "--width");
   const std::optional<scene::FigureLength> h = lengthOption(o.height, "--height");
   // An option replaces the file's pair: --width alone keeps the figure's

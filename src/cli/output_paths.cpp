@@ -20,7 +20,8 @@ std::string defaultOutputFolder(const std::string& scenePath) {
   const fs::path folder = given.parent_path().empty() ? fs::path(".") : given.parent_path();
   const std::string name = given.filename().string();
   if ((name == "run.json" || name == pipeline::kRunScene) &&
-      (fs::exists(folder / "run.json", error) || fs::exists(folder / pipeline::kIncompleteMark, error)))
+      (fs::exists(folder / "run.json", error) ||
+       fs::exists(folder / pipeline::kIncompleteMark, error)))
     return folder.string();
   fs::path p = fs::absolute(given, error).lexically_normal();
   p.replace_extension();

@@ -1,10 +1,10 @@
 #include "cli/portrait_command.h"
 
-#include "cli/figure_options.h"
 #include <cstdio>
 #include <memory>
 #include <optional>
 
+#include "cli/figure_options.h"
 #include "cli/output_paths.h"
 #include "output/output_paths.h"
 #include "output/progress.h"
@@ -39,8 +39,7 @@ int runPortrait(const PortraitOptions& o) {
   pipeline::writePortraitFigure(scenes, o.output, size);
   if (!output::Progress::quiet()) {
     std::printf("spp: wrote %s (%s, %zu panel%s)\n", o.output.c_str(),
-                pipeline::describeSize(size).c_str(), scenes.size(),
-                scenes.size() == 1 ? "" : "s");
+                pipeline::describeSize(size).c_str(), scenes.size(), scenes.size() == 1 ? "" : "s");
   }
   return util::kExitOk;
 }
@@ -55,7 +54,9 @@ void addPortraitCommand(CLI::App& app, Action& action) {
       ->add_option("SCENE", options->scenePaths,
                    "Scene files (TOML); several give panels (a), (b), ...")
       ->required();
-  command->add_option("-o,--output", options->output, "The figure: PNG, or PDF, SVG or EPS (vector) by the extension")
+  command
+      ->add_option("-o,--output", options->output,
+                   "The figure: PNG, or PDF, SVG or EPS (vector) by the extension")
       ->required()
       ->type_name("FILE.png|.pdf|.svg|.eps");
   addFigureOptions(*command, options->figure,

@@ -80,7 +80,8 @@ std::string commandAgain(const RenderOptions& o, const std::string& folder, bool
 // What a stopped render leaves, and the command that goes on from there.
 std::string stoppedAt(std::int64_t done, std::int64_t total, const pipeline::RenderOutputs& outputs,
                       bool writing, const RenderOptions& o, const std::string& folder) {
-  std::string where = "after " + std::to_string(done) + " of " + std::to_string(total) + " frames; ";
+  std::string where =
+      "after " + std::to_string(done) + " of " + std::to_string(total) + " frames; ";
   if (outputs.directory.empty() || !writing)
     return where + "nothing was kept (files appear only once whole); run it again with: " +
            commandAgain(o, folder, false);
@@ -114,7 +115,8 @@ Quality qualityOf(const std::string& name) {
   if (name == "4k") return {3840, 2160, 60};
   throw scene::InputError({.origin = "--quality"}, "",
                           "is low (854x480 at 15 frames/s), medium (1280x720 at 30), high "
-                          "(1920x1080 at 60) or 4k (3840x2160 at 60), got \"" + name + "\"");
+                          "(1920x1080 at 60) or 4k (3840x2160 at 60), got \"" +
+                              name + "\"");
 }
 
 // The options that stand for scene keys, as overrides after the --set ones.
@@ -147,8 +149,8 @@ std::vector<scene::Override> overridesOf(const RenderOptions& o) {
   }
   if (o.still) {
     // One frame at T: the transient ends at T and nothing follows it.
-    overrides.push_back({"time.transient", number(timeOption("--still", *o.still)),
-                         typed("--still", *o.still)});
+    overrides.push_back(
+        {"time.transient", number(timeOption("--still", *o.still)), typed("--still", *o.still)});
     overrides.push_back({"time.duration", "0.0", typed("--still", *o.still)});
   }
   if (o.from || o.to) {
@@ -343,8 +345,8 @@ std::string rateOf(const scene::Scene& scene, const pipeline::RenderReport& repo
   if (made <= 1) return "";
   char text[96];
   // The video's own rate first: the drawing rate is not the one it plays at.
-  std::snprintf(text, sizeof text, " at %g frames/s; rendered at %.1f frames/s",
-                scene.render.fps, report.framesPerSecond);
+  std::snprintf(text, sizeof text, " at %g frames/s; rendered at %.1f frames/s", scene.render.fps,
+                report.framesPerSecond);
   std::string rate = text;
   if (report.prepassSeconds > 0) {
     // The fit camera and the portrait layouts simulate the run once before drawing.
@@ -403,7 +405,9 @@ void addRenderCommand(CLI::App& app, Action& action) {
                    "Also a video through ffmpeg: .mp4 (H.264), .webm (VP9) or .gif, by extension")
       ->type_name("FILE");
   command->add_flag("--no-frames", options->noFrames, "Only the video: no PNG frames, no folder");
-  command->add_option("--still", options->still, "Only the frame at time T, as -o FILE.png (or .pdf, .svg, .eps)")
+  command
+      ->add_option("--still", options->still,
+                   "Only the frame at time T, as -o FILE.png (or .pdf, .svg, .eps)")
       ->type_name("T");
   command->add_option("--from", options->from, "The first frame's time (with --to)")
       ->type_name("T");

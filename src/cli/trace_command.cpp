@@ -1,10 +1,10 @@
 #include "cli/trace_command.h"
 
-#include "cli/figure_options.h"
 #include <cstdio>
 #include <memory>
 #include <optional>
 
+#include "cli/figure_options.h"
 #include "cli/output_paths.h"
 #include "output/output_paths.h"
 #include "output/progress.h"
@@ -31,8 +31,7 @@ int runTrace(const TraceOptions& o) {
   checkFigurePath(o.output);
   const pipeline::FigureSizeRequest request = figureRequest(o.figure);
   const auto locks = lockOutputs({o.output});
-  const pipeline::FigureSize size =
-      pipeline::writeTraceFigure(scene, from, to, o.output, request);
+  const pipeline::FigureSize size = pipeline::writeTraceFigure(scene, from, to, o.output, request);
   if (!output::Progress::quiet()) {
     std::printf("spp: wrote %s (%s, t from %g to %g)\n", o.output.c_str(),
                 pipeline::describeSize(size).c_str(), from, to);

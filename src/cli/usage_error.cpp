@@ -53,8 +53,8 @@ std::string usageMessage(const CLI::ParseError& error, const CLI::App& app,
     const bool nameFirst = what.starts_with("Could");
     const std::string name = nameFirst ? m[1].str() : m[2].str();
     const std::string value = nameFirst ? m[2].str() : m[1].str();
-    line = optionName(sub, name) + ": error: expected " + accepted(value) + ", got \"" + value +
-           "\"";
+    line =
+        optionName(sub, name) + ": error: expected " + accepted(value) + ", got \"" + value + "\"";
   } else if (std::regex_match(what, m, std::regex("(\\S+): too many inputs for a flag")) ||
              std::regex_match(what, m, std::regex("(\\S+): Should be true/false or a number"))) {
     line = m[1].str() + ": error: is a flag and takes no value";
@@ -73,16 +73,18 @@ std::string usageMessage(const CLI::ParseError& error, const CLI::App& app,
   } else if (dynamic_cast<const CLI::ExtrasError*>(&error) != nullptr) {
     // In the order typed: CLI11 lists them the other way round.
     const std::vector<std::string> extras = sub ? sub->remaining(true) : app.remaining(true);
-    line = spp + ": error: " + (extras.size() == 1 ? "unexpected argument \"" : "unexpected arguments \"") +
+    line = spp + ": error: " +
+           (extras.size() == 1 ? "unexpected argument \"" : "unexpected arguments \"") +
            joined(extras) + "\"";
   } else if (what.starts_with("A subcommand")) {
     std::string commands;
-    for (const CLI::App* c : app.get_subcommands({})) commands += (commands.empty() ? "" : ", ") + c->get_name();
+    for (const CLI::App* c : app.get_subcommands({}))
+      commands += (commands.empty() ? "" : ", ") + c->get_name();
     line = "spp: error: a command is needed first (" + commands + ")";
   } else if (std::regex_match(what, m, std::regex("(\\S+) is required"))) {
     const std::string name = m[1].str();
-    line = spp + ": error: " +
-           (name.starts_with("-") ? optionName(sub, name) : std::string(name)) + " is required";
+    line = spp + ": error: " + (name.starts_with("-") ? optionName(sub, name) : std::string(name)) +
+           " is required";
   } else if (std::regex_match(what, m, std::regex("(\\S+) excludes (\\S+)"))) {
     line = m[1].str() + ": error: cannot be given with " + m[2].str();
   } else if (std::regex_match(what, m, std::regex("(\\S+) requires (\\S+)"))) {

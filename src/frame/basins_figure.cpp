@@ -76,8 +76,10 @@ std::vector<LegendEntry> legendOf(const BasinsFigure& f, const Typesetting& t) {
 
 std::vector<std::string> basinLegendTexts(const BasinsFigure& f) {
   std::vector<std::string> texts;
-  for (const BasinGroup& g : f.groups) texts.push_back(shareText(g.name, g.starts.size(), f.samples));
-  if (!f.failed.empty()) texts.push_back(shareText("failed numerically", f.failed.size(), f.samples));
+  for (const BasinGroup& g : f.groups)
+    texts.push_back(shareText(g.name, g.starts.size(), f.samples));
+  if (!f.failed.empty())
+    texts.push_back(shareText("failed numerically", f.failed.size(), f.samples));
   return texts;
 }
 
@@ -85,13 +87,14 @@ void describeBasinsFigure(const BasinsFigure& f, const PixelRect& rect, const Ty
                           Frame& out) {
   const AxesLayout layout;
   const std::vector<LegendEntry> legend = legendOf(f, t);
-  const Margins margins = axesMargins(phiAxis(), psiAxis(), titleLines(f.title, rect, layout, t),
-                                      layout, t);
+  const Margins margins =
+      axesMargins(phiAxis(), psiAxis(), titleLines(f.title, rect, layout, t), layout, t);
   const int rows = legendRows(legend, rect.width - margins.left - t.px(layout.edge), layout, t);
   const double below = roomForRows(rows + (f.subtitle.empty() ? 0 : 1), layout, t);
   View view;
   // phi and psi at one scale: a basin's shape is not stretched.
-  const PixelRect plot = equalScalePlot(rect, margins, below, kTwoPi, kPi, view.camera.pixelsPerUnit);
+  const PixelRect plot =
+      equalScalePlot(rect, margins, below, kTwoPi, kPi, view.camera.pixelsPerUnit);
   view.camera.viewport = plot;
   view.camera.center = {kPi, 0.5 * kPi};
   view.camera.yScale = 1;

@@ -12,14 +12,14 @@ namespace spp::frame {
 // One attractor's basin as `spp basins -o` draws it: the initial states that
 // reach it, in the initial phi-psi plane.
 struct BasinGroup {
-  std::string name;  // "zigzag-1"; told apart where two share a motion
+  std::string name;          // "zigzag-1"; told apart where two share a motion
   std::vector<Vec2> starts;  // (phi, psi), any range: folded onto [0, 2 pi) x [0, pi)
 };
 
 // The sampled initial states, coloured by the attractor each reaches.
 struct BasinsFigure {
   std::string title;
-  std::string subtitle;  // under the plot: the parameters
+  std::string subtitle;            // under the plot: the parameters
   std::vector<BasinGroup> groups;  // the largest basin first
   std::vector<Vec2> failed;        // states whose runs failed numerically
   std::int64_t samples = 0;        // every state drawn, failed ones too

@@ -114,23 +114,23 @@ Margins axesMargins(const AxisSpec& x, const AxisSpec& y, int titleLines, const 
   }
   if (x.labelled && !x.ticks.empty() &&
       std::abs(x.ticks.front().at - x.from) < 1e-9 * std::abs(x.to - x.from))
-    m.left = std::max(m.left, 0.5 * t.textWidth(x.ticks.front().label, l.tickLabelSize) +
-                                  t.px(l.edge));
+    m.left =
+        std::max(m.left, 0.5 * t.textWidth(x.ticks.front().label, l.tickLabelSize) + t.px(l.edge));
   m.left = std::max(m.left, t.px(l.markerRoom + l.edge));
   // Right: the last x tick label's half where it stands on the corner, and
   // the markers on the edge.
   m.right = t.px(l.markerRoom + l.edge);
   if (x.labelled && !x.ticks.empty() &&
       std::abs(x.ticks.back().at - x.to) < 1e-6 * std::abs(x.to - x.from)) {
-    m.right = std::max(
-        m.right, 0.5 * t.textWidth(x.ticks.back().label, l.tickLabelSize) + t.px(l.edge));
+    m.right =
+        std::max(m.right, 0.5 * t.textWidth(x.ticks.back().label, l.tickLabelSize) + t.px(l.edge));
   }
   m.right += t.px(l.rightReserve);
   // Top: half the top y tick label, the markers, the title above them.
   m.top = t.px(l.edge) + std::max(0.5 * textHeight("0", tickSize), t.px(l.markerRoom));
   if (titleLines > 0) {
-    m.top += textHeight("(a)", t.px(l.titleSize)) + (titleLines - 1) * t.px(kTitleLeading * l.titleSize) +
-             t.px(l.titleGap);
+    m.top += textHeight("(a)", t.px(l.titleSize)) +
+             (titleLines - 1) * t.px(kTitleLeading * l.titleSize) + t.px(l.titleGap);
   }
   // Bottom: the x tick labels, the x label.
   m.bottom = xLabelDrop(x, l, t) + (x.labelled ? textDescent(x.label, labelSize) : 0) +
@@ -184,22 +184,21 @@ void describeAxes(const PixelRect& plot, const AxisSpec& x, const AxisSpec& y, c
                           .anchor = Anchor::kRight});
   }
   if (x.labelled) {
-    out.labels.push_back({.text = x.label,
-                        .position = {plot.x + 0.5 * plot.width,
-                                     plot.y + plot.height + xLabelDrop(x, l, t)},
-                        .sizePx = labelSize,
-                        .color = palette::kText,
-                        .anchor = Anchor::kCenter});
+    out.labels.push_back(
+        {.text = x.label,
+         .position = {plot.x + 0.5 * plot.width, plot.y + plot.height + xLabelDrop(x, l, t)},
+         .sizePx = labelSize,
+         .color = palette::kText,
+         .anchor = Anchor::kCenter});
   }
   if (!y.labelled) return;
   const double yTicks = widestLabel(y.ticks, l.tickLabelSize, t);
-  out.labels.push_back(
-      {.text = y.label,
-       .position = {plot.x - tick - t.px(l.tickGap) - yTicks - t.px(l.labelGap),
-                    plot.y + 0.5 * plot.height + kMiddleDrop * labelSize},
-       .sizePx = labelSize,
-       .color = palette::kText,
-       .anchor = Anchor::kRight});
+  out.labels.push_back({.text = y.label,
+                        .position = {plot.x - tick - t.px(l.tickGap) - yTicks - t.px(l.labelGap),
+                                     plot.y + 0.5 * plot.height + kMiddleDrop * labelSize},
+                        .sizePx = labelSize,
+                        .color = palette::kText,
+                        .anchor = Anchor::kRight});
 }
 
 double firstRowUnder(const PixelRect& plot, const AxisSpec& x, const AxesLayout& l,
@@ -211,8 +210,8 @@ double firstRowUnder(const PixelRect& plot, const AxisSpec& x, const AxesLayout&
 
 double roomForRows(int rows, const AxesLayout& l, const Typesetting& t) {
   if (rows <= 0) return 0;
-  return t.px(l.legendGap) + kAscent * t.px(l.legendSize) +
-         (rows - 1) * t.px(l.legendRowHeight) + kDescent * t.px(l.legendSize);
+  return t.px(l.legendGap) + kAscent * t.px(l.legendSize) + (rows - 1) * t.px(l.legendRowHeight) +
+         kDescent * t.px(l.legendSize);
 }
 
 std::vector<std::string> wrapText(const std::string& text, double widthPx, double sizePt,
@@ -268,8 +267,8 @@ void describeTitle(const std::string& title, const PixelRect& plot, const PixelR
   }
   double widest = 0;
   for (const std::string& line : lines) widest = std::max(widest, t.textWidth(line, l.titleSize));
-  const double top = plot.y - std::max(0.5 * textHeight("0", t.px(l.tickLabelSize)),
-                                       t.px(l.markerRoom));
+  const double top =
+      plot.y - std::max(0.5 * textHeight("0", t.px(l.tickLabelSize)), t.px(l.markerRoom));
   // Over the plot's left edge where it fits, else as far left as it must.
   const double x = std::max(rect.x + t.px(l.edge),
                             std::min(plot.x, rect.x + rect.width - t.px(l.edge) - widest));

@@ -142,8 +142,9 @@ std::vector<LegendEntry> diagramLegend(const PhaseDiagram& d, const Typesetting&
     if (!l.label.empty()) legend.push_back(lineEntry(lineShape(l, {}, t), l.label));
   }
   if (paired) {
-    legend.push_back(noteEntry("paired half-size symbols: the initial states reach different "
-                               "motions (coexistence)"));
+    legend.push_back(
+        noteEntry("paired half-size symbols: the initial states reach different "
+                  "motions (coexistence)"));
   }
   return legend;
 }
@@ -161,8 +162,7 @@ int diagramLegendRows(const PhaseDiagram& d, const PixelRect& rect, const Typese
   const AxesLayout layout;
   const Margins margins =
       axesMargins(xAxis(d), yAxis(d), titleLines(d.title, rect, layout, t), layout, t);
-  return legendRows(diagramLegend(d, t), rect.width - margins.left - t.px(layout.edge), layout,
-                    t);
+  return legendRows(diagramLegend(d, t), rect.width - margins.left - t.px(layout.edge), layout, t);
 }
 
 void describePhaseDiagram(const PhaseDiagram& d, const PixelRect& rect, const Typesetting& t,

@@ -34,8 +34,8 @@ struct DiagramLine {
   std::vector<Vec2> points;
   Color color;
   double widthPt = 1;  // points
-  std::string label;  // in the legend; empty: not listed
-  std::string name;   // in the table of lines (spp diagram --lines): "g*", "saddle-homoclinic"
+  std::string label;   // in the legend; empty: not listed
+  std::string name;    // in the table of lines (spp diagram --lines): "g*", "saddle-homoclinic"
   bool dotted = false;
   // Points without a break between pairs: line segments (the refined region
   // boundaries), not one polyline.

@@ -105,7 +105,8 @@ void nullclines(const PhasePortrait& p, View& view, const Typesetting& t) {
         }
         for (std::size_t s = 0; s + 1 < crossings.size(); s += 2) {
           view.shapes.emplace_back(solidLine({crossings[s], crossings[s + 1]},
-                                             colors[static_cast<std::size_t>(c)], t.px(kNullclineWidth)));
+                                             colors[static_cast<std::size_t>(c)],
+                                             t.px(kNullclineWidth)));
         }
       }
     }
@@ -223,7 +224,7 @@ Marker fixedPointMark(analysis::Stability s, const Typesetting& t) {
 // The legend: the fixed points' marks, the attractors by name, the
 // nullclines, the shaded region.
 std::vector<LegendEntry> portraitLegend(const PhasePortrait& p, bool undefined,
-                                       const Typesetting& t) {
+                                        const Typesetting& t) {
   std::vector<LegendEntry> legend;
   // The kinds of fixed point the plot shows, and only those (a neutral one
   // has the unstable one's mark).
@@ -245,8 +246,10 @@ std::vector<LegendEntry> portraitLegend(const PhasePortrait& p, bool undefined,
       legend.push_back(lineEntry(solidLine({}, c.color, t.px(c.widthPt)), c.label));
   }
   if (p.flow && p.nullclines) {
-    legend.push_back(lineEntry(solidLine({}, kNullclineF, t.px(kNullclineWidth)), "F = 0 (d\u03c6/dt = 0)"));
-    legend.push_back(lineEntry(solidLine({}, kNullclineG, t.px(kNullclineWidth)), "G = 0 (d\u03c8/dt = 0)"));
+    legend.push_back(
+        lineEntry(solidLine({}, kNullclineF, t.px(kNullclineWidth)), "F = 0 (d\u03c6/dt = 0)"));
+    legend.push_back(
+        lineEntry(solidLine({}, kNullclineG, t.px(kNullclineWidth)), "G = 0 (d\u03c8/dt = 0)"));
   }
   if (undefined) {
     legend.push_back(

@@ -18,7 +18,7 @@ namespace spp::frame {
 struct PhaseCurve {
   std::vector<Vec2> points;
   Color color;
-  std::string label;  // for the legend; empty: not listed
+  std::string label;   // for the legend; empty: not listed
   double widthPt = 1;  // points
 };
 

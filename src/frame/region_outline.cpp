@@ -100,8 +100,8 @@ std::vector<std::vector<Vec2>> regionOutline(const std::function<bool(double, do
                               : links[0];
       current = ahead;
       ahead = other;
-      if (used[ahead] && !(ahead.i == start.i && ahead.k == start.k &&
-                           ahead.vertical == start.vertical))
+      if (used[ahead] &&
+          !(ahead.i == start.i && ahead.k == start.k && ahead.vertical == start.vertical))
         break;  // never on a grid whose every crossed edge joins two segments
     }
     if (ring.size() >= 3) rings.push_back(std::move(ring));

@@ -133,8 +133,7 @@ PixelRect tracePlot(const PixelRect& rect, const Margins& m, double below) {
 // force on v, double-headed lines along the axis of a tensor on S (it does
 // not change with the sign of E), each with its strength under it.
 void describeForces(const model::Parameters& p, const PixelRect& plot, const Typesetting& t,
-                    View& marks,
-                    Frame& out) {
+                    View& marks, Frame& out) {
   const std::vector<const model::ForceField*> forces = model::activeForces(p);
   const double side = t.px(kKeyCell), x = plot.x + plot.width + t.px(kKeyGap);
   double top = plot.y;
@@ -151,7 +150,8 @@ void describeForces(const model::Parameters& p, const PixelRect& plot, const Typ
                                       .headLengthPx = t.px(5.5),
                                       .headWidthPx = t.px(4.5)});
     }
-    if (f->actsOnDeformation()) appendFieldLines(*f, centre, side, palette::kForce, t.px(0.5), marks);
+    if (f->actsOnDeformation())
+      appendFieldLines(*f, centre, side, palette::kForce, t.px(0.5), marks);
     out.labels.push_back(
         {.text = std::string(f->strength.symbol) + " = " + formatNumber(strength, 6),
          .position = {x + 0.5 * t.px(kKeyWidth), top + side + t.px(kKeyLabelDrop)},
@@ -188,12 +188,13 @@ void describeDirection(const TraceFigure& t, const TraceChoices& c, double pixel
     if (length <= 0) continue;
     const Vec2 d = (b - a) / length;
     const Vec2 q = a + std::clamp(at - along, 0.0, length) * d;
-    view.shapes.emplace_back(Arrow{.from = q - half * d,
-                                   .to = q + half * d,
-                                   .color = palette::kVelocity,
-                                   .widthPx = std::min(type.px(0.75), 0.2 * head),
-                                   .headLengthPx = head,
-                                   .headWidthPx = 0.8 * head});
+    view.shapes.emplace_back(
+        Arrow{.from = q - half * d,
+              .to = q + half * d,
+              .color = palette::kVelocity,
+              .widthPx = std::max(type.px(0.5), std::min(type.px(0.75), 0.2 * head)),
+              .headLengthPx = head,
+              .headWidthPx = 0.8 * head});
   }
 }
 

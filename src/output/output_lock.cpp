@@ -28,8 +28,8 @@ std::string readAll(int fd) {
 
 bool special(const std::string& path) {
   struct stat st {};
-  return path == "-" || (::stat(path.c_str(), &st) == 0 && !S_ISREG(st.st_mode) &&
-                         !S_ISDIR(st.st_mode));
+  return path == "-" ||
+         (::stat(path.c_str(), &st) == 0 && !S_ISREG(st.st_mode) && !S_ISDIR(st.st_mode));
 }
 
 }  // namespace
@@ -63,13 +63,13 @@ OutputLock::OutputLock(const std::string& output, std::string lockPath, const st
       std::string running = readAll(fd_);
       ::close(fd_);
       fd_ = -1;
-      if (why != EWOULDBLOCK)
-        throw IoError("cannot lock " + output + ": " + std::strerror(why));
+      if (why != EWOULDBLOCK) throw IoError("cannot lock " + output + ": " + std::strerror(why));
       if (running.empty()) running = "another spp";
       throw OutputBusy(output + " is being written by a running spp (pid " + running +
                        "): wait for it to end, or stop it, or choose another output");
     }
-    struct stat held {}, named {};
+    struct stat held {
+    }, named{};
     if (::fstat(fd_, &held) == 0 && ::stat(lockPath_.c_str(), &named) == 0 &&
         held.st_ino == named.st_ino && held.st_dev == named.st_dev)
       break;

@@ -184,8 +184,7 @@ void VideoWriter::finish() {
   const int status = ::pclose(pipe_);
   pipe_ = nullptr;
   auto failed = [&](int code) {
-    const std::string why =
-        failureOf("ffmpeg failed (exit status " + std::to_string(code) + ")");
+    const std::string why = failureOf("ffmpeg failed (exit status " + std::to_string(code) + ")");
     removeTemporaries();
     throw IoError("cannot write " + path_ + ": " + why);
   };
@@ -195,14 +194,13 @@ void VideoWriter::finish() {
     // Two passes over the kept frames: a palette of the whole video, then
     // the frames in it, error-diffused, looping forever.
     const std::string palette = stage_ + ".palette.png";
-    int code = run("ffmpeg -y -loglevel error -i " + shellQuoted(stage_) +
-                   " -vf palettegen=stats_mode=full " + shellQuoted(palette) + " 2>>" +
-                   shellQuoted(log_));
+    int code =
+        run("ffmpeg -y -loglevel error -i " + shellQuoted(stage_) +
+            " -vf palettegen=stats_mode=full " + shellQuoted(palette) + " 2>>" + shellQuoted(log_));
     if (code != 0) failed(code);
-    code =
-        run("ffmpeg -y -loglevel error -i " + shellQuoted(stage_) + " -i " + shellQuoted(palette) +
-            " -lavfi paletteuse=dither=sierra2_4a -loop 0 -f gif " + shellQuoted(temporary_) +
-            " 2>>" + shellQuoted(log_));
+    code = run("ffmpeg -y -loglevel error -i " + shellQuoted(stage_) + " -i " +
+               shellQuoted(palette) + " -lavfi paletteuse=dither=sierra2_4a -loop 0 -f gif " +
+               shellQuoted(temporary_) + " 2>>" + shellQuoted(log_));
     if (code != 0) failed(code);
   }
   std::error_code error;

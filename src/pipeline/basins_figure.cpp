@@ -19,9 +19,9 @@ frame::Vec2 planeOf(simulation::Equations equations, const simulation::InitialSt
 std::string nameOf(const Basins& b, std::size_t i) {
   const analysis::Classification& c = b.attractors[i].motion;
   std::string name(analysis::toString(c.motion));
-  const bool shared = std::count_if(b.attractors.begin(), b.attractors.end(), [&](const Attractor& a) {
-                        return a.motion.motion == c.motion;
-                      }) > 1;
+  const bool shared =
+      std::count_if(b.attractors.begin(), b.attractors.end(),
+                    [&](const Attractor& a) { return a.motion.motion == c.motion; }) > 1;
   if (shared) {
     if (c.period)
       name += ", T = " + frame::formatNumber(*c.period, 4);
@@ -45,7 +45,8 @@ frame::BasinsFigure describeBasins(const scene::Scene& scene,
                                      .parameters = scene.run.parameters,
                                      .equations = scene.run.equations});
   f.samples = basins.samples;
-  for (std::size_t i = 0; i < basins.attractors.size(); ++i) f.groups.push_back({nameOf(basins, i), {}});
+  for (std::size_t i = 0; i < basins.attractors.size(); ++i)
+    f.groups.push_back({nameOf(basins, i), {}});
   for (std::size_t j = 0; j < starts.size(); ++j) {
     const frame::Vec2 at = planeOf(scene.run.equations, starts[j]);
     const int g = basins.attractorOf[j];

@@ -38,8 +38,7 @@ std::string complexList(const auto& values) {
 }
 
 std::string stateList(const model::FullModel::Core& c) {
-  return "[" + number(c[0]) + ", " + number(c[1]) + ", " + number(c[2]) + ", " + number(c[3]) +
-         "]";
+  return "[" + number(c[0]) + ", " + number(c[1]) + ", " + number(c[2]) + ", " + number(c[3]) + "]";
 }
 
 // The period of the orbit a Hopf point gives birth to: 2 pi over its pair's
@@ -108,7 +107,8 @@ ContinuationResult continueAttractor(const scene::Scene& scene,
                               "the attractor from this state is " +
                                   std::string(analysis::toString(c.motion)) +
                                   ", neither an equilibrium nor a periodic orbit: nothing to "
-                                  "follow (" + c.reason + ")");
+                                  "follow (" +
+                                  c.reason + ")");
     }
   } catch (const std::invalid_argument& e) {
     throw scene::InputError(scene.where("model"), "model",
@@ -150,8 +150,8 @@ void writeContinuationTable(const ContinuationResult& result, const std::string&
 void writeSpecialPoints(const ContinuationResult& result, const std::string& path) {
   std::string list = "[";
   int id = 0;
-  auto add = [&](std::string_view type, double value, const std::string& period,
-                 const char* key, const std::string& values, const model::FullModel::Core& state) {
+  auto add = [&](std::string_view type, double value, const std::string& period, const char* key,
+                 const std::string& values, const model::FullModel::Core& state) {
     output::JsonObject o;
     o.field("id", ++id)
         .field("type", type)
@@ -165,8 +165,8 @@ void writeSpecialPoints(const ContinuationResult& result, const std::string& pat
   if (result.equilibria) {
     for (const analysis::SpecialPoint& s : result.equilibria->special) {
       add(analysis::toString(s.type), s.at.param,
-          s.type == analysis::SpecialType::kHopf ? number(hopfPeriod(s.at)) : "null",
-          "eigenvalues", complexList(s.at.eigenvalues), s.at.state);
+          s.type == analysis::SpecialType::kHopf ? number(hopfPeriod(s.at)) : "null", "eigenvalues",
+          complexList(s.at.eigenvalues), s.at.state);
     }
   } else {
     for (const analysis::OrbitSpecialPoint& s : result.orbits->special) {

@@ -1,8 +1,7 @@
 #pragma once
 
-#include <string>
-
 #include <optional>
+#include <string>
 
 #include "analysis/equilibrium_continuation.h"
 #include "analysis/motion_classifier.h"

@@ -216,8 +216,9 @@ std::map<std::pair<int, int>, std::vector<frame::DiagramSymbol>> symbolsAtPoints
   std::map<std::pair<int, int>, std::vector<frame::DiagramSymbol>> found;
   for (const SweepPoint& p : points) {
     auto& list = found[{p.i, p.k}];
-    const frame::DiagramSymbol s = p.failure.empty() ? frame::symbolOf(p.result, straightByElongation)
-                                                     : frame::DiagramSymbol::kUnclassified;
+    const frame::DiagramSymbol s = p.failure.empty()
+                                       ? frame::symbolOf(p.result, straightByElongation)
+                                       : frame::DiagramSymbol::kUnclassified;
     if (std::find(list.begin(), list.end(), s) == list.end()) list.push_back(s);
   }
   for (auto& [at, symbols] : found) std::sort(symbols.begin(), symbols.end());

@@ -74,9 +74,7 @@ FigureType::FigureType()
 
 FigureType::~FigureType() = default;
 
-frame::Typesetting FigureType::at(const FigureSize& size) const {
-  return at(size.pixelsPerPoint);
-}
+frame::Typesetting FigureType::at(const FigureSize& size) const { return at(size.pixelsPerPoint); }
 
 frame::Typesetting FigureType::at(double pixelsPerPoint) const {
   return {.pixelsPerPoint = pixelsPerPoint, .metrics = metrics_.get()};

@@ -63,14 +63,14 @@ frame::Frame stillFrame(const std::string& scenePath, double at, int width, int 
     if (s.find_first_of(".e") == std::string::npos) s += ".0";
     return s;
   };
-  const scene::Scene s =
-      scene::loadScene(scenePath, {{"time.transient", number(at)},
-                                   {"time.duration", "0.0"},
-                                   {"render.width", std::to_string(width)},
-                                   {"render.height", std::to_string(height)}});
+  const scene::Scene s = scene::loadScene(scenePath, {{"time.transient", number(at)},
+                                                      {"time.duration", "0.0"},
+                                                      {"render.width", std::to_string(width)},
+                                                      {"render.height", std::to_string(height)}});
   FrameCapture capture;
   renderScene(s, {&capture}, {});
-  if (!capture.frame) throw scene::InputError({.origin = scenePath}, "", "no frame at t = " + number(at));
+  if (!capture.frame)
+    throw scene::InputError({.origin = scenePath}, "", "no frame at t = " + number(at));
   return *capture.frame;
 }
 
@@ -100,8 +100,7 @@ void placeFrame(frame::Frame inner, const frame::PixelRect& rect, frame::Frame& 
 // What a panel shows, computed before the layout (a trace's height follows
 // its path).
 struct Content {
-  std::variant<frame::PhasePortrait, frame::PhaseDiagram, frame::TraceFigure, std::monostate>
-      plot;
+  std::variant<frame::PhasePortrait, frame::PhaseDiagram, frame::TraceFigure, std::monostate> plot;
 };
 
 Content compute(const scene::Panel& p) {
@@ -173,7 +172,8 @@ FigureSize writePanelFigure(const scene::FigureFile& file, const FigureSizeReque
   const FigureType type;
   std::string why;
   // A first size with rows of the default shape, to know the cells' width.
-  std::optional<FigureSize> size = resolveFigureSize(r, {.heightOverWidth = 0.8 * rows / cols}, why);
+  std::optional<FigureSize> size =
+      resolveFigureSize(r, {.heightOverWidth = 0.8 * rows / cols}, why);
   if (!size) throw scene::InputError({.origin = file.path}, "width", why);
   const frame::Typesetting t = type.at(*size);
   const double cellW = static_cast<double>(size->width) / cols;
@@ -181,8 +181,10 @@ FigureSize writePanelFigure(const scene::FigureFile& file, const FigureSizeReque
   for (int i = 0; i < n; ++i) {
     const scene::Panel& p = file.panels[static_cast<std::size_t>(i)];
     double h = cellW * heightOverWidth(p.kind);
-    if (const auto* trace = std::get_if<frame::TraceFigure>(&contents[static_cast<std::size_t>(i)].plot))
-      h = frame::traceFigureSize(*trace, static_cast<int>(std::lround(cellW)), std::nullopt, t).second;
+    if (const auto* trace =
+            std::get_if<frame::TraceFigure>(&contents[static_cast<std::size_t>(i)].plot))
+      h = frame::traceFigureSize(*trace, static_cast<int>(std::lround(cellW)), std::nullopt, t)
+              .second;
     double& row = rowHeight[static_cast<std::size_t>(i / cols)];
     row = std::max(row, h);
   }
@@ -195,9 +197,9 @@ FigureSize writePanelFigure(const scene::FigureFile& file, const FigureSizeReque
     for (double& h : rowHeight) h *= size->height / total;
   }
   if (size->height < 16 || size->height > 16384)
-    throw scene::InputError({.origin = file.path}, "height",
-                            "the figure would be " + std::to_string(size->height) +
-                                " pixels tall; from 16 to 16384");
+    throw scene::InputError(
+        {.origin = file.path}, "height",
+        "the figure would be " + std::to_string(size->height) + " pixels tall; from 16 to 16384");
 
   frame::Frame figure = blankFigure(*size);
   std::vector<frame::PixelRect> rects;

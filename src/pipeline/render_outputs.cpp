@@ -73,8 +73,10 @@ std::int64_t planFor(const RunFolder& folder, const std::string& sceneToml,
     }
     if (!folder.interrupted) {
       if (!folder.hasFrames) return 0;
-      throw output::OutputConflict(dir + " holds frame_NNNNN.png files but no run of spp's (no "
-                                   "run.json, no " + std::string(kIncompleteMark) +
+      throw output::OutputConflict(dir +
+                                   " holds frame_NNNNN.png files but no run of spp's (no "
+                                   "run.json, no " +
+                                   std::string(kIncompleteMark) +
                                    "): nothing to resume; start over in it with --force, or "
                                    "choose another -o");
     }
@@ -90,8 +92,10 @@ std::int64_t planFor(const RunFolder& folder, const std::string& sceneToml,
                                  "options it was started with) or start over with --force");
   }
   if (folder.hasFrames && !folder.complete) {
-    throw output::OutputConflict(dir + " holds frame_NNNNN.png files but no run of spp's (no "
-                                 "run.json, no " + std::string(kIncompleteMark) +
+    throw output::OutputConflict(dir +
+                                 " holds frame_NNNNN.png files but no run of spp's (no "
+                                 "run.json, no " +
+                                 std::string(kIncompleteMark) +
                                  "): start over in it with --force, or choose another -o");
   }
   if (folder.complete && !completeRunIsThis(folder, sceneToml, sceneJson)) {
@@ -141,8 +145,8 @@ RenderReport renderToOutputs(const scene::Scene& scene, const RenderOutputs& out
       start.staleTemporaries = removeStaleTemporaries(outputs.directory);
       if (started) started(start);
       if (format)
-        encodeVideoFromFrames(outputs.directory, timing.frames, outputs.videoPath, *format,
-                              r.width, r.height, r.fps, outputs.crf);
+        encodeVideoFromFrames(outputs.directory, timing.frames, outputs.videoPath, *format, r.width,
+                              r.height, r.fps, outputs.crf);
       RenderReport report;
       report.frames = report.resumedAt = timing.frames;
       return report;

@@ -13,9 +13,9 @@ namespace spp::pipeline {
 
 // Where `spp render` puts a run.
 struct RenderOutputs {
-  std::string directory;  // frame_00000.png ..., scene.toml and run.json; empty: no frames
-  std::string videoPath;  // also a video through ffmpeg (MP4, WebM or GIF by extension)
-  std::string stillPath;  // instead: the first frame alone, as this PNG
+  std::string directory;   // frame_00000.png ..., scene.toml and run.json; empty: no frames
+  std::string videoPath;   // also a video through ffmpeg (MP4, WebM or GIF by extension)
+  std::string stillPath;   // instead: the first frame alone, as this PNG
   std::optional<int> crf;  // the video's constant-quality factor; none: the format's default
   FolderPolicy policy = FolderPolicy::kRefuseOthers;
   std::string commandLine;  // for run.json

@@ -36,9 +36,9 @@ std::vector<Cell> cellsOf(std::string_view line) {
 
 analysis::Motion motionNamed(std::string_view name, bool& found) {
   using analysis::Motion;
-  for (const Motion m : {Motion::kMotionless, Motion::kStraight, Motion::kCircular,
-                         Motion::kCircularDrift, Motion::kZigzag1, Motion::kZigzag2,
-                         Motion::kUnclassified}) {
+  for (const Motion m :
+       {Motion::kMotionless, Motion::kStraight, Motion::kCircular, Motion::kCircularDrift,
+        Motion::kZigzag1, Motion::kZigzag2, Motion::kUnclassified}) {
     if (analysis::toString(m) == name) {
       found = true;
       return m;
@@ -132,8 +132,8 @@ std::string contentOf(const std::string& path) {
 
 }  // namespace
 
-ResumedTable readResumedTable(const scene::Sweep& sweep, const std::string& table,
-                              unsigned threads, bool exact) {
+ResumedTable readResumedTable(const scene::Sweep& sweep, const std::string& table, unsigned threads,
+                              bool exact) {
   const std::string path = table + ".partial";
   const std::string text = contentOf(path);
   const SweepGrid grid(sweep);
@@ -166,7 +166,8 @@ ResumedTable readResumedTable(const scene::Sweep& sweep, const std::string& tabl
     std::vector<std::size_t> straight;
     for (std::size_t j = 0; j < resumed.points.size(); ++j) {
       const SweepPoint& p = resumed.points[j];
-      if (p.failure.empty() && p.result.motion == analysis::Motion::kStraight) straight.push_back(j);
+      if (p.failure.empty() && p.result.motion == analysis::Motion::kStraight)
+        straight.push_back(j);
     }
     util::WorkerPool pool(threads);
     util::parallelFor(pool, straight.size(), [&](std::size_t n) {

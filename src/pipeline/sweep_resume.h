@@ -16,7 +16,7 @@ namespace spp::pipeline {
 // tells straight motions apart by elongation, which the table does not hold,
 // the straight points among the rows are run again for it (`threads`,
 // `exact`: SweepSettings's). Throws IoError where the file cannot be read.
-ResumedTable readResumedTable(const scene::Sweep& sweep, const std::string& table,
-                              unsigned threads, bool exact);
+ResumedTable readResumedTable(const scene::Sweep& sweep, const std::string& table, unsigned threads,
+                              bool exact);
 
 }  // namespace spp::pipeline

@@ -20,7 +20,7 @@ struct SweepPoint {
   double x = 0, y = 0;
   analysis::Classification result = {};
   std::string failure = {};  // a numerical failure at this point, if any
-  int branch = 0;       // scans with continuation: +1 followed upward in x, -1 downward
+  int branch = 0;            // scans with continuation: +1 followed upward in x, -1 downward
 };
 
 // Called after each run with (runs done, runs in all).

@@ -88,8 +88,7 @@ frame::TraceFigure sceneTrace(const scene::Scene& scene, double from, double to)
 FigureSize traceFigureSize(const frame::TraceFigure& trace, const FigureSizeRequest& r,
                            const FigureType& type) {
   // Lengths unless a side is given in pixels.
-  const bool physical =
-      !(r.width && !r.width->physical) && !(r.height && !r.height->physical);
+  const bool physical = !(r.width && !r.width->physical) && !(r.height && !r.height->physical);
   const double perPoint = physical ? r.dpi / 72.0 : 1.0;
   auto pixels = [&](const std::optional<scene::FigureLength>& side) -> std::optional<int> {
     if (!side) return std::nullopt;
@@ -100,8 +99,7 @@ FigureSize traceFigureSize(const frame::TraceFigure& trace, const FigureSizeRequ
   FigureSize size;
   size.pixelsPerPoint = (physical ? perPoint : frame::kScreenPixelsPerPoint) * r.scale;
   size.pagePixelsPerPoint = physical ? perPoint : 0;
-  std::tie(size.width, size.height) =
-      frame::traceFigureSize(trace, width, height, type.at(size));
+  std::tie(size.width, size.height) = frame::traceFigureSize(trace, width, height, type.at(size));
   return size;
 }
 

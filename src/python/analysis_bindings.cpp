@@ -32,8 +32,7 @@ std::string classify(const SceneHandle& h, const py::object& progress) {
 }
 
 std::string basins(const SceneHandle& given, std::optional<std::int64_t> samples,
-                   std::optional<std::int64_t> seed, unsigned threads,
-                   const py::object& progress) {
+                   std::optional<std::int64_t> seed, unsigned threads, const py::object& progress) {
   // As `spp basins --samples --seed`: overrides of the scene's keys.
   std::vector<scene::Override> overrides;
   if (samples) {

@@ -10,14 +10,14 @@
 #include "pipeline/frame_timing.h"
 #include "pipeline/panel_figure.h"
 #include "pipeline/portrait_figure.h"
-#include "scene/figure_file.h"
 #include "pipeline/render_outputs.h"
 #include "pipeline/run_limits.h"
-#include "scene/figure_length.h"
-#include "scene/input_error.h"
 #include "python/bindings.h"
 #include "python/interruptible.h"
 #include "python/scene_handle.h"
+#include "scene/figure_file.h"
+#include "scene/figure_length.h"
+#include "scene/input_error.h"
 
 // render_still, render and portrait: what `spp render --still`, `spp render`
 // and `spp portrait` draw, the still kept in memory instead of a PNG.
@@ -54,7 +54,8 @@ py::array_t<std::uint8_t> renderStill(const SceneHandle& h, const py::object& pr
   auto still = std::make_unique<MemoryStill>(r.width, r.height);
   runInterruptibly(progress, [&](const Report& report) {
     pipeline::renderScene(
-        h.scene, {still.get()}, [&](std::int64_t k, std::int64_t n) { report(double(k), double(n)); },
+        h.scene, {still.get()},
+        [&](std::int64_t k, std::int64_t n) { report(double(k), double(n)); },
         [&](double t, double until) { report(t, until); });
   });
   // The pixels stay where the renderer's sink put them; the array owns them.
@@ -62,8 +63,8 @@ py::array_t<std::uint8_t> renderStill(const SceneHandle& h, const py::object& pr
   const py::capsule owner(pixels,
                           [](void* p) { delete static_cast<std::vector<std::uint8_t>*>(p); });
   const auto w = static_cast<py::ssize_t>(r.width), hgt = static_cast<py::ssize_t>(r.height);
-  return py::array_t<std::uint8_t>({hgt, w, py::ssize_t{3}}, {w * 3, py::ssize_t{3}, py::ssize_t{1}},
-                                   pixels->data(), owner);
+  return py::array_t<std::uint8_t>({hgt, w, py::ssize_t{3}},
+                                   {w * 3, py::ssize_t{3}, py::ssize_t{1}}, pixels->data(), owner);
 }
 
 py::dict render(const SceneHandle& h, const std::string& directory, const std::string& video,

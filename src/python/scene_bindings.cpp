@@ -21,8 +21,8 @@ std::vector<scene::Override> overridesOf(const OverrideList& list) {
 
 SceneHandle makeScene(const std::string& path, std::vector<scene::Override> overrides) {
   SceneHandle h{.path = path, .overrides = std::move(overrides), .scene = {}};
-  h.scene = h.fromFile() ? scene::loadScene(path, h.overrides)
-                         : scene::parseScene("", path, h.overrides);
+  h.scene =
+      h.fromFile() ? scene::loadScene(path, h.overrides) : scene::parseScene("", path, h.overrides);
   return h;
 }
 
@@ -33,8 +33,7 @@ SceneHandle withOverrides(const SceneHandle& base, const std::vector<scene::Over
 }
 
 void bindScene(py::module_& m) {
-  py::class_<SceneHandle>(m, "SceneData",
-                          "A validated scene (the compiled half of spp.Scene)")
+  py::class_<SceneHandle>(m, "SceneData", "A validated scene (the compiled half of spp.Scene)")
       .def_property_readonly("path", [](const SceneHandle& h) { return h.path; })
       .def_property_readonly("from_file", &SceneHandle::fromFile)
       .def_property_readonly("title", [](const SceneHandle& h) { return h.scene.title; })

@@ -17,9 +17,10 @@ constexpr const char* kNoFile = "<spp.sweep>";
 void sweep(const std::string& path, const std::vector<std::pair<std::string, std::string>>& sets,
            unsigned threads, bool exact, const std::string& table, const py::object& progress) {
   std::vector<scene::Override> overrides;
-  for (const auto& [key, value] : sets) overrides.push_back(scene::parseOverride(key + "=" + value));
-  const scene::Sweep s = path.empty() ? scene::parseSweep("", kNoFile, overrides)
-                                      : scene::loadSweep(path, overrides);
+  for (const auto& [key, value] : sets)
+    overrides.push_back(scene::parseOverride(key + "=" + value));
+  const scene::Sweep s =
+      path.empty() ? scene::parseSweep("", kNoFile, overrides) : scene::loadSweep(path, overrides);
   pipeline::checkClassifiable(s.base);
   if (threads > scene::kMaxThreads) {
     throw scene::InputError({.origin = "threads"}, "",
@@ -29,7 +30,7 @@ void sweep(const std::string& path, const std::vector<std::pair<std::string, std
     const auto classify = s.isScan() ? pipeline::runScan : pipeline::runSweep;
     // Both write the table (settings.table) as `spp diagram --table` does.
     classify(s, {.threads = threads, .exact = exact, .table = table},
-                 [&](std::int64_t done, std::int64_t total) { report(double(done), double(total)); });
+             [&](std::int64_t done, std::int64_t total) { report(double(done), double(total)); });
   });
 }
 

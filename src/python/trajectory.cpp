@@ -16,8 +16,8 @@
 namespace spp::python {
 namespace {
 
-constexpr std::array<const char*, 12> kColumns{"t",   "x",   "y", "v1",  "v2",    "S11",
-                                               "S12", "v", "phi", "s", "theta", "psi"};
+constexpr std::array<const char*, 12> kColumns{"t",   "x", "y",   "v1", "v2",    "S11",
+                                               "S12", "v", "phi", "s",  "theta", "psi"};
 
 struct Columns {
   std::array<std::vector<double>, kColumns.size()> data;

@@ -138,8 +138,8 @@ void appendPolygon(const frame::Polygon& polygon, const frame::Camera& camera,
   const Color& c = polygon.fill;
   // A vertex whose coverage is whole whatever its place: far inside a stroke.
   auto vertex = [&](const Vec2& p) {
-    out.push_back({static_cast<float>(p.x()), static_cast<float>(p.y()), 0.0f, 1e6f, c.r, c.g,
-                   c.b, c.a});
+    out.push_back(
+        {static_cast<float>(p.x()), static_cast<float>(p.y()), 0.0f, 1e6f, c.r, c.g, c.b, c.a});
   };
   auto xAt = [](const Segment& s, double y) {
     return s.a.x() + (s.b.x() - s.a.x()) * (y - s.a.y()) / (s.b.y() - s.a.y());

@@ -89,39 +89,39 @@ class Painter {
   void view(const frame::View& v) {
     const frame::PixelRect canvas{0, 0, static_cast<double>(frame_.width),
                                   static_cast<double>(frame_.height)};
-    const frame::PixelRect clip =
-        intersection(scissorOf(v.camera.viewport, frame_.height), canvas);
+    const frame::PixelRect clip = intersection(scissorOf(v.camera.viewport, frame_.height), canvas);
     if (clip.width <= 0 || clip.height <= 0) return;
     cairo_save(cr_);
     cairo_rectangle(cr_, clip.x, clip.y, clip.width, clip.height);
     cairo_clip(cr_);
     for (const frame::Shape& shape : v.shapes) {
-      std::visit(Overloaded{
-                     [&](const frame::Polyline& line) { polyline(line, v.camera, clip); },
-                     [&](const frame::Ellipse& e) {
-                       fillAndStroke({.kind = ShapeKind::kEllipse,
-                              .center = v.camera.toPixels(e.center),
-                              .axis = Vec2(std::cos(e.angle), -std::sin(e.angle)),
-                              .size = Vec2(e.semiMajor, e.semiMinor) * v.camera.pixelsPerUnit,
-                              .fill = e.fill,
-                              .stroke = e.stroke,
-                              .strokePx = e.strokePx});
-                     },
-                     [&](const frame::Box& box) {
-                       const Vec2 a = v.camera.toPixels(box.min), c = v.camera.toPixels(box.max);
-                       fillAndStroke({.kind = ShapeKind::kBox,
-                              .center = 0.5 * (a + c),
-                              .axis = {1, 0},
-                              .size = 0.5 * (c - a).cwiseAbs(),
-                              .fill = box.fill,
-                              .stroke = box.fill,
-                              .strokePx = 0.0});
-                     },
-                     [&](const frame::Polygon& polygon) { fillPolygon(polygon, v.camera); },
-                     [&](const frame::Marker& m) { parts(markerParts(m, v.camera), clip); },
-                     [&](const frame::Arrow& a) { parts(arrowParts(a, v.camera), clip); },
-                 },
-                 shape);
+      std::visit(
+          Overloaded{
+              [&](const frame::Polyline& line) { polyline(line, v.camera, clip); },
+              [&](const frame::Ellipse& e) {
+                fillAndStroke({.kind = ShapeKind::kEllipse,
+                               .center = v.camera.toPixels(e.center),
+                               .axis = Vec2(std::cos(e.angle), -std::sin(e.angle)),
+                               .size = Vec2(e.semiMajor, e.semiMinor) * v.camera.pixelsPerUnit,
+                               .fill = e.fill,
+                               .stroke = e.stroke,
+                               .strokePx = e.strokePx});
+              },
+              [&](const frame::Box& box) {
+                const Vec2 a = v.camera.toPixels(box.min), c = v.camera.toPixels(box.max);
+                fillAndStroke({.kind = ShapeKind::kBox,
+                               .center = 0.5 * (a + c),
+                               .axis = {1, 0},
+                               .size = 0.5 * (c - a).cwiseAbs(),
+                               .fill = box.fill,
+                               .stroke = box.fill,
+                               .strokePx = 0.0});
+              },
+              [&](const frame::Polygon& polygon) { fillPolygon(polygon, v.camera); },
+              [&](const frame::Marker& m) { parts(markerParts(m, v.camera), clip); },
+              [&](const frame::Arrow& a) { parts(arrowParts(a, v.camera), clip); },
+          },
+          shape);
     }
     cairo_restore(cr_);
   }
@@ -222,8 +222,8 @@ class Painter {
     if (stroked) {
       source(s.stroke);
       cairo_set_line_width(cr_, s.strokePx);
-      cairo_set_line_join(cr_, s.kind == ShapeKind::kBox ? CAIRO_LINE_JOIN_ROUND
-                                                         : CAIRO_LINE_JOIN_MITER);
+      cairo_set_line_join(
+          cr_, s.kind == ShapeKind::kBox ? CAIRO_LINE_JOIN_ROUND : CAIRO_LINE_JOIN_MITER);
       cairo_stroke_preserve(cr_);
     }
     cairo_new_path(cr_);

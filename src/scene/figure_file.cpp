@@ -48,15 +48,15 @@ FigureFile loadFigureFile(const std::string& path) {
     Panel panel;
     panel.location = p.locationOf("kind");
     const std::optional<PanelKind> kind = p.enumeration("kind", kPanelKindNames);
-    if (!kind) p.fail("kind", "required key is missing; one of " + util::quotedNames(kPanelKindNames));
+    if (!kind)
+      p.fail("kind", "required key is missing; one of " + util::quotedNames(kPanelKindNames));
     panel.kind = *kind;
     const bool sweep = panel.kind == PanelKind::kDiagram || panel.kind == PanelKind::kScan;
     panel.path = fileNamed(p, sweep ? "sweep" : "scene", path);
     if (panel.kind == PanelKind::kTrace) {
       panel.from = timeIn(p, "from");
       panel.to = timeIn(p, "to");
-      if (panel.from && panel.to && !(*panel.to > *panel.from))
-        p.fail("to", "must be after from");
+      if (panel.from && panel.to && !(*panel.to > *panel.from)) p.fail("to", "must be after from");
     }
     if (panel.kind == PanelKind::kFrame) {
       panel.at = timeIn(p, "t");

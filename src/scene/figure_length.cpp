@@ -54,8 +54,8 @@ std::optional<FigureLength> parseFigureLength(std::string_view text, std::string
   }
   const double pt = value * unit->points;
   if (!(pt >= kMinLengthPt - 1e-9 && pt <= kMaxLengthPt + 1e-9)) {
-    why = "a figure's side must be from 1cm to 100cm, got \"" + given + "\" (" + shown(pt / 72 * 2.54) +
-          "cm)";
+    why = "a figure's side must be from 1cm to 100cm, got \"" + given + "\" (" +
+          shown(pt / 72 * 2.54) + "cm)";
     return std::nullopt;
   }
   return FigureLength::points(pt, given);

@@ -16,7 +16,9 @@ struct FigureLength {
   std::string text;       // as given: what a resolved scene writes back
 
   static FigureLength points(double pt, std::string text) { return {pt, true, std::move(text)}; }
-  static FigureLength pixels(int px) { return {static_cast<double>(px), false, std::to_string(px)}; }
+  static FigureLength pixels(int px) {
+    return {static_cast<double>(px), false, std::to_string(px)};
+  }
 };
 
 // The journal's widths: one column, and the page for figures of several panels.

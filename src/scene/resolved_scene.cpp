@@ -67,8 +67,8 @@ std::vector<Section> sectionsOf(const Scene& s) {
                     {"fixed_points", s.portrait.elements.fixedPoints},
                     {"aspect", s.portrait.elements.aspect}};
   // A side in pixels as the integer it was, a length as its text; unset: absent.
-  for (const auto& [key, side] : {std::pair{"width", &s.portrait.width},
-                                  std::pair{"height", &s.portrait.height}}) {
+  for (const auto& [key, side] :
+       {std::pair{"width", &s.portrait.width}, std::pair{"height", &s.portrait.height}}) {
     if (!*side) continue;
     if ((*side)->physical) {
       portrait.push_back({key, (*side)->text});

@@ -50,7 +50,8 @@ void readModel(TableReader r, simulation::RunSpec& run) {
   run.equations = r.enumeration("equations", simulation::kEquationNames).value_or(run.equations);
   model::Parameters& p = run.parameters;
   for (const model::ParameterInfo& info : model::kModelParameters) {
-    info.of(p) = info.required ? r.requiredNumber(info.key) : r.number(info.key).value_or(info.of(p));
+    info.of(p) =
+        info.required ? r.requiredNumber(info.key) : r.number(info.key).value_or(info.of(p));
   }
   if (const auto problem = parameterProblem(p)) r.fail(problem->key, problem->message);
   r.finish();

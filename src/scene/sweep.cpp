@@ -90,9 +90,8 @@ const std::vector<SweepKey>& sweepKeys() {
   static const std::vector<SweepKey> keys = [] {
     std::vector<SweepKey> out;
     for (const model::ParameterInfo& info : model::kModelParameters)
-      out.push_back({.name = "model." + std::string(info.key),
-                     .member = info.member,
-                     .label = info.symbol});
+      out.push_back(
+          {.name = "model." + std::string(info.key), .member = info.member, .label = info.symbol});
     return out;
   }();
   return keys;
@@ -118,7 +117,9 @@ Sweep sweepFromDocument(toml::table doc, const std::string& path,
   // A scene given where a sweep was asked for: say which it is, and the form of a sweep.
   if (!doc.contains("sweep") && !doc.contains("base") &&
       (doc.contains("model") || doc.contains("initial") || doc.contains("render"))) {
-    const char* section = doc.contains("model") ? "model" : doc.contains("initial") ? "initial" : "render";
+    const char* section = doc.contains("model")     ? "model"
+                          : doc.contains("initial") ? "initial"
+                                                    : "render";
     throw InputError(sourceLocation(doc.get(section)->source(), path), section,
                      "is a scene file, not a sweep: a sweep names its scene and axes, as in "
                      "base = \"zigzag1.toml\" and [sweep] x = { key = \"model.gamma\", from = 0.5, "
@@ -131,11 +132,12 @@ Sweep sweepFromDocument(toml::table doc, const std::string& path,
     static const std::set<std::string, std::less<>> kSweepKeys = {
         "base", "title", "sweep", "time", "integrator", "basins", "diagram"};
     if (!kSweepKeys.contains(section)) {
-      throw InputError(SourceLocation{.origin = o.origin.empty() ? "--set " + o.key : o.origin},
-                       o.key,
-                       "a sweep file has no [" + section + "]: --set sets the sweep's own keys "
-                       "(base, title, sweep.*, time.*, integrator.*, basins.*, diagram.*); a key "
-                       "of the scene is set in the base scene, or made an axis (sweep.x.key)");
+      throw InputError(
+          SourceLocation{.origin = o.origin.empty() ? "--set " + o.key : o.origin}, o.key,
+          "a sweep file has no [" + section +
+              "]: --set sets the sweep's own keys "
+              "(base, title, sweep.*, time.*, integrator.*, basins.*, diagram.*); a key "
+              "of the scene is set in the base scene, or made an axis (sweep.x.key)");
     }
     applyOverride(doc, o);
   }

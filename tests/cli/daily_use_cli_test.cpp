@@ -54,10 +54,9 @@ TEST(DailyUse, StoppedRenderAdviceRunsAsPrinted) {
   for (const int signal : {SIGINT, SIGTERM}) {
     TempDir dir;
     const fs::path out = dir.path() / "rv2", video = dir.path() / "vids" / "rv2.mp4";
-    const std::string err =
-        stopRender("render " + kZigzag + " -o " + out.string() + " --video " + video.string() +
-                       kResumable,
-                   out / "frame_00002.png", signal);
+    const std::string err = stopRender(
+        "render " + kZigzag + " -o " + out.string() + " --video " + video.string() + kResumable,
+        out / "frame_00002.png", signal);
     EXPECT_NE(err.find(out.string() + " keeps the whole frames drawn"), std::string::npos) << err;
     const std::string again = advisedArguments(err, "continue with: ");
     ASSERT_NE(again.find("--size 640x360"), std::string::npos) << err;
@@ -200,9 +199,10 @@ class Messages : public testing::TestWithParam<Message> {};
 
 TEST_P(Messages, OneLineInSppsVoice) {
   std::string args = GetParam().args;
-  for (const auto& [from, to] : {std::pair<std::string, std::string>{"ZIGZAG", kZigzag},
-                                 {"SWEEP", kSweep}}) {
-    for (std::size_t at; (at = args.find(from)) != std::string::npos;) args.replace(at, from.size(), to);
+  for (const auto& [from, to] :
+       {std::pair<std::string, std::string>{"ZIGZAG", kZigzag}, {"SWEEP", kSweep}}) {
+    for (std::size_t at; (at = args.find(from)) != std::string::npos;)
+      args.replace(at, from.size(), to);
   }
   TempDir dir;
   const ProgramResult r = runSpp(args, "cd '" + dir.path().string() + "';");
@@ -218,8 +218,7 @@ INSTANTIATE_TEST_SUITE_P(
                 "--fps: error: expected a number, got \"abc\" (see spp render --help)"},
         Message{"render ZIGZAG a=1 b=2", 2,
                 "spp render: error: unexpected arguments \"a=1 b=2\" (see spp render --help)"},
-        Message{"render ZIGZAG -o a -o b", 2,
-                "-o/--output: error: takes one value, got 2"},
+        Message{"render ZIGZAG -o a -o b", 2, "-o/--output: error: takes one value, got 2"},
         Message{"portrait ZIGZAG", 2, "-o/--output is required (see spp portrait --help)"},
         Message{"render ZIGZAG --fps", 2, "--fps: error: expects a value after it"},
         Message{"diagram SWEEP -o d.png --refine 1.5", 2,
@@ -261,9 +260,9 @@ TEST(DailyUse, AFullDiskIsNamedAndFfmpegKeptQuiet) {
 std::string probe(const fs::path& video, const std::string& entries) {
   TempDir dir;
   const fs::path out = dir.path() / "probe";
-  const std::string command = "ffprobe -v error -select_streams v:0 -show_entries stream=" +
-                              entries + " -of csv=p=0 '" + video.string() + "' > '" +
-                              out.string() + "'";
+  const std::string command =
+      "ffprobe -v error -select_streams v:0 -show_entries stream=" + entries + " -of csv=p=0 '" +
+      video.string() + "' > '" + out.string() + "'";
   if (std::system(command.c_str()) != 0) return "";
   std::string text = readFile(out);
   while (!text.empty() && (text.back() == '\n' || text.back() == '\r')) text.pop_back();
@@ -273,16 +272,17 @@ std::string probe(const fs::path& video, const std::string& entries) {
 TEST(DailyUse, QualityLowIs854x480At15FramesASecond) {
   TempDir dir;
   const fs::path video = dir.path() / "low.mp4";
-  const ProgramResult r = runSpp("render " + kZigzag +
-                                 " --quality low --set time.duration=2 --no-frames --video " +
-                                 video.string());
+  const ProgramResult r =
+      runSpp("render " + kZigzag + " --quality low --set time.duration=2 --no-frames --video " +
+             video.string());
   ASSERT_EQ(r.exitCode, 0) << r.err;
   EXPECT_EQ(probe(video, "width,height,r_frame_rate"), "854,480,15/1");
   EXPECT_NE(r.out.find("(854x480 at 15 frames/s; rendered at "), std::string::npos) << r.out;
   // --size and --fps win over it.
   const ProgramResult own = runSpp("render " + kZigzag +
                                    " --quality high --size 320x180 --fps 24 --set "
-                                   "time.duration=1 --no-frames --video " + video.string());
+                                   "time.duration=1 --no-frames --video " +
+                                   video.string());
   ASSERT_EQ(own.exitCode, 0) << own.err;
   EXPECT_EQ(probe(video, "width,height,r_frame_rate"), "320,180,24/1");
   const ProgramResult bad = runSpp("render " + kZigzag + " --quality best");
@@ -292,7 +292,8 @@ TEST(DailyUse, QualityLowIs854x480At15FramesASecond) {
 
 TEST(DailyUse, CrfSetsTheVideosQuality) {
   TempDir dir;
-  const std::string base = "render " + kZigzag + " --size 320x180 --set time.duration=2 -q --no-frames --video ";
+  const std::string base =
+      "render " + kZigzag + " --size 320x180 --set time.duration=2 -q --no-frames --video ";
   const fs::path best = dir.path() / "best.mp4", worst = dir.path() / "worst.mp4";
   ASSERT_EQ(runSpp(base + best.string() + " --crf 0").exitCode, 0);
   ASSERT_EQ(runSpp(base + worst.string() + " --crf 51").exitCode, 0);

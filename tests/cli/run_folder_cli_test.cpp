@@ -20,8 +20,7 @@ namespace fs = std::filesystem;
 
 const std::string kScene = std::string(SPP_SOURCE_DIR) + "/scenes/gravity/zigzag1.toml";
 // 16 frames at 320x180.
-const std::string kShort =
-    " --set time.duration=2 --set render.width=320 --set render.height=180";
+const std::string kShort = " --set time.duration=2 --set render.width=320 --set render.height=180";
 
 void writeFile(const fs::path& path, const std::string& text) {
   std::ofstream(path, std::ios::binary) << text;
@@ -119,7 +118,8 @@ TEST(RunFolder, AFolderHoldingThisRunIsNotDrawnAgain) {
 
   const ProgramResult again = runSpp("render " + kScene + " -o " + out.string() + kShort);
   ASSERT_EQ(again.exitCode, 0) << again.err;
-  EXPECT_NE(again.err.find("spp: " + out.string() + " holds this run already (16 frames); "
+  EXPECT_NE(again.err.find("spp: " + out.string() +
+                           " holds this run already (16 frames); "
                            "nothing to draw"),
             std::string::npos)
       << again.err;
@@ -134,9 +134,9 @@ TEST(RunFolder, AFolderHoldingThisRunIsNotDrawnAgain) {
   EXPECT_NE(withVideo.out.find("from the 16 frames in " + out.string()), std::string::npos)
       << withVideo.out;
   EXPECT_TRUE(filesOf(out) == before);
-  ASSERT_EQ(runSpp("render " + kScene + " --no-frames" + kShort + " --video " + drawn.string())
-                .exitCode,
-            0);
+  ASSERT_EQ(
+      runSpp("render " + kScene + " --no-frames" + kShort + " --video " + drawn.string()).exitCode,
+      0);
   EXPECT_EQ(readFile(video), readFile(drawn));
 
   // Another scene is refused as before; --force draws it.
@@ -145,7 +145,8 @@ TEST(RunFolder, AFolderHoldingThisRunIsNotDrawnAgain) {
   EXPECT_EQ(other.exitCode, 2) << other.err;
   EXPECT_NE(other.err.find("holds a complete run of another scene"), std::string::npos)
       << other.err;
-  const ProgramResult forced = runSpp("render " + kScene + " -o " + out.string() + kShort + " --force");
+  const ProgramResult forced =
+      runSpp("render " + kScene + " -o " + out.string() + kShort + " --force");
   ASSERT_EQ(forced.exitCode, 0) << forced.err;
   EXPECT_EQ(forced.err.find("nothing to draw"), std::string::npos) << forced.err;
   EXPECT_NE(forced.out.find("wrote 16 frames"), std::string::npos) << forced.out;

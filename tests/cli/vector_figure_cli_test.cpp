@@ -35,11 +35,13 @@ std::vector<FigureCase> figureCases() {
        "portrait " + kScenes + "gravity/zigzag1.toml " + kScenes +
            "gravity/circular_drift.toml -o OUT --width 800 --height 400 --scale 0.5",
        "Zigzag"},
-      {"diagram", "diagram " + kGolden + "sweeps/diagram_coarse.toml -o OUT --width 640 --height 400",
+      {"diagram",
+       "diagram " + kGolden + "sweeps/diagram_coarse.toml -o OUT --width 640 --height 400",
        "coarse"},
       {"still_with_trail",
        "render " + kScenes + "gravity/zigzag1.toml --size 640x360 --still 510 -o OUT", "Zigzag"},
-      {"text_sample", "render " + kGolden + "scenes/text_sample.toml --still 0 -o OUT", "0123456789"},
+      {"text_sample", "render " + kGolden + "scenes/text_sample.toml --still 0 -o OUT",
+       "0123456789"},
       // Physical sizes: the page the length, the PNG at its dpi.
       {"trace_physical",
        "trace " + kScenes + "paper/fig2d_trace_circular_drift.toml -o OUT --width 8.6cm --dpi 144",
@@ -71,10 +73,12 @@ TEST_P(VectorFigureCli, ThePdfAndTheSvgDrawTheSamePictureAsThePng) {
   const std::string svg = make(GetParam(), dir.path() / "f.svg");
   const std::string dpi = std::to_string(GetParam().dpi);
   ASSERT_EQ(std::system(("pdftoppm -r " + dpi + " -png -singlefile " + pdf + " " +
-                         (dir.path() / "pdf").string()).c_str()),
+                         (dir.path() / "pdf").string())
+                            .c_str()),
             0);
   ASSERT_EQ(std::system(("rsvg-convert --dpi-x " + dpi + " --dpi-y " + dpi + " -o " +
-                         (dir.path() / "svg.png").string() + " " + svg).c_str()),
+                         (dir.path() / "svg.png").string() + " " + svg)
+                            .c_str()),
             0);
   const output::Image expected = output::readPng(png);
   for (const char* back : {"pdf.png", "svg.png"}) {

@@ -64,7 +64,8 @@ TEST(BasinsFigure, DrawsAMarkerAStateInItsBasinsColourOnThePlot) {
       EXPECT_LT(m->center.x(), 2 * 3.141592653589793);
       EXPECT_GE(m->center.y(), 0.0);
       EXPECT_LT(m->center.y(), 3.141592653589793);
-      for (int g = 0; g < 3; ++g) byColor[static_cast<std::size_t>(g)] += m->color == curveColor(static_cast<std::size_t>(g));
+      for (int g = 0; g < 3; ++g)
+        byColor[static_cast<std::size_t>(g)] += m->color == curveColor(static_cast<std::size_t>(g));
       failed += m->kind == Marker::Kind::kCross;
     }
   }

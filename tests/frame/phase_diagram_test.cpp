@@ -18,10 +18,20 @@ TEST(PhaseDiagram, LegendSamplesCarryTheirLinesDash) {
   d.y0 = 0;
   d.y1 = 3;
   const Color solidColor = Color::rgb(0x112233), dottedColor = Color::rgb(0x445566);
-  DiagramLine solid{.points = {{0.5, 0.5}, {3.5, 2.5}}, .color = solidColor, .widthPt = 3,
-                    .label = "h_H", .name = "h_H", .dotted = false, .segments = false};
-  DiagramLine dotted{.points = {{0.5, 2.5}, {3.5, 0.5}}, .color = dottedColor, .widthPt = 3,
-                     .label = "h*", .name = "h*", .dotted = true, .segments = false};
+  DiagramLine solid{.points = {{0.5, 0.5}, {3.5, 2.5}},
+                    .color = solidColor,
+                    .widthPt = 3,
+                    .label = "h_H",
+                    .name = "h_H",
+                    .dotted = false,
+                    .segments = false};
+  DiagramLine dotted{.points = {{0.5, 2.5}, {3.5, 0.5}},
+                     .color = dottedColor,
+                     .widthPt = 3,
+                     .label = "h*",
+                     .name = "h*",
+                     .dotted = true,
+                     .segments = false};
   d.lines = {solid, dotted};
   Frame f;
   f.width = 800;

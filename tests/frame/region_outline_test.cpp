@@ -21,10 +21,11 @@ double area(const std::vector<Vec2>& ring) {
 TEST(RegionOutline, ADiskIsOneRingOnItsCircle) {
   const Vec2 c(0.3, -0.2);
   const double r = 0.61;
-  const auto rings = regionOutline(
-      [&](double x, double y) { return (Vec2(x, y) - c).norm() < r; }, {-1, -1}, {1, 1}, 20, 20);
+  const auto rings = regionOutline([&](double x, double y) { return (Vec2(x, y) - c).norm() < r; },
+                                   {-1, -1}, {1, 1}, 20, 20);
   ASSERT_EQ(rings.size(), 1u);
-  for (const Vec2& p : rings[0]) EXPECT_NEAR((p - c).norm(), r, 2.0 / 20 / 65536 * 2) << p.transpose();
+  for (const Vec2& p : rings[0])
+    EXPECT_NEAR((p - c).norm(), r, 2.0 / 20 / 65536 * 2) << p.transpose();
   // The polygon through the crossings, a little inside the circle.
   EXPECT_NEAR(area(rings[0]), M_PI * r * r, 0.01 * M_PI * r * r);
   EXPECT_GT(rings[0].size(), 40u);

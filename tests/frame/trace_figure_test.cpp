@@ -64,7 +64,8 @@ Frame describe(const TraceFigure& t, int width = 1100, int height = 700) {
   Frame f;
   f.width = width;
   f.height = height;
-  describeTraceFigure(t, {0, 0, static_cast<double>(width), static_cast<double>(height)}, Typesetting{2.0}, f);
+  describeTraceFigure(t, {0, 0, static_cast<double>(width), static_cast<double>(height)},
+                      Typesetting{2.0}, f);
   return f;
 }
 

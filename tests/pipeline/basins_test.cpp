@@ -103,7 +103,8 @@ TEST(Basins, FindBothZigzagsWithTheirShares) {
   for (std::size_t i = 0; i < one.attractors.size(); ++i) {
     EXPECT_EQ(std::count(one.attractorOf.begin(), one.attractorOf.end(), static_cast<int>(i)),
               one.attractors[i].count);
-    const auto first = std::find(one.attractorOf.begin(), one.attractorOf.end(), static_cast<int>(i));
+    const auto first =
+        std::find(one.attractorOf.begin(), one.attractorOf.end(), static_cast<int>(i));
     ASSERT_NE(first, one.attractorOf.end());
     EXPECT_EQ(starts[static_cast<std::size_t>(first - one.attractorOf.begin())].v,
               one.attractors[i].initial.v);

@@ -31,7 +31,8 @@ TEST(ScenePortrait, TwoAttractorsOfOneNameAreToldApartByTheirWinding) {
 
 // Attractors of different names keep their names alone (Fig 1(a)'s three).
 TEST(ScenePortrait, DistinctAttractorsKeepTheirNames) {
-  const frame::PhasePortrait p = scenePortrait(scene::loadScene(kScenes + "gravity/coexistence.toml"));
+  const frame::PhasePortrait p =
+      scenePortrait(scene::loadScene(kScenes + "gravity/coexistence.toml"));
   ASSERT_GE(p.curves.size(), 2u);
   for (const frame::PhaseCurve& c : p.curves)
     EXPECT_EQ(c.label.find("increasing"), std::string::npos) << c.label;
