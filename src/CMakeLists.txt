@@ -72,6 +72,7 @@ add_library(spp_frame STATIC
   frame/math_text.cpp
   frame/particle_view.cpp
   frame/phase_portrait.cpp
+  frame/bifurcation_diagram.cpp
   frame/phase_diagram.cpp
   frame/text_format.cpp
   frame/trace_figure.cpp
@@ -143,6 +144,7 @@ add_library(spp_pipeline STATIC
   pipeline/boundary_refinement.cpp
   pipeline/classify_run.cpp
   pipeline/computed_lines.cpp
+  pipeline/bifurcation_figure.cpp
   pipeline/continuation_run.cpp
   pipeline/early_classify.cpp
   pipeline/diagram_figure.cpp

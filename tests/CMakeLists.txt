@@ -68,6 +68,7 @@ spp_test(output_tests
 
 spp_test(frame_tests
   SOURCES frame/particle_view_test.cpp frame/phase_portrait_test.cpp frame/phase_diagram_test.cpp frame/math_text_test.cpp
+          frame/bifurcation_diagram_test.cpp
           frame/trace_figure_test.cpp
   LIBS spp_frame LABELS frame)
 

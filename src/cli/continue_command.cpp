@@ -3,9 +3,11 @@
 #include <cstdio>
 #include <memory>
 
+#include "cli/figure_options.h"
 #include "cli/output_paths.h"
 #include "output/output_paths.h"
 #include "output/progress.h"
+#include "pipeline/bifurcation_figure.h"
 #include "pipeline/continuation_run.h"
 #include "pipeline/run_limits.h"
 #include "scene/input_error.h"
@@ -21,6 +23,9 @@ struct ContinueOptions {
   std::string param;
   double to = 0.0;
   std::string table, points;
+  std::string figure;
+  std::string measure = "v_mean";
+  FigureOptions figureOptions;
   std::vector<std::string> sets;
 };
 
@@ -28,21 +33,39 @@ int runContinue(const ContinueOptions& o) {
   const model::ParameterInfo& parameter = pipeline::continuationParameter(o.param, "--param");
   if (const auto problem = scene::rangeProblem(o.to, parameter.range))
     throw scene::InputError({.origin = "--to"}, "", *problem);
-  const auto locks = lockOutputs({o.table, o.points});
+  const std::optional<pipeline::BranchMeasure> measure = pipeline::parseBranchMeasure(o.measure);
+  if (!measure) {
+    throw scene::InputError({.origin = "--measure"}, "",
+                            "expected v_mean, s_mean or period, got \"" + o.measure + "\"");
+  }
+  std::optional<pipeline::FigureSize> size;
+  if (!o.figure.empty()) {
+    checkFigurePath(o.figure);
+    size = figureSize(o.figureOptions, pipeline::kBifurcationShape);
+  }
+  const auto locks = lockOutputs({o.table, o.points, o.figure});
   const scene::Scene scene = scene::loadScene(o.scenePath, parseOverrides(o.sets));
   pipeline::checkClassifiable(scene);
   const pipeline::ContinuationResult r = pipeline::continueAttractor(scene, parameter, o.to);
+  // Checked before anything is written: no table without the figure asked for.
+  if (const std::string why = pipeline::measureProblem(r, *measure); !why.empty() && size)
+    throw scene::InputError({.origin = "--measure"}, "", why);
+  if (size) {
+    pipeline::writeBifurcationFigure(pipeline::bifurcationDiagram(r, *measure, scene.displayTitle()),
+                                     o.figure, *size);
+  }
   if (!o.table.empty()) pipeline::writeContinuationTable(r, o.table);
   if (!o.points.empty()) pipeline::writeSpecialPoints(r, o.points);
   // The special points on stdout, one a line: what the run found.
   for (const std::string& line : r.specialLines()) std::printf("%s\n", line.c_str());
   if (!output::Progress::quiet()) {
-    std::fprintf(stderr, "spp: %s followed in %s from %.6g: %zu points, %zu special, %s%s%s\n",
+    std::fprintf(stderr, "spp: %s followed in %s from %.6g: %zu points, %zu special, %s%s%s%s\n",
                  std::string(analysis::toString(r.attractor.motion)).c_str(),
                  std::string(parameter.key).c_str(), parameter.of(scene.run.parameters),
                  r.points(), r.specialLines().size(), r.stop().c_str(),
                  o.table.empty() ? "" : ("; wrote " + o.table).c_str(),
-                 o.points.empty() ? "" : ("; wrote " + o.points).c_str());
+                 o.points.empty() ? "" : ("; wrote " + o.points).c_str(),
+                 o.figure.empty() ? "" : ("; wrote " + o.figure).c_str());
   }
   return util::kExitOk;
 }
@@ -68,6 +91,18 @@ void addContinueCommand(CLI::App& app, Action& action) {
                       "The special points: Hopf, fold, branch point; fold of cycles, period "
                       "doubling, torus, homoclinic (JSON)")
       ->type_name("FILE.json");
+  command
+      ->add_option("-o,--output", options->figure,
+                   "The bifurcation diagram: stable parts solid, unstable dashed, special points "
+                   "marked; PNG, or PDF, SVG or EPS (vector) by the extension")
+      ->type_name("FILE.png|.pdf|.svg|.eps");
+  command
+      ->add_option("--measure", options->measure,
+                   "The diagram's y axis: v_mean (|v|; an orbit's mean), s_mean (the "
+                   "deformation s; likewise) or period (orbits only)")
+      ->type_name("v_mean|s_mean|period")
+      ->default_str("v_mean");
+  addFigureOptions(*command, options->figureOptions, "8.6cm wide, a journal's column");
   addOverrideOption(*command, options->sets);
   addQuietOption(*command);
   command->footer(helpFooter(

@@ -39,6 +39,29 @@ TEST(ContinueCli, FindsTheHopfPointOfTheStraightFallingMotionAtGStar) {
   EXPECT_NE(json.find("\"param\": \"model.g\""), std::string::npos) << json;
 }
 
+// The branch as a figure: a vector one, so that its dashes are read back as
+// the path's dash pattern; a period asked of equilibria refused before
+// anything is written.
+TEST(ContinueCli, DrawsTheBranchWithItsUnstablePartDashed) {
+  TempDir dir;
+  const fs::path svg = dir.path() / "falling.svg", table = dir.path() / "t.csv";
+  ProgramResult r = runSpp("continue " + kFalling + " --param model.g --to 0.3 -o " + svg.string());
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  const std::string text = readFile(svg);
+  EXPECT_NE(text.find("stroke-dasharray"), std::string::npos) << "the unstable part dashed";
+  EXPECT_NE(r.err.find("wrote " + svg.string()), std::string::npos) << r.err;
+  r = runSpp("continue " + kFalling + " --param model.g --to 0.3 --measure period -o " +
+             (dir.path() / "p.png").string() + " --table " + table.string());
+  EXPECT_EQ(r.exitCode, 2) << r.err;
+  EXPECT_NE(r.err.find("--measure: error: period is an orbit's"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(table)) << "nothing half-written";
+  r = runSpp("continue " + kFalling + " --param model.g --to 0.3 --measure speed -o " +
+             (dir.path() / "p.png").string());
+  EXPECT_EQ(r.exitCode, 2) << r.err;
+  EXPECT_NE(r.err.find("--measure: error: expected v_mean, s_mean or period"), std::string::npos)
+      << r.err;
+}
+
 TEST(ContinueCli, RefusesWhatItCannotFollowWithOneLine) {
   const std::string reduced =
       std::string(SPP_SOURCE_DIR) + "/scenes/paper/fig10c_reduced_g0245132.toml";

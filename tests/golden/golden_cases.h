@@ -12,7 +12,7 @@ namespace spp::test {
 // there (relative to OUT, or empty when OUT is the PNG itself).
 struct GoldenCase {
   std::string name;  // tests/golden/NAME.png
-  std::string kind;  // frame, layout, portrait, diagram, scan, trace, text
+  std::string kind;  // frame, layout, portrait, diagram, scan, trace, continue, text
   std::string args;
   std::string produced;
 };
@@ -69,6 +69,12 @@ inline std::vector<GoldenCase> goldenCases() {
   // turning, the force with its strength.
   cases.push_back({"trace_circular_drift", "trace",
                    "trace " + scenes + "paper/fig2d_trace_circular_drift.toml -o OUT" + figure,
+                   ""});
+  // The bifurcation diagram of spp continue: the straight fall's branch in g,
+  // stable above its Hopf point and dashed below, the point marked and named.
+  cases.push_back({"continue_falling", "continue",
+                   "continue " + scenes +
+                       "gravity/straight_falling.toml --param model.g --to 0.3 -o OUT" + figure,
                    ""});
   cases.push_back({"text_sample", "text",
                    "render " + here + "scenes/text_sample.toml -o OUT --png-level 9",
