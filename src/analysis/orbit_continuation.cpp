@@ -266,6 +266,42 @@ std::string_view toString(OrbitSpecialType t) {
   return "?";
 }
 
+OrbitGuess orbitNearHopf(const model::Parameters& base, const model::ParameterInfo& parameter,
+                         const Core& hopfState, double hopfValue, double amplitude) {
+  model::Parameters at = base;
+  parameter.of(at) = hopfValue;
+  const Eigen::EigenSolver<Eigen::Matrix4d> eigen(FullModel(at).jacobian(hopfState));
+  // The pair nearest the imaginary axis, taken with Im > 0.
+  int pair = -1;
+  for (int i = 0; i < 4; ++i) {
+    const std::complex<double> mu = eigen.eigenvalues()[i];
+    if (mu.imag() > 1e-9 &&
+        (pair < 0 || std::abs(mu.real()) < std::abs(eigen.eigenvalues()[pair].real()))) {
+      pair = i;
+    }
+  }
+  if (pair < 0) throw std::invalid_argument("the point has no complex pair of eigenvalues");
+  const double omega = eigen.eigenvalues()[pair].imag();
+  Eigen::Vector4cd q = eigen.eigenvectors().col(pair);
+  // Turn q's phase so that Re q . Im q = 0: then Re q and Im q are the axes
+  // of the small ellipse the orbit is near the Hopf point.
+  const double a = q.real().squaredNorm() - q.imag().squaredNorm();
+  const double b = 2.0 * q.real().dot(q.imag());
+  q *= std::polar(1.0, -0.5 * std::atan2(b, a));
+  const Core axis = q.real().normalized();
+
+  Orbits orbits(at, parameter);
+  Y x;
+  x << hopfState + amplitude * axis, 2.0 * M_PI / omega, hopfValue;
+  orbits.anchorAt(x);
+  Y normal = Y::Zero();
+  normal.head<4>() = axis;
+  const auto found =
+      arclength::correct<kN>(orbits, x, normal, x, 1e-12, 2 * kNewtonIterations);
+  if (!found) throw std::invalid_argument("shooting finds no orbit near the Hopf point");
+  return {.param = (*found)[5], .state = found->head<4>(), .period = (*found)[4]};
+}
+
 OrbitBranch continueOrbit(const model::Parameters& base, const model::ParameterInfo& parameter,
                           const Core& start, double period, const ContinuationSettings& settings) {
   Orbits orbits(base, parameter);

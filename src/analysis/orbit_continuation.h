@@ -59,6 +59,24 @@ struct OrbitBranch {
 // The branch through the periodic orbit near (start, period) at base's value
 // of `parameter`, followed towards settings.to. Throws std::invalid_argument
 // where shooting finds no orbit there.
+// The small orbit born at a Hopf point (hopfState, an equilibrium at
+// `parameter` = hopfValue, others as in base, a complex pair i omega on the
+// imaginary axis): guessed as x_H + amplitude Re q (q the pair's
+// eigenvector, its phase turned so that Re q and Im q are orthogonal, Re q
+// of unit length), period 2 pi / omega, then converged by shooting with the
+// parameter free and the amplitude held: Re q . (u0 - x_H) = amplitude. The
+// parameter lands where the orbit of that size is, on the side of the Hopf
+// point the orbit exists on. Throws std::invalid_argument where the state
+// has no complex pair or shooting does not converge.
+struct OrbitGuess {
+  double param = 0.0;
+  model::FullModel::Core state = model::FullModel::Core::Zero();
+  double period = 0.0;
+};
+OrbitGuess orbitNearHopf(const model::Parameters& base, const model::ParameterInfo& parameter,
+                         const model::FullModel::Core& hopfState, double hopfValue,
+                         double amplitude);
+
 OrbitBranch continueOrbit(const model::Parameters& base, const model::ParameterInfo& parameter,
                           const model::FullModel::Core& start, double period,
                           const ContinuationSettings& settings);

@@ -24,6 +24,7 @@ struct ContinueOptions {
   double to = 0.0;
   std::string table, points;
   std::string figure;
+  std::string start;
   std::string measure = "v_mean";
   FigureOptions figureOptions;
   std::vector<std::string> sets;
@@ -44,9 +45,13 @@ int runContinue(const ContinueOptions& o) {
     size = figureSize(o.figureOptions, pipeline::kBifurcationShape);
   }
   const auto locks = lockOutputs({o.table, o.points, o.figure});
+  std::optional<pipeline::StoredSpecialPoint> start;
+  if (!o.start.empty()) start = pipeline::readSpecialPoint(o.start, "--start");
   const scene::Scene scene = scene::loadScene(o.scenePath, parseOverrides(o.sets));
-  pipeline::checkClassifiable(scene);
-  const pipeline::ContinuationResult r = pipeline::continueAttractor(scene, parameter, o.to);
+  if (!start) pipeline::checkClassifiable(scene);
+  const pipeline::ContinuationResult r =
+      start ? pipeline::continueFromPoint(scene, parameter, o.to, *start)
+            : pipeline::continueAttractor(scene, parameter, o.to);
   // Checked before anything is written: no table without the figure asked for.
   if (const std::string why = pipeline::measureProblem(r, *measure); !why.empty() && size)
     throw scene::InputError({.origin = "--measure"}, "", why);
@@ -61,7 +66,8 @@ int runContinue(const ContinueOptions& o) {
   if (!output::Progress::quiet()) {
     std::fprintf(stderr, "spp: %s followed in %s from %.6g: %zu points, %zu special, %s%s%s%s\n",
                  std::string(analysis::toString(r.attractor.motion)).c_str(),
-                 std::string(parameter.key).c_str(), parameter.of(scene.run.parameters),
+                 std::string(parameter.key).c_str(),
+                 start ? start->value : parameter.of(scene.run.parameters),
                  r.points(), r.specialLines().size(), r.stop().c_str(),
                  o.table.empty() ? "" : ("; wrote " + o.table).c_str(),
                  o.points.empty() ? "" : ("; wrote " + o.points).c_str(),
@@ -91,6 +97,11 @@ void addContinueCommand(CLI::App& app, Action& action) {
                       "The special points: Hopf, fold, branch point; fold of cycles, period "
                       "doubling, torus, homoclinic (JSON)")
       ->type_name("FILE.json");
+  command
+      ->add_option("--start", options->start,
+                   "Start at a special point of an earlier run's --points file instead of the "
+                   "scene's attractor: from a Hopf point, the periodic orbit born there")
+      ->type_name("POINTS.json#ID");
   command
       ->add_option("-o,--output", options->figure,
                    "The bifurcation diagram: stable parts solid, unstable dashed, special points "

@@ -55,6 +55,11 @@ std::string line(std::string_view type, const model::ParameterInfo& parameter, d
   return text;
 }
 
+// The first orbit's size off a Hopf point, in (v, S): small enough that it
+// is the normal form's circle (the parameter off by its square, 1e-6), large
+// enough that shooting tells it from the equilibrium.
+constexpr double kHopfAmplitude = 1e-3;
+
 }  // namespace
 
 std::vector<std::string> ContinuationResult::specialLines() const {
@@ -115,6 +120,50 @@ ContinuationResult continueAttractor(const scene::Scene& scene,
                             "the attractor (" + std::string(analysis::toString(c.motion)) +
                                 ") cannot be followed: " + e.what());
   }
+  return result;
+}
+
+ContinuationResult continueFromPoint(const scene::Scene& scene,
+                                     const model::ParameterInfo& parameter, double to,
+                                     const StoredSpecialPoint& start) {
+  const std::string key = "model." + std::string(parameter.key);
+  const std::string where = "point " + std::to_string(start.id);
+  if (start.param != key) {
+    throw scene::InputError({.origin = "--start"}, "",
+                            where + " is of " + start.param + ", not of --param " + key);
+  }
+  if (start.type != "hopf") {
+    throw scene::InputError({.origin = "--start"}, "",
+                            where + " is a " + start.type +
+                                " point; a branch is started from a hopf point");
+  }
+  if (scene.run.equations != simulation::Equations::kFull) {
+    throw scene::InputError(scene.where("model.equations"), "model.equations",
+                            "continuation follows the full equations; this scene uses the "
+                            "reduced ones");
+  }
+  model::Parameters at = scene.run.parameters;
+  parameter.of(at) = start.value;
+  // A Hopf point of the scene's equations, to the file's 12 digits.
+  if (model::FullModel(at).coreDerivative(start.state).norm() > 1e-8) {
+    throw scene::InputError({.origin = "--start"}, "",
+                            where + " is no equilibrium of this scene's equations at " + key +
+                                " = " + number(start.value) +
+                                " (its other numbers differ from the run that found it?)");
+  }
+  ContinuationResult result;
+  result.parameter = &parameter;
+  const analysis::ContinuationSettings settings{.to = to};
+  try {
+    const analysis::OrbitGuess guess = analysis::orbitNearHopf(
+        scene.run.parameters, parameter, start.state, start.value, kHopfAmplitude);
+    parameter.of(at) = guess.param;
+    result.orbits = analysis::continueOrbit(at, parameter, guess.state, guess.period, settings);
+  } catch (const std::invalid_argument& e) {
+    throw scene::InputError({.origin = "--start"}, "",
+                            "no orbit from " + where + ": " + std::string(e.what()));
+  }
+  result.attractor = result.orbits->points.front().motion;
   return result;
 }
 

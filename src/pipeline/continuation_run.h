@@ -8,6 +8,7 @@
 #include "analysis/motion_classifier.h"
 #include "analysis/orbit_continuation.h"
 #include "model/parameter_info.h"
+#include "pipeline/special_points_file.h"
 #include "scene/scene.h"
 
 // `spp continue`: the scene's attractor, simulated past its transient and
@@ -40,6 +41,16 @@ const model::ParameterInfo& continuationParameter(const std::string& key, const 
 // SimulationFailure where the run blows up.
 ContinuationResult continueAttractor(const scene::Scene& scene,
                                      const model::ParameterInfo& parameter, double to);
+
+// The branch that starts at a special point of an earlier run (--start):
+// from a Hopf point, the periodic orbit born there (orbitNearHopf, then
+// followed towards `to`). The scene gives the other numbers of the model,
+// which must be those the point was found at: a point that is no
+// equilibrium of the scene's equations is refused. InputError at --start
+// for a point of another parameter or of a type no branch starts at.
+ContinuationResult continueFromPoint(const scene::Scene& scene,
+                                     const model::ParameterInfo& parameter, double to,
+                                     const StoredSpecialPoint& start);
 
 // parameter,branch,stable,motion,period,v_mean,s_mean,omega_over_omega0,eta,
 // leading_eigenvalue,largest_multiplier: one row a point of the branch.

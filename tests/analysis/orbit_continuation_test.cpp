@@ -4,6 +4,9 @@
 
 #include <cmath>
 
+#include "analysis/analytic.h"
+#include "analysis/equilibrium_continuation.h"
+#include "analysis/stability.h"
 #include "model/parameter_list.h"
 #include "simulation/run.h"
 #include "support/parameters.h"
@@ -84,6 +87,75 @@ TEST(OrbitContinuation, TheZigzag1BranchHasATorusPointAtG062833) {
     EXPECT_EQ(q.stable, q.param > torus.at.param) << q.param;
     EXPECT_EQ(q.motion.motion, Motion::kZigzag1) << q.param << " " << q.motion.reason;
   }
+}
+
+// The largest |v1| over one period from `state`: the zigzag's sideways
+// swing, 0 on the straight fall (gravity along -y).
+double sidewaysSwing(const model::Parameters& p, const model::FullModel::Core& state,
+                     double period) {
+  simulation::RunSpec run;
+  run.parameters = p;
+  run.initial.v = {state[0], state[1]};
+  run.initial.S = {state[2], state[3]};
+  run.integrator.rtol = 1e-11;
+  run.integrator.atol = 1e-13;
+  run.time.transient = 0.0;
+  run.time.duration = period;
+  double most = 0.0;
+  simulation::RunCallbacks callbacks;
+  callbacks.onSample = [&](const simulation::Sample& s) { most = std::max(most, std::abs(s.v1)); };
+  simulation::run(run, period / 400.0, callbacks);
+  return most;
+}
+
+// The orbit born at the straight fall's Hopf point g* (gamma = 2, kappa =
+// 0.75): by the Hopf normal form its size a goes as sqrt|g - g*| and its
+// period as 2 pi / omega_H + O(a^2), so that halving a quarters both the
+// distance to g* and the period's excess; the next terms are O(a^4), a
+// relative correction of order a^2 (measured: the ratios are 4 and 2 to
+// 1e-3 at a = 0.04): to 1 per cent here.
+TEST(OrbitContinuation, TheOrbitBornAtTheHopfPointShrinksOntoItWithPeriod2PiOverOmega) {
+  const model::Parameters base = test::params(2.0, 0.75, 1.0);
+  const model::ParameterInfo& g = *model::findParameter("g");
+  const double gStar = hopfForceGravity(base);
+  const EquilibriumBranch falling =
+      continueEquilibrium(base, g, *fallingState(model::FullModel(base)), {.to = 0.5});
+  ASSERT_EQ(falling.special.size(), 1u) << falling.stop;
+  const EquilibriumPoint& hopf = falling.special[0].at;
+  ASSERT_NEAR(hopf.param, gStar, 1e-9);
+  const double periodH = 2.0 * M_PI / hopf.eigenvalues.imag().cwiseAbs().maxCoeff();
+
+  const double sizes[] = {0.04, 0.02, 0.01};
+  double distance[3], excess[3], swing[3];
+  for (int i = 0; i < 3; ++i) {
+    const OrbitGuess o = orbitNearHopf(base, g, hopf.state, hopf.param, sizes[i]);
+    model::Parameters at = base;
+    at.g = o.param;
+    distance[i] = gStar - o.param;
+    excess[i] = o.period - periodH;
+    swing[i] = sidewaysSwing(at, o.state, o.period);
+    // Born below g*, where the straight fall is unstable (supercritical).
+    EXPECT_GT(distance[i], 0.0) << sizes[i];
+    EXPECT_GT(swing[i], 0.1 * sizes[i]) << "collapsed onto the equilibrium";
+  }
+  for (int i = 0; i < 2; ++i) {
+    EXPECT_NEAR(distance[i] / distance[i + 1], 4.0, 0.04) << sizes[i];
+    EXPECT_NEAR(excess[i] / excess[i + 1], 4.0, 0.04) << sizes[i];
+    // The swing, measured by direct simulation, halves with the size held.
+    EXPECT_NEAR(swing[i] / swing[i + 1], 2.0, 0.02) << sizes[i];
+  }
+  // At the smallest: g* and 2 pi / omega_H to the O(a^2) left.
+  EXPECT_LT(distance[2], 1e-3);
+  EXPECT_LT(std::abs(excess[2]), 0.05);
+  // Followed from there, the branch is the zigzag-1 orbit, stable.
+  model::Parameters at = base;
+  const OrbitGuess o = orbitNearHopf(base, g, hopf.state, hopf.param, 0.01);
+  at.g = o.param;
+  const OrbitBranch b = continueOrbit(at, g, o.state, o.period, {.to = gStar - 0.05});
+  ASSERT_GE(b.points.size(), 3u) << b.stop;
+  EXPECT_NE(b.stop.find("reached"), std::string::npos) << b.stop;
+  EXPECT_TRUE(b.points.back().stable);
+  EXPECT_EQ(b.points.back().motion.motion, Motion::kZigzag1) << b.points.back().motion.reason;
 }
 
 }  // namespace

@@ -62,6 +62,52 @@ TEST(ContinueCli, DrawsTheBranchWithItsUnstablePartDashed) {
       << r.err;
 }
 
+// From the Hopf point of the straight fall, the orbit born there: its first
+// orbit within 1e-5 of g* (the normal form puts it a^2 ~ 1e-6 away) with
+// the Hopf point's period 2 pi / omega to 1e-3 (its excess is O(a^2) too),
+// and the zigzag-1 orbit, stable, further down.
+TEST(ContinueCli, StartsTheOrbitBornAtAHopfPoint) {
+  TempDir dir;
+  const fs::path points = dir.path() / "points.json", table = dir.path() / "zz.csv";
+  ProgramResult r = runSpp("continue " + kFalling + " --param model.g --to 0.5 --points " +
+                           points.string());
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  const std::string json = readFile(points);
+  const std::size_t at = json.find("\"period\": ");
+  ASSERT_NE(at, std::string::npos) << json;
+  const double periodH = std::stod(json.substr(at + 10));
+  r = runSpp("continue " + kFalling + " --param model.g --to 0.6 --start " + points.string() +
+             "#1 --table " + table.string());
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  const std::string csv = readFile(table);
+  const std::size_t row = csv.find('\n') + 1;
+  // parameter,branch,stable,motion,period,...
+  const double g = std::stod(csv.substr(row));
+  const std::size_t periodAt = csv.find(',', csv.find(',', csv.find(',', csv.find(',', row) + 1) + 1) + 1) + 1;
+  const double gStar = analysis::hopfForceGravity(params(2.0, 0.75));
+  EXPECT_LT(g, gStar);
+  EXPECT_NEAR(g, gStar, 1e-5);
+  EXPECT_NEAR(std::stod(csv.substr(periodAt)), periodH, 1e-3);
+  EXPECT_NE(csv.find("\n0.6,0,true,zigzag-1,"), std::string::npos) << csv.substr(csv.size() - 300);
+  struct Case {
+    std::string start, says;
+  } cases[] = {
+      {points.string(), "--start: error: expected POINTS.json#ID"},
+      {points.string() + "#7", "has no point of id 7"},
+      {(dir.path() / "none.json").string() + "#1", "cannot read"},
+  };
+  for (const Case& c : cases) {
+    r = runSpp("continue " + kFalling + " --param model.g --to 0.6 --start " + c.start);
+    EXPECT_EQ(r.exitCode, 2) << c.start << "\n" << r.err;
+    EXPECT_NE(r.err.find(c.says), std::string::npos) << c.start << "\n" << r.err;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+  }
+  r = runSpp("continue " + kFalling + " --param model.gamma --to 1 --start " + points.string() +
+             "#1");
+  EXPECT_EQ(r.exitCode, 2) << r.err;
+  EXPECT_NE(r.err.find("is of model.g, not of --param model.gamma"), std::string::npos) << r.err;
+}
+
 TEST(ContinueCli, RefusesWhatItCannotFollowWithOneLine) {
   const std::string reduced =
       std::string(SPP_SOURCE_DIR) + "/scenes/paper/fig10c_reduced_g0245132.toml";

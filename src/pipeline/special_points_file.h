@@ -1,0 +1,23 @@
+#pragma once
+
+#include <string>
+
+#include "model/full_model.h"
+
+// Reading back a special point of `spp continue --points FILE.json`, for
+// `--start FILE.json#ID`: the branch switched onto there.
+namespace spp::pipeline {
+
+struct StoredSpecialPoint {
+  int id = 0;
+  std::string type;   // "hopf", "branch-point", ...
+  std::string param;  // "model.g"
+  double value = 0.0;
+  model::FullModel::Core state = model::FullModel::Core::Zero();
+};
+
+// "FILE.json#ID": that file's point of that id. scene::InputError at
+// `origin` (the option) where the form, the file or the point is wrong.
+StoredSpecialPoint readSpecialPoint(const std::string& spec, const char* origin);
+
+}  // namespace spp::pipeline
