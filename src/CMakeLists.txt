@@ -32,6 +32,7 @@ add_library(spp_physics STATIC
   analysis/stability.cpp
   analysis/equilibrium_continuation.cpp
   analysis/orbit_continuation.cpp
+  analysis/hopf_curve.cpp
   analysis/winding_bound.cpp
 )
 target_include_directories(spp_physics PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

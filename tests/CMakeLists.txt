@@ -44,6 +44,7 @@ spp_test(analysis_tests
   SOURCES analysis/analytic_test.cpp analysis/stability_test.cpp analysis/phase_fixed_points_test.cpp
           analysis/motion_classifier_test.cpp analysis/winding_bound_test.cpp
           analysis/drift_angle_test.cpp analysis/equilibrium_continuation_test.cpp
+          analysis/hopf_curve_test.cpp
           analysis/orbit_continuation_test.cpp
   LIBS spp_simulation LABELS analysis)
 

@@ -25,6 +25,8 @@ struct ContinueOptions {
   std::string table, points;
   std::string figure;
   std::string start;
+  std::string param2, lines;
+  double to2 = 0.0;
   std::string measure = "v_mean";
   FigureOptions figureOptions;
   std::vector<std::string> sets;
@@ -39,12 +41,18 @@ int runContinue(const ContinueOptions& o) {
     throw scene::InputError({.origin = "--measure"}, "",
                             "expected v_mean, s_mean or period, got \"" + o.measure + "\"");
   }
+  const model::ParameterInfo* param2 = nullptr;
+  if (!o.param2.empty()) {
+    param2 = &pipeline::continuationParameter(o.param2, "--param2");
+    if (const auto problem = scene::rangeProblem(o.to2, param2->range))
+      throw scene::InputError({.origin = "--to2"}, "", *problem);
+  }
   std::optional<pipeline::FigureSize> size;
   if (!o.figure.empty()) {
     checkFigurePath(o.figure);
     size = figureSize(o.figureOptions, pipeline::kBifurcationShape);
   }
-  const auto locks = lockOutputs({o.table, o.points, o.figure});
+  const auto locks = lockOutputs({o.table, o.points, o.figure, o.lines});
   std::optional<pipeline::StoredSpecialPoint> start;
   if (!o.start.empty()) start = pipeline::readSpecialPoint(o.start, "--start");
   const scene::Scene scene = scene::loadScene(o.scenePath, parseOverrides(o.sets));
@@ -55,23 +63,35 @@ int runContinue(const ContinueOptions& o) {
   // Checked before anything is written: no table without the figure asked for.
   if (const std::string why = pipeline::measureProblem(r, *measure); !why.empty() && size)
     throw scene::InputError({.origin = "--measure"}, "", why);
+  std::vector<analysis::HopfLine> lines;
+  if (param2) lines = pipeline::hopfLines(scene, r, *param2, o.to2);
   if (size) {
     pipeline::writeBifurcationFigure(pipeline::bifurcationDiagram(r, *measure, scene.displayTitle()),
                                      o.figure, *size);
   }
   if (!o.table.empty()) pipeline::writeContinuationTable(r, o.table);
   if (!o.points.empty()) pipeline::writeSpecialPoints(r, o.points);
+  if (param2) pipeline::writeHopfLines(lines, o.lines);
   // The special points on stdout, one a line: what the run found.
   for (const std::string& line : r.specialLines()) std::printf("%s\n", line.c_str());
   if (!output::Progress::quiet()) {
-    std::fprintf(stderr, "spp: %s followed in %s from %.6g: %zu points, %zu special, %s%s%s%s\n",
+    std::fprintf(stderr, "spp: %s followed in %s from %.6g: %zu points, %zu special, %s%s%s%s%s\n",
                  std::string(analysis::toString(r.attractor.motion)).c_str(),
                  std::string(parameter.key).c_str(),
                  start ? start->value : parameter.of(scene.run.parameters),
                  r.points(), r.specialLines().size(), r.stop().c_str(),
                  o.table.empty() ? "" : ("; wrote " + o.table).c_str(),
                  o.points.empty() ? "" : ("; wrote " + o.points).c_str(),
-                 o.figure.empty() ? "" : ("; wrote " + o.figure).c_str());
+                 o.figure.empty() ? "" : ("; wrote " + o.figure).c_str(),
+                 o.lines.empty() ? ""
+                                 : ("; " + std::to_string(lines.size()) + " Hopf line(s), wrote " +
+                                    o.lines).c_str());
+  }
+  if (!output::Progress::quiet()) {
+    for (const analysis::HopfLine& l : lines) {
+      std::fprintf(stderr, "spp: the Hopf line from %s = %.6g: %s\n", o.param.c_str(),
+                   l.points.front().param, l.stop.c_str());
+    }
   }
   return util::kExitOk;
 }
@@ -113,6 +133,21 @@ void addContinueCommand(CLI::App& app, Action& action) {
                    "deformation s; likewise) or period (orbits only)")
       ->type_name("v_mean|s_mean|period")
       ->default_str("v_mean");
+  CLI::Option* param2 =
+      command
+          ->add_option("--param2", options->param2,
+                       "Also follow each Hopf point found in a second parameter: the Hopf "
+                       "line in (KEY2, KEY), written to --lines")
+          ->type_name("KEY2");
+  CLI::Option* to2 =
+      command->add_option("--to2", options->to2, "The value of --param2 to follow the line to")
+          ->type_name("VALUE2");
+  CLI::Option* lines =
+      command->add_option("--lines", options->lines, "The Hopf lines, name,x,y (x: KEY2, y: KEY)")
+          ->type_name("FILE.csv");
+  param2->needs(to2)->needs(lines);
+  to2->needs(param2);
+  lines->needs(param2);
   addFigureOptions(*command, options->figureOptions, "8.6cm wide, a journal's column");
   addOverrideOption(*command, options->sets);
   addQuietOption(*command);

@@ -167,6 +167,43 @@ ContinuationResult continueFromPoint(const scene::Scene& scene,
   return result;
 }
 
+std::vector<analysis::HopfLine> hopfLines(const scene::Scene& scene,
+                                          const ContinuationResult& result,
+                                          const model::ParameterInfo& param2, double to2) {
+  if (&param2 == result.parameter) {
+    throw scene::InputError({.origin = "--param2"}, "", "must differ from --param");
+  }
+  if (!result.equilibria) {
+    throw scene::InputError({.origin = "--param2"}, "",
+                            "follows the Hopf points of equilibria; this branch is of orbits");
+  }
+  std::vector<analysis::HopfLine> lines;
+  for (const analysis::SpecialPoint& s : result.equilibria->special) {
+    if (s.type != analysis::SpecialType::kHopf) continue;
+    try {
+      lines.push_back(analysis::continueHopfLine(scene.run.parameters, *result.parameter, param2,
+                                                 s.at.state, s.at.param, {.to = to2}));
+    } catch (const std::invalid_argument& e) {
+      throw scene::InputError({.origin = "--param2"}, "",
+                              "the Hopf point at " + number(s.at.param) +
+                                  " cannot be followed: " + e.what());
+    }
+  }
+  return lines;
+}
+
+void writeHopfLines(const std::vector<analysis::HopfLine>& lines, const std::string& path) {
+  output::AtomicFile file(path);
+  std::FILE* out = file.handle();
+  std::fputs("name,x,y\n", out);
+  for (std::size_t i = 0; i < lines.size(); ++i) {
+    if (i) std::fputs("hopf,,\n", out);
+    for (const analysis::HopfLinePoint& p : lines[i].points)
+      std::fprintf(out, "hopf,%s,%s\n", csv(p.param2).c_str(), csv(p.param).c_str());
+  }
+  file.commit();
+}
+
 void writeContinuationTable(const ContinuationResult& result, const std::string& path) {
   output::AtomicFile file(path);
   std::FILE* out = file.handle();

@@ -5,6 +5,7 @@
 #include <optional>
 
 #include "analysis/equilibrium_continuation.h"
+#include "analysis/hopf_curve.h"
 #include "analysis/motion_classifier.h"
 #include "analysis/orbit_continuation.h"
 #include "model/parameter_info.h"
@@ -51,6 +52,18 @@ ContinuationResult continueAttractor(const scene::Scene& scene,
 ContinuationResult continueFromPoint(const scene::Scene& scene,
                                      const model::ParameterInfo& parameter, double to,
                                      const StoredSpecialPoint& start);
+
+// The line of each Hopf point of an equilibrium branch in (--param,
+// `param2`), followed until param2 reaches `to2`. InputError at --param2
+// where the branch is of orbits or param2 is --param.
+std::vector<analysis::HopfLine> hopfLines(const scene::Scene& scene,
+                                          const ContinuationResult& result,
+                                          const model::ParameterInfo& param2, double to2);
+
+// name,x,y rows as `spp diagram --lines` writes them: "hopf", x the second
+// parameter, y the first (Fig 1's axes for --param model.g --param2
+// model.gamma); a row "hopf,," between two lines.
+void writeHopfLines(const std::vector<analysis::HopfLine>& lines, const std::string& path);
 
 // parameter,branch,stable,motion,period,v_mean,s_mean,omega_over_omega0,eta,
 // leading_eigenvalue,largest_multiplier: one row a point of the branch.

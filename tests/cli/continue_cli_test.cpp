@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <filesystem>
+#include <sstream>
 #include <string>
 
 #include "analysis/analytic.h"
@@ -106,6 +107,36 @@ TEST(ContinueCli, StartsTheOrbitBornAtAHopfPoint) {
              "#1");
   EXPECT_EQ(r.exitCode, 2) << r.err;
   EXPECT_NE(r.err.find("is of model.g, not of --param model.gamma"), std::string::npos) << r.err;
+}
+
+// The Hopf point found in g followed in gamma: the line g*(gamma) of Eq. 48
+// as name,x,y rows, x = gamma, y = g, to 1e-6 (the line is solved to 1e-11).
+TEST(ContinueCli, FollowsTheHopfPointInASecondParameter) {
+  TempDir dir;
+  const fs::path lines = dir.path() / "hopf.csv";
+  ProgramResult r = runSpp("continue " + kFalling +
+                           " --param model.g --to 0.5 --param2 model.gamma --to2 3 --lines " +
+                           lines.string());
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  std::istringstream in(readFile(lines));
+  std::string row;
+  std::getline(in, row);
+  EXPECT_EQ(row, "name,x,y");
+  int rows = 0;
+  double lastGamma = 0;
+  while (std::getline(in, row)) {
+    ASSERT_EQ(row.rfind("hopf,", 0), 0u) << row;
+    const std::size_t comma = row.find(',', 5);
+    const double gamma = std::stod(row.substr(5, comma - 5)), g = std::stod(row.substr(comma + 1));
+    EXPECT_NEAR(g, analysis::hopfForceGravity(params(gamma, 0.75)), 1e-6) << row;
+    lastGamma = gamma;
+    ++rows;
+  }
+  EXPECT_GE(rows, 3);
+  EXPECT_DOUBLE_EQ(lastGamma, 3.0);
+  r = runSpp("continue " + kFalling + " --param model.g --to 0.5 --param2 model.gamma --to2 3");
+  EXPECT_EQ(r.exitCode, 2) << r.err;
+  EXPECT_NE(r.err.find("--lines"), std::string::npos) << r.err;
 }
 
 TEST(ContinueCli, RefusesWhatItCannotFollowWithOneLine) {
