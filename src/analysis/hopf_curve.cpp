@@ -37,9 +37,7 @@ class HopfSystem {
     q_.of(m) = x[5];
     return FullModel(m);
   }
-  double realPart(const X& x) const {
-    return criticalPair(at(x).jacobian(x.head<4>())).real();
-  }
+  double realPart(const X& x) const { return criticalPair(at(x).jacobian(x.head<4>())).real(); }
 
   std::optional<arclength::Linearisation<kN>> operator()(const X& x) const {
     arclength::Linearisation<kN> l;
@@ -121,8 +119,7 @@ HopfLine continueHopfLine(const model::Parameters& base, const model::ParameterI
       step *= 0.5;
       if (step < settings.minStep) {
         line.stop = "no convergence beyond " + describe(param2, x[5]) +
-                    " (omega = " +
-                    std::to_string(line.points.back().omega) +
+                    " (omega = " + std::to_string(line.points.back().omega) +
                     " there; near 0: a Bogdanov-Takens point, or the end of the line)";
         return line;
       }
@@ -147,11 +144,13 @@ HopfLine continueHopfLine(const model::Parameters& base, const model::ParameterI
     x = *next;
     line.points.push_back(pointOf(system, x));
     if (!parameter.range.contains(x[4]) || !param2.range.contains(x[5])) {
-      line.stop = "left the range of " + std::string(parameter.key) + " or " +
-                  std::string(param2.key);
+      line.stop =
+          "left the range of " + std::string(parameter.key) + " or " + std::string(param2.key);
       return line;
     }
-    step = std::min({iterations <= 3 ? 1.3 * step : iterations >= 6 ? 0.7 * step : step,
+    step = std::min({iterations <= 3   ? 1.3 * step
+                     : iterations >= 6 ? 0.7 * step
+                                       : step,
                      settings.maxStep});
   }
   line.stop = "stopped after " + std::to_string(settings.maxPoints) + " points";

@@ -44,6 +44,8 @@ int runContinue(const ContinueOptions& o) {
   const model::ParameterInfo* param2 = nullptr;
   if (!o.param2.empty()) {
     param2 = &pipeline::continuationParameter(o.param2, "--param2");
+    if (param2 == &parameter)
+      throw scene::InputError({.origin = "--param2"}, "", "must differ from --param");
     if (const auto problem = scene::rangeProblem(o.to2, param2->range))
       throw scene::InputError({.origin = "--to2"}, "", *problem);
   }
@@ -66,8 +68,8 @@ int runContinue(const ContinueOptions& o) {
   std::vector<analysis::HopfLine> lines;
   if (param2) lines = pipeline::hopfLines(scene, r, *param2, o.to2);
   if (size) {
-    pipeline::writeBifurcationFigure(pipeline::bifurcationDiagram(r, *measure, scene.displayTitle()),
-                                     o.figure, *size);
+    pipeline::writeBifurcationFigure(
+        pipeline::bifurcationDiagram(r, *measure, scene.displayTitle()), o.figure, *size);
   }
   if (!o.table.empty()) pipeline::writeContinuationTable(r, o.table);
   if (!o.points.empty()) pipeline::writeSpecialPoints(r, o.points);
@@ -86,8 +88,6 @@ int runContinue(const ContinueOptions& o) {
                  o.lines.empty() ? ""
                                  : ("; " + std::to_string(lines.size()) + " Hopf line(s), wrote " +
                                     o.lines).c_str());
-  }
-  if (!output::Progress::quiet()) {
     for (const analysis::HopfLine& l : lines) {
       std::fprintf(stderr, "spp: the Hopf line from %s = %.6g: %s\n", o.param.c_str(),
                    l.points.front().param, l.stop.c_str());

@@ -101,9 +101,9 @@ void describeBifurcationDiagram(const BifurcationDiagram& d, const PixelRect& re
     return Marker{at, specialPointMarker(p.type), t.px(kMarkerPt), palette::kText, t.px(0.75)};
   };
   for (const BifurcationPoint& p : d.special) {
-    legend.push_back(markerEntry(markerOf(p, Vec2::Zero()), specialPointName(p.type) + ", " +
-                                                                d.paramSymbol + " = " +
-                                                                formatNumber(p.param)));
+    legend.push_back(markerEntry(
+        markerOf(p, Vec2::Zero()),
+        specialPointName(p.type) + ", " + d.paramSymbol + " = " + formatNumber(p.param)));
   }
 
   const AxisSpec x{x0, x1, niceTicks(x0, x1, 6), d.xLabel, true};
@@ -140,7 +140,8 @@ void describeBifurcationDiagram(const BifurcationDiagram& d, const PixelRect& re
           next = toPlot(junction.x(), junction.y());
         }
       }
-      if (run.size() > 1) view.shapes.emplace_back(branchLine(std::move(run), s[j].stable, color, t));
+      if (run.size() > 1)
+        view.shapes.emplace_back(branchLine(std::move(run), s[j].stable, color, t));
       run.clear();
     }
   }

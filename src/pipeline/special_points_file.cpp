@@ -112,9 +112,7 @@ class Parser {
 }  // namespace
 
 StoredSpecialPoint readSpecialPoint(const std::string& spec, const char* origin) {
-  auto fail = [&](const std::string& why) {
-    throw scene::InputError({.origin = origin}, "", why);
-  };
+  auto fail = [&](const std::string& why) { throw scene::InputError({.origin = origin}, "", why); };
   const std::size_t hash = spec.rfind('#');
   if (hash == std::string::npos || hash + 1 == spec.size()) {
     fail("expected POINTS.json#ID (a file of --points and a point's id), got \"" + spec + "\"");
@@ -122,7 +120,8 @@ StoredSpecialPoint readSpecialPoint(const std::string& spec, const char* origin)
   const std::string path = spec.substr(0, hash), idText = spec.substr(hash + 1);
   char* end = nullptr;
   const long id = std::strtol(idText.c_str(), &end, 10);
-  if (*end != '\0' || id < 1) fail("expected a point's id (1, 2, ...) after '#', got \"" + idText + "\"");
+  if (*end != '\0' || id < 1)
+    fail("expected a point's id (1, 2, ...) after '#', got \"" + idText + "\"");
   std::ifstream in(path);
   if (!in) fail("cannot read " + path);
   std::ostringstream text;
@@ -133,7 +132,8 @@ StoredSpecialPoint readSpecialPoint(const std::string& spec, const char* origin)
   }
   for (const Json& p : list.items) {
     const Json* pid = p.field("id");
-    if (!pid || pid->kind != Json::Kind::kNumber || pid->number != static_cast<double>(id)) continue;
+    if (!pid || pid->kind != Json::Kind::kNumber || pid->number != static_cast<double>(id))
+      continue;
     const Json *type = p.field("type"), *param = p.field("param"), *value = p.field("value"),
                *state = p.field("state");
     if (!type || !param || !value || !state || state->kind != Json::Kind::kArray ||

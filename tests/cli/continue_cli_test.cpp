@@ -84,7 +84,8 @@ TEST(ContinueCli, StartsTheOrbitBornAtAHopfPoint) {
   const std::size_t row = csv.find('\n') + 1;
   // parameter,branch,stable,motion,period,...
   const double g = std::stod(csv.substr(row));
-  const std::size_t periodAt = csv.find(',', csv.find(',', csv.find(',', csv.find(',', row) + 1) + 1) + 1) + 1;
+  std::size_t periodAt = row;  // after the fourth comma
+  for (int i = 0; i < 4; ++i) periodAt = csv.find(',', periodAt) + 1;
   const double gStar = analysis::hopfForceGravity(params(2.0, 0.75));
   EXPECT_LT(g, gStar);
   EXPECT_NEAR(g, gStar, 1e-5);
