@@ -32,6 +32,7 @@ add_library(spp_physics STATIC
   analysis/stability.cpp
   analysis/equilibrium_continuation.cpp
   analysis/orbit_continuation.cpp
+  analysis/hopf_curve.cpp
   analysis/winding_bound.cpp
 )
 target_include_directories(spp_physics PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
@@ -73,6 +74,7 @@ add_library(spp_frame STATIC
   frame/particle_view.cpp
   frame/basins_figure.cpp
   frame/phase_portrait.cpp
+  frame/bifurcation_diagram.cpp
   frame/region_outline.cpp
   frame/phase_diagram.cpp
   frame/text_format.cpp
@@ -146,7 +148,9 @@ add_library(spp_pipeline STATIC
   pipeline/boundary_refinement.cpp
   pipeline/classify_run.cpp
   pipeline/computed_lines.cpp
+  pipeline/bifurcation_figure.cpp
   pipeline/continuation_run.cpp
+  pipeline/special_points_file.cpp
   pipeline/early_classify.cpp
   pipeline/diagram_figure.cpp
   pipeline/figure_output.cpp

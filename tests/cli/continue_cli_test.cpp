@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <filesystem>
+#include <sstream>
 #include <string>
 
 #include "analysis/analytic.h"
@@ -37,6 +38,106 @@ TEST(ContinueCli, FindsTheHopfPointOfTheStraightFallingMotionAtGStar) {
   const std::string json = readFile(points);
   EXPECT_NE(json.find("\"type\": \"hopf\""), std::string::npos) << json;
   EXPECT_NE(json.find("\"param\": \"model.g\""), std::string::npos) << json;
+}
+
+// The branch as a figure: a vector one, so that its dashes are read back as
+// the path's dash pattern; a period asked of equilibria refused before
+// anything is written.
+TEST(ContinueCli, DrawsTheBranchWithItsUnstablePartDashed) {
+  TempDir dir;
+  const fs::path svg = dir.path() / "falling.svg", table = dir.path() / "t.csv";
+  ProgramResult r = runSpp("continue " + kFalling + " --param model.g --to 0.3 -o " + svg.string());
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  const std::string text = readFile(svg);
+  EXPECT_NE(text.find("stroke-dasharray"), std::string::npos) << "the unstable part dashed";
+  EXPECT_NE(r.err.find("wrote " + svg.string()), std::string::npos) << r.err;
+  r = runSpp("continue " + kFalling + " --param model.g --to 0.3 --measure period -o " +
+             (dir.path() / "p.png").string() + " --table " + table.string());
+  EXPECT_EQ(r.exitCode, 2) << r.err;
+  EXPECT_NE(r.err.find("--measure: error: period is an orbit's"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(table)) << "nothing half-written";
+  r = runSpp("continue " + kFalling + " --param model.g --to 0.3 --measure speed -o " +
+             (dir.path() / "p.png").string());
+  EXPECT_EQ(r.exitCode, 2) << r.err;
+  EXPECT_NE(r.err.find("--measure: error: expected v_mean, s_mean or period"), std::string::npos)
+      << r.err;
+}
+
+// From the Hopf point of the straight fall, the orbit born there: its first
+// orbit within 1e-5 of g* (the normal form puts it a^2 ~ 1e-6 away) with
+// the Hopf point's period 2 pi / omega to 1e-3 (its excess is O(a^2) too),
+// and the zigzag-1 orbit, stable, further down.
+TEST(ContinueCli, StartsTheOrbitBornAtAHopfPoint) {
+  TempDir dir;
+  const fs::path points = dir.path() / "points.json", table = dir.path() / "zz.csv";
+  ProgramResult r = runSpp("continue " + kFalling + " --param model.g --to 0.5 --points " +
+                           points.string());
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  const std::string json = readFile(points);
+  const std::size_t at = json.find("\"period\": ");
+  ASSERT_NE(at, std::string::npos) << json;
+  const double periodH = std::stod(json.substr(at + 10));
+  r = runSpp("continue " + kFalling + " --param model.g --to 0.6 --start " + points.string() +
+             "#1 --table " + table.string());
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  const std::string csv = readFile(table);
+  const std::size_t row = csv.find('\n') + 1;
+  // parameter,branch,stable,motion,period,...
+  const double g = std::stod(csv.substr(row));
+  std::size_t periodAt = row;  // after the fourth comma
+  for (int i = 0; i < 4; ++i) periodAt = csv.find(',', periodAt) + 1;
+  const double gStar = analysis::hopfForceGravity(params(2.0, 0.75));
+  EXPECT_LT(g, gStar);
+  EXPECT_NEAR(g, gStar, 1e-5);
+  EXPECT_NEAR(std::stod(csv.substr(periodAt)), periodH, 1e-3);
+  EXPECT_NE(csv.find("\n0.6,0,true,zigzag-1,"), std::string::npos) << csv.substr(csv.size() - 300);
+  struct Case {
+    std::string start, says;
+  } cases[] = {
+      {points.string(), "--start: error: expected POINTS.json#ID"},
+      {points.string() + "#7", "has no point of id 7"},
+      {(dir.path() / "none.json").string() + "#1", "cannot read"},
+  };
+  for (const Case& c : cases) {
+    r = runSpp("continue " + kFalling + " --param model.g --to 0.6 --start " + c.start);
+    EXPECT_EQ(r.exitCode, 2) << c.start << "\n" << r.err;
+    EXPECT_NE(r.err.find(c.says), std::string::npos) << c.start << "\n" << r.err;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+  }
+  r = runSpp("continue " + kFalling + " --param model.gamma --to 1 --start " + points.string() +
+             "#1");
+  EXPECT_EQ(r.exitCode, 2) << r.err;
+  EXPECT_NE(r.err.find("is of model.g, not of --param model.gamma"), std::string::npos) << r.err;
+}
+
+// The Hopf point found in g followed in gamma: the line g*(gamma) of Eq. 48
+// as name,x,y rows, x = gamma, y = g, to 1e-6 (the line is solved to 1e-11).
+TEST(ContinueCli, FollowsTheHopfPointInASecondParameter) {
+  TempDir dir;
+  const fs::path lines = dir.path() / "hopf.csv";
+  ProgramResult r = runSpp("continue " + kFalling +
+                           " --param model.g --to 0.5 --param2 model.gamma --to2 3 --lines " +
+                           lines.string());
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  std::istringstream in(readFile(lines));
+  std::string row;
+  std::getline(in, row);
+  EXPECT_EQ(row, "name,x,y");
+  int rows = 0;
+  double lastGamma = 0;
+  while (std::getline(in, row)) {
+    ASSERT_EQ(row.rfind("hopf,", 0), 0u) << row;
+    const std::size_t comma = row.find(',', 5);
+    const double gamma = std::stod(row.substr(5, comma - 5)), g = std::stod(row.substr(comma + 1));
+    EXPECT_NEAR(g, analysis::hopfForceGravity(params(gamma, 0.75)), 1e-6) << row;
+    lastGamma = gamma;
+    ++rows;
+  }
+  EXPECT_GE(rows, 3);
+  EXPECT_DOUBLE_EQ(lastGamma, 3.0);
+  r = runSpp("continue " + kFalling + " --param model.g --to 0.5 --param2 model.gamma --to2 3");
+  EXPECT_EQ(r.exitCode, 2) << r.err;
+  EXPECT_NE(r.err.find("--lines"), std::string::npos) << r.err;
 }
 
 TEST(ContinueCli, RefusesWhatItCannotFollowWithOneLine) {

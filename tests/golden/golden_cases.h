@@ -12,7 +12,8 @@ namespace spp::test {
 // there (relative to OUT, or empty when OUT is the PNG itself).
 struct GoldenCase {
   std::string name;  // tests/golden/NAME.png
-  std::string kind;  // frame, layout, portrait, diagram, scan, trace, figure, basins, text
+  std::string kind;  // frame, layout, portrait, diagram, scan, trace, figure, basins, continue,
+                     // text
   std::string args;
   std::string produced;
 };
@@ -79,6 +80,12 @@ inline std::vector<GoldenCase> goldenCases() {
                        "gravity/zigzag1.toml --set model.gamma=0.7 --set model.g=0.15 "
                        "--set time.transient=1500 --set time.duration=500 --samples 64 -q -o OUT" +
                        figure,
+                   ""});
+  // The bifurcation diagram of spp continue: the straight fall's branch in g,
+  // stable above its Hopf point and dashed below, the point marked and named.
+  cases.push_back({"continue_falling", "continue",
+                   "continue " + scenes +
+                       "gravity/straight_falling.toml --param model.g --to 0.3 -o OUT" + figure,
                    ""});
   cases.push_back({"text_sample", "text",
                    "render " + here + "scenes/text_sample.toml -o OUT --png-level 9",
