@@ -10,7 +10,7 @@ cd "$(dirname "${BASH_SOURCE[0]}")/.."
 cmake --build build --target golden_tests spp >/dev/null
 rm -rf build/golden/actual
 # The run fails where images changed: that is what this script is for.
-build/tests/golden_tests --gtest_filter='Images/*:GoldenRenderer.*' >/dev/null || true
+build/tests/golden_tests --gtest_filter='Images/*:Figures/*:GoldenRenderer.*' >/dev/null || true
 
 changed=0
 for actual in build/golden/actual/*.png; do

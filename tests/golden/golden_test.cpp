@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdlib>
 #include <map>
 
 #include "compare/image_compare.h"
@@ -57,6 +58,55 @@ TEST_P(Golden, MatchesItsGolden) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Images, Golden, testing::ValuesIn(goldenCases()),
+                         [](const testing::TestParamInfo<GoldenCase>& p) { return p.param.name; });
+
+// The figures again as PDF, drawn back by poppler (pdftoppm) at the figure's
+// own dpi: the vector path has goldens of its own, held to the same
+// thresholds, so that a change in what cairo is given shows there even
+// where the PNG stays the same. Needs poppler-utils (the test job installs it).
+std::vector<GoldenCase> figureCases() {
+  std::vector<GoldenCase> out;
+  for (const GoldenCase& c : goldenCases()) {
+    if (c.produced.empty() && c.kind != "text") out.push_back(c);
+  }
+  return out;
+}
+
+output::Image renderPdf(const GoldenCase& c) {
+  TempDir dir;
+  const fs::path pdf = dir.path() / "figure.pdf";
+  std::string args = c.args;
+  args.replace(args.find("OUT"), 3, pdf.string());
+  const ProgramResult r = runSpp(args);
+  if (r.exitCode != 0) {
+    ADD_FAILURE() << "spp " << args << " exited " << r.exitCode << ": " << r.err;
+    return {};
+  }
+  // The PNG's resolution: --dpi N, else 300; a figure sized in pixels is a
+  // page of a point a pixel.
+  std::string dpi = "300";
+  if (const std::size_t at = c.args.find("--dpi "); at != std::string::npos) {
+    dpi = c.args.substr(at + 6, c.args.find(' ', at + 6) - at - 6);
+  }
+  const fs::path png = dir.path() / "drawn";
+  const std::string command =
+      "pdftoppm -r " + dpi + " -png -singlefile " + pdf.string() + " " + png.string();
+  if (std::system(command.c_str()) != 0) {
+    ADD_FAILURE() << command << " failed";
+    return {};
+  }
+  return output::readPng(png.string() + ".png");
+}
+
+class GoldenPdf : public testing::TestWithParam<GoldenCase> {};
+
+TEST_P(GoldenPdf, DrawnBackMatchesItsGolden) {
+  const output::Image image = renderPdf(GetParam());
+  ASSERT_GT(image.width, 0);
+  EXPECT_TRUE(matchesGolden(GetParam().name + "_pdf", image));
+}
+
+INSTANTIATE_TEST_SUITE_P(Figures, GoldenPdf, testing::ValuesIn(figureCases()),
                          [](const testing::TestParamInfo<GoldenCase>& p) { return p.param.name; });
 
 // The renderer alone, on a frame built by hand (body, trail, arrows, a
