@@ -113,23 +113,8 @@ void describeBasinsFigure(const BasinsFigure& f, const PixelRect& rect, const Ty
   for (const Vec2& at : f.failed) place(failedMarker(size), at);
   out.views.push_back(std::move(marks));
 
-  View ticks = pixelView(rect);
-  describeAxes(plot, phiAxis(), psiAxis(), layout, t, ticks, out);
-  describeTitle(f.title, plot, rect, layout, t, out);
-  double y = firstRowUnder(plot, phiAxis(), layout, t);
-  const double left = rect.x + margins.left, right = rect.x + rect.width - t.px(layout.edge);
-  if (!f.subtitle.empty()) {
-    Label line{.text = f.subtitle,
-               .position = {left, y},
-               .sizePx = t.px(layout.legendSize),
-               .color = palette::kSubtleText,
-               .anchor = Anchor::kLeft};
-    line.maxWidthPx = right - left;
-    out.labels.push_back(std::move(line));
-    y += t.px(layout.legendRowHeight);
-  }
-  describeLegendRows(legend, {left, y}, right, layout, t, ticks, out);
-  out.views.push_back(std::move(ticks));
+  describeSurround(plot, rect, margins, phiAxis(), psiAxis(), f.title, f.subtitle, legend, layout,
+                   t, out);
 }
 
 }  // namespace spp::frame

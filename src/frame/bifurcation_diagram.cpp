@@ -154,12 +154,7 @@ void describeBifurcationDiagram(const BifurcationDiagram& d, const PixelRect& re
   out.views.push_back(std::move(view));
   out.views.push_back(std::move(marks));
 
-  View pixels = pixelView(rect);
-  describeAxes(plot, x, y, layout, t, pixels, out);
-  describeTitle(d.title, plot, rect, layout, t, out);
-  describeLegendRows(legend, {left, firstRowUnder(plot, x, layout, t)}, right, layout, t, pixels,
-                     out);
-  out.views.push_back(std::move(pixels));
+  describeSurround(plot, rect, margins, x, y, d.title, "", legend, layout, t, out);
 }
 
 }  // namespace spp::frame

@@ -11,7 +11,8 @@ std::string parameterLine(const RunCaption& caption) {
   for (const model::ParameterInfo& info : model::kModelParameters) {
     const double value = info.of(caption.parameters);
     if (!info.alwaysInCaption && value == info.fallback()) continue;
-    line += (line.empty() ? "" : "    ") + std::string(info.symbol) + " = " + formatNumber(value, 6);
+    line +=
+        (line.empty() ? "" : "    ") + std::string(info.symbol) + " = " + formatNumber(value, 6);
   }
   if (caption.equations != simulation::Equations::kFull) {
     line += "    (" + std::string(util::nameOf(simulation::kEquationNames, caption.equations)) +

@@ -365,6 +365,29 @@ int describeLegendRows(const std::vector<LegendEntry>& entries, const Vec2& orig
   return placed.empty() ? 0 : placed.back().row + 1;
 }
 
+void describeSurround(const PixelRect& plot, const PixelRect& rect, const Margins& margins,
+                      const AxisSpec& x, const AxisSpec& y, const std::string& title,
+                      const std::string& subtitle, const std::vector<LegendEntry>& legend,
+                      const AxesLayout& l, const Typesetting& t, Frame& out) {
+  View pixels = pixelView(rect);
+  describeAxes(plot, x, y, l, t, pixels, out);
+  describeTitle(title, plot, rect, l, t, out);
+  double baseline = firstRowUnder(plot, x, l, t);
+  const double left = rect.x + margins.left, right = rect.x + rect.width - t.px(l.edge);
+  if (!subtitle.empty()) {
+    Label line{.text = subtitle,
+               .position = {left, baseline},
+               .sizePx = t.px(l.legendSize),
+               .color = palette::kSubtleText,
+               .anchor = Anchor::kLeft};
+    line.maxWidthPx = right - left;
+    out.labels.push_back(std::move(line));
+    baseline += t.px(l.legendRowHeight);
+  }
+  describeLegendRows(legend, {left, baseline}, right, l, t, pixels, out);
+  out.views.push_back(std::move(pixels));
+}
+
 double Typesetting::textWidth(const std::string& text, double sizePt) const {
   const double sizePx = px(sizePt);
   return metrics ? metrics->width(text, sizePx) : estimatedTextWidth(text, sizePx);

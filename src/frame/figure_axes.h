@@ -112,6 +112,18 @@ double roomForRows(int rows, const AxesLayout& layout, const Typesetting& type);
 void describeTitle(const std::string& title, const PixelRect& plot, const PixelRect& rect,
                    const AxesLayout& layout, const Typesetting& type, Frame& out);
 
+struct LegendEntry;
+
+// What every plot has around it, in a view of the figure's pixels pushed
+// onto `out`: the axes (describeAxes), the title above (describeTitle), and
+// under the axes a grey subtitle (a parameter line; empty: none) and the
+// legend's rows, both from the left margin, not the plot: a plot centred at
+// one scale keeps the width the rows were counted in.
+void describeSurround(const PixelRect& plot, const PixelRect& rect, const Margins& margins,
+                      const AxisSpec& x, const AxisSpec& y, const std::string& title,
+                      const std::string& subtitle, const std::vector<LegendEntry>& legend,
+                      const AxesLayout& layout, const Typesetting& type, Frame& out);
+
 // A legend entry: a marker, a short line, a filled box, or nothing, before its text.
 struct LegendEntry {
   std::optional<Marker> marker;  // centre set by the legend

@@ -152,7 +152,8 @@ View particleView(const ParticleViewInput& in, const PixelRect& viewport) {
   if (r.camera == CameraMode::kFit) {
     // The whole path where no band or inset covers it; the view still
     // draws over the whole rectangle.
-    view.camera = particleCamera(r, position, in.fitBounds, uncovered(in, viewport, u)).over(viewport);
+    view.camera =
+        particleCamera(r, position, in.fitBounds, uncovered(in, viewport, u)).over(viewport);
   } else {
     view.camera = particleCamera(r, position, in.fitBounds, viewport);
   }
@@ -164,8 +165,7 @@ View particleView(const ParticleViewInput& in, const PixelRect& viewport) {
   // at 720p); a fit camera over a long path would shrink it to a few
   // pixels, so there it is drawn at least kMinBodyPx across, a glyph of the
   // particle, and its velocity arrow with it.
-  const double radius =
-      std::max(r.bodyRadius, 0.5 * kMinBodyPx * u / view.camera.pixelsPerUnit);
+  const double radius = std::max(r.bodyRadius, 0.5 * kMinBodyPx * u / view.camera.pixelsPerUnit);
   const double enlarged = radius / r.bodyRadius;
   const BodyShape body = bodyShape(in.now.polar.s, in.now.polar.theta, radius, r.deformationScale);
   // The body and its long axis n, a little beyond it on both sides.
@@ -174,8 +174,8 @@ View particleView(const ParticleViewInput& in, const PixelRect& viewport) {
   // hides none of it; left out when shorter than its own head.
   const Vec2 velocity(in.now.v1, in.now.v2);
   const double speed = velocity.norm();
-  const Vec2 start = speed > 0.0 ? position + edgeDistance(body, velocity / speed) * velocity / speed
-                                 : position;
+  const Vec2 start =
+      speed > 0.0 ? position + edgeDistance(body, velocity / speed) * velocity / speed : position;
   const Vec2 tip = start + enlarged * r.velocityScale * velocity;
   if ((tip - start).norm() * view.camera.pixelsPerUnit > 14.0 * u) {
     view.shapes.emplace_back(Arrow{.from = start,

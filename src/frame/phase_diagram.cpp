@@ -224,12 +224,7 @@ void describePhaseDiagram(const PhaseDiagram& d, const PixelRect& rect, const Ty
   out.views.push_back(std::move(view));
   out.views.push_back(std::move(symbols));
 
-  View marks = pixelView(rect);
-  describeAxes(plot, x, y, layout, t, marks, out);
-  describeTitle(d.title, plot, rect, layout, t, out);
-  describeLegendRows(legend, {left, firstRowUnder(plot, x, layout, t)}, right, layout, t, marks,
-                     out);
-  out.views.push_back(std::move(marks));
+  describeSurround(plot, rect, margins, x, y, d.title, "", legend, layout, t, out);
 }
 
 }  // namespace spp::frame

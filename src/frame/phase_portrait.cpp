@@ -363,25 +363,8 @@ void describePhasePortrait(const PhasePortrait& p, const PixelRect& rect, const 
   out.views.push_back(std::move(view));
   out.views.push_back(std::move(marks));
 
-  View ticks = pixelView(rect);
-  describeAxes(plot, phiAxis(p), psiAxis(p), layout, t, ticks, out);
-  describeTitle(title, plot, rect, layout, t, out);
-  double y = firstRowUnder(plot, phiAxis(p), layout, t);
-  // From the margin, not the plot: a plot centred at one scale keeps the
-  // width the rows were counted in.
-  const double left = rect.x + margins.left, right = rect.x + rect.width - t.px(layout.edge);
-  if (!p.subtitle.empty()) {
-    Label line{.text = p.subtitle,
-               .position = {left, y},
-               .sizePx = t.px(layout.legendSize),
-               .color = palette::kSubtleText,
-               .anchor = Anchor::kLeft};
-    line.maxWidthPx = right - left;
-    out.labels.push_back(std::move(line));
-    y += t.px(layout.legendRowHeight);
-  }
-  describeLegendRows(legend, {left, y}, right, layout, t, ticks, out);
-  out.views.push_back(std::move(ticks));
+  describeSurround(plot, rect, margins, phiAxis(p), psiAxis(p), title, p.subtitle, legend, layout,
+                   t, out);
 }
 
 }  // namespace spp::frame

@@ -62,12 +62,9 @@ FigureShape basinsShape() { return {.widthPt = scene::kColumnWidthPt, .heightOve
 
 void writeBasinsFigure(const frame::BasinsFigure& figure, const std::string& path,
                        const FigureSize& size) {
-  const FigureType type;
-  frame::Frame out = blankFigure(size);
-  frame::describeBasinsFigure(
-      figure, {0, 0, static_cast<double>(size.width), static_cast<double>(size.height)},
-      type.at(size), out);
-  writeFigure(out, path);
+  writeOnePlot(size, path,
+               [&](const frame::PixelRect& rect, const frame::Typesetting& type,
+                   frame::Frame& out) { frame::describeBasinsFigure(figure, rect, type, out); });
 }
 
 }  // namespace spp::pipeline

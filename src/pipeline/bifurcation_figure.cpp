@@ -77,12 +77,11 @@ frame::BifurcationDiagram bifurcationDiagram(const ContinuationResult& result,
 
 void writeBifurcationFigure(const frame::BifurcationDiagram& diagram, const std::string& path,
                             const FigureSize& size) {
-  const FigureType type;
-  frame::Frame figure = blankFigure(size);
-  frame::describeBifurcationDiagram(
-      diagram, {0, 0, static_cast<double>(size.width), static_cast<double>(size.height)},
-      type.at(size), figure);
-  writeFigure(figure, path);
+  writeOnePlot(
+      size, path,
+      [&](const frame::PixelRect& rect, const frame::Typesetting& type, frame::Frame& out) {
+        frame::describeBifurcationDiagram(diagram, rect, type, out);
+      });
 }
 
 }  // namespace spp::pipeline

@@ -78,12 +78,9 @@ std::string measureLabel(analysis::Measure measure) {
 }
 
 void renderFigure(const frame::PhaseDiagram& d, const std::string& path, const FigureSize& size) {
-  frame::Frame figure = blankFigure(size);
-  const FigureType type;
-  frame::describePhaseDiagram(
-      d, {0, 0, static_cast<double>(size.width), static_cast<double>(size.height)}, type.at(size),
-      figure);
-  writeFigure(figure, path);
+  writeOnePlot(size, path,
+               [&](const frame::PixelRect& rect, const frame::Typesetting& type,
+                   frame::Frame& out) { frame::describePhaseDiagram(d, rect, type, out); });
 }
 
 }  // namespace

@@ -75,4 +75,16 @@ void writeFigure(const frame::Frame& figure, const std::string& path);
 // A blank figure of that size, white.
 frame::Frame blankFigure(const FigureSize& size);
 
+// A figure of one plot over the whole of it: `describe(rect, type, frame)`
+// lays it out with measured text, then writeFigure writes it.
+template <class Describe>
+void writeOnePlot(const FigureSize& size, const std::string& path, Describe&& describe) {
+  const FigureType type;
+  frame::Frame figure = blankFigure(size);
+  describe(
+      frame::PixelRect{0, 0, static_cast<double>(size.width), static_cast<double>(size.height)},
+      type.at(size), figure);
+  writeFigure(figure, path);
+}
+
 }  // namespace spp::pipeline
