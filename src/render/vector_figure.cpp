@@ -59,6 +59,30 @@ struct Overloaded : F... {
 template <class... F>
 Overloaded(F...) -> Overloaded<F...>;
 
+// The points with those dropped that lie within `tolerancePx` of the chord
+// between the points kept either side of them; the first and last kept.
+std::vector<Vec2> withoutStraightRuns(const std::vector<Vec2>& points, double tolerancePx) {
+  if (points.size() < 3) return points;
+  std::vector<Vec2> kept = {points.front()};
+  std::size_t from = 0;  // the last point kept
+  for (std::size_t next = 2; next < points.size(); ++next) {
+    const Vec2 chord = points[next] - points[from];
+    const double length = chord.norm();
+    bool straight = length > 0;
+    for (std::size_t k = from + 1; straight && k < next; ++k) {
+      const Vec2 d = points[k] - points[from];
+      straight = std::abs(chord.x() * d.y() - chord.y() * d.x()) / length <= tolerancePx &&
+                 d.dot(chord) >= 0 && d.dot(chord) <= length * length;
+    }
+    if (!straight) {
+      from = next - 1;
+      kept.push_back(points[from]);
+    }
+  }
+  kept.push_back(points.back());
+  return kept;
+}
+
 class Painter {
  public:
   Painter(cairo_t* cr, const frame::Frame& frame, bool opaqueOnly, GlyphAtlas& atlas,
@@ -152,6 +176,11 @@ class Painter {
     pixels.points.reserve(line.points.size());
     for (const Vec2& p : line.points) pixels.points.push_back(camera.toPixels(p));
     pixels.colors = line.colors;
+    // A curve of one colour sampled every 0.01 time units has runs of points
+    // that stand on a straight line to a hundredth of a pixel: in a file they
+    // are bytes and no picture (Fig 10's SVG was 2.7 MB). A fade keeps every
+    // point, its colours are per point.
+    if (line.colors.size() <= 1) pixels.points = withoutStraightRuns(pixels.points, 0.01);
     stroke(pixels, line.widthPx, line.dashPx, clip);
   }
 
