@@ -18,7 +18,10 @@ TEST(WorkerPool, RunsEveryTaskAndWaits) {
 }
 
 TEST(WorkerPool, ATasksFailureIsRethrownOnTheCallersThread) {
-  WorkerPool pool(2);
+  // One thread, so that nothing runs between task 7's throw and its failure
+  // being recorded (with two, the other thread may run every later task
+  // while the first throw unwinds): exactly tasks 0-7 run.
+  WorkerPool pool(1);
   const auto caller = std::this_thread::get_id();
   std::atomic<int> ran{0};
   try {
@@ -31,8 +34,22 @@ TEST(WorkerPool, ATasksFailureIsRethrownOnTheCallersThread) {
     EXPECT_STREQ(e.what(), "point 7");
     EXPECT_EQ(std::this_thread::get_id(), caller);
   }
-  EXPECT_LT(ran.load(), 100) << "the queued tasks after a failure are dropped";
+  EXPECT_EQ(ran.load(), 8) << "the queued tasks after a failure are dropped";
   EXPECT_THROW(pool.submit([] {}), std::runtime_error) << "the pool keeps its failure";
+}
+
+TEST(WorkerPool, AFailureOnEitherOfTwoThreadsReachesTheCaller) {
+  WorkerPool pool(2);
+  const auto caller = std::this_thread::get_id();
+  try {
+    parallelFor(pool, 100, [&](std::size_t i) {
+      if (i == 7) throw std::runtime_error("point 7");
+    });
+    FAIL() << "no exception";
+  } catch (const std::runtime_error& e) {
+    EXPECT_STREQ(e.what(), "point 7");
+    EXPECT_EQ(std::this_thread::get_id(), caller);
+  }
 }
 
 TEST(WorkerPool, AnyExceptionTypeCrossesThreads) {
