@@ -1,5 +1,6 @@
 #include "distributed/sweeps.h"
 
+#include <algorithm>
 #include <cmath>
 #include <optional>
 
@@ -27,7 +28,8 @@ std::string pointInWords(const scene::Sweep& sweep, const pipeline::SweepPoint& 
 std::uint64_t sweepFingerprint(const scene::Sweep& sweep, bool exact) {
   Writer w;
   w.str(scene::resolvedSceneJson(sweep.base)).flag(exact).flag(sweep.continuation);
-  w.flag(sweep.start.has_value()).f64(sweep.start.value_or(0));
+  w.u64(sweep.start.size());
+  for (const double at : sweep.start) w.f64(at);
   w.u64(static_cast<std::uint64_t>(sweep.measure));
   for (const scene::SweepAxis* a : {&sweep.x, sweep.y ? &*sweep.y : nullptr}) {
     if (!a) continue;
@@ -108,8 +110,9 @@ std::vector<pipeline::SweepPoint> classifyGrid(const scene::Sweep& sweep,
   return points;
 }
 
-// A scan followed up and down: one task an initial state, both its branches
-// as runScan follows them, so that each run starts from the one before.
+// A scan followed up and down: one task an initial state, all its branches
+// (those from each start and those found on them) as runScan follows them,
+// so that each run starts from the one before.
 std::vector<pipeline::SweepPoint> classifyBranches(const scene::Sweep& sweep,
                                                    const pipeline::SweepSettings& settings,
                                                    const pipeline::SweepProgress& onPoint) {
@@ -123,13 +126,13 @@ std::vector<pipeline::SweepPoint> classifyBranches(const scene::Sweep& sweep,
   farm.run = [&](std::size_t j) {
     scene::Sweep one = sweep;
     if (!sweep.initial.empty()) one.initial = {sweep.initial[j]};
-    // Two threads: one a branch, as runScan runs them.
+    // Two threads: a branch each, as runScan runs them.
     const std::vector<pipeline::SweepPoint> points =
         pipeline::runScan(one, {.threads = 2, .exact = settings.exact, .table = {}}, {});
     Writer out;
     out.u64(points.size());
     for (const pipeline::SweepPoint& p : points) {
-      out.i64(p.i).i64(p.branch);
+      out.i64(p.i).i64(p.direction).i64(p.branch);
       put(out, p.result);
       out.str(p.failure);
     }
@@ -141,7 +144,8 @@ std::vector<pipeline::SweepPoint> classifyBranches(const scene::Sweep& sweep,
     for (std::size_t m = 0; m < n; ++m) {
       pipeline::SweepPoint p;
       p.i = static_cast<int>(in.i64());
-      p.branch = static_cast<int>(in.i64());
+      p.direction = static_cast<int>(in.i64());
+      p.branch = static_cast<int>(in.i64());  // among this initial state's; renumbered below
       p.init = j;
       p.x = sweep.x.value(p.i);
       p.y = NAN;
@@ -153,10 +157,19 @@ std::vector<pipeline::SweepPoint> classifyBranches(const scene::Sweep& sweep,
   };
   farm.describe = [](std::size_t j) { return "initial state " + std::to_string(j); };
   runFarm(farm, settings.threads);
-  // runScan's order: each initial state's branches in turn.
+  // runScan's order: each initial state's branches in turn, numbered after
+  // those of the states before it.
   std::vector<pipeline::SweepPoint> points;
-  for (std::vector<pipeline::SweepPoint>& b : branches)
+  int before = 0;
+  for (std::vector<pipeline::SweepPoint>& b : branches) {
+    int count = 0;
+    for (pipeline::SweepPoint& p : b) {
+      count = std::max(count, p.branch + 1);
+      p.branch += before;
+    }
+    before += count;
     points.insert(points.end(), b.begin(), b.end());
+  }
   if (!settings.table.empty()) pipeline::writeSweepTable(points, settings.table, true);
   return points;
 }

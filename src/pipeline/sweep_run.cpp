@@ -6,7 +6,10 @@
 #include <condition_variable>
 #include <cstdio>
 #include <mutex>
+#include <numeric>
 #include <optional>
+#include <set>
+#include <tuple>
 
 #include "output/atomic_file.h"
 #include "output/csv_format.h"
@@ -32,10 +35,12 @@ class ProgressCounter {
     std::lock_guard lock(mutex_);
     report_(finished, total_);
   }
+  // A scan's branches found on the way: more runs than it began with.
+  void add(std::int64_t runs) { total_ += runs; }
 
  private:
   const SweepProgress& report_;
-  std::int64_t total_;
+  std::atomic<std::int64_t> total_;
   std::atomic<std::int64_t> done_{0};
   std::mutex mutex_;
 };
@@ -43,7 +48,7 @@ class ProgressCounter {
 }  // namespace
 
 void writeTableHeader(std::FILE* out, bool scan) {
-  std::fputs(scan ? "x,y,init,motion,period,omega_over_omega0,v_mean,s_mean,eta,branch\n"
+  std::fputs(scan ? "x,y,init,motion,period,omega_over_omega0,v_mean,s_mean,eta,branch,direction\n"
                   : "x,y,init,motion,period,omega_over_omega0,v_mean,s_mean,eta\n",
              out);
 }
@@ -63,7 +68,11 @@ void writeTableRow(std::FILE* out, const SweepPoint& p, bool scan) {
   cell(c.vMean);
   cell(c.sMean);
   cell(c.eta);
-  if (scan) std::fputs(p.branch > 0 ? ",up" : p.branch < 0 ? ",down" : ",", out);
+  if (scan) {
+    std::fputc(',', out);
+    if (p.branch >= 0) std::fputs(std::to_string(p.branch).c_str(), out);
+    std::fputs(p.direction > 0 ? ",up" : p.direction < 0 ? ",down" : ",", out);
+  }
   std::fputs("\n", out);
 }
 
@@ -224,43 +233,84 @@ std::vector<SweepPoint> runScan(const scene::Sweep& sweep, const SweepSettings& 
   const int n = sweep.x.steps;
   struct Branch {
     std::size_t init;
+    std::size_t origin;  // the start it comes from, or the branch it was found on
+    int first;           // grid index of its first run
     int direction;
+    std::optional<simulation::InitialState> from;  // its first run's state; none: the init's
+  };
+  // The grid step nearest `at`, or the nearest end.
+  auto stepOf = [&](double at) {
+    if (n == 1) return 0;
+    const double step = (at - sweep.x.from) / (sweep.x.to - sweep.x.from) * (n - 1);
+    return std::clamp(static_cast<int>(std::lround(step)), 0, n - 1);
   };
   std::vector<Branch> branches;
   for (std::size_t init = 0; init < sweep.initialCount(); ++init) {
-    branches.push_back({init, +1});
-    branches.push_back({init, -1});
-  }
-  // From `start` (or the branch's own end) to the far end of the axis.
-  auto firstOf = [&](const Branch& branch) {
-    int first = branch.direction > 0 ? 0 : n - 1;
-    if (sweep.start && n > 1) {
-      const double at = (*sweep.start - sweep.x.from) / (sweep.x.to - sweep.x.from) * (n - 1);
-      first = std::clamp(static_cast<int>(std::lround(at)), 0, n - 1);
+    if (sweep.start.empty()) {
+      branches.push_back({init, 0, 0, +1, {}});
+      branches.push_back({init, 0, n - 1, -1, {}});
     }
-    return first;
-  };
-  auto countOf = [&](const Branch& b) { return b.direction > 0 ? n - firstOf(b) : firstOf(b) + 1; };
-  std::vector<std::vector<SweepPoint>> results(branches.size());
+    for (std::size_t s = 0; s < sweep.start.size(); ++s) {
+      const int first = stepOf(sweep.start[s]);
+      branches.push_back({init, s, first, +1, {}});
+      branches.push_back({init, s, first, -1, {}});
+    }
+  }
+  auto countOf = [&](const Branch& b) { return b.direction > 0 ? n - b.first : b.first + 1; };
+  // Each branch's points in the order run, and the state each run ended in.
+  std::vector<std::vector<SweepPoint>> results;
+  std::vector<std::vector<simulation::InitialState>> ends;
   std::int64_t total = 0;
   for (const Branch& b : branches) total += countOf(b);
   ProgressCounter progress(onPoint, total);
   util::WorkerPool pool(settings.threads);
-  util::parallelFor(pool, branches.size(), [&](std::size_t b) {
+  // Branch c's point at grid step i, if c ran it and it did not fail.
+  auto pointAt = [&](std::size_t c, int i) -> const SweepPoint* {
+    const Branch& branch = branches[c];
+    const int step = (i - branch.first) * branch.direction;
+    if (step < 0 || step >= static_cast<int>(results[c].size())) return nullptr;
+    const SweepPoint& p = results[c][step];
+    return p.failure.empty() ? &p : nullptr;
+  };
+  // Two runs on one attractor: one motion, and the measure (where it has
+  // one) within 1e-3, so that a branch that lands where another already is
+  // is not followed twice.
+  auto sameAttractor = [&](const SweepPoint& a, const SweepPoint& b) {
+    if (a.result.motion != b.result.motion) return false;
+    const std::optional<double> ma = analysis::measureOf(a.result, sweep.measure),
+                                mb = analysis::measureOf(b.result, sweep.measure);
+    if (!ma || !mb) return ma.has_value() == mb.has_value();
+    return std::abs(*ma - *mb) <= 1e-3 * std::max(1.0, std::abs(*ma));
+  };
+  // Whether branch b's last point is on the attractor of one of the first
+  // `before` branches (of its initial state) at that x.
+  auto joins = [&](std::size_t b, std::size_t before) {
+    const SweepPoint& p = results[b].back();
+    if (!p.failure.empty()) return false;
+    for (std::size_t c = 0; c < before; ++c) {
+      if (branches[c].init != branches[b].init) continue;
+      if (const SweepPoint* q = pointAt(c, p.i); q && sameAttractor(*q, p)) return true;
+    }
+    return false;
+  };
+  // Branches before this one are finished: those of the rounds before.
+  std::size_t settled = 0;
+  auto follow = [&](std::size_t b) {
     const Branch& branch = branches[b];
     std::optional<simulation::InitialState> carried;
-    const int first = firstOf(branch), count = countOf(branch);
+    if (branch.from) carried.emplace(*branch.from);
+    const int count = countOf(branch);
     for (int step = 0; step < count; ++step) {
-      const int i = first + branch.direction * step;
+      const int i = branch.first + branch.direction * step;
       SweepPoint p{.i = i,
                    .k = 0,
                    .init = branch.init,
                    .x = sweep.x.value(i),
                    .y = NAN,
-                   .branch = branch.direction};
+                   .direction = branch.direction};
       simulation::RunSpec run = sweep.runAt(i, 0, branch.init);
       if (carried) run.initial = *carried;
-      simulation::InitialState end;
+      simulation::InitialState end = run.initial;
       try {
         // Always the whole run: the state a branch carries to its next point
         // is where this run ends, and a run stopped early at its attractor
@@ -274,14 +324,73 @@ std::vector<SweepPoint> runScan(const scene::Sweep& sweep, const SweepSettings& 
         carried.reset();  // start the branch again from its initial state
       }
       results[b].push_back(std::move(p));
+      ends[b].push_back(end);
       progress.done();
+      // A branch found on another ends where it joins an attractor that a
+      // branch already followed holds at this x, since from here on it would
+      // repeat that one; or where a run fails, since starting again from the
+      // initial state would follow no attractor of its own.
+      if (branch.from && (!results[b].back().failure.empty() || joins(b, settled))) {
+        progress.add(step + 1 - count);
+        break;
+      }
     }
+  };
+  // Rounds: the branches found in one are followed in the next, all of a
+  // round in parallel, and the search for new ones reads only finished
+  // branches in a fixed order, so that the table is the same whatever the
+  // thread count. Each (origin, motion, direction) is followed at most once,
+  // which bounds the rounds by the motions there are.
+  std::set<std::tuple<std::size_t, std::size_t, analysis::Motion, int>> followed;
+  for (std::size_t done = 0; done < branches.size();) {
+    const std::size_t end = branches.size();
+    results.resize(end);
+    ends.resize(end);
+    settled = done;
+    util::parallelFor(pool, end - done, [&](std::size_t j) { follow(done + j); });
+    for (std::size_t b = done; b < end; ++b) {
+      const Branch branch = branches[b];
+      for (std::size_t step = 1; step < results[b].size(); ++step) {
+        const SweepPoint &p = results[b][step], &before = results[b][step - 1];
+        // A landing: the branch went on from its last state onto another
+        // motion, whose attractor may reach back past this x.
+        if (!p.failure.empty() || !before.failure.empty() ||
+            p.result.motion == before.result.motion)
+          continue;
+        const int back = p.i - branch.direction;
+        // Already followed there: some branch of this initial state holds
+        // the attractor here and the same motion one step back.
+        bool held = false;
+        for (std::size_t c = 0; c < end && !held; ++c) {
+          if (c == b || branches[c].init != branch.init) continue;
+          const SweepPoint *here = pointAt(c, p.i), *there = pointAt(c, back);
+          held =
+              here && there && sameAttractor(*here, p) && there->result.motion == p.result.motion;
+        }
+        if (held ||
+            !followed.insert({branch.init, branch.origin, p.result.motion, -branch.direction})
+                 .second)
+          continue;
+        branches.push_back({branch.init, branch.origin, back, -branch.direction, ends[b][step]});
+        progress.add(countOf(branches.back()));
+      }
+    }
+    done = end;
+  }
+  // An initial state's branches together, in the order they were found, as
+  // a distributed scan (one task an initial state) puts them.
+  std::vector<std::size_t> order(branches.size());
+  std::iota(order.begin(), order.end(), 0);
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+    return branches[a].init < branches[b].init;
   });
   std::vector<SweepPoint> points;
-  for (auto& r : results) {
+  for (std::size_t number = 0; number < order.size(); ++number) {
+    std::vector<SweepPoint>& r = results[order[number]];
     // Each branch in increasing x, for the table.
     std::sort(r.begin(), r.end(),
               [](const SweepPoint& a, const SweepPoint& b) { return a.x < b.x; });
+    for (SweepPoint& p : r) p.branch = static_cast<int>(number);
     points.insert(points.end(), r.begin(), r.end());
   }
   if (!settings.table.empty()) writeSweepTable(points, settings.table, true);

@@ -20,7 +20,10 @@ struct SweepPoint {
   double x = 0, y = 0;
   analysis::Classification result = {};
   std::string failure = {};  // a numerical failure at this point, if any
-  int branch = 0;            // scans with continuation: +1 followed upward in x, -1 downward
+  // Scans with continuation: +1 followed upward in x, -1 downward; and the
+  // branch's number, its place among the table's branches (0, 1, ...).
+  int direction = 0;
+  int branch = -1;
 };
 
 // Called after each run with (runs done, runs in all).
@@ -120,16 +123,20 @@ std::vector<SweepPoint> runSweep(const scene::Sweep& sweep, const SweepSettings&
                                  const SweepProgress& onPoint);
 inline constexpr std::size_t kReorderWindow = 256;
 
-// A one-parameter scan: each initial state's branch followed up and down in x,
-// each run starting from the last state of the one before (a branch is one
-// thread's work); without continuation, every run from its initial state.
-// Its table (a branch's rows in increasing x) is written when all are done.
+// A one-parameter scan: from each initial state and each `start`, a branch
+// followed up and one down in x, each run starting from the last state of the
+// one before (a branch is one thread's work); where a branch lands on a
+// motion that no branch of its initial state holds on the side it came from,
+// that attractor is followed back from there too (docs/sweep-format.md#scans).
+// Without continuation, every run from its initial state. Its table (a
+// branch's rows in increasing x) is written when all are done.
 std::vector<SweepPoint> runScan(const scene::Sweep& sweep, const SweepSettings& settings,
                                 const SweepProgress& onPoint);
 
 // The table: x,y,init,motion,period,omega_over_omega0,v_mean,s_mean,eta (for a
-// scan y is empty and a column `branch`, up or down, follows); numbers in the
-// shortest form that reads back to the same double.
+// scan y is empty and columns `branch`, its number, and `direction`, up or
+// down, follow); numbers in the shortest form that reads back to the same
+// double.
 void writeSweepTable(const std::vector<SweepPoint>& points, const std::string& path, bool scan);
 // Its header and one row, for a table written as the rows come in.
 void writeTableHeader(std::FILE* out, bool scan);

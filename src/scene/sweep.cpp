@@ -184,7 +184,7 @@ Sweep sweepFromDocument(toml::table doc, const std::string& path,
     }
     s.measure = sweep.enumeration("measure", analysis::kMeasureNames).value_or(s.measure);
     s.continuation = sweep.boolean("continuation").value_or(s.continuation);
-    s.start = sweep.number("start");
+    s.start = sweep.numbers("start").value_or(s.start);
     if (sweep.isTable("initial")) {
       // { random = N, seed = S }: N states drawn from the base's [basins] box.
       TableReader draw = sweep.table("initial");

@@ -60,7 +60,9 @@ struct Sweep {
   // by starting every run from the last state of the one before (up and down).
   analysis::Measure measure = analysis::Measure::kOmegaRatio;
   bool continuation = true;
-  std::optional<double> start;                    // where the branches start (default: each end)
+  // Where the branches start, each value an up and a down branch from every
+  // initial state; empty: the upward ones at `from`, the downward at `to`.
+  std::vector<double> start;
   std::vector<simulation::InitialState> initial;  // empty: the base's
   std::vector<ReducedLine> lines;                 // [diagram] lines, in the file's order
 

@@ -208,6 +208,22 @@ std::optional<Eigen::Vector2d> TableReader::pair(std::string_view key) {
   return value;
 }
 
+std::optional<std::vector<double>> TableReader::numbers(std::string_view key) {
+  const toml::node* node = find(key);
+  if (!node) return std::nullopt;
+  if (node->is_number()) return std::vector<double>{*number(key)};
+  const toml::array* array = node->as_array();
+  if (!array || array->empty() ||
+      !std::all_of(array->begin(), array->end(), [](const toml::node& n) { return n.is_number(); }))
+    fail(key, "expected a number or a non-empty array of numbers, got " +
+                  (array ? show(*node) : describeType(*node)));
+  std::vector<double> out;
+  for (const toml::node& element : *array) out.push_back(numberOf(element));
+  if (!std::all_of(out.begin(), out.end(), [](double v) { return std::isfinite(v); }))
+    fail(key, "expected finite numbers, got " + show(*node));
+  return out;
+}
+
 std::optional<std::vector<std::string>> TableReader::nameArray(
     std::string_view key, const std::vector<std::string_view>& allowed,
     const std::string& listing) {

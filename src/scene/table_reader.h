@@ -34,6 +34,8 @@ class TableReader {
   std::optional<bool> boolean(std::string_view key);
   std::optional<std::string> string(std::string_view key);
   std::optional<Eigen::Vector2d> pair(std::string_view key);  // [x, y], finite
+  // A number or a non-empty array of them, all finite: one value or several.
+  std::optional<std::vector<double>> numbers(std::string_view key);
   // A figure's side: an integer (pixels) or a string with a unit ("8.6cm").
   std::optional<FigureLength> figureLength(std::string_view key);
   // One of the names of an enum's table; anything else is an error that lists them.

@@ -1,7 +1,9 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <sstream>
 #include <string>
+#include <vector>
 
 #include "support/png_io.h"
 #include "support/run_program.h"
@@ -46,8 +48,11 @@ TEST(DiagramCli, AScanFollowsEachBranchUpAndDownFromItsStart) {
   ASSERT_EQ(r.exitCode, 0) << r.err;
   const std::string table = readFile(csv);
   EXPECT_EQ(table.substr(0, table.find('\n')),
-            "x,y,init,motion,period,omega_over_omega0,v_mean,s_mean,eta,branch");
-  // h = 0.3, 0.6, 0.9, 1.2, 1.5; start 0.6: up 0.6 .. 1.5 (4 runs), down 0.6 .. 0.3 (2).
+            "x,y,init,motion,period,omega_over_omega0,v_mean,s_mean,eta,branch,direction");
+  // h = 0.3, 0.6, 0.9, 1.2, 1.5; start 0.6: up 0.6 .. 1.5 (4 runs), down 0.6 .. 0.3 (2);
+  // then the branches found on them, each one run long (each joins a branch
+  // already followed at once): down from 0.9 (straight landed on at 1.2) and
+  // up from 0.6 (circular landed on at 0.3).
   std::size_t up = 0, down = 0;
   for (std::size_t at = table.find(",up\n"); at != std::string::npos;
        at = table.find(",up\n", at + 1))
@@ -55,10 +60,79 @@ TEST(DiagramCli, AScanFollowsEachBranchUpAndDownFromItsStart) {
   for (std::size_t at = table.find(",down\n"); at != std::string::npos;
        at = table.find(",down\n", at + 1))
     ++down;
-  EXPECT_EQ(up, 4u) << table;
-  EXPECT_EQ(down, 2u) << table;
+  EXPECT_EQ(up, 5u) << table;
+  EXPECT_EQ(down, 3u) << table;
   EXPECT_NE(table.find("1.5,,0,straight,"), std::string::npos) << table;
   EXPECT_NE(table.find("0.6,,0,zigzag-1,"), std::string::npos) << table;
+  EXPECT_NE(table.find(",0,up\n"), std::string::npos) << table;
+  EXPECT_NE(table.find(",1,down\n"), std::string::npos) << table;
+}
+
+// The rows of one branch of a scan's table: "x,motion" in increasing x.
+std::vector<std::string> branchRows(const std::string& table, const std::string& branch) {
+  std::vector<std::string> rows;
+  std::istringstream lines(table);
+  std::string line;
+  std::getline(lines, line);  // the header
+  while (std::getline(lines, line)) {
+    std::vector<std::string> cells;
+    std::istringstream cell(line);
+    for (std::string c; std::getline(cell, c, ',');) cells.push_back(c);
+    if (cells.size() == 11 && cells[9] == branch) rows.push_back(cells[0] + "," + cells[3]);
+  }
+  return rows;
+}
+
+// Fig 9(b), coarse: the branch from zigzag-2 at h = 0.6 goes up onto
+// zigzag-1 at 0.85, and that attractor is followed back down from there, as
+// far as it holds (to 0.65), with the zigzag-2 it coexists with. The old
+// scan followed zigzag-1 upwards only, and its table held no zigzag-1 below
+// 0.85.
+TEST(DiagramCli, AScanFollowsAnAttractorFoundGoingUpBackDown) {
+  TempDir dir;
+  const auto csv = dir.path() / "f.csv", csv1 = dir.path() / "f1.csv";
+  const std::string scan = "diagram " + kSweeps + "/scan_found_branch.toml -o " +
+                           (dir.path() / "f.png").string() + " -q --table ";
+  ASSERT_EQ(runSpp(scan + csv.string() + " --threads 2").exitCode, 0);
+  const std::string table = readFile(csv);
+  using Rows = std::vector<std::string>;
+  EXPECT_EQ(branchRows(table, "0"),
+            (Rows{"0.6,zigzag-2", "0.65,zigzag-2", "0.7,zigzag-2", "0.75,zigzag-2", "0.8,zigzag-2",
+                  "0.85,zigzag-1", "0.9,zigzag-1"}))
+      << table;
+  EXPECT_EQ(branchRows(table, "1"), (Rows{"0.6,zigzag-2"})) << table;
+  // Down from 0.8, carrying the state of the run at 0.85; it ends at 0.6,
+  // on the zigzag-2 of branch 0.
+  EXPECT_EQ(branchRows(table, "2"), (Rows{"0.6,zigzag-2", "0.65,zigzag-1", "0.7,zigzag-1",
+                                          "0.75,zigzag-1", "0.8,zigzag-1"}))
+      << table;
+  EXPECT_NE(table.find("0.8,,0,zigzag-1,"), std::string::npos) << table;
+  EXPECT_NE(table.find(",2,down\n"), std::string::npos) << table;
+  EXPECT_EQ(table.find(",3,"), std::string::npos) << "no other branch:\n" << table;
+  // The branches found, and their order, whatever the thread count.
+  ASSERT_EQ(runSpp(scan + csv1.string() + " --threads 1").exitCode, 0);
+  EXPECT_EQ(readFile(csv1), table);
+}
+
+// `start` as several values: an up and a down branch from each, numbered in
+// the order of the values, before the branches found on them.
+TEST(DiagramCli, AScanStartsItsBranchesAtEachStartValue) {
+  TempDir dir;
+  const auto csv = dir.path() / "s.csv";
+  ASSERT_EQ(runSpp("diagram " + kSweeps + "/scan.toml --set 'sweep.start=[0.6, 1.2]' -q -o " +
+                   (dir.path() / "s.png").string() + " --table " + csv.string())
+                .exitCode,
+            0);
+  const std::string table = readFile(csv);
+  using Rows = std::vector<std::string>;
+  EXPECT_EQ(branchRows(table, "0"),
+            (Rows{"0.6,zigzag-1", "0.9,zigzag-1", "1.2,straight", "1.5,straight"}))
+      << table;
+  EXPECT_EQ(branchRows(table, "1"), (Rows{"0.3,circular", "0.6,zigzag-1"})) << table;
+  EXPECT_EQ(branchRows(table, "2"), (Rows{"1.2,straight", "1.5,straight"})) << table;
+  EXPECT_EQ(branchRows(table, "3"),
+            (Rows{"0.3,circular", "0.6,zigzag-1", "0.9,zigzag-1", "1.2,straight"}))
+      << table;
 }
 
 TEST(DiagramCli, BadSweepsExitWithCode2AndWriteNothing) {
