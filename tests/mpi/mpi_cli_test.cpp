@@ -74,7 +74,30 @@ TEST(MpiCli, AScanFollowedUpAndDownIsTheOneProcessScan) {
                                  " --table " + (d / "two.csv").string() + common);
   ASSERT_EQ(r.exitCode, 0) << r.err;
   EXPECT_EQ(readFile(d / "two.csv"), readFile(d / "one.csv"));
-  EXPECT_EQ(count(readFile(d / "one.csv"), "\n"), 13u) << "2 x (4 up + 2 down) and a header";
+  EXPECT_EQ(count(readFile(d / "one.csv"), "\n"), 17u)
+      << "2 x (4 up + 2 down + the 2 one-run branches found on them) and a header";
+}
+
+// The branches a scan finds on its branches, numbered after those of the
+// initial states before theirs, as in one process: the Fig 9(b) fixture
+// from two initial states, one task each.
+TEST(MpiCli, AScansFoundBranchesAreTheOneProcessScans) {
+  TempDir dir;
+  const fs::path& d = dir.path();
+  const std::string scan = kSource + "/tests/fixtures/sweeps/scan_found_branch.toml";
+  const std::string common =
+      " --set 'sweep.initial=[{v=[0.5,-0.1],S=[0.1,0.0]},{v=[0.5,0.1],S=[0.4,0.0]}]' -q";
+  ASSERT_EQ(runSpp("diagram " + scan + " -o " + (d / "one.png").string() + " --table " +
+                   (d / "one.csv").string() + common)
+                .exitCode,
+            0);
+  const ProgramResult r = runMpi("diagram " + scan + " -o " + (d / "two.png").string() +
+                                 " --table " + (d / "two.csv").string() + common);
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  const std::string table = readFile(d / "one.csv");
+  EXPECT_EQ(readFile(d / "two.csv"), table);
+  EXPECT_NE(table.find(",1,zigzag-1,"), std::string::npos) << table;
+  EXPECT_NE(table.find(",5,down\n"), std::string::npos) << "a branch found from state 1\n" << table;
 }
 
 TEST(MpiCli, BasinsAreTheOneProcessBasins) {
