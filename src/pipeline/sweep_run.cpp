@@ -328,9 +328,14 @@ std::vector<SweepPoint> runScan(const scene::Sweep& sweep, const SweepSettings& 
       progress.done();
       // A branch found on another ends where it joins an attractor that a
       // branch already followed holds at this x, since from here on it would
-      // repeat that one; or where a run fails, since starting again from the
-      // initial state would follow no attractor of its own.
+      // repeat that one (and that run's row too: the table and the figure
+      // hold it already); or where a run fails, since starting again from
+      // the initial state would follow no attractor of its own.
       if (branch.from && (!results[b].back().failure.empty() || joins(b, settled))) {
+        if (results[b].back().failure.empty()) {
+          results[b].pop_back();
+          ends[b].pop_back();
+        }
         progress.add(step + 1 - count);
         break;
       }
@@ -385,12 +390,15 @@ std::vector<SweepPoint> runScan(const scene::Sweep& sweep, const SweepSettings& 
     return branches[a].init < branches[b].init;
   });
   std::vector<SweepPoint> points;
-  for (std::size_t number = 0; number < order.size(); ++number) {
-    std::vector<SweepPoint>& r = results[order[number]];
+  int number = 0;
+  for (const std::size_t b : order) {
+    std::vector<SweepPoint>& r = results[b];
+    if (r.empty()) continue;  // found, but joined a branch at its first run
     // Each branch in increasing x, for the table.
     std::sort(r.begin(), r.end(),
               [](const SweepPoint& a, const SweepPoint& b) { return a.x < b.x; });
-    for (SweepPoint& p : r) p.branch = static_cast<int>(number);
+    for (SweepPoint& p : r) p.branch = number;
+    ++number;
     points.insert(points.end(), r.begin(), r.end());
   }
   if (!settings.table.empty()) writeSweepTable(points, settings.table, true);

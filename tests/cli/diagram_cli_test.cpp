@@ -49,10 +49,10 @@ TEST(DiagramCli, AScanFollowsEachBranchUpAndDownFromItsStart) {
   const std::string table = readFile(csv);
   EXPECT_EQ(table.substr(0, table.find('\n')),
             "x,y,init,motion,period,omega_over_omega0,v_mean,s_mean,eta,branch,direction");
-  // h = 0.3, 0.6, 0.9, 1.2, 1.5; start 0.6: up 0.6 .. 1.5 (4 runs), down 0.6 .. 0.3 (2);
-  // then the branches found on them, each one run long (each joins a branch
-  // already followed at once): down from 0.9 (straight landed on at 1.2) and
-  // up from 0.6 (circular landed on at 0.3).
+  // h = 0.3, 0.6, 0.9, 1.2, 1.5; start 0.6: up 0.6 .. 1.5 (4 runs), down 0.6 .. 0.3 (2).
+  // The branches found on them (down from 0.9, straight landed on at 1.2; up
+  // from 0.6, circular landed on at 0.3) join a branch at their first run:
+  // no rows.
   std::size_t up = 0, down = 0;
   for (std::size_t at = table.find(",up\n"); at != std::string::npos;
        at = table.find(",up\n", at + 1))
@@ -60,8 +60,8 @@ TEST(DiagramCli, AScanFollowsEachBranchUpAndDownFromItsStart) {
   for (std::size_t at = table.find(",down\n"); at != std::string::npos;
        at = table.find(",down\n", at + 1))
     ++down;
-  EXPECT_EQ(up, 5u) << table;
-  EXPECT_EQ(down, 3u) << table;
+  EXPECT_EQ(up, 4u) << table;
+  EXPECT_EQ(down, 2u) << table;
   EXPECT_NE(table.find("1.5,,0,straight,"), std::string::npos) << table;
   EXPECT_NE(table.find("0.6,,0,zigzag-1,"), std::string::npos) << table;
   EXPECT_NE(table.find(",0,up\n"), std::string::npos) << table;
@@ -102,9 +102,9 @@ TEST(DiagramCli, AScanFollowsAnAttractorFoundGoingUpBackDown) {
       << table;
   EXPECT_EQ(branchRows(table, "1"), (Rows{"0.6,zigzag-2"})) << table;
   // Down from 0.8, carrying the state of the run at 0.85; it ends at 0.6,
-  // on the zigzag-2 of branch 0.
-  EXPECT_EQ(branchRows(table, "2"), (Rows{"0.6,zigzag-2", "0.65,zigzag-1", "0.7,zigzag-1",
-                                          "0.75,zigzag-1", "0.8,zigzag-1"}))
+  // where it falls onto the zigzag-2 of branch 0, a row already there.
+  EXPECT_EQ(branchRows(table, "2"),
+            (Rows{"0.65,zigzag-1", "0.7,zigzag-1", "0.75,zigzag-1", "0.8,zigzag-1"}))
       << table;
   EXPECT_NE(table.find("0.8,,0,zigzag-1,"), std::string::npos) << table;
   EXPECT_NE(table.find(",2,down\n"), std::string::npos) << table;
@@ -133,6 +133,7 @@ TEST(DiagramCli, AScanStartsItsBranchesAtEachStartValue) {
   EXPECT_EQ(branchRows(table, "3"),
             (Rows{"0.3,circular", "0.6,zigzag-1", "0.9,zigzag-1", "1.2,straight"}))
       << table;
+  EXPECT_TRUE(branchRows(table, "4").empty()) << "those found join at once:\n" << table;
 }
 
 TEST(DiagramCli, BadSweepsExitWithCode2AndWriteNothing) {

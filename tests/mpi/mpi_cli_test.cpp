@@ -74,8 +74,7 @@ TEST(MpiCli, AScanFollowedUpAndDownIsTheOneProcessScan) {
                                  " --table " + (d / "two.csv").string() + common);
   ASSERT_EQ(r.exitCode, 0) << r.err;
   EXPECT_EQ(readFile(d / "two.csv"), readFile(d / "one.csv"));
-  EXPECT_EQ(count(readFile(d / "one.csv"), "\n"), 17u)
-      << "2 x (4 up + 2 down + the 2 one-run branches found on them) and a header";
+  EXPECT_EQ(count(readFile(d / "one.csv"), "\n"), 13u) << "2 x (4 up + 2 down) and a header";
 }
 
 // The branches a scan finds on its branches, numbered after those of the
