@@ -233,7 +233,7 @@ std::vector<SweepPoint> runScan(const scene::Sweep& sweep, const SweepSettings& 
   const int n = sweep.x.steps;
   struct Branch {
     std::size_t init;
-    std::size_t origin;  // the start it comes from, or the branch it was found on
+    std::size_t origin;  // which start it comes from, itself or the branch it was found on
     int first;           // grid index of its first run
     int direction;
     std::optional<simulation::InitialState> from;  // its first run's state; none: the init's
