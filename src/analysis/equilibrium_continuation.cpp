@@ -2,6 +2,7 @@
 
 #include <Eigen/Eigenvalues>
 #include <Eigen/LU>
+#include <Eigen/SVD>
 #include <cmath>
 #include <cstdio>
 #include <optional>
@@ -225,6 +226,37 @@ EquilibriumBranch continueEquilibrium(const model::Parameters& base,
   }
   branch.stop = "stopped after " + std::to_string(settings.maxPoints) + " points";
   return branch;
+}
+
+EquilibriumBranch continueFromBranchPoint(const model::Parameters& base,
+                                          const model::ParameterInfo& parameter,
+                                          const Core& state, double value,
+                                          const ContinuationSettings& settings) {
+  const Equations f(base, parameter);
+  Vector5d point;
+  point << state, value;
+  const Eigen::JacobiSVD<Matrix45d> svd(f.jacobian(point), Eigen::ComputeFullV);
+  // The fourth singular value is 0 at a branch point (rank 3): relative to
+  // the largest, it is what the file's 12 digits leave of it.
+  const Eigen::Vector4d sigma = svd.singularValues();
+  if (sigma[3] > 1e-6 * sigma[0])
+    throw std::invalid_argument("[J | dF/dp] has rank 4 there: not a branch point");
+  const Eigen::Matrix<double, 5, 2> null = svd.matrixV().rightCols<2>();
+  // The followed branch: the equilibria nearest the point just either side.
+  constexpr double kDelta = 1e-4;
+  const auto below = atValue(f, point, value - kDelta, settings.tolerance);
+  const auto above = atValue(f, point, value + kDelta, settings.tolerance);
+  if (!below || !above) throw std::invalid_argument("no branch passes through the point");
+  const Eigen::Vector2d old = null.transpose() * (*above - *below);
+  Vector5d direction = null * Eigen::Vector2d(-old[1], old[0]).normalized();
+  if (direction[4] * (settings.to - value) < 0.0) direction = -direction;
+  const Vector5d predicted = point + kBranchOffset * direction;
+  const auto first = arclength::correct<5>(f, predicted, direction, predicted,
+                                           settings.tolerance, kNewtonIterations);
+  if (!first) throw std::invalid_argument("Newton's method finds no other branch there");
+  model::Parameters at = base;
+  parameter.of(at) = (*first)[4];
+  return continueEquilibrium(at, parameter, first->head<4>(), settings);
 }
 
 }  // namespace spp::analysis

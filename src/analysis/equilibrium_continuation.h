@@ -61,4 +61,20 @@ EquilibriumBranch continueEquilibrium(const model::Parameters& base,
                                       const model::FullModel::Core& start,
                                       const ContinuationSettings& settings);
 
+// The other branch through a branch point (`state` at `parameter` = value,
+// base's other numbers), followed towards settings.to. There the null space
+// of [J | dF/dp] is 2-d and holds both branches' tangents; the followed
+// one's is found by Newton's method at value +- 1e-4 from the point (it
+// lands on the branch that passes through, the other one being a
+// pitchfork's parabola or a transcritical crossing's other line), and the
+// new branch starts along the null direction orthogonal to it, corrected
+// kBranchOffset from the point in the hyperplane normal to that direction.
+// Throws std::invalid_argument where the point is no branch point (a 1-d
+// null space) or the new branch is not found.
+inline constexpr double kBranchOffset = 1e-2;
+EquilibriumBranch continueFromBranchPoint(const model::Parameters& base,
+                                          const model::ParameterInfo& parameter,
+                                          const model::FullModel::Core& state, double value,
+                                          const ContinuationSettings& settings);
+
 }  // namespace spp::analysis

@@ -302,6 +302,40 @@ OrbitGuess orbitNearHopf(const model::Parameters& base, const model::ParameterIn
   return {.param = (*found)[5], .state = found->head<4>(), .period = (*found)[4]};
 }
 
+OrbitGuess orbitNearPeriodDoubling(const model::Parameters& base,
+                                   const model::ParameterInfo& parameter, const Core& state,
+                                   double period, double value, double amplitude) {
+  model::Parameters at = base;
+  parameter.of(at) = value;
+  Orbits orbits(at, parameter);
+  Y x;
+  x << state, period, value;
+  orbits.anchorAt(x);
+  // The stored orbit, to the file's digits, converged again at its value.
+  Y fixed = Y::Zero();
+  fixed[5] = 1.0;
+  const auto orbit = arclength::correct<kN>(orbits, x, fixed, x, 1e-12, 2 * kNewtonIterations);
+  if (!orbit) throw std::invalid_argument("shooting finds no orbit at the point");
+  const std::optional<Shot> shot = orbits.shoot(orbit->head<4>(), (*orbit)[4], value);
+  if (!shot) throw std::invalid_argument("the orbit blows up");
+  const Eigen::EigenSolver<Eigen::Matrix4d> eigen(shot->monodromy);
+  int flip = 0;
+  for (int i = 1; i < 4; ++i) {
+    if (std::abs(eigen.eigenvalues()[i] + 1.0) < std::abs(eigen.eigenvalues()[flip] + 1.0))
+      flip = i;
+  }
+  if (std::abs(eigen.eigenvalues()[flip] + 1.0) > 1e-3)
+    throw std::invalid_argument("the orbit has no multiplier near -1");
+  const Core w = eigen.eigenvectors().col(flip).real().normalized();
+  x << orbit->head<4>() + amplitude * w, 2.0 * (*orbit)[4], value;
+  orbits.anchorAt(x);
+  Y normal = Y::Zero();
+  normal.head<4>() = w;
+  const auto found = arclength::correct<kN>(orbits, x, normal, x, 1e-12, 2 * kNewtonIterations);
+  if (!found) throw std::invalid_argument("shooting finds no doubled orbit near the point");
+  return {.param = (*found)[5], .state = found->head<4>(), .period = (*found)[4]};
+}
+
 OrbitBranch continueOrbit(const model::Parameters& base, const model::ParameterInfo& parameter,
                           const Core& start, double period, const ContinuationSettings& settings) {
   Orbits orbits(base, parameter);

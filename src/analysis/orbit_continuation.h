@@ -77,6 +77,19 @@ OrbitGuess orbitNearHopf(const model::Parameters& base, const model::ParameterIn
                          const model::FullModel::Core& hopfState, double hopfValue,
                          double amplitude);
 
+// The orbit of twice the period born at a period doubling (state, period:
+// the orbit at `parameter` = value, a real multiplier -1): guessed as
+// u0 + amplitude w, w the unit eigenvector of M's multiplier nearest -1,
+// period 2T, then converged by shooting with the parameter free and the
+// offset held, w . (u0' - u0) = amplitude (the hyperplane normal to the
+// new branch's tangent, which the old, doubled, crosses far away: its
+// tangent has no w component). Throws std::invalid_argument where the orbit
+// has no real multiplier near -1 or shooting does not converge.
+OrbitGuess orbitNearPeriodDoubling(const model::Parameters& base,
+                                   const model::ParameterInfo& parameter,
+                                   const model::FullModel::Core& state, double period,
+                                   double value, double amplitude);
+
 OrbitBranch continueOrbit(const model::Parameters& base, const model::ParameterInfo& parameter,
                           const model::FullModel::Core& start, double period,
                           const ContinuationSettings& settings);

@@ -58,6 +58,9 @@ std::string line(std::string_view type, const model::ParameterInfo& parameter, d
 // is the normal form's circle (the parameter off by its square, 1e-6), large
 // enough that shooting tells it from the equilibrium.
 constexpr double kHopfAmplitude = 1e-3;
+// The doubled orbit's first offset from the orbit that doubles: as small
+// for the same reasons.
+constexpr double kDoublingAmplitude = 1e-3;
 
 }  // namespace
 
@@ -132,10 +135,12 @@ ContinuationResult continueFromPoint(const scene::Scene& scene,
     throw scene::InputError({.origin = "--start"}, "",
                             where + " is of " + start.param + ", not of --param " + key);
   }
-  if (start.type != "hopf") {
+  const bool fromOrbit = start.type == "period-doubling";
+  if (start.type != "hopf" && start.type != "branch-point" && !fromOrbit) {
     throw scene::InputError({.origin = "--start"}, "",
                             where + " is a " + start.type +
-                                " point; a branch is started from a hopf point");
+                                " point; a branch is started from a hopf, branch-point or "
+                                "period-doubling point");
   }
   if (scene.run.equations != simulation::Equations::kFull) {
     throw scene::InputError(scene.where("model.equations"), "model.equations",
@@ -144,8 +149,8 @@ ContinuationResult continueFromPoint(const scene::Scene& scene,
   }
   model::Parameters at = scene.run.parameters;
   parameter.of(at) = start.value;
-  // A Hopf point of the scene's equations, to the file's 12 digits.
-  if (model::FullModel(at).coreDerivative(start.state).norm() > 1e-8) {
+  // A Hopf or branch point of the scene's equations, to the file's 12 digits.
+  if (!fromOrbit && model::FullModel(at).coreDerivative(start.state).norm() > 1e-8) {
     throw scene::InputError({.origin = "--start"}, "",
                             where + " is no equilibrium of this scene's equations at " + key +
                                 " = " + number(start.value) +
@@ -155,8 +160,21 @@ ContinuationResult continueFromPoint(const scene::Scene& scene,
   result.parameter = &parameter;
   const analysis::ContinuationSettings settings{.to = to};
   try {
-    const analysis::OrbitGuess guess = analysis::orbitNearHopf(
-        scene.run.parameters, parameter, start.state, start.value, kHopfAmplitude);
+    if (start.type == "branch-point") {
+      result.equilibria = analysis::continueFromBranchPoint(scene.run.parameters, parameter,
+                                                            start.state, start.value, settings);
+      result.attractor.motion = result.equilibria->points.front().state.head<2>().norm() <
+                                        kStillSpeed
+                                    ? Motion::kMotionless
+                                    : Motion::kStraight;
+      return result;
+    }
+    const analysis::OrbitGuess guess =
+        fromOrbit ? analysis::orbitNearPeriodDoubling(scene.run.parameters, parameter,
+                                                      start.state, start.period, start.value,
+                                                      kDoublingAmplitude)
+                  : analysis::orbitNearHopf(scene.run.parameters, parameter, start.state,
+                                            start.value, kHopfAmplitude);
     parameter.of(at) = guess.param;
     result.orbits = analysis::continueOrbit(at, parameter, guess.state, guess.period, settings);
   } catch (const std::invalid_argument& e) {

@@ -43,10 +43,13 @@ ContinuationResult continueAttractor(const scene::Scene& scene,
                                      const model::ParameterInfo& parameter, double to);
 
 // The branch that starts at a special point of an earlier run (--start):
-// from a Hopf point, the periodic orbit born there (orbitNearHopf, then
-// followed towards `to`). The scene gives the other numbers of the model,
-// which must be those the point was found at: a point that is no
-// equilibrium of the scene's equations is refused. InputError at --start
+// from a Hopf point, the periodic orbit born there (orbitNearHopf); from a
+// branch point, the other branch of equilibria (continueFromBranchPoint);
+// from a period doubling, the orbit of twice the period
+// (orbitNearPeriodDoubling); each followed towards `to`. The scene gives
+// the other numbers of the model, which must be those the point was found
+// at: a Hopf or branch point that is no equilibrium of the scene's
+// equations, or a period doubling no orbit of them, is refused. InputError at --start
 // for a point of another parameter or of a type no branch starts at.
 ContinuationResult continueFromPoint(const scene::Scene& scene,
                                      const model::ParameterInfo& parameter, double to,

@@ -145,6 +145,8 @@ StoredSpecialPoint readSpecialPoint(const std::string& spec, const char* origin)
     out.type = type->text;
     out.param = param->text;
     out.value = value->number;
+    if (const Json* period = p.field("period"); period && period->kind == Json::Kind::kNumber)
+      out.period = period->number;
     for (int i = 0; i < 4; ++i) out.state[i] = state->items[static_cast<std::size_t>(i)].number;
     return out;
   }

@@ -13,6 +13,7 @@ struct StoredSpecialPoint {
   std::string type;   // "hopf", "branch-point", ...
   std::string param;  // "model.g"
   double value = 0.0;
+  double period = 0.0;  // an orbit's; 0 where the file has null
   model::FullModel::Core state = model::FullModel::Core::Zero();
 };
 

@@ -113,6 +113,45 @@ TEST(EquilibriumContinuation, TheMotionlessStateHasItsPitchforkAtHp) {
   }
 }
 
+// Switched onto at h_p, the other branch: straight motions (v != 0) on the
+// far side of h_p only, with the speed v_pf of Eq. 71, equilibria of the
+// equations; stable, as the motionless state is not there (the pitchfork is
+// supercritical). Asked to go below h_p it turns at h_p onto its mirror
+// image, -v, and comes back.
+TEST(EquilibriumContinuation, TheBranchSwitchedOntoAtHpIsTheStraightMotionOfSpeedVpf) {
+  for (const double gamma : {-0.5, -0.3}) {
+    model::Parameters p = test::params(gamma, 0.5, 0.0, 0.1);
+    const double hp = pitchforkForce(p);
+    const EquilibriumBranch motionless = continueEquilibrium(
+        p, parameter("h"), motionlessState(model::FullModel(p)), {.to = hp + 0.5, .step = 0.02});
+    const auto bp = ofType(motionless, SpecialType::kBranchPoint);
+    ASSERT_EQ(bp.size(), 1u) << motionless.stop;
+    for (const double to : {hp + 0.5, hp - 0.5}) {
+      const EquilibriumBranch b =
+          continueFromBranchPoint(p, parameter("h"), bp[0].at.state, bp[0].at.param, {.to = to});
+      ASSERT_GE(b.points.size(), 10u) << b.stop;
+      EXPECT_TRUE(b.special.empty() || to < hp) << b.stop;
+      double closest = INFINITY;
+      for (const EquilibriumPoint& q : b.points) {
+        model::Parameters at = p;
+        at.h = q.param;
+        EXPECT_GT(q.param, hp) << "gamma " << gamma;
+        EXPECT_LT(model::FullModel(at).coreDerivative(q.state).norm(), 1e-10);
+        EXPECT_GT(q.state.head<2>().norm(), 1e-3);
+        EXPECT_NEAR(q.state.head<2>().norm(), pitchforkSpeed(at), 1e-9) << q.param;
+        EXPECT_TRUE(q.stable) << q.param;
+        closest = std::min(closest, q.param - hp);
+      }
+      EXPECT_LT(closest, 1e-3) << "starts at h_p";
+      if (to > hp) {
+        EXPECT_NEAR(b.points.back().param, to, 1e-12) << b.stop;
+      } else {
+        EXPECT_EQ(b.stop.find("reached"), std::string::npos) << b.stop;
+      }
+    }
+  }
+}
+
 TEST(EquilibriumContinuation, AFreeStraightMotionIsNotIsolated) {
   const model::Parameters p = test::params(0.5, 0.5);
   const double v = freeStraightSpeed(p);
