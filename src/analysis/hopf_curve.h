@@ -4,6 +4,7 @@
 #include <vector>
 
 #include "analysis/equilibrium_continuation.h"
+#include "analysis/two_parameter.h"
 #include "model/full_model.h"
 #include "model/parameter_info.h"
 
@@ -35,5 +36,13 @@ HopfLine continueHopfLine(const model::Parameters& base, const model::ParameterI
                           const model::ParameterInfo& param2,
                           const model::FullModel::Core& hopfState, double hopfValue,
                           const ContinuationSettings& settings);
+
+// A fold of equilibria (a real eigenvalue of J at 0) followed likewise, the
+// test function det J: the line "fold". Throws std::invalid_argument where
+// the point is not a fold to the tolerance.
+SpecialLine continueFoldLine(const model::Parameters& base, const model::ParameterInfo& parameter,
+                             const model::ParameterInfo& param2,
+                             const model::FullModel::Core& state, double value,
+                             const ContinuationSettings& settings);
 
 }  // namespace spp::analysis

@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "analysis/arclength.h"
+#include "analysis/two_parameter.h"
 #include "integrate/rk4.h"
 #include "model/angles.h"
 #include "model/polar_view.h"
@@ -121,6 +122,10 @@ class Orbits {
   void anchorAt(const Y& x) {
     anchor_ = x.head<4>();
     anchorSlope_ = at(x[5]).coreDerivative(anchor_);
+  }
+  void anchorAt(const Core& anchor, const Core& slope) {
+    anchor_ = anchor;
+    anchorSlope_ = slope;
   }
 
  private:
@@ -243,6 +248,80 @@ double homoclinicEnd(const std::vector<OrbitPoint>& points) {
   }
   return last + direction * 0.5 * (lo + hi);
 }
+
+// A special point of a branch of cycles in two parameters: Z = (u0, T, p, q),
+// the equations of the orbit and a test function that is 0 on the line:
+// for a fold of cycles det d(phi_T - u0, phase)/d(u0, T), singular where the
+// branch turns; for a period doubling mu + 1, mu the real multiplier nearest
+// -1; for a torus |mu|^2 - 1, mu the complex one nearest the unit circle.
+constexpr int kLineN = 7;
+using Z = arclength::Vector<kLineN>;
+
+class OrbitLineSystem {
+ public:
+  OrbitLineSystem(const model::Parameters& base, const model::ParameterInfo& p,
+                  const model::ParameterInfo& q, OrbitSpecialType type)
+      : base_(base), p_(p), q_(q), type_(type) {}
+
+  Orbits orbitsAt(double qValue) const {
+    model::Parameters m = base_;
+    q_.of(m) = qValue;
+    Orbits o(m, p_);
+    o.anchorAt(anchor_, anchorSlope_);
+    return o;
+  }
+  void accept(const Z& z) {
+    anchor_ = z.head<4>();
+    anchorSlope_ = orbitsAt(z[6]).at(z[5]).coreDerivative(anchor_);
+  }
+
+  double test(const Z& z) const {
+    const Orbits o = orbitsAt(z[6]);
+    if (type_ == OrbitSpecialType::kFoldOfCycles) {
+      const std::optional<Linearisation> l = o(z.head<6>());
+      return l ? l->jacobian.leftCols<5>().determinant() : NAN;
+    }
+    const std::optional<Shot> s = o.shoot(z.head<4>(), z[4], z[5]);
+    if (!s) return NAN;
+    OrbitPoint p;
+    splitMultipliers(s->monodromy, p);
+    double best = NAN;
+    for (int i = 0; i < 3; ++i) {
+      const std::complex<double> mu = p.multipliers[i];
+      const double g = type_ == OrbitSpecialType::kPeriodDoubling
+                           ? (std::abs(mu.imag()) < 1e-9 ? mu.real() + 1.0 : NAN)
+                           : (std::abs(mu.imag()) > 1e-9 ? std::norm(mu) - 1.0 : NAN);
+      if (std::isfinite(g) && !(std::abs(g) >= std::abs(best))) best = g;
+    }
+    return best;
+  }
+
+  std::optional<arclength::Linearisation<kLineN>> operator()(const Z& z) const {
+    const std::optional<Linearisation> l = orbitsAt(z[6])(z.head<6>());
+    if (!l) return std::nullopt;
+    arclength::Linearisation<kLineN> out;
+    out.residual.head<5>() = l->residual;
+    out.residual[5] = test(z);
+    if (!out.residual.allFinite()) return std::nullopt;
+    out.jacobian.setZero();
+    out.jacobian.topLeftCorner<5, 6>() = l->jacobian;
+    // d/dq of the orbit's equations: phi_T is not linear in q, so a small step.
+    const double h = 1e-6 * (1.0 + std::abs(z[6]));
+    const auto up = orbitsAt(z[6] + h)(z.head<6>()), down = orbitsAt(z[6] - h)(z.head<6>());
+    if (!up || !down) return std::nullopt;
+    out.jacobian.col(6).head<5>() = (up->residual - down->residual) / (2.0 * h);
+    out.jacobian.row(5) = two_parameter::gradient<kLineN>([&](const Z& y) { return test(y); }, z);
+    if (!out.jacobian.allFinite()) return std::nullopt;
+    return out;
+  }
+
+ private:
+  model::Parameters base_;
+  const model::ParameterInfo& p_;
+  const model::ParameterInfo& q_;
+  OrbitSpecialType type_;
+  Core anchor_ = Core::Zero(), anchorSlope_ = Core::Zero();
+};
 
 std::string describeValue(const model::ParameterInfo& parameter, double value) {
   char text[64];
@@ -435,6 +514,28 @@ OrbitBranch continueOrbit(const model::Parameters& base, const model::ParameterI
   }
   branch.stop = "stopped after " + std::to_string(settings.maxPoints) + " points";
   return branch;
+}
+
+SpecialLine continueOrbitSpecialLine(const model::Parameters& base,
+                                     const model::ParameterInfo& parameter,
+                                     const model::ParameterInfo& param2, OrbitSpecialType type,
+                                     const Core& state, double period, double value,
+                                     const ContinuationSettings& settings) {
+  if (type == OrbitSpecialType::kHomoclinic)
+    throw std::invalid_argument("a homoclinic end is not followed in two parameters");
+  OrbitLineSystem system(base, parameter, param2, type);
+  Z z;
+  z << state, period, value, param2.of(base);
+  system.accept(z);
+  const two_parameter::Line<kLineN> found = two_parameter::follow<kLineN>(
+      system, z, parameter, param2, settings, kNewtonIterations,
+      [&](const Z& x) { system.accept(x); });
+  SpecialLine line{.name = std::string(toString(type)), .points = {}, .stop = found.stop};
+  for (const Z& x : found.points) {
+    line.points.push_back(
+        {.param = x[5], .param2 = x[6], .state = x.head<4>(), .period = x[4]});
+  }
+  return line;
 }
 
 }  // namespace spp::analysis

@@ -7,6 +7,7 @@
 
 #include "analysis/equilibrium_continuation.h"
 #include "analysis/motion_classifier.h"
+#include "analysis/two_parameter.h"
 #include "model/full_model.h"
 #include "model/parameter_info.h"
 
@@ -93,5 +94,18 @@ OrbitGuess orbitNearPeriodDoubling(const model::Parameters& base,
 OrbitBranch continueOrbit(const model::Parameters& base, const model::ParameterInfo& parameter,
                           const model::FullModel::Core& start, double period,
                           const ContinuationSettings& settings);
+
+// A fold of cycles, period doubling or torus point (the orbit `state`,
+// `period` at `parameter` = value) followed in (parameter, param2) until
+// param2 reaches settings.to: unknowns (u0, T, p, q), the orbit's equations
+// and one test function of the monodromy (orbit_continuation.cpp says
+// which), its derivatives by central differences. Throws
+// std::invalid_argument where the point is not one to the tolerance, or
+// for a homoclinic end.
+SpecialLine continueOrbitSpecialLine(const model::Parameters& base,
+                                     const model::ParameterInfo& parameter,
+                                     const model::ParameterInfo& param2, OrbitSpecialType type,
+                                     const model::FullModel::Core& state, double period,
+                                     double value, const ContinuationSettings& settings);
 
 }  // namespace spp::analysis

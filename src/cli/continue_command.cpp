@@ -66,14 +66,18 @@ int runContinue(const ContinueOptions& o) {
   if (const std::string why = pipeline::measureProblem(r, *measure); !why.empty() && size)
     throw scene::InputError({.origin = "--measure"}, "", why);
   std::vector<analysis::HopfLine> lines;
-  if (param2) lines = pipeline::hopfLines(scene, r, *param2, o.to2);
+  std::vector<analysis::SpecialLine> others;
+  if (param2) {
+    lines = pipeline::hopfLines(scene, r, *param2, o.to2);
+    others = pipeline::specialPointLines(scene, r, *param2, o.to2);
+  }
   if (size) {
     pipeline::writeBifurcationFigure(
         pipeline::bifurcationDiagram(r, *measure, scene.displayTitle()), o.figure, *size);
   }
   if (!o.table.empty()) pipeline::writeContinuationTable(r, o.table);
   if (!o.points.empty()) pipeline::writeSpecialPoints(r, o.points);
-  if (param2) pipeline::writeHopfLines(lines, o.lines);
+  if (param2) pipeline::writeHopfLines(lines, o.lines, others);
   // The special points on stdout, one a line: what the run found.
   for (const std::string& line : r.specialLines()) std::printf("%s\n", line.c_str());
   if (!output::Progress::quiet()) {
@@ -86,11 +90,16 @@ int runContinue(const ContinueOptions& o) {
                  o.points.empty() ? "" : ("; wrote " + o.points).c_str(),
                  o.figure.empty() ? "" : ("; wrote " + o.figure).c_str(),
                  o.lines.empty() ? ""
-                                 : ("; " + std::to_string(lines.size()) + " Hopf line(s), wrote " +
-                                    o.lines).c_str());
+                                 : ("; " + std::to_string(lines.size() + others.size()) +
+                                    " line(s), wrote " + o.lines)
+                                       .c_str());
     for (const analysis::HopfLine& l : lines) {
       std::fprintf(stderr, "spp: the Hopf line from %s = %.6g: %s\n", o.param.c_str(),
                    l.points.front().param, l.stop.c_str());
+    }
+    for (const analysis::SpecialLine& l : others) {
+      std::fprintf(stderr, "spp: the %s line from %s = %.6g: %s\n", l.name.c_str(),
+                   o.param.c_str(), l.points.front().param, l.stop.c_str());
     }
   }
   return util::kExitOk;
@@ -121,7 +130,9 @@ void addContinueCommand(CLI::App& app, Action& action) {
   command
       ->add_option("--start", options->start,
                    "Start at a special point of an earlier run's --points file instead of the "
-                   "scene's attractor: from a Hopf point, the periodic orbit born there")
+                   "scene's attractor: from a Hopf point, the periodic orbit born there; from a "
+                   "branch point, the other branch of equilibria; from a period doubling, the "
+                   "orbit of twice the period")
       ->type_name("POINTS.json#ID");
   command
       ->add_option("-o,--output", options->figure,
@@ -137,14 +148,15 @@ void addContinueCommand(CLI::App& app, Action& action) {
   CLI::Option* param2 =
       command
           ->add_option("--param2", options->param2,
-                       "Also follow each Hopf point found in a second parameter: the Hopf "
-                       "line in (KEY2, KEY), written to --lines")
+                       "Also follow each Hopf, fold, fold of cycles, period doubling and torus "
+                       "point found in a second parameter: its line in (KEY2, KEY), written to "
+                       "--lines")
           ->type_name("KEY2");
   CLI::Option* to2 =
       command->add_option("--to2", options->to2, "The value of --param2 to follow the line to")
           ->type_name("VALUE2");
   CLI::Option* lines =
-      command->add_option("--lines", options->lines, "The Hopf lines, name,x,y (x: KEY2, y: KEY)")
+      command->add_option("--lines", options->lines, "The lines, name,x,y (x: KEY2, y: KEY; name hopf, fold, fold-of-cycles, period-doubling or torus)")
           ->type_name("FILE.csv");
   param2->needs(to2)->needs(lines);
   to2->needs(param2);

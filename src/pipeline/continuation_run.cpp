@@ -191,11 +191,8 @@ std::vector<analysis::HopfLine> hopfLines(const scene::Scene& scene,
   if (&param2 == result.parameter) {
     throw scene::InputError({.origin = "--param2"}, "", "must differ from --param");
   }
-  if (!result.equilibria) {
-    throw scene::InputError({.origin = "--param2"}, "",
-                            "follows the Hopf points of equilibria; this branch is of orbits");
-  }
   std::vector<analysis::HopfLine> lines;
+  if (!result.equilibria) return lines;  // a branch of orbits: specialPointLines
   for (const analysis::SpecialPoint& s : result.equilibria->special) {
     if (s.type != analysis::SpecialType::kHopf) continue;
     try {
@@ -210,14 +207,67 @@ std::vector<analysis::HopfLine> hopfLines(const scene::Scene& scene,
   return lines;
 }
 
-void writeHopfLines(const std::vector<analysis::HopfLine>& lines, const std::string& path) {
+std::vector<analysis::SpecialLine> specialPointLines(const scene::Scene& scene,
+                                                     const ContinuationResult& result,
+                                                     const model::ParameterInfo& param2,
+                                                     double to2) {
+  std::vector<analysis::SpecialLine> lines;
+  const analysis::ContinuationSettings settings{.to = to2};
+  const model::Parameters& base = scene.run.parameters;
+  auto refuse = [&](std::string_view type, double value, const std::invalid_argument& e) {
+    return scene::InputError({.origin = "--param2"}, "",
+                             "the " + std::string(type) + " point at " + number(value) +
+                                 " cannot be followed: " + e.what());
+  };
+  if (result.equilibria) {
+    for (const analysis::SpecialPoint& s : result.equilibria->special) {
+      if (s.type != analysis::SpecialType::kFold) continue;
+      try {
+        lines.push_back(analysis::continueFoldLine(base, *result.parameter, param2, s.at.state,
+                                                   s.at.param, settings));
+      } catch (const std::invalid_argument& e) {
+        throw refuse("fold", s.at.param, e);
+      }
+    }
+    return lines;
+  }
+  // The first orbit's parameters: the scene's, or where --start put the branch.
+  model::Parameters at = base;
+  result.parameter->of(at) = result.orbits->points.front().param;
+  for (const analysis::OrbitSpecialPoint& s : result.orbits->special) {
+    if (s.type == analysis::OrbitSpecialType::kHomoclinic) continue;
+    try {
+      lines.push_back(analysis::continueOrbitSpecialLine(at, *result.parameter, param2, s.type,
+                                                         s.at.state, s.at.period, s.at.param,
+                                                         settings));
+    } catch (const std::invalid_argument& e) {
+      throw refuse(analysis::toString(s.type), s.at.param, e);
+    }
+  }
+  return lines;
+}
+
+void writeHopfLines(const std::vector<analysis::HopfLine>& lines, const std::string& path,
+                    const std::vector<analysis::SpecialLine>& others) {
   output::AtomicFile file(path);
   std::FILE* out = file.handle();
   std::fputs("name,x,y\n", out);
-  for (std::size_t i = 0; i < lines.size(); ++i) {
-    if (i) std::fputs("hopf,,\n", out);
-    for (const analysis::HopfLinePoint& p : lines[i].points)
-      std::fprintf(out, "hopf,%s,%s\n", csv(p.param2).c_str(), csv(p.param).c_str());
+  bool any = false;
+  auto row = [&](std::string_view name, double x, double y) {
+    std::fprintf(out, "%s,%s,%s\n", std::string(name).c_str(), csv(x).c_str(), csv(y).c_str());
+  };
+  // A row "NAME,," between two lines.
+  auto gap = [&](std::string_view name) {
+    if (any) std::fprintf(out, "%s,,\n", std::string(name).c_str());
+    any = true;
+  };
+  for (const analysis::HopfLine& l : lines) {
+    gap("hopf");
+    for (const analysis::HopfLinePoint& p : l.points) row("hopf", p.param2, p.param);
+  }
+  for (const analysis::SpecialLine& l : others) {
+    gap(l.name);
+    for (const analysis::SpecialLinePoint& p : l.points) row(l.name, p.param2, p.param);
   }
   file.commit();
 }

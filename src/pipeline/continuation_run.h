@@ -56,16 +56,26 @@ ContinuationResult continueFromPoint(const scene::Scene& scene,
                                      const StoredSpecialPoint& start);
 
 // The line of each Hopf point of an equilibrium branch in (--param,
-// `param2`), followed until param2 reaches `to2`. InputError at --param2
-// where the branch is of orbits or param2 is --param.
+// `param2`), followed until param2 reaches `to2`; none for a branch of
+// orbits. InputError at --param2 where param2 is --param.
 std::vector<analysis::HopfLine> hopfLines(const scene::Scene& scene,
                                           const ContinuationResult& result,
                                           const model::ParameterInfo& param2, double to2);
 
-// name,x,y rows as `spp diagram --lines` writes them: "hopf", x the second
-// parameter, y the first (Fig 1's axes for --param model.g --param2
-// model.gamma); a row "hopf,," between two lines.
-void writeHopfLines(const std::vector<analysis::HopfLine>& lines, const std::string& path);
+// Likewise the line of each fold of an equilibrium branch, or of each fold
+// of cycles, period doubling and torus point of a branch of orbits (not
+// the homoclinic end). InputError at --param2 where one cannot be followed.
+std::vector<analysis::SpecialLine> specialPointLines(const scene::Scene& scene,
+                                                     const ContinuationResult& result,
+                                                     const model::ParameterInfo& param2,
+                                                     double to2);
+
+// name,x,y rows as `spp diagram --lines` writes them: "hopf" (then the
+// others' names: "fold", "torus", ...), x the second parameter, y the first
+// (Fig 1's axes for --param model.g --param2 model.gamma); a row "NAME,,"
+// between two lines.
+void writeHopfLines(const std::vector<analysis::HopfLine>& lines, const std::string& path,
+                    const std::vector<analysis::SpecialLine>& others = {});
 
 // parameter,branch,stable,motion,period,v_mean,s_mean,omega_over_omega0,eta,
 // leading_eigenvalue,largest_multiplier: one row a point of the branch.

@@ -1,0 +1,195 @@
+#include <gtest/gtest.h>
+
+#include <Eigen/Eigenvalues>
+#include <cmath>
+#include <cstdio>
+
+#include "analysis/orbit_continuation.h"
+#include "integrate/rk4.h"
+#include "model/parameter_list.h"
+#include "simulation/run.h"
+#include "support/parameters.h"
+
+// Special points of branches of cycles followed in two parameters, each
+// line checked against one-parameter continuation at its end; and what
+// continuation says of orbits against direct simulation: the period, and
+// the stability either side of a special point.
+namespace spp::analysis {
+namespace {
+
+const model::ParameterInfo& parameter(std::string_view key) { return *model::findParameter(key); }
+
+model::FullModel::Core settled(const model::Parameters& p, double vx, double vy, double sx) {
+  simulation::RunSpec run;
+  run.parameters = p;
+  run.initial.v = {vx, vy};
+  run.initial.S = {sx, 0.0};
+  run.time.transient = 1000.0;
+  run.time.duration = 0.0;
+  model::FullModel::Core state;
+  simulation::RunCallbacks callbacks;
+  callbacks.onSample = [&](const simulation::Sample& s) { state << s.v1, s.v2, s.s11, s.s12; };
+  simulation::run(run, 1.0, callbacks);
+  return state;
+}
+
+const OrbitSpecialPoint* first(const OrbitBranch& b, OrbitSpecialType type) {
+  for (const OrbitSpecialPoint& s : b.special) {
+    if (s.type == type) return &s;
+  }
+  return nullptr;
+}
+
+// Direct simulation of the (v, S) equations by RK4 with a step far below
+// the shooting's (1/2000 against 1/200 a unit of time), so that it checks
+// the shooting rather than repeating it.
+constexpr double kFineSteps = 2000.0;
+using Core = model::FullModel::Core;
+
+Core flow(const model::FullModel& m, const Core& u, double t) {
+  const auto steps = static_cast<long>(std::ceil(std::abs(t) * kFineSteps));
+  const double dt = t / static_cast<double>(std::max(steps, 1L));
+  model::FullModel::State y, f, next;
+  y << 0.0, 0.0, u;
+  for (long k = 0; k < steps; ++k) {
+    m.derivative(y, f);
+    integrate::rk4Step(m, y, f, dt, next);
+    y = next;
+  }
+  return y.tail<4>();
+}
+
+// The return time to the section through u0 normal to the flow there:
+// the crossing after half a period, bracketed by steps of 0.01 and bisected.
+double returnTime(const model::FullModel& m, const Core& u0, double period) {
+  const Core normal = m.coreDerivative(u0);
+  auto side = [&](const Core& u) { return normal.dot(u - u0); };
+  double t = 0.5 * period;
+  Core u = flow(m, u0, t);
+  for (;;) {
+    const Core next = flow(m, u, 0.01);
+    if (side(u) < 0.0 && side(next) >= 0.0) break;
+    u = next;
+    t += 0.01;
+  }
+  double lo = 0.0, hi = 0.01;
+  for (int k = 0; k < 60; ++k) {
+    const double mid = 0.5 * (lo + hi);
+    (side(flow(m, u, mid)) < 0.0 ? lo : hi) = mid;
+  }
+  return t + 0.5 * (lo + hi);
+}
+
+// Perturbed by 1e-4 along the eigenvector of the multiplier of largest
+// modulus (the monodromy by finite differences of the direct flow), the
+// orbit's distance from itself across the flow, its largest over periods
+// 45-50 against 0-5: > 1 where it grows, < 1 where it decays. Also the
+// growth per period that ratio implies.
+double growthPerPeriod(const model::FullModel& m, const Core& u0, double period) {
+  Eigen::Matrix4d monodromy;
+  for (int i = 0; i < 4; ++i) {
+    const Core h = 1e-6 * Core::Unit(i);
+    monodromy.col(i) = (flow(m, u0 + h, period) - flow(m, u0 - h, period)) / 2e-6;
+  }
+  const Eigen::EigenSolver<Eigen::Matrix4d> eigen(monodromy);
+  const Core f = m.coreDerivative(u0).normalized();
+  int largest = -1;
+  for (int i = 0; i < 4; ++i) {
+    // Not the trivial one, the flow's own (its eigenvector along f).
+    const Core w = eigen.eigenvectors().col(i).real().normalized();
+    if (std::abs(eigen.eigenvalues()[i] - 1.0) < 1e-4 && std::abs(w.dot(f)) > 0.99) continue;
+    if (largest < 0 ||
+        std::abs(eigen.eigenvalues()[i]) > std::abs(eigen.eigenvalues()[largest]))
+      largest = i;
+  }
+  Core u = u0 + 1e-4 * eigen.eigenvectors().col(largest).real().normalized();
+  auto across = [&](const Core& x) {
+    const Core d = x - u0;
+    return (d - d.dot(f) * f).norm();
+  };
+  double early = 0.0, late = 0.0;
+  for (int k = 0; k <= 50; ++k) {
+    if (k <= 5) early = std::max(early, across(u));
+    if (k >= 45) late = std::max(late, across(u));
+    u = flow(m, u, period);
+  }
+  return std::pow(late / early, 1.0 / 45.0);
+}
+
+// The line's end (q, p) is where one-parameter continuation in p at that q
+// finds the same special point again, from an orbit `offset` away in p.
+void expectOnTheLine(const model::Parameters& base, const model::ParameterInfo& p,
+                     const model::ParameterInfo& q, const SpecialLine& line,
+                     OrbitSpecialType type, double offset, double tolerance) {
+  const SpecialLinePoint& end = line.points.back();
+  model::Parameters at = base;
+  q.of(at) = end.param2;
+  p.of(at) = end.param + offset;
+  const OrbitBranch b =
+      continueOrbit(at, p, end.state, end.period, {.to = end.param - offset, .step = 0.002});
+  const OrbitSpecialPoint* again = first(b, type);
+  ASSERT_NE(again, nullptr) << b.stop;
+  EXPECT_NEAR(again->at.param, end.param, tolerance);
+}
+
+// Zigzag-1 under gravity (gamma = 3, kappa = 0.2) loses stability at a
+// torus point g = 0.62833; followed in gamma to 3.2.
+TEST(OrbitLines, TheZigzag1TorusPointFollowedInGamma) {
+  // From g = 1.2: at g = 0.65 the scene's start falls into a circular drift.
+  const model::Parameters p = test::params(3.0, 0.2, 1.2);
+  const OrbitBranch b = continueOrbit(p, parameter("g"), settled(p, 0.5, 0.1, 0.1), 8.4,
+                                      {.to = 0.6, .step = 0.01});
+  const OrbitSpecialPoint* torus = first(b, OrbitSpecialType::kTorus);
+  ASSERT_NE(torus, nullptr) << b.stop;
+  const SpecialLine line =
+      continueOrbitSpecialLine(p, parameter("g"), parameter("gamma"), OrbitSpecialType::kTorus,
+                               torus->at.state, torus->at.period, torus->at.param,
+                               {.to = 3.2, .step = 0.02});
+  ASSERT_GE(line.points.size(), 3u) << line.stop;
+  EXPECT_EQ(line.stop.find("reached"), 0u) << line.stop;
+  EXPECT_NEAR(line.points.front().param, torus->at.param, 1e-9);
+  EXPECT_NEAR(line.points.back().param2, 3.2, 1e-12);
+  std::printf("torus line: g = %.10f at gamma = 3.2 (%zu points)\n", line.points.back().param,
+              line.points.size());
+  expectOnTheLine(p, parameter("g"), parameter("gamma"), line, OrbitSpecialType::kTorus, 0.005,
+                  1e-6);
+}
+
+// The torus point of zigzag-1 by direct simulation: the orbit continued to
+// 0.01 either side of it, perturbed along the leading multiplier's
+// eigenvector, decays above it and grows below; and each orbit's period is
+// the direct flow's return time to 1e-8.
+TEST(OrbitLines, TheZigzag1TorusPointChangesStabilityInDirectSimulation) {
+  const model::Parameters p = test::params(3.0, 0.2, 1.2);
+  const model::ParameterInfo& g = parameter("g");
+  const OrbitBranch b = continueOrbit(p, g, settled(p, 0.5, 0.1, 0.1), 8.4, {.to = 0.6});
+  const OrbitSpecialPoint* torus = first(b, OrbitSpecialType::kTorus);
+  ASSERT_NE(torus, nullptr) << b.stop;
+  for (const double side : {0.01, -0.01}) {
+    model::Parameters at = p;
+    at.g = torus->at.param + 0.01 * (side > 0 ? 1.0 : -1.0);
+    model::Parameters from = p;
+    from.g = torus->at.param;
+    const OrbitBranch near =
+        continueOrbit(from, g, torus->at.state, torus->at.period, {.to = at.g, .step = 0.002});
+    ASSERT_NEAR(near.points.back().param, at.g, 1e-12) << near.stop;
+    const OrbitPoint& o = near.points.back();
+    const model::FullModel m(at);
+    const double rate = growthPerPeriod(m, o.state, o.period);
+    const double period = returnTime(m, o.state, o.period);
+    std::printf("g = %.6f: period %.12f (shooting) %.12f (simulation), |mu| %.6f, growth %.6f a "
+                "period\n",
+                at.g, o.period, period, o.largestMultiplier(), rate);
+    EXPECT_NEAR(period, o.period, 1e-8);
+    EXPECT_EQ(o.stable, side > 0);
+    if (side > 0) {
+      EXPECT_LT(rate, 1.0);
+    } else {
+      EXPECT_GT(rate, 1.0);
+    }
+    EXPECT_NEAR(rate, o.largestMultiplier(), 2e-3);
+  }
+}
+
+}  // namespace
+}  // namespace spp::analysis
