@@ -80,12 +80,13 @@ double returnTime(const model::FullModel& m, const Core& u0, double period) {
   return t + 0.5 * (lo + hi);
 }
 
-// Perturbed by 1e-4 along the eigenvector of the multiplier of largest
+// Perturbed by `size` along the eigenvector of the multiplier of largest
 // modulus (the monodromy by finite differences of the direct flow), the
-// orbit's distance from itself across the flow, its largest over periods
-// 45-50 against 0-5: > 1 where it grows, < 1 where it decays. Also the
-// growth per period that ratio implies.
-double growthPerPeriod(const model::FullModel& m, const Core& u0, double period) {
+// orbit's distance from itself across the flow, its largest over the last
+// tenth of `periods` (at most 5) against the first: the growth a period
+// that ratio implies, > 1 where it grows, < 1 where it decays.
+double growthPerPeriod(const model::FullModel& m, const Core& u0, double period,
+                       double size = 1e-4, int periods = 50) {
   Eigen::Matrix4d monodromy;
   for (int i = 0; i < 4; ++i) {
     const Core h = 1e-6 * Core::Unit(i);
@@ -102,18 +103,19 @@ double growthPerPeriod(const model::FullModel& m, const Core& u0, double period)
         std::abs(eigen.eigenvalues()[i]) > std::abs(eigen.eigenvalues()[largest]))
       largest = i;
   }
-  Core u = u0 + 1e-4 * eigen.eigenvectors().col(largest).real().normalized();
+  Core u = u0 + size * eigen.eigenvectors().col(largest).real().normalized();
   auto across = [&](const Core& x) {
     const Core d = x - u0;
     return (d - d.dot(f) * f).norm();
   };
   double early = 0.0, late = 0.0;
-  for (int k = 0; k <= 50; ++k) {
-    if (k <= 5) early = std::max(early, across(u));
-    if (k >= 45) late = std::max(late, across(u));
+  const int window = std::min(5, periods / 10);
+  for (int k = 0; k <= periods; ++k) {
+    if (k <= window) early = std::max(early, across(u));
+    if (k >= periods - window) late = std::max(late, across(u));
     u = flow(m, u, period);
   }
-  return std::pow(late / early, 1.0 / 45.0);
+  return std::pow(late / early, 1.0 / (periods - window));
 }
 
 // The line's end (q, p) is where one-parameter continuation in p at that q
@@ -188,6 +190,54 @@ TEST(OrbitLines, TheZigzag1TorusPointChangesStabilityInDirectSimulation) {
       EXPECT_GT(rate, 1.0);
     }
     EXPECT_NEAR(rate, o.largestMultiplier(), 2e-3);
+  }
+}
+
+// The fold of cycles of zigzag-2 under the electric-like force (gamma = 4,
+// kappa = 0.5, h = 0.80495) by direct simulation: 0.01 below it the branch
+// has two orbits, the one before the fold decays and the one beyond grows.
+TEST(OrbitLines, TheElectricZigzag2FoldOfCyclesChangesStabilityInDirectSimulation) {
+  const model::Parameters p = test::params(4.0, 0.5, 0.0, 0.78);
+  const model::ParameterInfo& h = parameter("h");
+  const OrbitBranch b = continueOrbit(p, h, settled(p, 0.5, 0.1, 0.4), 17.5,
+                                      {.to = 0.9, .maxPoints = 150});
+  const OrbitSpecialPoint* fold = first(b, OrbitSpecialType::kFoldOfCycles);
+  ASSERT_NE(fold, nullptr) << b.stop;
+  const double below = fold->at.param - 0.01;
+  for (const bool beyond : {false, true}) {
+    // The branch's point nearest `below` on that side of the fold.
+    std::size_t k = beyond ? fold->after + 1 : 0;
+    for (std::size_t i = k; i < (beyond ? b.points.size() : fold->after + 1); ++i) {
+      if (std::abs(b.points[i].param - below) < std::abs(b.points[k].param - below)) k = i;
+    }
+    ASSERT_LT(std::abs(b.points[k].param - below), 0.01) << "the branch reaches below the fold";
+    model::Parameters from = p;
+    from.h = b.points[k].param;
+    const OrbitBranch near = continueOrbit(from, h, b.points[k].state, b.points[k].period,
+                                           {.to = below, .step = 0.001});
+    ASSERT_NEAR(near.points.back().param, below, 1e-12) << near.stop;
+    const OrbitPoint& o = near.points.back();
+    model::Parameters at = p;
+    at.h = below;
+    const model::FullModel m(at);
+    // Beyond the fold |mu| is 1e4: a perturbation of 1e-9 over one period
+    // stays small enough to be linear.
+    const double rate = beyond ? growthPerPeriod(m, o.state, o.period, 1e-9, 1)
+                               : growthPerPeriod(m, o.state, o.period);
+    const double period = returnTime(m, o.state, o.period);
+    std::printf("h = %.6f %s the fold: period %.12f (shooting) %.12f (simulation), |mu| %.6f, "
+                "growth %.6f a period\n",
+                below, beyond ? "beyond" : "before", o.period, period, o.largestMultiplier(),
+                rate);
+    // The shooting's orbit (RK4, h = 0.005) is off the true one by its
+    // truncation error times |mu|: 1e-5 in the period beyond the fold.
+    EXPECT_NEAR(period, o.period, beyond ? 1e-4 : 1e-8);
+    EXPECT_EQ(o.stable, !beyond);
+    if (beyond) {
+      EXPECT_GT(rate, 1.0);
+    } else {
+      EXPECT_LT(rate, 1.0);
+    }
   }
 }
 
