@@ -110,6 +110,31 @@ TEST(ContinueCli, StartsTheOrbitBornAtAHopfPoint) {
   EXPECT_NE(r.err.find("is of model.g, not of --param model.gamma"), std::string::npos) << r.err;
 }
 
+// The motionless state's pitchfork under the electric-like force (gamma =
+// -0.5, kappa = 0.5: h_p = 0.5), then the straight motions from it: the
+// last row at h = 1 with the speed v_pf (Eq. 71), stable.
+TEST(ContinueCli, StartsTheOtherBranchAtABranchPoint) {
+  TempDir dir;
+  const fs::path points = dir.path() / "points.json", table = dir.path() / "straight.csv";
+  const std::string scene = std::string(SPP_SOURCE_DIR) +
+                            "/scenes/electric/straight.toml --set model.gamma=-0.5 --set "
+                            "model.h=0.1 --set initial.v=[0.01,0.0]";
+  ProgramResult r =
+      runSpp("continue " + scene + " --param model.h --to 1 --points " + points.string());
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  ASSERT_EQ(r.out.rfind("branch-point model.h = ", 0), 0u) << r.out;
+  EXPECT_NEAR(std::stod(r.out.substr(23)),
+              analysis::pitchforkForce(params(-0.5, 0.5, 0.0, 0.1)), 1e-8);
+  r = runSpp("continue " + scene + " --param model.h --to 1 --start " + points.string() +
+             "#1 --table " + table.string());
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  const std::string csv = readFile(table);
+  const std::size_t last = csv.rfind("\n1,0,true,straight,,");
+  ASSERT_NE(last, std::string::npos) << csv.substr(csv.size() - 300);
+  EXPECT_NEAR(std::stod(csv.substr(last + 21)),
+              analysis::pitchforkSpeed(params(-0.5, 0.5, 0.0, 1.0)), 1e-9);
+}
+
 // The Hopf point found in g followed in gamma: the line g*(gamma) of Eq. 48
 // as name,x,y rows, x = gamma, y = g, to 1e-6 (the line is solved to 1e-11).
 TEST(ContinueCli, FollowsTheHopfPointInASecondParameter) {
