@@ -128,7 +128,7 @@ void expectOnTheLine(const model::Parameters& base, const model::ParameterInfo& 
   q.of(at) = end.param2;
   p.of(at) = end.param + offset;
   const OrbitBranch b =
-      continueOrbit(at, p, end.state, end.period, {.to = end.param - offset, .step = 0.002});
+      continueOrbit(at, p, end.state, end.period, {.to = end.param - offset, .step = 0.002, .maxPoints = 20});
   const OrbitSpecialPoint* again = first(b, type);
   ASSERT_NE(again, nullptr) << b.stop;
   EXPECT_NEAR(again->at.param, end.param, tolerance);
@@ -191,6 +191,27 @@ TEST(OrbitLines, TheZigzag1TorusPointChangesStabilityInDirectSimulation) {
     }
     EXPECT_NEAR(rate, o.largestMultiplier(), 2e-3);
   }
+}
+
+// The same fold of cycles followed in gamma to 4.02, in small steps (the
+// period weighs in the arclength), checked at the end by one-parameter
+// continuation through it from an orbit 1e-4 below (shooting from the fold's
+// orbit finds no orbit much farther away: they part as the square root).
+TEST(OrbitLines, TheElectricZigzag2FoldOfCyclesFollowedInGamma) {
+  const model::Parameters p = test::params(4.0, 0.5, 0.0, 0.78);
+  const OrbitBranch b = continueOrbit(p, parameter("h"), settled(p, 0.5, 0.1, 0.4), 17.5,
+                                      {.to = 0.9, .maxPoints = 90});
+  const OrbitSpecialPoint* fold = first(b, OrbitSpecialType::kFoldOfCycles);
+  ASSERT_NE(fold, nullptr) << b.stop;
+  const SpecialLine line = continueOrbitSpecialLine(
+      p, parameter("h"), parameter("gamma"), OrbitSpecialType::kFoldOfCycles, fold->at.state,
+      fold->at.period, fold->at.param, {.to = 4.02, .step = 0.002, .maxStep = 0.01});
+  ASSERT_GE(line.points.size(), 3u) << line.stop;
+  EXPECT_EQ(line.stop.find("reached"), 0u) << line.stop;
+  std::printf("fold-of-cycles line: h = %.10f at gamma = 4.02 (%zu points)\n",
+              line.points.back().param, line.points.size());
+  expectOnTheLine(p, parameter("h"), parameter("gamma"), line, OrbitSpecialType::kFoldOfCycles,
+                  -1e-4, 1e-6);
 }
 
 // The fold of cycles of zigzag-2 under the electric-like force (gamma = 4,
