@@ -7,6 +7,7 @@
 
 #include "analysis/equilibrium_continuation.h"
 #include "analysis/motion_classifier.h"
+#include "analysis/two_parameter.h"
 #include "model/full_model.h"
 #include "model/parameter_info.h"
 
@@ -77,8 +78,34 @@ OrbitGuess orbitNearHopf(const model::Parameters& base, const model::ParameterIn
                          const model::FullModel::Core& hopfState, double hopfValue,
                          double amplitude);
 
+// The orbit of twice the period born at a period doubling (state, period:
+// the orbit at `parameter` = value, a real multiplier -1): guessed as
+// u0 + amplitude w, w the unit eigenvector of M's multiplier nearest -1,
+// period 2T, then converged by shooting with the parameter free and the
+// offset held, w . (u0' - u0) = amplitude (the hyperplane normal to the
+// new branch's tangent, which the old, doubled, crosses far away: its
+// tangent has no w component). Throws std::invalid_argument where the orbit
+// has no real multiplier near -1 or shooting does not converge.
+OrbitGuess orbitNearPeriodDoubling(const model::Parameters& base,
+                                   const model::ParameterInfo& parameter,
+                                   const model::FullModel::Core& state, double period,
+                                   double value, double amplitude);
+
 OrbitBranch continueOrbit(const model::Parameters& base, const model::ParameterInfo& parameter,
                           const model::FullModel::Core& start, double period,
                           const ContinuationSettings& settings);
+
+// A fold of cycles, period doubling or torus point (the orbit `state`,
+// `period` at `parameter` = value) followed in (parameter, param2) until
+// param2 reaches settings.to: unknowns (u0, T, p, q), the orbit's equations
+// and one test function of the monodromy (orbit_continuation.cpp says
+// which), its derivatives by central differences. Throws
+// std::invalid_argument where the point is not one to the tolerance, or
+// for a homoclinic end.
+SpecialLine continueOrbitSpecialLine(const model::Parameters& base,
+                                     const model::ParameterInfo& parameter,
+                                     const model::ParameterInfo& param2, OrbitSpecialType type,
+                                     const model::FullModel::Core& state, double period,
+                                     double value, const ContinuationSettings& settings);
 
 }  // namespace spp::analysis

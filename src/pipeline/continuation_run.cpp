@@ -58,6 +58,9 @@ std::string line(std::string_view type, const model::ParameterInfo& parameter, d
 // is the normal form's circle (the parameter off by its square, 1e-6), large
 // enough that shooting tells it from the equilibrium.
 constexpr double kHopfAmplitude = 1e-3;
+// The doubled orbit's first offset from the orbit that doubles: as small
+// for the same reasons.
+constexpr double kDoublingAmplitude = 1e-3;
 
 }  // namespace
 
@@ -132,10 +135,12 @@ ContinuationResult continueFromPoint(const scene::Scene& scene,
     throw scene::InputError({.origin = "--start"}, "",
                             where + " is of " + start.param + ", not of --param " + key);
   }
-  if (start.type != "hopf") {
+  const bool fromOrbit = start.type == "period-doubling";
+  if (start.type != "hopf" && start.type != "branch-point" && !fromOrbit) {
     throw scene::InputError({.origin = "--start"}, "",
                             where + " is a " + start.type +
-                                " point; a branch is started from a hopf point");
+                                " point; a branch is started from a hopf, branch-point or "
+                                "period-doubling point");
   }
   if (scene.run.equations != simulation::Equations::kFull) {
     throw scene::InputError(scene.where("model.equations"), "model.equations",
@@ -144,8 +149,8 @@ ContinuationResult continueFromPoint(const scene::Scene& scene,
   }
   model::Parameters at = scene.run.parameters;
   parameter.of(at) = start.value;
-  // A Hopf point of the scene's equations, to the file's 12 digits.
-  if (model::FullModel(at).coreDerivative(start.state).norm() > 1e-8) {
+  // A Hopf or branch point of the scene's equations, to the file's 12 digits.
+  if (!fromOrbit && model::FullModel(at).coreDerivative(start.state).norm() > 1e-8) {
     throw scene::InputError({.origin = "--start"}, "",
                             where + " is no equilibrium of this scene's equations at " + key +
                                 " = " + number(start.value) +
@@ -155,8 +160,21 @@ ContinuationResult continueFromPoint(const scene::Scene& scene,
   result.parameter = &parameter;
   const analysis::ContinuationSettings settings{.to = to};
   try {
-    const analysis::OrbitGuess guess = analysis::orbitNearHopf(
-        scene.run.parameters, parameter, start.state, start.value, kHopfAmplitude);
+    if (start.type == "branch-point") {
+      result.equilibria = analysis::continueFromBranchPoint(scene.run.parameters, parameter,
+                                                            start.state, start.value, settings);
+      result.attractor.motion = result.equilibria->points.front().state.head<2>().norm() <
+                                        kStillSpeed
+                                    ? Motion::kMotionless
+                                    : Motion::kStraight;
+      return result;
+    }
+    const analysis::OrbitGuess guess =
+        fromOrbit ? analysis::orbitNearPeriodDoubling(scene.run.parameters, parameter,
+                                                      start.state, start.period, start.value,
+                                                      kDoublingAmplitude)
+                  : analysis::orbitNearHopf(scene.run.parameters, parameter, start.state,
+                                            start.value, kHopfAmplitude);
     parameter.of(at) = guess.param;
     result.orbits = analysis::continueOrbit(at, parameter, guess.state, guess.period, settings);
   } catch (const std::invalid_argument& e) {
@@ -173,11 +191,8 @@ std::vector<analysis::HopfLine> hopfLines(const scene::Scene& scene,
   if (&param2 == result.parameter) {
     throw scene::InputError({.origin = "--param2"}, "", "must differ from --param");
   }
-  if (!result.equilibria) {
-    throw scene::InputError({.origin = "--param2"}, "",
-                            "follows the Hopf points of equilibria; this branch is of orbits");
-  }
   std::vector<analysis::HopfLine> lines;
+  if (!result.equilibria) return lines;  // a branch of orbits: specialPointLines
   for (const analysis::SpecialPoint& s : result.equilibria->special) {
     if (s.type != analysis::SpecialType::kHopf) continue;
     try {
@@ -192,14 +207,67 @@ std::vector<analysis::HopfLine> hopfLines(const scene::Scene& scene,
   return lines;
 }
 
-void writeHopfLines(const std::vector<analysis::HopfLine>& lines, const std::string& path) {
+std::vector<analysis::SpecialLine> specialPointLines(const scene::Scene& scene,
+                                                     const ContinuationResult& result,
+                                                     const model::ParameterInfo& param2,
+                                                     double to2) {
+  std::vector<analysis::SpecialLine> lines;
+  const analysis::ContinuationSettings settings{.to = to2};
+  const model::Parameters& base = scene.run.parameters;
+  auto refuse = [&](std::string_view type, double value, const std::invalid_argument& e) {
+    return scene::InputError({.origin = "--param2"}, "",
+                             "the " + std::string(type) + " point at " + number(value) +
+                                 " cannot be followed: " + e.what());
+  };
+  if (result.equilibria) {
+    for (const analysis::SpecialPoint& s : result.equilibria->special) {
+      if (s.type != analysis::SpecialType::kFold) continue;
+      try {
+        lines.push_back(analysis::continueFoldLine(base, *result.parameter, param2, s.at.state,
+                                                   s.at.param, settings));
+      } catch (const std::invalid_argument& e) {
+        throw refuse("fold", s.at.param, e);
+      }
+    }
+    return lines;
+  }
+  // The first orbit's parameters: the scene's, or where --start put the branch.
+  model::Parameters at = base;
+  result.parameter->of(at) = result.orbits->points.front().param;
+  for (const analysis::OrbitSpecialPoint& s : result.orbits->special) {
+    if (s.type == analysis::OrbitSpecialType::kHomoclinic) continue;
+    try {
+      lines.push_back(analysis::continueOrbitSpecialLine(at, *result.parameter, param2, s.type,
+                                                         s.at.state, s.at.period, s.at.param,
+                                                         settings));
+    } catch (const std::invalid_argument& e) {
+      throw refuse(analysis::toString(s.type), s.at.param, e);
+    }
+  }
+  return lines;
+}
+
+void writeHopfLines(const std::vector<analysis::HopfLine>& lines, const std::string& path,
+                    const std::vector<analysis::SpecialLine>& others) {
   output::AtomicFile file(path);
   std::FILE* out = file.handle();
   std::fputs("name,x,y\n", out);
-  for (std::size_t i = 0; i < lines.size(); ++i) {
-    if (i) std::fputs("hopf,,\n", out);
-    for (const analysis::HopfLinePoint& p : lines[i].points)
-      std::fprintf(out, "hopf,%s,%s\n", csv(p.param2).c_str(), csv(p.param).c_str());
+  bool any = false;
+  auto row = [&](std::string_view name, double x, double y) {
+    std::fprintf(out, "%s,%s,%s\n", std::string(name).c_str(), csv(x).c_str(), csv(y).c_str());
+  };
+  // A row "NAME,," between two lines.
+  auto gap = [&](std::string_view name) {
+    if (any) std::fprintf(out, "%s,,\n", std::string(name).c_str());
+    any = true;
+  };
+  for (const analysis::HopfLine& l : lines) {
+    gap("hopf");
+    for (const analysis::HopfLinePoint& p : l.points) row("hopf", p.param2, p.param);
+  }
+  for (const analysis::SpecialLine& l : others) {
+    gap(l.name);
+    for (const analysis::SpecialLinePoint& p : l.points) row(l.name, p.param2, p.param);
   }
   file.commit();
 }
