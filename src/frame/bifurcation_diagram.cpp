@@ -93,6 +93,10 @@ void describeBifurcationDiagram(const BifurcationDiagram& d, const PixelRect& re
   std::tie(y0, y1) = padded(y0, y1);
 
   std::vector<LegendEntry> legend;
+  for (std::size_t i = 0; i < d.branches.size(); ++i) {
+    if (d.branches[i].label.empty()) continue;
+    legend.push_back(lineEntry(branchLine({}, true, curveColor(i), t), d.branches[i].label));
+  }
   // One branch: the samples in its colour; several: in the text's, for all of them.
   const Color sample = d.branches.size() == 1 ? curveColor(0) : palette::kText;
   if (anyStable) legend.push_back(lineEntry(branchLine({}, true, sample, t), "stable"));

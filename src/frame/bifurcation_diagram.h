@@ -20,6 +20,8 @@ struct BranchSample {
 
 struct DiagramBranch {
   std::vector<BranchSample> samples;  // in the order the branch was followed
+  // In the legend, in the branch's colour ("zigzag-1"); empty: no entry.
+  std::string label;
 };
 
 struct BifurcationPoint {
@@ -48,7 +50,8 @@ inline constexpr double kUnstableDashPt = 3.0, kUnstableGapPt = 2.0;
 // Axes over the branches' extent, the branches (a colour each; a polyline a
 // run of points of one stability, the run's last point shared with the next
 // so the branch is unbroken), a marker at each special point, and a legend
-// under the plot: "stable", "unstable", then one entry a special point.
+// under the plot: each labelled branch in its colour, "stable", "unstable",
+// then one entry a special point.
 void describeBifurcationDiagram(const BifurcationDiagram& d, const PixelRect& rect,
                                 const Typesetting& type, Frame& out);
 

@@ -3,7 +3,9 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 
+#include "frame/phase_portrait.h"
 #include "support/frame_shapes.h"
 
 namespace spp::frame {
@@ -90,6 +92,35 @@ TEST(BifurcationDiagram, LegendNamesOnlyTheStabilityDrawn) {
   const bool unstable = std::any_of(f.labels.begin(), f.labels.end(),
                                     [](const Label& l) { return l.text == "unstable"; });
   EXPECT_FALSE(unstable);
+}
+
+TEST(BifurcationDiagram, LabelledBranchesAreNamedInTheirColours) {
+  BifurcationDiagram d = halfStable();
+  d.branches.push_back(d.branches[0]);
+  for (BranchSample& s : d.branches[1].samples) s.measure += 1.0;
+  d.branches[0].label = "zigzag-1";
+  d.branches[1].label = "zigzag-2";
+  const Frame f = described(d);
+  for (std::size_t i = 0; i < 2; ++i) {
+    const auto label = std::find_if(f.labels.begin(), f.labels.end(),
+                                    [&](const Label& l) { return l.text == d.branches[i].label; });
+    ASSERT_NE(label, f.labels.end()) << d.branches[i].label;
+    // Its sample: a solid line in the branch's colour, left of the words.
+    bool sample = false;
+    for (const View& v : f.views) {
+      for (const Polyline* l : shapesOf<Polyline>(v)) {
+        sample |= l->dashPx.empty() && l->colors.size() == 1 && l->colors[0] == curveColor(i) &&
+                  l->points.size() == 2 &&
+                  std::abs(l->points[0].y() - l->points[1].y()) < 1e-9;
+      }
+    }
+    EXPECT_TRUE(sample) << d.branches[i].label;
+  }
+  // Unlabelled, no entry: the one-branch diagrams keep their legend.
+  const Frame one = described(halfStable());
+  EXPECT_EQ(std::count_if(one.labels.begin(), one.labels.end(),
+                          [](const Label& l) { return l.text.starts_with("zigzag"); }),
+            0);
 }
 
 }  // namespace
