@@ -8,15 +8,10 @@
 #include <stdexcept>
 
 #include "analysis/arclength.h"
-#include "analysis/stability.h"
+#include "analysis/continuation_flows.h"
 
 namespace spp::analysis {
 namespace {
-
-using model::FullModel;
-using Core = FullModel::Core;
-using Vector5d = Eigen::Matrix<double, 5, 1>;
-using Matrix45d = Eigen::Matrix<double, 4, 5>;
 
 // Newton's corrections: few are needed near a regular branch; a step that
 // needs more than this is too long.
@@ -26,32 +21,38 @@ constexpr int kNewtonIterations = 8;
 constexpr double kOnImaginaryAxis = 1e-6;
 constexpr double kNonzeroFrequency = 1e-8;
 
-// F(v, S; p) and its derivatives, with the parameter as the fifth unknown.
+// F(u; p) and its derivatives, with the parameter as the last unknown.
+template <class Flow>
 class Equations {
  public:
+  static constexpr int kD = Flow::kDim;
+  static constexpr int kN = kD + 1;
+  using X = arclength::Vector<kN>;
+  using A = arclength::Jacobian<kN>;
+  using U = typename Flow::U;
+
   Equations(const model::Parameters& base, const model::ParameterInfo& parameter)
       : base_(base), parameter_(parameter) {}
 
-  FullModel at(double value) const {
+  Flow at(double value) const {
     model::Parameters p = base_;
     parameter_.of(p) = value;
-    return FullModel(p);
+    return Flow(p);
   }
-  Core value(const Vector5d& x) const { return at(x[4]).coreDerivative(x.head<4>()); }
-  // [J | dF/dp]. Every number of the model enters eqs (1.1)-(1.2) linearly,
-  // so the central difference is exact but for rounding, at any step.
+  U value(const X& x) const { return at(x[kD]).derivative(x.template head<kD>()); }
   // The system as arclength.h takes it.
-  std::optional<arclength::Linearisation<5>> operator()(const Vector5d& x) const {
-    return arclength::Linearisation<5>{.residual = value(x), .jacobian = jacobian(x)};
+  std::optional<arclength::Linearisation<kN>> operator()(const X& x) const {
+    return arclength::Linearisation<kN>{.residual = value(x), .jacobian = jacobian(x)};
   }
-  Matrix45d jacobian(const Vector5d& x) const {
-    Matrix45d m;
-    m.leftCols<4>() = at(x[4]).jacobian(x.head<4>());
-    const double h = 0.5 * (1.0 + std::abs(x[4]));
-    Vector5d up = x, down = x;
-    up[4] += h;
-    down[4] -= h;
-    m.col(4) = (value(up) - value(down)) / (2.0 * h);
+  // [J | dF/dp].
+  A jacobian(const X& x) const {
+    A m;
+    m.template leftCols<kD>() = at(x[kD]).jacobian(x.template head<kD>());
+    const double h = flows::parameterStep<Flow>(x[kD]);
+    X up = x, down = x;
+    up[kD] += h;
+    down[kD] -= h;
+    m.col(kD) = (value(up) - value(down)) / (2.0 * h);
     return m;
   }
 
@@ -61,37 +62,49 @@ class Equations {
 };
 
 // The equilibrium at a fixed parameter value, from a guess.
-std::optional<Vector5d> atValue(const Equations& f, Vector5d guess, double value,
-                                double tolerance) {
-  Vector5d along = Vector5d::Zero();
-  along[4] = 1.0;
-  guess[4] = value;
-  return arclength::correct<5>(f, guess, along, guess, tolerance, kNewtonIterations);
+template <class Flow, class X>
+std::optional<X> atValue(const Equations<Flow>& f, X guess, double value, double tolerance) {
+  constexpr int kN = Equations<Flow>::kN;
+  X along = X::Zero();
+  along[kN - 1] = 1.0;
+  guess[kN - 1] = value;
+  return arclength::correct<kN>(f, guess, along, guess, tolerance, kNewtonIterations);
 }
 
-EquilibriumPoint pointAt(const Equations& f, const Vector5d& x) {
+template <class Flow>
+Eigen::VectorXcd eigenvaluesAt(const Equations<Flow>& f, const typename Equations<Flow>::X& x) {
+  constexpr int kD = Flow::kDim;
+  using J = typename Flow::J;
+  return Eigen::EigenSolver<J>(f.at(x[kD]).jacobian(x.template head<kD>()), false).eigenvalues();
+}
+
+template <class Flow>
+EquilibriumPoint pointAt(const Equations<Flow>& f, const typename Equations<Flow>::X& x) {
+  constexpr int kD = Flow::kDim;
   EquilibriumPoint p;
-  p.param = x[4];
-  p.state = x.head<4>();
-  const FullModel model = f.at(x[4]);
-  p.eigenvalues = eigenvalues(model, p.state);
+  p.param = x[kD];
+  p.state = x.template head<kD>();
+  p.eigenvalues = eigenvaluesAt(f, x);
   p.stable = p.eigenvalues.real().maxCoeff() < 0.0;
+  const Flow flow = f.at(x[kD]);
+  p.speed = flow.speed(x.template head<kD>());
+  p.deformation = flow.deformation(x.template head<kD>());
   return p;
 }
 
 // The bialternate product's determinant, prod over i < j of (mu_i + mu_j):
 // real, and 0 where a pair sums to 0, as a complex pair does on the
-// imaginary axis.
-double hopfTest(const Eigen::Vector4cd& mu) {
+// imaginary axis (in two dimensions, the trace).
+double hopfTest(const Eigen::VectorXcd& mu) {
   std::complex<double> product = 1.0;
-  for (int i = 0; i < 4; ++i) {
-    for (int j = i + 1; j < 4; ++j) product *= mu[i] + mu[j];
+  for (int i = 0; i < mu.size(); ++i) {
+    for (int j = i + 1; j < mu.size(); ++j) product *= mu[i] + mu[j];
   }
   return product.real();
 }
 
-bool hasImaginaryPair(const Eigen::Vector4cd& mu) {
-  for (int i = 0; i < 4; ++i) {
+bool hasImaginaryPair(const Eigen::VectorXcd& mu) {
+  for (int i = 0; i < mu.size(); ++i) {
     if (std::abs(mu[i].imag()) > kNonzeroFrequency && std::abs(mu[i].real()) < kOnImaginaryAxis)
       return true;
   }
@@ -102,11 +115,12 @@ bool hasImaginaryPair(const Eigen::Vector4cd& mu) {
 struct Tests {
   double fold, branch, hopf;
 };
-Tests testsAt(const Equations& f, const Vector5d& x, const Vector5d& t) {
-  const Matrix45d a = f.jacobian(x);
-  return {.fold = t[4],
-          .branch = arclength::bordered<5>(a, t).determinant(),
-          .hopf = hopfTest(eigenvalues(f.at(x[4]), x.head<4>()))};
+template <class Flow, class X>
+Tests testsAt(const Equations<Flow>& f, const X& x, const X& t) {
+  constexpr int kN = Equations<Flow>::kN;
+  return {.fold = t[kN - 1],
+          .branch = arclength::bordered<kN>(f.jacobian(x), t).determinant(),
+          .hopf = hopfTest(eigenvaluesAt(f, x))};
 }
 
 double pick(const Tests& t, SpecialType type) {
@@ -123,10 +137,11 @@ double pick(const Tests& t, SpecialType type) {
 
 // Where the test function of `type` is 0 between x0 (tangent t0) and the
 // point `step` along the arclength.
-std::optional<Vector5d> locate(const Equations& f, const Vector5d& x0, const Vector5d& t0,
-                               double step, SpecialType type, double tolerance) {
-  return arclength::locate<5>(
-      f, x0, t0, step, [&](const Vector5d& x, const Vector5d& t) { return pick(testsAt(f, x, t), type); },
+template <class Flow, class X>
+std::optional<X> locate(const Equations<Flow>& f, const X& x0, const X& t0, double step,
+                        SpecialType type, double tolerance) {
+  return arclength::locate<Equations<Flow>::kN>(
+      f, x0, t0, step, [&](const X& x, const X& t) { return pick(testsAt(f, x, t), type); },
       tolerance, kNewtonIterations);
 }
 
@@ -150,45 +165,52 @@ std::string_view toString(SpecialType t) {
   return "?";
 }
 
-EquilibriumBranch continueEquilibrium(const model::Parameters& base,
-                                      const model::ParameterInfo& parameter,
-                                      const Core& start, const ContinuationSettings& settings) {
-  const Equations f(base, parameter);
+namespace {
+
+template <class Flow>
+EquilibriumBranch continueBranch(const model::Parameters& base,
+                                 const model::ParameterInfo& parameter,
+                                 const typename Flow::U& start,
+                                 const ContinuationSettings& settings) {
+  constexpr int kD = Flow::kDim, kN = kD + 1;
+  using X = arclength::Vector<kN>;
+  using A = arclength::Jacobian<kN>;
+  const Equations<Flow> f(base, parameter);
   const double from = parameter.of(base);
-  Vector5d guess;
+  X guess;
   guess << start, from;
-  const std::optional<Vector5d> first = atValue(f, guess, from, settings.tolerance);
+  const std::optional<X> first = atValue(f, guess, from, settings.tolerance);
   if (!first) throw std::invalid_argument("no equilibrium near the start state");
   // Along increasing p towards `to`, or decreasing.
-  Vector5d direction = Vector5d::Zero();
-  direction[4] = settings.to >= from ? 1.0 : -1.0;
-  const Matrix45d a0 = f.jacobian(*first);
-  if (std::abs(arclength::bordered<5>(a0, direction).determinant()) < 1e-12 &&
-      std::abs(a0.leftCols<4>().determinant()) < 1e-12) {
+  X direction = X::Zero();
+  direction[kD] = settings.to >= from ? 1.0 : -1.0;
+  const A a0 = f.jacobian(*first);
+  if (std::abs(arclength::bordered<kN>(a0, direction).determinant()) < 1e-12 &&
+      std::abs(a0.template leftCols<kD>().determinant()) < 1e-12) {
     throw std::invalid_argument(
         "the equilibrium is not isolated (without a force the straight motion turns with v)");
   }
 
   EquilibriumBranch branch;
-  Vector5d x = *first, t = arclength::tangent<5>(a0, direction);
+  X x = *first, t = arclength::tangent<kN>(a0, direction);
   branch.points.push_back(pointAt(f, x));
   Tests tests = testsAt(f, x, t);
   double step = settings.step;
   const double span = std::abs(settings.to - from);
   while (static_cast<int>(branch.points.size()) < settings.maxPoints) {
-    const Vector5d predicted = x + step * t;
+    const X predicted = x + step * t;
     int iterations = 0;
-    const std::optional<Vector5d> next = arclength::correct<5>(
+    const std::optional<X> next = arclength::correct<kN>(
         f, predicted, t, predicted, settings.tolerance, kNewtonIterations, &iterations);
     if (!next || (*next - x).norm() > 2.0 * step) {
       step *= 0.5;
       if (step < settings.minStep) {
-        branch.stop = "no convergence beyond " + describeValue(parameter, x[4]);
+        branch.stop = "no convergence beyond " + describeValue(parameter, x[kD]);
         return branch;
       }
       continue;
     }
-    const Vector5d tNext = arclength::tangent<5>(f.jacobian(*next), t);
+    const X tNext = arclength::tangent<kN>(f.jacobian(*next), t);
     const Tests testsNext = testsAt(f, *next, tNext);
     // Special points between x and next, in the order they lie.
     for (const SpecialType type : {SpecialType::kFold, SpecialType::kBranchPoint,
@@ -196,13 +218,13 @@ EquilibriumBranch continueEquilibrium(const model::Parameters& base,
       // With the tangent oriented continuously, det[J | F_p; t] keeps its
       // sign through a fold and changes it where another branch crosses.
       if ((pick(tests, type) < 0.0) == (pick(testsNext, type) < 0.0)) continue;
-      const std::optional<Vector5d> found = locate(f, x, t, step, type, settings.tolerance);
+      const std::optional<X> found = locate(f, x, t, step, type, settings.tolerance);
       if (!found) continue;
       SpecialPoint s{.type = type, .at = pointAt(f, *found), .after = branch.points.size() - 1};
       if (type == SpecialType::kHopf && !hasImaginaryPair(s.at.eigenvalues)) continue;
       branch.special.push_back(s);
     }
-    const bool passed = (x[4] - settings.to) * ((*next)[4] - settings.to) <= 0.0;
+    const bool passed = (x[kD] - settings.to) * ((*next)[kD] - settings.to) <= 0.0;
     if (passed) {
       if (const auto end = atValue(f, *next, settings.to, settings.tolerance)) {
         branch.points.push_back(pointAt(f, *end));
@@ -210,10 +232,10 @@ EquilibriumBranch continueEquilibrium(const model::Parameters& base,
       branch.stop = "reached " + describeValue(parameter, settings.to);
       return branch;
     }
-    if (!parameter.range.contains((*next)[4]) || !next->allFinite() ||
-        next->head<4>().norm() > FullModel::kRunaway) {
+    if (!parameter.range.contains((*next)[kD]) || !next->allFinite() ||
+        Flow::runaway(next->template head<kD>())) {
       branch.stop = "left the range of " + std::string(parameter.key) + " at " +
-                    describeValue(parameter, (*next)[4]);
+                    describeValue(parameter, (*next)[kD]);
       return branch;
     }
     x = *next;
@@ -225,6 +247,22 @@ EquilibriumBranch continueEquilibrium(const model::Parameters& base,
   }
   branch.stop = "stopped after " + std::to_string(settings.maxPoints) + " points";
   return branch;
+}
+
+}  // namespace
+
+EquilibriumBranch continueEquilibrium(const model::Parameters& base,
+                                      const model::ParameterInfo& parameter,
+                                      const model::FullModel::Core& start,
+                                      const ContinuationSettings& settings) {
+  return continueBranch<flows::Full>(base, parameter, start, settings);
+}
+
+EquilibriumBranch continueReducedEquilibrium(const model::Parameters& base,
+                                             const model::ParameterInfo& parameter,
+                                             const Eigen::Vector2d& start,
+                                             const ContinuationSettings& settings) {
+  return continueBranch<flows::Reduced>(base, parameter, start, settings);
 }
 
 }  // namespace spp::analysis

@@ -33,11 +33,15 @@ struct ContinuationSettings {
 enum class SpecialType { kHopf, kFold, kBranchPoint };
 std::string_view toString(SpecialType t);  // "hopf", "fold", "branch-point"
 
+// The state has the equations' size: (v1, v2, S11, S12) for the full ones,
+// (phi, psi) for the reduced ones.
 struct EquilibriumPoint {
   double param = 0.0;
-  model::FullModel::Core state = model::FullModel::Core::Zero();
-  Eigen::Vector4cd eigenvalues = Eigen::Vector4cd::Zero();
+  Eigen::VectorXd state;
+  Eigen::VectorXcd eigenvalues;
   bool stable = false;  // every eigenvalue's real part < 0
+  double speed = 0.0;        // |v|
+  double deformation = 0.0;  // s
 };
 
 struct SpecialPoint {
@@ -60,5 +64,12 @@ EquilibriumBranch continueEquilibrium(const model::Parameters& base,
                                       const model::ParameterInfo& parameter,
                                       const model::FullModel::Core& start,
                                       const ContinuationSettings& settings);
+
+// The same for the reduced two-variable equations, unknowns (phi, psi, p):
+// the fixed points of (F, G), the reduced model's straight motions.
+EquilibriumBranch continueReducedEquilibrium(const model::Parameters& base,
+                                             const model::ParameterInfo& parameter,
+                                             const Eigen::Vector2d& start,
+                                             const ContinuationSettings& settings);
 
 }  // namespace spp::analysis

@@ -7,18 +7,11 @@
 #include <stdexcept>
 
 #include "analysis/arclength.h"
+#include "analysis/continuation_flows.h"
 #include "integrate/rk4.h"
-#include "model/angles.h"
-#include "model/polar_view.h"
 
 namespace spp::analysis {
 namespace {
-
-using model::FullModel;
-using Core = FullModel::Core;
-constexpr int kN = 6;  // (u0, T, p)
-using Y = arclength::Vector<kN>;
-using Linearisation = arclength::Linearisation<kN>;
 
 // RK4 steps a unit of time: h = 0.005 puts the period of the paper's orbits
 // (8 to 60) to 1e-10, and keeps a saddle's slow passage resolved.
@@ -27,151 +20,199 @@ constexpr int kNewtonIterations = 10;
 // The period this many times the first orbit's: the branch runs into a
 // homoclinic orbit (or the orbit has become too long to shoot).
 constexpr double kHomoclinicGrowth = 12.0;
+// Or the branch stalls with its tangent this close to the period's axis
+// (dp/dT ~ exp(-lambda T) on the approach).
+constexpr double kHomoclinicSlope = 1e-6;
 // Periods the classifier is given to name an orbit.
 constexpr int kClassifiedPeriods = 8;
 
 // The orbit, its monodromy M = d phi_T / d u0, d phi_T / d p, and its means,
-// integrated together: (x, y, u, M (16, by columns), w = d u / d p, the
+// integrated together: (x, y, u, M (D x D, by columns), w = d u / d p, the
 // integrals of |v| and s).
+template <class Flow>
 struct Variational {
-  using State = Eigen::Matrix<double, 28, 1>;
-  FullModel model, plus, minus;
+  static constexpr int kD = Flow::kDim;
+  static constexpr int kU = 2, kM = kU + kD, kW = kM + kD * kD, kMeans = kW + kD;
+  using State = Eigen::Matrix<double, kMeans + 2, 1>;
+  using U = typename Flow::U;
+  using J = typename Flow::J;
+  Flow model, plus, minus;
   double h;
 
   void derivative(const State& y, State& d) const {
-    const Core u = y.segment<4>(2);
-    const Eigen::Matrix4d j = model.jacobian(u);
-    d[0] = u[0];
-    d[1] = u[1];
-    d.segment<4>(2) = model.coreDerivative(u);
-    Eigen::Map<Eigen::Matrix4d>(d.data() + 6) = j * Eigen::Map<const Eigen::Matrix4d>(y.data() + 6);
-    // The model is linear in each of its numbers: the central difference is exact.
-    d.segment<4>(22) =
-        j * y.segment<4>(22) + (plus.coreDerivative(u) - minus.coreDerivative(u)) / (2.0 * h);
-    d[26] = u.head<2>().norm();
-    d[27] = 2.0 * u.tail<2>().norm();
+    const U u = y.template segment<kD>(kU);
+    const J j = model.jacobian(u);
+    d.template head<2>() = model.velocity(u);
+    d.template segment<kD>(kU) = model.derivative(u);
+    Eigen::Map<J>(d.data() + kM) = j * Eigen::Map<const J>(y.data() + kM);
+    d.template segment<kD>(kW) = j * y.template segment<kD>(kW) +
+                                 (plus.derivative(u) - minus.derivative(u)) / (2.0 * h);
+    d[kMeans] = model.speed(u);
+    d[kMeans + 1] = model.deformation(u);
   }
 };
 
+template <class Flow>
 struct Shot {
-  Core end, slope, byParameter;
-  Eigen::Matrix4d monodromy;
+  typename Flow::U end, slope, byParameter;
+  typename Flow::J monodromy;
   double vMean, sMean;
   Eigen::Vector2d drift;
 };
 
+template <class Flow>
 class Orbits {
  public:
+  static constexpr int kD = Flow::kDim;
+  static constexpr int kN = kD + 2;  // (u0, T, p)
+  using U = typename Flow::U;
+  using J = typename Flow::J;
+  using Y = arclength::Vector<kN>;
+
   Orbits(const model::Parameters& base, const model::ParameterInfo& parameter)
       : base_(base), parameter_(parameter) {}
 
-  FullModel at(double value) const {
-    model::Parameters p = base_;
-    parameter_.of(p) = value;
-    return FullModel(p);
-  }
+  Flow at(double value) const { return Flow(parametersAt(value)); }
   model::Parameters parametersAt(double value) const {
     model::Parameters p = base_;
     parameter_.of(p) = value;
     return p;
   }
 
-  std::optional<Shot> shoot(const Core& u0, double period, double value) const {
+  std::optional<Shot<Flow>> shoot(const U& u0, double period, double value) const {
     if (!(period > 0.0) || !std::isfinite(period)) return std::nullopt;
-    const double h = 0.5 * (1.0 + std::abs(value));
-    const Variational v{at(value), at(value + h), at(value - h), h};
+    using V = Variational<Flow>;
+    const double h = flows::parameterStep<Flow>(value);
+    const V v{at(value), at(value + h), at(value - h), h};
     const auto steps = static_cast<long>(std::ceil(period * kStepsPerUnit));
     const double dt = period / static_cast<double>(steps);
-    Variational::State y = Variational::State::Zero(), f, next;
-    y.segment<4>(2) = u0;
-    Eigen::Map<Eigen::Matrix4d>(y.data() + 6).setIdentity();
+    typename V::State y = V::State::Zero(), f, next;
+    y.template segment<kD>(V::kU) = u0;
+    Eigen::Map<J>(y.data() + V::kM).setIdentity();
     for (long k = 0; k < steps; ++k) {
       v.derivative(y, f);
       integrate::rk4Step(v, y, f, dt, next);
       y = next;
     }
     if (!y.allFinite()) return std::nullopt;
-    Shot s;
-    s.end = y.segment<4>(2);
-    s.slope = v.model.coreDerivative(s.end);
-    s.monodromy = Eigen::Map<const Eigen::Matrix4d>(y.data() + 6);
-    s.byParameter = y.segment<4>(22);
-    s.vMean = y[26] / period;
-    s.sMean = y[27] / period;
-    s.drift = y.head<2>();
+    Shot<Flow> s;
+    s.end = y.template segment<kD>(V::kU);
+    s.slope = v.model.derivative(s.end);
+    s.monodromy = Eigen::Map<const J>(y.data() + V::kM);
+    s.byParameter = y.template segment<kD>(V::kW);
+    s.vMean = y[V::kMeans] / period;
+    s.sMean = y[V::kMeans + 1] / period;
+    s.drift = y.template head<2>();
     return s;
   }
 
-  // phi_T(u0) - u0 = 0 and the phase condition against `anchor`.
-  std::optional<Linearisation> operator()(const Y& x) const {
-    const std::optional<Shot> s = shoot(x.head<4>(), x[4], x[5]);
+  // phi_T(u0) - u0 - turns = 0 and the phase condition against `anchor`.
+  std::optional<arclength::Linearisation<kN>> operator()(const Y& x) const {
+    const std::optional<Shot<Flow>> s = shoot(x.template head<kD>(), x[kD], x[kD + 1]);
     if (!s) return std::nullopt;
-    Linearisation l;
-    l.residual.head<4>() = s->end - x.head<4>();
-    l.residual[4] = anchorSlope_.dot(x.head<4>() - anchor_);
+    arclength::Linearisation<kN> l;
+    l.residual.template head<kD>() = s->end - x.template head<kD>() - turns_;
+    l.residual[kD] = anchorSlope_.dot(x.template head<kD>() - anchor_);
     l.jacobian.setZero();
-    l.jacobian.block<4, 4>(0, 0) = s->monodromy - Eigen::Matrix4d::Identity();
-    l.jacobian.col(4).head<4>() = s->slope;
-    l.jacobian.col(5).head<4>() = s->byParameter;
-    l.jacobian.block<1, 4>(4, 0) = anchorSlope_.transpose();
+    l.jacobian.template block<kD, kD>(0, 0) = s->monodromy - J::Identity();
+    l.jacobian.col(kD).template head<kD>() = s->slope;
+    l.jacobian.col(kD + 1).template head<kD>() = s->byParameter;
+    l.jacobian.template block<1, kD>(kD, 0) = anchorSlope_.transpose();
     return l;
   }
 
   // The phase condition's orbit point: the last accepted orbit's.
   void anchorAt(const Y& x) {
-    anchor_ = x.head<4>();
-    anchorSlope_ = at(x[5]).coreDerivative(anchor_);
+    anchor_ = x.template head<kD>();
+    anchorSlope_ = at(x[kD + 1]).derivative(anchor_);
   }
+
+  // The whole turns an angle makes over one period from the guess x, held
+  // for the branch: the angles' gain, rounded to their periods.
+  void windAt(const Y& x) {
+    turns_.setZero();
+    winding_ = {0, 0};
+    const std::optional<Shot<Flow>> s = shoot(x.template head<kD>(), x[kD], x[kD + 1]);
+    if (!s) return;
+    for (int i = 0; i < kD; ++i) {
+      const double period = Flow::kPeriods[static_cast<std::size_t>(i)];
+      if (period == 0.0) continue;
+      const double n = std::round((s->end[i] - x[i]) / period);
+      turns_[i] = n * period;
+      if (i < 2) winding_[static_cast<std::size_t>(i)] = static_cast<int>(n);
+    }
+  }
+  const std::array<int, 2>& winding() const { return winding_; }
 
  private:
   model::Parameters base_;
   const model::ParameterInfo& parameter_;
-  Core anchor_ = Core::Zero(), anchorSlope_ = Core::Zero();
+  U anchor_ = U::Zero(), anchorSlope_ = U::Zero(), turns_ = U::Zero();
+  std::array<int, 2> winding_{0, 0};
 };
 
 // The trivial multiplier is the one closest to 1 (its eigenvector the flow).
-void splitMultipliers(const Eigen::Matrix4d& m, OrbitPoint& p) {
-  const Eigen::Vector4cd mu = Eigen::EigenSolver<Eigen::Matrix4d>(m).eigenvalues();
+template <class J>
+void splitMultipliers(const J& m, OrbitPoint& p) {
+  const Eigen::VectorXcd mu = Eigen::EigenSolver<J>(m).eigenvalues();
+  const auto n = static_cast<int>(mu.size());
   int trivial = 0;
-  for (int i = 1; i < 4; ++i) {
+  for (int i = 1; i < n; ++i) {
     if (std::abs(mu[i] - 1.0) < std::abs(mu[trivial] - 1.0)) trivial = i;
   }
   p.trivial = mu[trivial];
-  for (int i = 0, k = 0; i < 4; ++i) {
+  p.multipliers.resize(n - 1);
+  for (int i = 0, k = 0; i < n; ++i) {
     if (i != trivial) p.multipliers[k++] = mu[i];
   }
   p.stable = p.largestMultiplier() < 1.0;
 }
 
+// (x, y, u): the flow with the position, for the classifier's run.
+template <class Flow>
+struct WithPosition {
+  static constexpr int kD = Flow::kDim;
+  using State = Eigen::Matrix<double, kD + 2, 1>;
+  const Flow& flow;
+  void derivative(const State& y, State& d) const {
+    const typename Flow::U u = y.template tail<kD>();
+    d.template head<2>() = flow.velocity(u);
+    d.template tail<kD>() = flow.derivative(u);
+  }
+};
+
 // The orbit run for a few periods and named by the classifier.
-Classification classifyOrbit(const Orbits& orbits, const OrbitPoint& p) {
-  const FullModel model = orbits.at(p.param);
+template <class Flow>
+Classification classifyOrbit(const Orbits<Flow>& orbits, const OrbitPoint& p) {
+  constexpr int kD = Flow::kDim;
+  const Flow model = orbits.at(p.param);
+  const WithPosition<Flow> system{model};
   const auto perPeriod = static_cast<long>(std::ceil(p.period * kStepsPerUnit / 2.0)) * 2;
   const double dt = p.period / static_cast<double>(perPeriod);
-  FullModel::State y, f, next;
+  typename WithPosition<Flow>::State y, f, next;
   y << 0.0, 0.0, p.state;
-  model::PolarView polar;
   std::vector<TrajectorySample> samples;
   for (long k = 0; k <= kClassifiedPeriods * perPeriod; ++k) {
     if (k % 2 == 0) {
-      const model::PolarState q =
-          polar(y[FullModel::kV1], y[FullModel::kV2], y[FullModel::kS11], y[FullModel::kS12]);
-      samples.push_back({static_cast<double>(k) * dt, y[FullModel::kX], y[FullModel::kY], q.v,
-                         q.phi, q.psi, q.s});
+      const model::PolarState q = model.polar(y.template tail<kD>());
+      samples.push_back({static_cast<double>(k) * dt, y[0], y[1], q.v, q.phi, q.psi, q.s});
     }
-    model.derivative(y, f);
-    integrate::rk4Step(model, y, f, dt, next);
+    system.derivative(y, f);
+    integrate::rk4Step(system, y, f, dt, next);
     y = next;
   }
   return classifyTrajectory(samples, orbits.parametersAt(p.param));
 }
 
-OrbitPoint pointAt(const Orbits& orbits, const Y& x) {
+template <class Flow>
+OrbitPoint pointAt(const Orbits<Flow>& orbits, const typename Orbits<Flow>::Y& x) {
+  constexpr int kD = Flow::kDim;
   OrbitPoint p;
-  p.param = x[5];
-  p.state = x.head<4>();
-  p.period = x[4];
-  if (const std::optional<Shot> s = orbits.shoot(p.state, p.period, p.param)) {
+  p.param = x[kD + 1];
+  p.state = x.template head<kD>();
+  p.period = x[kD];
+  p.winding = orbits.winding();
+  if (const auto s = orbits.shoot(x.template head<kD>(), p.period, p.param)) {
     splitMultipliers(s->monodromy, p);
     p.vMean = s->vMean;
     p.sMean = s->sMean;
@@ -183,15 +224,21 @@ OrbitPoint pointAt(const Orbits& orbits, const Y& x) {
 
 // Test functions of the nontrivial multipliers: real-valued, 0 where a real
 // one crosses -1 (period doubling) or a pair's product crosses 1 (a complex
-// pair on the unit circle: torus).
-double periodDoublingTest(const Eigen::Vector3cd& mu) {
-  return ((mu[0] + 1.0) * (mu[1] + 1.0) * (mu[2] + 1.0)).real();
+// pair on the unit circle: torus; none with one multiplier, in the plane).
+double periodDoublingTest(const Eigen::VectorXcd& mu) {
+  std::complex<double> product = 1.0;
+  for (int i = 0; i < mu.size(); ++i) product *= mu[i] + 1.0;
+  return product.real();
 }
-double torusTest(const Eigen::Vector3cd& mu) {
-  return ((mu[0] * mu[1] - 1.0) * (mu[0] * mu[2] - 1.0) * (mu[1] * mu[2] - 1.0)).real();
+double torusTest(const Eigen::VectorXcd& mu) {
+  std::complex<double> product = 1.0;
+  for (int i = 0; i < mu.size(); ++i) {
+    for (int j = i + 1; j < mu.size(); ++j) product *= mu[i] * mu[j] - 1.0;
+  }
+  return product.real();
 }
-bool complexPairOnCircle(const Eigen::Vector3cd& mu) {
-  for (int i = 0; i < 3; ++i) {
+bool complexPairOnCircle(const Eigen::VectorXcd& mu) {
+  for (int i = 0; i < mu.size(); ++i) {
     if (std::abs(mu[i].imag()) > 1e-6 && std::abs(std::abs(mu[i]) - 1.0) < 1e-5) return true;
   }
   return false;
@@ -266,14 +313,20 @@ std::string_view toString(OrbitSpecialType t) {
   return "?";
 }
 
-OrbitGuess orbitNearHopf(const model::Parameters& base, const model::ParameterInfo& parameter,
-                         const Core& hopfState, double hopfValue, double amplitude) {
+namespace {
+
+template <class Flow>
+OrbitGuess nearHopf(const model::Parameters& base, const model::ParameterInfo& parameter,
+                    const typename Flow::U& hopfState, double hopfValue, double amplitude) {
+  constexpr int kD = Flow::kDim, kN = kD + 2;
+  using Y = arclength::Vector<kN>;
+  using U = typename Flow::U;
   model::Parameters at = base;
   parameter.of(at) = hopfValue;
-  const Eigen::EigenSolver<Eigen::Matrix4d> eigen(FullModel(at).jacobian(hopfState));
+  const Eigen::EigenSolver<typename Flow::J> eigen(Flow(at).jacobian(hopfState));
   // The pair nearest the imaginary axis, taken with Im > 0.
   int pair = -1;
-  for (int i = 0; i < 4; ++i) {
+  for (int i = 0; i < kD; ++i) {
     const std::complex<double> mu = eigen.eigenvalues()[i];
     if (mu.imag() > 1e-9 &&
         (pair < 0 || std::abs(mu.real()) < std::abs(eigen.eigenvalues()[pair].real()))) {
@@ -282,54 +335,68 @@ OrbitGuess orbitNearHopf(const model::Parameters& base, const model::ParameterIn
   }
   if (pair < 0) throw std::invalid_argument("the point has no complex pair of eigenvalues");
   const double omega = eigen.eigenvalues()[pair].imag();
-  Eigen::Vector4cd q = eigen.eigenvectors().col(pair);
+  Eigen::Matrix<std::complex<double>, kD, 1> q = eigen.eigenvectors().col(pair);
   // Turn q's phase so that Re q . Im q = 0: then Re q and Im q are the axes
   // of the small ellipse the orbit is near the Hopf point.
   const double a = q.real().squaredNorm() - q.imag().squaredNorm();
   const double b = 2.0 * q.real().dot(q.imag());
   q *= std::polar(1.0, -0.5 * std::atan2(b, a));
-  const Core axis = q.real().normalized();
+  const U axis = q.real().normalized();
 
-  Orbits orbits(at, parameter);
+  Orbits<Flow> orbits(at, parameter);
   Y x;
   x << hopfState + amplitude * axis, 2.0 * M_PI / omega, hopfValue;
   orbits.anchorAt(x);
   Y normal = Y::Zero();
-  normal.head<4>() = axis;
+  normal.template head<kD>() = axis;
   const auto found =
       arclength::correct<kN>(orbits, x, normal, x, 1e-12, 2 * kNewtonIterations);
   if (!found) throw std::invalid_argument("shooting finds no orbit near the Hopf point");
-  return {.param = (*found)[5], .state = found->head<4>(), .period = (*found)[4]};
+  return {.param = (*found)[kD + 1], .state = found->template head<kD>(), .period = (*found)[kD]};
 }
 
-OrbitBranch continueOrbit(const model::Parameters& base, const model::ParameterInfo& parameter,
-                          const Core& start, double period, const ContinuationSettings& settings) {
-  Orbits orbits(base, parameter);
+template <class Flow>
+OrbitBranch continueBranch(const model::Parameters& base, const model::ParameterInfo& parameter,
+                           const typename Flow::U& start, double period,
+                           const ContinuationSettings& settings) {
+  constexpr int kD = Flow::kDim, kN = kD + 2;
+  using Y = arclength::Vector<kN>;
+  Orbits<Flow> orbits(base, parameter);
   const double from = parameter.of(base);
   Y x;
   x << start, period, from;
   orbits.anchorAt(x);
+  orbits.windAt(x);
   // The orbit itself, at the scene's value of the parameter.
   Y fixed = Y::Zero();
-  fixed[5] = 1.0;
+  fixed[kD + 1] = 1.0;
   const auto first = arclength::correct<kN>(orbits, x, fixed, x, settings.tolerance,
                                             kNewtonIterations);
   if (!first) throw std::invalid_argument("shooting finds no periodic orbit near the start");
   x = *first;
   orbits.anchorAt(x);
   Y direction = Y::Zero();
-  direction[5] = settings.to >= from ? 1.0 : -1.0;
+  direction[kD + 1] = settings.to >= from ? 1.0 : -1.0;
   Y t = arclength::tangent<kN>(orbits(x)->jacobian, direction);
 
   OrbitBranch branch;
   branch.points.push_back(pointAt(orbits, x));
-  const double firstPeriod = x[4];
+  const double firstPeriod = x[kD];
   double step = settings.step;
   auto tests = [&](const OrbitPoint& p, const Y& tangent) {
-    return std::array<double, 3>{tangent[5], periodDoublingTest(p.multipliers),
+    return std::array<double, 3>{tangent[kD + 1], periodDoublingTest(p.multipliers),
                                  torusTest(p.multipliers)};
   };
   std::array<double, 3> before = tests(branch.points.back(), t);
+  auto endAtHomoclinic = [&](const OrbitPoint& last) {
+    OrbitSpecialPoint s{.type = OrbitSpecialType::kHomoclinic, .at = last,
+                        .after = branch.points.size() - 1};
+    s.at.param = homoclinicEnd(branch.points);
+    branch.special.push_back(s);
+    branch.stop = "the period grew to " + std::to_string(last.period) +
+                  ": a homoclinic orbit ends the branch at " +
+                  describeValue(parameter, s.at.param);
+  };
   while (static_cast<int>(branch.points.size()) < settings.maxPoints) {
     const Y predicted = x + step * t;
     int iterations = 0;
@@ -338,7 +405,16 @@ OrbitBranch continueOrbit(const model::Parameters& base, const model::ParameterI
     if (!next || (*next - x).norm() > 2.0 * step) {
       step *= 0.5;
       if (step < settings.minStep) {
-        branch.stop = "no convergence beyond " + describeValue(parameter, x[5]);
+        // The period still rising with the parameter all but fixed: the
+        // homoclinic orbit is nearer than double precision lets the branch
+        // go (the reduced equations' saddle is weak, lambda ~ 1, and the
+        // period there grows only some 20 by p_h - p = 1e-14).
+        if (std::abs(t[kD + 1]) < kHomoclinicSlope && t[kD] > 0.5 &&
+            branch.points.size() >= 6) {
+          endAtHomoclinic(branch.points.back());
+        } else {
+          branch.stop = "no convergence beyond " + describeValue(parameter, x[kD + 1]);
+        }
         return branch;
       }
       continue;
@@ -356,9 +432,9 @@ OrbitBranch continueOrbit(const model::Parameters& base, const model::ParameterI
     for (int k = 0; k < 3; ++k) {
       if ((before[k] < 0.0) == (after[k] < 0.0)) continue;
       auto test = [&](const Y& at, const Y& tangent) {
-        if (k == 0) return tangent[5];
+        if (k == 0) return tangent[kD + 1];
         OrbitPoint q;
-        if (const auto s = orbits.shoot(at.head<4>(), at[4], at[5])) splitMultipliers(s->monodromy, q);
+        if (const auto s = orbits.shoot(at.template head<kD>(), at[kD], at[kD + 1])) splitMultipliers(s->monodromy, q);
         return k == 1 ? periodDoublingTest(q.multipliers) : torusTest(q.multipliers);
       };
       const auto found = arclength::locate<kN>(orbits, x, t, step, test, settings.tolerance,
@@ -369,9 +445,9 @@ OrbitBranch continueOrbit(const model::Parameters& base, const model::ParameterI
       if (types[k] == OrbitSpecialType::kTorus && !complexPairOnCircle(s.at.multipliers)) continue;
       branch.special.push_back(s);
     }
-    if ((x[5] - settings.to) * ((*next)[5] - settings.to) <= 0.0) {
+    if ((x[kD + 1] - settings.to) * ((*next)[kD + 1] - settings.to) <= 0.0) {
       const auto end = arclength::correct<kN>(orbits, *next, fixed,
-                                              (Y() << next->head<5>(), settings.to).finished(),
+                                              (Y() << next->template head<kD + 1>(), settings.to).finished(),
                                               settings.tolerance, kNewtonIterations);
       if (end) branch.points.push_back(pointAt(orbits, *end));
       branch.stop = "reached " + describeValue(parameter, settings.to);
@@ -382,17 +458,11 @@ OrbitBranch continueOrbit(const model::Parameters& base, const model::ParameterI
     before = after;
     orbits.anchorAt(x);
     branch.points.push_back(point);
-    if (x[4] > kHomoclinicGrowth * firstPeriod) {
-      OrbitSpecialPoint s{.type = OrbitSpecialType::kHomoclinic, .at = point,
-                          .after = branch.points.size() - 1};
-      s.at.param = homoclinicEnd(branch.points);
-      branch.special.push_back(s);
-      branch.stop = "the period grew to " + std::to_string(x[4]) +
-                    ": a homoclinic orbit ends the branch at " +
-                    describeValue(parameter, s.at.param);
+    if (x[kD] > kHomoclinicGrowth * firstPeriod) {
+      endAtHomoclinic(point);
       return branch;
     }
-    if (!parameter.range.contains(x[5])) {
+    if (!parameter.range.contains(x[kD + 1])) {
       branch.stop = "left the range of " + std::string(parameter.key);
       return branch;
     }
@@ -401,6 +471,34 @@ OrbitBranch continueOrbit(const model::Parameters& base, const model::ParameterI
   }
   branch.stop = "stopped after " + std::to_string(settings.maxPoints) + " points";
   return branch;
+}
+
+}  // namespace
+
+OrbitGuess orbitNearHopf(const model::Parameters& base, const model::ParameterInfo& parameter,
+                         const model::FullModel::Core& hopfState, double hopfValue,
+                         double amplitude) {
+  return nearHopf<flows::Full>(base, parameter, hopfState, hopfValue, amplitude);
+}
+
+OrbitBranch continueOrbit(const model::Parameters& base, const model::ParameterInfo& parameter,
+                          const model::FullModel::Core& start, double period,
+                          const ContinuationSettings& settings) {
+  return continueBranch<flows::Full>(base, parameter, start, period, settings);
+}
+
+OrbitGuess reducedOrbitNearHopf(const model::Parameters& base,
+                                const model::ParameterInfo& parameter,
+                                const Eigen::Vector2d& hopfState, double hopfValue,
+                                double amplitude) {
+  return nearHopf<flows::Reduced>(base, parameter, hopfState, hopfValue, amplitude);
+}
+
+OrbitBranch continueReducedOrbit(const model::Parameters& base,
+                                 const model::ParameterInfo& parameter,
+                                 const Eigen::Vector2d& start, double period,
+                                 const ContinuationSettings& settings) {
+  return continueBranch<flows::Reduced>(base, parameter, start, period, settings);
 }
 
 }  // namespace spp::analysis

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <array>
 #include <complex>
 #include <string>
 #include <vector>
@@ -28,10 +29,14 @@ namespace spp::analysis {
 
 struct OrbitPoint {
   double param = 0.0;
-  model::FullModel::Core state = model::FullModel::Core::Zero();  // u0, on the orbit
+  // u0, on the orbit: (v1, v2, S11, S12), or (phi, psi) for the reduced equations.
+  Eigen::VectorXd state;
   double period = 0.0;
   // The nontrivial multipliers (the trivial one, closest to 1, apart).
-  Eigen::Vector3cd multipliers = Eigen::Vector3cd::Zero();
+  Eigen::VectorXcd multipliers;
+  // The reduced equations' turns per period: phi gains 2 pi winding[0], psi
+  // pi winding[1] (0, 0 for a closed loop and for the full equations).
+  std::array<int, 2> winding{0, 0};
   std::complex<double> trivial = 1.0;
   bool stable = false;  // every nontrivial |mu| < 1
   double vMean = 0.0, sMean = 0.0;
@@ -70,7 +75,7 @@ struct OrbitBranch {
 // has no complex pair or shooting does not converge.
 struct OrbitGuess {
   double param = 0.0;
-  model::FullModel::Core state = model::FullModel::Core::Zero();
+  Eigen::VectorXd state;
   double period = 0.0;
 };
 OrbitGuess orbitNearHopf(const model::Parameters& base, const model::ParameterInfo& parameter,
@@ -80,5 +85,18 @@ OrbitGuess orbitNearHopf(const model::Parameters& base, const model::ParameterIn
 OrbitBranch continueOrbit(const model::Parameters& base, const model::ParameterInfo& parameter,
                           const model::FullModel::Core& start, double period,
                           const ContinuationSettings& settings);
+
+// The same for the reduced two-variable equations, u0 = (phi, psi). The
+// angles wind: the orbit through `start` closes with phi_T = phi_0 + 2 pi m,
+// psi_T = psi_0 + pi n, the turns (m, n) taken from one period's run from the
+// start and held along the branch (a circular-drift orbit has m = +-1).
+OrbitGuess reducedOrbitNearHopf(const model::Parameters& base,
+                                const model::ParameterInfo& parameter,
+                                const Eigen::Vector2d& hopfState, double hopfValue,
+                                double amplitude);
+OrbitBranch continueReducedOrbit(const model::Parameters& base,
+                                 const model::ParameterInfo& parameter,
+                                 const Eigen::Vector2d& start, double period,
+                                 const ContinuationSettings& settings);
 
 }  // namespace spp::analysis

@@ -4,8 +4,7 @@ namespace spp::pipeline {
 namespace {
 
 double measureOf(const analysis::EquilibriumPoint& p, BranchMeasure m) {
-  // S = s (n n - I/2): |(S11, S12)| = s / 2, as the table's s_mean.
-  return m == BranchMeasure::kSMean ? 2.0 * p.state.tail<2>().norm() : p.state.head<2>().norm();
+  return m == BranchMeasure::kSMean ? p.deformation : p.speed;
 }
 
 double measureOf(const analysis::OrbitPoint& p, BranchMeasure m) {

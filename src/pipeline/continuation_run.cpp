@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "model/parameter_list.h"
+#include "model/reduced_model.h"
 #include "output/atomic_file.h"
 #include "output/csv_format.h"
 #include "output/json_writer.h"
@@ -22,7 +23,7 @@ using analysis::Motion;
 constexpr double kStillSpeed = 1e-9;
 
 const char* motionOf(const analysis::EquilibriumPoint& p) {
-  return p.state.head<2>().norm() < kStillSpeed ? "motionless" : "straight";
+  return p.speed < kStillSpeed ? "motionless" : "straight";
 }
 
 std::string number(double x) { return output::JsonObject::number(x); }
@@ -37,8 +38,24 @@ std::string complexList(const auto& values) {
   return out + "]";
 }
 
-std::string stateList(const model::FullModel::Core& c) {
-  return "[" + number(c[0]) + ", " + number(c[1]) + ", " + number(c[2]) + ", " + number(c[3]) + "]";
+std::string stateList(const Eigen::VectorXd& c) {
+  std::string out = "[";
+  for (int i = 0; i < c.size(); ++i) out += (i ? ", " : "") + number(c[i]);
+  return out + "]";
+}
+
+bool isReduced(const scene::Scene& scene) {
+  return scene.run.equations == simulation::Equations::kReduced;
+}
+
+// Continuation follows the full and the two-variable reduced equations; the
+// three-variable ones are refused.
+void checkEquations(const scene::Scene& scene) {
+  if (scene.run.equations == simulation::Equations::kReducedS) {
+    throw scene::InputError(scene.where("model.equations"), "model.equations",
+                            "continuation follows \"full\" and \"reduced\"; this scene uses "
+                            "\"reduced-s\"");
+  }
 }
 
 // The period of the orbit a Hopf point gives birth to: 2 pi over its pair's
@@ -87,11 +104,7 @@ const model::ParameterInfo& continuationParameter(const std::string& key, const 
 
 ContinuationResult continueAttractor(const scene::Scene& scene,
                                      const model::ParameterInfo& parameter, double to) {
-  if (scene.run.equations != simulation::Equations::kFull) {
-    throw scene::InputError(scene.where("model.equations"), "model.equations",
-                            "continuation follows the full equations; this scene uses the "
-                            "reduced ones");
-  }
+  checkEquations(scene);
   ContinuationResult result;
   result.parameter = &parameter;
   simulation::InitialState end;
@@ -99,14 +112,20 @@ ContinuationResult continueAttractor(const scene::Scene& scene,
   const analysis::Classification& c = result.attractor;
   model::FullModel::Core start;
   start << end.v[0], end.v[1], end.S[0], end.S[1];
+  const Eigen::Vector2d angles(end.phi, end.psi);
+  const bool reduced = isReduced(scene);
   const analysis::ContinuationSettings settings{.to = to};
+  const model::Parameters& base = scene.run.parameters;
   try {
     if (c.motion == Motion::kStraight || c.motion == Motion::kMotionless) {
       result.equilibria =
-          analysis::continueEquilibrium(scene.run.parameters, parameter, start, settings);
+          reduced ? analysis::continueReducedEquilibrium(base, parameter, angles, settings)
+                  : analysis::continueEquilibrium(base, parameter, start, settings);
     } else if (c.periodic && c.period) {
       result.orbits =
-          analysis::continueOrbit(scene.run.parameters, parameter, start, *c.period, settings);
+          reduced
+              ? analysis::continueReducedOrbit(base, parameter, angles, *c.period, settings)
+              : analysis::continueOrbit(base, parameter, start, *c.period, settings);
     } else {
       throw scene::InputError(scene.where("initial"), "initial",
                               "the attractor from this state is " +
@@ -137,15 +156,17 @@ ContinuationResult continueFromPoint(const scene::Scene& scene,
                             where + " is a " + start.type +
                                 " point; a branch is started from a hopf point");
   }
-  if (scene.run.equations != simulation::Equations::kFull) {
-    throw scene::InputError(scene.where("model.equations"), "model.equations",
-                            "continuation follows the full equations; this scene uses the "
-                            "reduced ones");
-  }
+  checkEquations(scene);
   model::Parameters at = scene.run.parameters;
   parameter.of(at) = start.value;
+  const bool reduced = isReduced(scene);
+  const Eigen::Index size = reduced ? 2 : 4;
   // A Hopf point of the scene's equations, to the file's 12 digits.
-  if (model::FullModel(at).coreDerivative(start.state).norm() > 1e-8) {
+  const double residual =
+      start.state.size() != size ? INFINITY
+      : reduced ? model::ReducedModel(at).flow(start.state[0], start.state[1]).norm()
+                : model::FullModel(at).coreDerivative(start.state).norm();
+  if (residual > 1e-8) {
     throw scene::InputError({.origin = "--start"}, "",
                             where + " is no equilibrium of this scene's equations at " + key +
                                 " = " + number(start.value) +
@@ -155,10 +176,16 @@ ContinuationResult continueFromPoint(const scene::Scene& scene,
   result.parameter = &parameter;
   const analysis::ContinuationSettings settings{.to = to};
   try {
-    const analysis::OrbitGuess guess = analysis::orbitNearHopf(
-        scene.run.parameters, parameter, start.state, start.value, kHopfAmplitude);
+    const model::Parameters& base = scene.run.parameters;
+    const analysis::OrbitGuess guess =
+        reduced ? analysis::reducedOrbitNearHopf(base, parameter, start.state.head<2>(),
+                                                 start.value, kHopfAmplitude)
+                : analysis::orbitNearHopf(base, parameter, start.state, start.value,
+                                          kHopfAmplitude);
     parameter.of(at) = guess.param;
-    result.orbits = analysis::continueOrbit(at, parameter, guess.state, guess.period, settings);
+    result.orbits =
+        reduced ? analysis::continueReducedOrbit(at, parameter, guess.state, guess.period, settings)
+                : analysis::continueOrbit(at, parameter, guess.state, guess.period, settings);
   } catch (const std::invalid_argument& e) {
     throw scene::InputError({.origin = "--start"}, "",
                             "no orbit from " + where + ": " + std::string(e.what()));
@@ -176,6 +203,11 @@ std::vector<analysis::HopfLine> hopfLines(const scene::Scene& scene,
   if (!result.equilibria) {
     throw scene::InputError({.origin = "--param2"}, "",
                             "follows the Hopf points of equilibria; this branch is of orbits");
+  }
+  if (isReduced(scene)) {
+    throw scene::InputError({.origin = "--param2"}, "",
+                            "follows the Hopf points of the full equations; this scene uses the "
+                            "reduced ones");
   }
   std::vector<analysis::HopfLine> lines;
   for (const analysis::SpecialPoint& s : result.equilibria->special) {
@@ -215,8 +247,8 @@ void writeContinuationTable(const ContinuationResult& result, const std::string&
     for (const analysis::EquilibriumPoint& p : result.equilibria->points) {
       // S = s (n n - I/2): |(S11, S12)| = s / 2.
       std::fprintf(out, "%s,0,%s,%s,,%s,%s,,,%s,\n", csv(p.param).c_str(),
-                   p.stable ? "true" : "false", motionOf(p), csv(p.state.head<2>().norm()).c_str(),
-                   csv(2.0 * p.state.tail<2>().norm()).c_str(),
+                   p.stable ? "true" : "false", motionOf(p), csv(p.speed).c_str(),
+                   csv(p.deformation).c_str(),
                    csv(p.eigenvalues.real().maxCoeff()).c_str());
     }
   } else {
@@ -237,7 +269,7 @@ void writeSpecialPoints(const ContinuationResult& result, const std::string& pat
   std::string list = "[";
   int id = 0;
   auto add = [&](std::string_view type, double value, const std::string& period, const char* key,
-                 const std::string& values, const model::FullModel::Core& state) {
+                 const std::string& values, const Eigen::VectorXd& state) {
     output::JsonObject o;
     o.field("id", ++id)
         .field("type", type)

@@ -137,15 +137,17 @@ StoredSpecialPoint readSpecialPoint(const std::string& spec, const char* origin)
     const Json *type = p.field("type"), *param = p.field("param"), *value = p.field("value"),
                *state = p.field("state");
     if (!type || !param || !value || !state || state->kind != Json::Kind::kArray ||
-        state->items.size() != 4 || value->kind != Json::Kind::kNumber) {
-      fail(path + "#" + idText + " lacks its type, param, value or state [v1, v2, S11, S12]");
+        (state->items.size() != 4 && state->items.size() != 2) || value->kind != Json::Kind::kNumber) {
+      fail(path + "#" + idText + " lacks its type, param, value or state ([v1, v2, S11, S12] or [phi, psi])");
     }
     StoredSpecialPoint out;
     out.id = static_cast<int>(id);
     out.type = type->text;
     out.param = param->text;
     out.value = value->number;
-    for (int i = 0; i < 4; ++i) out.state[i] = state->items[static_cast<std::size_t>(i)].number;
+    out.state.resize(static_cast<Eigen::Index>(state->items.size()));
+    for (Eigen::Index i = 0; i < out.state.size(); ++i)
+      out.state[i] = state->items[static_cast<std::size_t>(i)].number;
     return out;
   }
   fail(path + " has no point of id " + idText + " (" + std::to_string(list.items.size()) +

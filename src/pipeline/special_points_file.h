@@ -13,7 +13,8 @@ struct StoredSpecialPoint {
   std::string type;   // "hopf", "branch-point", ...
   std::string param;  // "model.g"
   double value = 0.0;
-  model::FullModel::Core state = model::FullModel::Core::Zero();
+  // [v1, v2, S11, S12], or [phi, psi] from a run of the reduced equations.
+  Eigen::VectorXd state;
 };
 
 // "FILE.json#ID": that file's point of that id. scene::InputError at
