@@ -153,8 +153,9 @@ void addContinueCommand(CLI::App& app, Action& action) {
   addOverrideOption(*command, options->sets);
   addQuietOption(*command);
   command->footer(helpFooter(
-      "The full equations: equilibria by Newton's method, periodic orbits by shooting, both "
-      "by pseudo-arclength continuation through folds.",
+      "The full equations, or the reduced phi-psi ones where the scene says model.equations = "
+      "\"reduced\": equilibria by Newton's method, periodic orbits by shooting (winding angles "
+      "close modulo 2 pi and pi), both by pseudo-arclength continuation through folds.",
       "continuation.md"));
   command->callback([&action, options] { action = [options] { return runContinue(*options); }; });
 }

@@ -40,6 +40,25 @@ TEST(ContinueCli, FindsTheHopfPointOfTheStraightFallingMotionAtGStar) {
   EXPECT_NE(json.find("\"param\": \"model.g\""), std::string::npos) << json;
 }
 
+// The reduced equations, selected as the scene selects them: the straight
+// falling fixed point (3 pi / 2, pi / 2) at gamma = 3, kappa = 0.75 loses
+// stability where the paper's tr L (3-1.17) is 0, the g* of Eq. 48.
+TEST(ContinueCli, FollowsTheReducedEquationsStraightFallingFixedPoint) {
+  TempDir dir;
+  const fs::path points = dir.path() / "points.json";
+  const std::string reduced =
+      std::string(SPP_SOURCE_DIR) + "/scenes/paper/fig10c_reduced_g0245132.toml";
+  const ProgramResult r = runSpp("continue " + reduced +
+                                 " --set model.g=3.2 --set initial.phi=4.6 --set initial.psi=1.6"
+                                 " --param model.g --to 2 --points " + points.string());
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  ASSERT_EQ(r.out.rfind("hopf model.g = ", 0), 0u) << r.out;
+  EXPECT_NEAR(std::stod(r.out.substr(15)), analysis::hopfForceGravity(params(3.0, 0.75)), 1e-8);
+  // The point's state is (phi, psi).
+  const std::string json = readFile(points);
+  EXPECT_NE(json.find("\"state\": [4.71238898"), std::string::npos) << json;
+}
+
 // The branch as a figure: a vector one, so that its dashes are read back as
 // the path's dash pattern; a period asked of equilibria refused before
 // anything is written.
@@ -146,7 +165,8 @@ TEST(ContinueCli, RefusesWhatItCannotFollowWithOneLine) {
   struct Case {
     std::string args, says;
   } cases[] = {
-      {"continue " + reduced + " --param model.g --to 0.3", "follows the full equations"},
+      {"continue " + reduced + " --param model.g --to 0.3 --set model.equations='\"reduced-s\"'",
+       "continuation follows \"full\" and \"reduced\""},
       {"continue " + kFalling + " --param model.gg --to 1", "--param: error: expected one of"},
       {"continue " + kFalling + " --param model.kappa --to -1", "--to: error: must be > 0"},
       {"continue " + kFalling + " --param model.g", "--to is required"},
