@@ -32,9 +32,7 @@ struct Full {
   double speed(const U& u) const { return u.head<2>().norm(); }
   // S = s (n n - I/2): |(S11, S12)| = s / 2.
   double deformation(const U& u) const { return 2.0 * u.tail<2>().norm(); }
-  model::PolarState polar(const U& u) const {
-    return model::PolarView()(u[0], u[1], u[2], u[3]);
-  }
+  model::PolarState polar(const U& u) const { return model::PolarView()(u[0], u[1], u[2], u[3]); }
   static bool runaway(const U& u) { return u.norm() > model::FullModel::kRunaway; }
   // No variable is an angle: an orbit closes with u_T = u_0.
   static constexpr std::array<double, kDim> kPeriods{0.0, 0.0, 0.0, 0.0};

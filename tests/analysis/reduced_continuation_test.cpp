@@ -25,8 +25,8 @@ TEST(ReducedContinuation, TheStraightFallingHopfPointIsWhereThePapersTraceVanish
   // same g* as eq (N1.5) of the full equations.
   const model::Parameters base = test::params(2.5, 0.75, 2.5);  // g* = 1.62
   const model::ParameterInfo& g = *model::findParameter("g");
-  const EquilibriumBranch b = continueReducedEquilibrium(
-      base, g, Eigen::Vector2d(1.5 * M_PI, 0.5 * M_PI), {.to = 0.5});
+  const EquilibriumBranch b =
+      continueReducedEquilibrium(base, g, Eigen::Vector2d(1.5 * M_PI, 0.5 * M_PI), {.to = 0.5});
   const double gStar = hopfForceGravity(base);
   ASSERT_TRUE(std::isfinite(gStar));
   int hopfs = 0;
