@@ -59,6 +59,7 @@ int runContinue(const ContinueOptions& o) {
   if (!o.start.empty()) start = pipeline::readSpecialPoint(o.start, "--start");
   const scene::Scene scene = scene::loadScene(o.scenePath, parseOverrides(o.sets));
   if (!start) pipeline::checkClassifiable(scene);
+  if (param2) pipeline::refuseReducedLines(scene);
   const pipeline::ContinuationResult r =
       start ? pipeline::continueFromPoint(scene, parameter, o.to, *start)
             : pipeline::continueAttractor(scene, parameter, o.to);
@@ -165,8 +166,9 @@ void addContinueCommand(CLI::App& app, Action& action) {
   addOverrideOption(*command, options->sets);
   addQuietOption(*command);
   command->footer(helpFooter(
-      "The full equations: equilibria by Newton's method, periodic orbits by shooting, both "
-      "by pseudo-arclength continuation through folds.",
+      "The full equations, or the reduced phi-psi ones where the scene says model.equations = "
+      "\"reduced\": equilibria by Newton's method, periodic orbits by shooting (winding angles "
+      "close modulo 2 pi and pi), both by pseudo-arclength continuation through folds.",
       "continuation.md"));
   command->callback([&action, options] { action = [options] { return runContinue(*options); }; });
 }

@@ -55,6 +55,11 @@ ContinuationResult continueFromPoint(const scene::Scene& scene,
                                      const model::ParameterInfo& parameter, double to,
                                      const StoredSpecialPoint& start);
 
+// InputError at --param2 for a scene of the reduced equations: lines of
+// special points in two parameters follow the full ones only. hopfLines and
+// specialPointLines check it too; spp continue before it follows a branch.
+void refuseReducedLines(const scene::Scene& scene);
+
 // The line of each Hopf point of an equilibrium branch in (--param,
 // `param2`), followed until param2 reaches `to2`; none for a branch of
 // orbits. InputError at --param2 where param2 is --param.

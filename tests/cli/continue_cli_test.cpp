@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <filesystem>
+#include <fstream>
 #include <sstream>
 #include <string>
 
@@ -38,6 +39,25 @@ TEST(ContinueCli, FindsTheHopfPointOfTheStraightFallingMotionAtGStar) {
   const std::string json = readFile(points);
   EXPECT_NE(json.find("\"type\": \"hopf\""), std::string::npos) << json;
   EXPECT_NE(json.find("\"param\": \"model.g\""), std::string::npos) << json;
+}
+
+// The reduced equations, selected as the scene selects them: the straight
+// falling fixed point (3 pi / 2, pi / 2) at gamma = 3, kappa = 0.75 loses
+// stability where the paper's tr L (3-1.17) is 0, the g* of Eq. 48.
+TEST(ContinueCli, FollowsTheReducedEquationsStraightFallingFixedPoint) {
+  TempDir dir;
+  const fs::path points = dir.path() / "points.json";
+  const std::string reduced =
+      std::string(SPP_SOURCE_DIR) + "/scenes/paper/fig10c_reduced_g0245132.toml";
+  const ProgramResult r = runSpp("continue " + reduced +
+                                 " --set model.g=3.2 --set initial.phi=4.6 --set initial.psi=1.6"
+                                 " --param model.g --to 2 --points " + points.string());
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  ASSERT_EQ(r.out.rfind("hopf model.g = ", 0), 0u) << r.out;
+  EXPECT_NEAR(std::stod(r.out.substr(15)), analysis::hopfForceGravity(params(3.0, 0.75)), 1e-8);
+  // The point's state is (phi, psi).
+  const std::string json = readFile(points);
+  EXPECT_NE(json.find("\"state\": [4.71238898"), std::string::npos) << json;
 }
 
 // The branch as a figure: a vector one, so that its dashes are read back as
@@ -166,12 +186,23 @@ TEST(ContinueCli, FollowsTheHopfPointInASecondParameter) {
 }
 
 TEST(ContinueCli, RefusesWhatItCannotFollowWithOneLine) {
+  TempDir dir;
   const std::string reduced =
       std::string(SPP_SOURCE_DIR) + "/scenes/paper/fig10c_reduced_g0245132.toml";
+  // A period doubling of (phi, psi): none can exist in the plane.
+  const fs::path doubling = dir.path() / "doubling.json";
+  std::ofstream(doubling) << R"([{"id": 1, "type": "period-doubling", "param": "model.g", )"
+                          << R"("value": 0.24, "period": 30, "state": [0.1, 0.2]}])";
   struct Case {
     std::string args, says;
   } cases[] = {
-      {"continue " + reduced + " --param model.g --to 0.3", "follows the full equations"},
+      {"continue " + reduced + " --param model.g --to 0.3 --set model.equations='\"reduced-s\"'",
+       "continuation follows \"full\" and \"reduced\""},
+      {"continue " + reduced + " --param model.g --to 0.3 --param2 model.gamma --to2 3 --lines " +
+           (dir.path() / "lines.csv").string(),
+       "--param2: error: follows special points of the full equations in two parameters"},
+      {"continue " + reduced + " --param model.g --to 0.3 --start " + doubling.string() + "#1",
+       "whose orbits do not double"},
       {"continue " + kFalling + " --param model.gg --to 1", "--param: error: expected one of"},
       {"continue " + kFalling + " --param model.kappa --to -1", "--to: error: must be > 0"},
       {"continue " + kFalling + " --param model.g", "--to is required"},
