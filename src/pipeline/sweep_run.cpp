@@ -396,7 +396,7 @@ std::vector<SweepPoint> runScan(const scene::Sweep& sweep, const SweepSettings& 
     if (r.empty()) continue;  // found, but joined a branch at its first run
     // Each branch in increasing x, for the table.
     std::sort(r.begin(), r.end(),
-              [](const SweepPoint& a, const SweepPoint& b) { return a.x < b.x; });
+              [](const SweepPoint& p, const SweepPoint& q) { return p.x < q.x; });
     for (SweepPoint& p : r) p.branch = number;
     ++number;
     points.insert(points.end(), r.begin(), r.end());
