@@ -150,6 +150,7 @@ add_library(spp_pipeline STATIC
   pipeline/computed_lines.cpp
   pipeline/bifurcation_figure.cpp
   pipeline/continuation_run.cpp
+  pipeline/scan_continuation.cpp
   pipeline/special_points_file.cpp
   pipeline/early_classify.cpp
   pipeline/diagram_figure.cpp

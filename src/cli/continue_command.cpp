@@ -9,6 +9,9 @@
 #include "output/progress.h"
 #include "pipeline/bifurcation_figure.h"
 #include "pipeline/continuation_run.h"
+#include "pipeline/scan_continuation.h"
+#include "scene/sweep.h"
+#include "scene/toml_document.h"
 #include "pipeline/run_limits.h"
 #include "scene/input_error.h"
 #include "scene/limits.h"
@@ -32,6 +35,82 @@ struct ContinueOptions {
   std::vector<std::string> sets;
 };
 
+// Whether `path` is a sweep file (it has [sweep]); a file that cannot be
+// read is left to the scene loader, which says why.
+bool isScanFile(const std::string& path) {
+  try {
+    return scene::readToml(path, "scene file").contains("sweep");
+  } catch (const scene::InputError&) {
+    return false;
+  }
+}
+
+// A sweep file without y (docs/sweep-format.md): its branches, each
+// attractor its initial states fall into at its start followed to both ends
+// of its axis (pipeline/scan_continuation.h).
+int runContinueScan(const ContinueOptions& o, bool measureGiven) {
+  for (const auto& [given, name] : {std::pair{!o.param.empty(), "--param"},
+                                    std::pair{!o.start.empty(), "--start"},
+                                    std::pair{!o.param2.empty(), "--param2"}}) {
+    if (given) {
+      throw scene::InputError({.origin = name}, "",
+                              "a scan is followed along its own axis (sweep.x) from its starts; "
+                              "leave --param, --to, --start and --param2 out");
+    }
+  }
+  const scene::Sweep scan = scene::loadSweep(o.scenePath, parseOverrides(o.sets));
+  // The scan's own measure where none is asked for, and it is one a branch has.
+  std::string measureName = o.measure;
+  if (!measureGiven && scan.measure != analysis::Measure::kEta)
+    measureName = std::string(util::nameOf(analysis::kMeasureNames, scan.measure));
+  const std::optional<pipeline::BranchMeasure> measure = pipeline::parseBranchMeasure(measureName);
+  if (!measure) {
+    throw scene::InputError({.origin = "--measure"}, "",
+                            "expected v_mean, s_mean, period or omega_over_omega0, got \"" +
+                                measureName + "\"");
+  }
+  std::optional<pipeline::FigureSize> size;
+  if (!o.figure.empty()) {
+    checkFigurePath(o.figure);
+    size = figureSize(o.figureOptions, pipeline::kBifurcationShape);
+  }
+  const auto locks = lockOutputs({o.table, o.points, o.figure});
+  const std::vector<pipeline::ScanBranch> branches = pipeline::continueScan(scan);
+  for (const pipeline::ScanBranch& b : branches) {
+    for (const pipeline::ContinuationResult* r : {&b.down, &b.up}) {
+      if (const std::string why = pipeline::measureProblem(*r, *measure); !why.empty() && size)
+        throw scene::InputError({.origin = "--measure"}, "", b.name + ": " + why);
+    }
+  }
+  if (size) {
+    pipeline::writeBifurcationFigure(
+        pipeline::scanBifurcationDiagram(branches, *measure, scan.displayTitle()), o.figure,
+        *size);
+  }
+  if (!o.table.empty()) pipeline::writeScanTable(branches, o.table);
+  if (!o.points.empty()) pipeline::writeScanSpecialPoints(branches, o.points);
+  for (std::size_t k = 0; k < branches.size(); ++k) {
+    for (const pipeline::ContinuationResult* r : {&branches[k].down, &branches[k].up}) {
+      for (const std::string& line : r->specialLines())
+        std::printf("branch %zu %s\n", k, line.c_str());
+    }
+  }
+  if (!output::Progress::quiet()) {
+    for (std::size_t k = 0; k < branches.size(); ++k) {
+      const pipeline::ScanBranch& b = branches[k];
+      std::fprintf(stderr, "spp: branch %zu, %s from %s = %.6g: down %zu points, %s; up %zu points, %s\n",
+                   k, b.name.c_str(), std::string(b.up.parameter->key).c_str(), b.startValue,
+                   b.down.points(), b.down.stop().c_str(), b.up.points(), b.up.stop().c_str());
+    }
+    std::string wrote;
+    for (const std::string& f : {o.table, o.points, o.figure})
+      if (!f.empty()) wrote += (wrote.empty() ? "; wrote " : ", ") + f;
+    std::fprintf(stderr, "spp: %zu branch(es) of %s%s\n", branches.size(), o.scenePath.c_str(),
+                 wrote.c_str());
+  }
+  return util::kExitOk;
+}
+
 int runContinue(const ContinueOptions& o) {
   const model::ParameterInfo& parameter = pipeline::continuationParameter(o.param, "--param");
   if (const auto problem = scene::rangeProblem(o.to, parameter.range))
@@ -39,7 +118,7 @@ int runContinue(const ContinueOptions& o) {
   const std::optional<pipeline::BranchMeasure> measure = pipeline::parseBranchMeasure(o.measure);
   if (!measure) {
     throw scene::InputError({.origin = "--measure"}, "",
-                            "expected v_mean, s_mean or period, got \"" + o.measure + "\"");
+                            "expected v_mean, s_mean, period or omega_over_omega0, got \"" + o.measure + "\"");
   }
   const model::ParameterInfo* param2 = nullptr;
   if (!o.param2.empty()) {
@@ -114,13 +193,14 @@ void addContinueCommand(CLI::App& app, Action& action) {
       "continue",
       "Follow the scene's attractor (a straight motion, the motionless state or a periodic "
       "orbit) in one parameter, with its stability and special points");
-  command->add_option("SCENE", options->scenePath, "Scene file (TOML)")->required();
-  command->add_option("--param", options->param, "The parameter to follow it in: model.g, ...")
-      ->type_name("KEY")
-      ->required();
-  command->add_option("--to", options->to, "The value to follow it to")
-      ->type_name("VALUE")
-      ->required();
+  command->add_option("SCENE", options->scenePath, "Scene file (TOML), or a scan: a sweep file without y, every branch of it followed")->required();
+  command
+      ->add_option("--param", options->param,
+                   "The parameter to follow it in: model.g, ... (a scene; required)")
+      ->type_name("KEY");
+  CLI::Option* to =
+      command->add_option("--to", options->to, "The value to follow it to (a scene; required)")
+          ->type_name("VALUE");
   command->add_option("--table", options->table, "The branch, a row a point (CSV)")
       ->type_name("FILE.csv");
   command
@@ -143,8 +223,9 @@ void addContinueCommand(CLI::App& app, Action& action) {
   command
       ->add_option("--measure", options->measure,
                    "The diagram's y axis: v_mean (|v|; an orbit's mean), s_mean (the "
-                   "deformation s; likewise) or period (orbits only)")
-      ->type_name("v_mean|s_mean|period")
+                   "deformation s; likewise), period or omega_over_omega0 (orbits only); a scan: "
+                   "its own measure")
+      ->type_name("v_mean|s_mean|period|omega_over_omega0")
       ->default_str("v_mean");
   CLI::Option* param2 =
       command
@@ -170,7 +251,26 @@ void addContinueCommand(CLI::App& app, Action& action) {
       "\"reduced\": equilibria by Newton's method, periodic orbits by shooting (winding angles "
       "close modulo 2 pi and pi), both by pseudo-arclength continuation through folds.",
       "continuation.md"));
-  command->callback([&action, options] { action = [options] { return runContinue(*options); }; });
+  CLI::Option* measure = command->get_option("--measure");
+  command->callback([&action, options, to, measure] {
+    const bool toGiven = to->count() > 0, measureGiven = measure->count() > 0;
+    action = [options, toGiven, measureGiven] {
+      if (isScanFile(options->scenePath)) {
+        if (toGiven) {
+          throw scene::InputError({.origin = "--to"}, "",
+                                  "a scan is followed to both ends of its own axis (sweep.x); "
+                                  "leave --to out");
+        }
+        return runContinueScan(*options, measureGiven);
+      }
+      if (options->param.empty()) {
+        throw scene::InputError({.origin = "--param"}, "",
+                                "is required for a scene (a scan file follows its own axis)");
+      }
+      if (!toGiven) throw scene::InputError({.origin = "--to"}, "", "is required for a scene");
+      return runContinue(*options);
+    };
+  });
 }
 
 }  // namespace spp::cli

@@ -316,48 +316,67 @@ void writeHopfLines(const std::vector<analysis::HopfLine>& lines, const std::str
   file.commit();
 }
 
-void writeContinuationTable(const ContinuationResult& result, const std::string& path) {
-  output::AtomicFile file(path);
-  std::FILE* out = file.handle();
+double omegaRatio(const analysis::OrbitPoint& p) {
+  return p.motion.omega0 ? 2.0 * M_PI / p.period / *p.motion.omega0 : NAN;
+}
+
+void writeContinuationHeader(std::FILE* out) {
   std::fputs(
       "parameter,branch,stable,motion,period,v_mean,s_mean,omega_over_omega0,eta,"
       "leading_eigenvalue,largest_multiplier\n",
       out);
+}
+
+void writeContinuationRows(std::FILE* out, const ContinuationResult& result, int branch,
+                           RowOrder order) {
+  auto rows = [&](const auto& points, auto&& row) {
+    if (order == RowOrder::kReversed) {
+      for (auto p = points.rbegin(); p != points.rend(); ++p) row(*p);
+    } else {
+      const std::size_t first = order == RowOrder::kAfterTheFirst ? 1 : 0;
+      for (std::size_t i = first; i < points.size(); ++i) row(points[i]);
+    }
+  };
   if (result.equilibria) {
-    for (const analysis::EquilibriumPoint& p : result.equilibria->points) {
-      // S = s (n n - I/2): |(S11, S12)| = s / 2.
-      std::fprintf(out, "%s,0,%s,%s,,%s,%s,,,%s,\n", csv(p.param).c_str(),
+    rows(result.equilibria->points, [&](const analysis::EquilibriumPoint& p) {
+      std::fprintf(out, "%s,%d,%s,%s,,%s,%s,,,%s,\n", csv(p.param).c_str(), branch,
                    p.stable ? "true" : "false", motionOf(p), csv(p.speed).c_str(),
                    csv(p.deformation).c_str(), csv(p.eigenvalues.real().maxCoeff()).c_str());
-    }
+    });
   } else {
-    for (const analysis::OrbitPoint& p : result.orbits->points) {
+    rows(result.orbits->points, [&](const analysis::OrbitPoint& p) {
       const analysis::Classification& m = p.motion;
-      const double omegaRatio = m.omega0 ? 2.0 * M_PI / p.period / *m.omega0 : NAN;
       const double eta = m.motion == Motion::kCircularDrift && m.eta ? *m.eta : NAN;
-      std::fprintf(out, "%s,0,%s,%s,%s,%s,%s,%s,%s,,%s\n", csv(p.param).c_str(),
+      std::fprintf(out, "%s,%d,%s,%s,%s,%s,%s,%s,%s,,%s\n", csv(p.param).c_str(), branch,
                    p.stable ? "true" : "false", std::string(analysis::toString(m.motion)).c_str(),
                    csv(p.period).c_str(), csv(p.vMean).c_str(), csv(p.sMean).c_str(),
-                   csv(omegaRatio).c_str(), csv(eta).c_str(), csv(p.largestMultiplier()).c_str());
-    }
+                   csv(omegaRatio(p)).c_str(), csv(eta).c_str(),
+                   csv(p.largestMultiplier()).c_str());
+    });
   }
+}
+
+void writeContinuationTable(const ContinuationResult& result, const std::string& path) {
+  output::AtomicFile file(path);
+  writeContinuationHeader(file.handle());
+  writeContinuationRows(file.handle(), result, 0, RowOrder::kAsFollowed);
   file.commit();
 }
 
-void writeSpecialPoints(const ContinuationResult& result, const std::string& path) {
-  std::string list = "[";
-  int id = 0;
+void appendSpecialPoints(const ContinuationResult& result, std::optional<int> branch, int& id,
+                         std::string& list) {
   auto add = [&](std::string_view type, double value, const std::string& period, const char* key,
                  const std::string& values, const Eigen::VectorXd& state) {
     output::JsonObject o;
-    o.field("id", ++id)
-        .field("type", type)
+    o.field("id", ++id);
+    if (branch) o.field("branch", *branch);
+    o.field("type", type)
         .field("param", "model." + std::string(result.parameter->key))
         .field("value", value)
         .raw("period", period)
         .raw(key, values)
         .raw("state", stateList(state));
-    list += (id > 1 ? ",\n " : "") + o.str();
+    list += (list.empty() ? "" : ",\n ") + o.str();
   };
   if (result.equilibria) {
     for (const analysis::SpecialPoint& s : result.equilibria->special) {
@@ -371,10 +390,20 @@ void writeSpecialPoints(const ContinuationResult& result, const std::string& pat
           complexList(s.at.multipliers), s.at.state);
     }
   }
-  list += "]\n";
+}
+
+void writeSpecialPointList(const std::string& list, const std::string& path) {
+  const std::string text = "[" + list + "]\n";
   output::AtomicFile file(path);
-  std::fwrite(list.data(), 1, list.size(), file.handle());
+  std::fwrite(text.data(), 1, text.size(), file.handle());
   file.commit();
+}
+
+void writeSpecialPoints(const ContinuationResult& result, const std::string& path) {
+  std::string list;
+  int id = 0;
+  appendSpecialPoints(result, std::nullopt, id, list);
+  writeSpecialPointList(list, path);
 }
 
 }  // namespace spp::pipeline

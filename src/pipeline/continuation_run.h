@@ -1,5 +1,6 @@
 #pragma once
 
+#include <cstdio>
 #include <optional>
 #include <string>
 
@@ -82,13 +83,30 @@ std::vector<analysis::SpecialLine> specialPointLines(const scene::Scene& scene,
 void writeHopfLines(const std::vector<analysis::HopfLine>& lines, const std::string& path,
                     const std::vector<analysis::SpecialLine>& others = {});
 
+// 2 pi / (T omega0), omega0 the free circular motion's at the orbit's
+// numbers; NaN where there is none (gamma <= gamma_c).
+double omegaRatio(const analysis::OrbitPoint& p);
+
 // parameter,branch,stable,motion,period,v_mean,s_mean,omega_over_omega0,eta,
 // leading_eigenvalue,largest_multiplier: one row a point of the branch.
 void writeContinuationTable(const ContinuationResult& result, const std::string& path);
+// The table's header line, and a branch's rows numbered `branch`, for tables
+// of several branches: as followed, from the last point to the first, or as
+// followed but for the first (where another part of the line ends).
+enum class RowOrder { kAsFollowed, kReversed, kAfterTheFirst };
+void writeContinuationHeader(std::FILE* out);
+void writeContinuationRows(std::FILE* out, const ContinuationResult& result, int branch,
+                           RowOrder order);
 
 // A JSON list of {id, type, param, value, period, eigenvalues or
 // multipliers, state}: for a Hopf point the period of the orbit born there
 // (2 pi / omega); for a homoclinic end the period reached.
 void writeSpecialPoints(const ContinuationResult& result, const std::string& path);
+// The same for lists of several branches: the branch's points appended to
+// `list` (comma-separated JSON objects), numbered on from `id`, each with
+// its `branch` number where one is given; then the list written as a file.
+void appendSpecialPoints(const ContinuationResult& result, std::optional<int> branch, int& id,
+                         std::string& list);
+void writeSpecialPointList(const std::string& list, const std::string& path);
 
 }  // namespace spp::pipeline

@@ -2,11 +2,13 @@
 // form g* (Eq. 48), its outputs, and the inputs it refuses with one line.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <vector>
 
 #include "analysis/analytic.h"
 #include "support/parameters.h"
@@ -79,7 +81,7 @@ TEST(ContinueCli, DrawsTheBranchWithItsUnstablePartDashed) {
   r = runSpp("continue " + kFalling + " --param model.g --to 0.3 --measure speed -o " +
              (dir.path() / "p.png").string());
   EXPECT_EQ(r.exitCode, 2) << r.err;
-  EXPECT_NE(r.err.find("--measure: error: expected v_mean, s_mean or period"), std::string::npos)
+  EXPECT_NE(r.err.find("--measure: error: expected v_mean, s_mean, period or omega_over_omega0"), std::string::npos)
       << r.err;
 }
 
@@ -185,6 +187,113 @@ TEST(ContinueCli, FollowsTheHopfPointInASecondParameter) {
   EXPECT_NE(r.err.find("--lines"), std::string::npos) << r.err;
 }
 
+// A scan of Fig 4's plane (gamma = 3, kappa = 0.2) near g = 1, where
+// circular-drift, zigzag-1 and zigzag-2 coexist: four initial states, the
+// fourth on zigzag-1 again.
+std::string fig4Scan(const fs::path& dir) {
+  const fs::path file = dir / "scan.toml";
+  std::ofstream(file) << "base = \"" << SPP_SOURCE_DIR << "/scenes/gravity/coexistence.toml\"\n"
+                      << "[sweep]\nx = { key = \"model.g\", from = 0.95, to = 1.05, steps = 5 }\n"
+                         "measure = \"omega_over_omega0\"\nstart = 1.0\ninitial = [\n"
+                         "  { v = [-0.5, 0.1], S = [0.1, 0.0] },\n"
+                         "  { v = [0.6, -0.6], S = [0.1, 0.0] },\n"
+                         "  { v = [0.1, -1.0], S = [0.1, 0.0] },\n"
+                         "  { v = [0.62, -0.6], S = [0.1, 0.0] },\n]\n"
+                         "[time]\ntransient = 1000.0\nduration = 300.0\n";
+  return file.string();
+}
+
+std::vector<std::vector<std::string>> csvRows(const std::string& text) {
+  std::vector<std::vector<std::string>> rows;
+  std::istringstream in(text);
+  std::string line;
+  std::getline(in, line);
+  while (std::getline(in, line)) {
+    std::vector<std::string> cells;
+    std::istringstream cellsIn(line);
+    for (std::string c; std::getline(cellsIn, c, ',');) cells.push_back(c);
+    rows.push_back(cells);
+  }
+  return rows;
+}
+
+TEST(ContinueCli, FollowsEveryBranchOfAScanBothWaysOnce) {
+  TempDir dir;
+  const std::string scan = fig4Scan(dir.path());
+  const fs::path table = dir.path() / "branches.csv", figure = dir.path() / "branches.png";
+  const ProgramResult r =
+      runSpp("continue " + scan + " --table " + table.string() + " -o " + figure.string());
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  EXPECT_TRUE(fs::exists(figure));
+  // One branch an attractor: the fourth state's zigzag-1 is the second's.
+  for (const char* line : {"branch 0, circular-drift from g = 1: down", "branch 1, zigzag-1 from",
+                           "branch 2, zigzag-2 from", "3 branch(es)"}) {
+    EXPECT_NE(r.err.find(line), std::string::npos) << line << "\n" << r.err;
+  }
+  // Each branch covers the axis, in increasing g, and is the one-parameter
+  // run's from the same state (its rows there, up from g = 1).
+  const auto rows = csvRows(readFile(table));
+  for (int b = 0; b < 3; ++b) {
+    std::vector<double> g;
+    for (const auto& row : rows) {
+      if (std::stoi(row[1]) == b) g.push_back(std::stod(row[0]));
+    }
+    ASSERT_GE(g.size(), 3u) << b;
+    EXPECT_EQ(g.front(), 0.95) << b;
+    EXPECT_EQ(g.back(), 1.05) << b;
+    EXPECT_TRUE(std::is_sorted(g.begin(), g.end())) << b;
+  }
+  const fs::path one = dir.path() / "zigzag1.csv";
+  ASSERT_EQ(runSpp("continue " + std::string(SPP_SOURCE_DIR) +
+                   "/scenes/gravity/coexistence.toml --set model.g=1.0 "
+                   "--set initial.v=[0.6,-0.6] --param model.g --to 1.05 --table " +
+                   one.string())
+                .exitCode,
+            0);
+  // The same orbit at the axis's end, whatever steps led there.
+  const auto alone = csvRows(readFile(one));
+  std::vector<std::string> end;
+  for (const auto& row : rows) {
+    if (row[1] == "1" && row[0] == "1.05") end = row;
+  }
+  ASSERT_FALSE(end.empty());
+  EXPECT_EQ(alone.back()[0], "1.05");
+  EXPECT_NEAR(std::stod(end[4]), std::stod(alone.back()[4]), 1e-9) << "the period";
+  // Against simulation: the scan's own runs (spp diagram) at g = 1 give each
+  // motion's frequency; the orbits continuation converged agree to 1e-6.
+  const fs::path simulated = dir.path() / "simulated.csv";
+  ASSERT_EQ(runSpp("diagram " + scan + " -o " + (dir.path() / "scan.png").string() +
+                   " --table " + simulated.string())
+                .exitCode,
+            0);
+  int compared = 0;
+  for (const auto& sim : csvRows(readFile(simulated))) {
+    if (sim[0] != "1") continue;
+    for (const auto& row : rows) {
+      if (row[0] == "1" && row[3] == sim[3]) {
+        EXPECT_NEAR(std::stod(row[7]), std::stod(sim[5]), 1e-6) << sim[3];
+        ++compared;
+      }
+    }
+  }
+  EXPECT_GE(compared, 3);
+}
+
+TEST(ContinueCli, AScanTakesNoParameterOfItsOwn) {
+  TempDir dir;
+  const std::string scan = fig4Scan(dir.path());
+  const fs::path table = dir.path() / "t.csv";
+  const ProgramResult r =
+      runSpp("continue " + scan + " --param model.g --to 2 --table " + table.string());
+  EXPECT_EQ(r.exitCode, 2);
+  EXPECT_NE(r.err.find("its own axis"), std::string::npos) << r.err;
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+  EXPECT_FALSE(fs::exists(table));
+  const ProgramResult scene = runSpp("continue " + kFalling + " --table " + table.string());
+  EXPECT_EQ(scene.exitCode, 2);
+  EXPECT_NE(scene.err.find("--param"), std::string::npos) << scene.err;
+}
+
 TEST(ContinueCli, RefusesWhatItCannotFollowWithOneLine) {
   TempDir dir;
   const std::string reduced =
@@ -205,7 +314,7 @@ TEST(ContinueCli, RefusesWhatItCannotFollowWithOneLine) {
        "whose orbits do not double"},
       {"continue " + kFalling + " --param model.gg --to 1", "--param: error: expected one of"},
       {"continue " + kFalling + " --param model.kappa --to -1", "--to: error: must be > 0"},
-      {"continue " + kFalling + " --param model.g", "--to is required"},
+      {"continue " + kFalling + " --param model.g", "--to: error: is required for a scene"},
   };
   for (const Case& c : cases) {
     const ProgramResult r = runSpp(c.args);
