@@ -91,6 +91,9 @@ paper fig9 "Fig 9: ω/ω0 of circular, zigzag-1 and zigzag-2 against h, κ = 0.5
 paper fig10 "Fig 10: near the circular-drift / zigzag-1 boundary, γ = 3, κ = 0.75: (a) the full model at g = 0.232 in real space and (b) in the φ-ψ plane (spp names it unclassified: φ swings over more than 2π without winding); (c), (d) the reduced equations on either side of the saddle-homoclinic threshold: both circular-drift orbits, left- and right-moving, at g = 0.245132, and zigzag-1 at g = 0.245133."
 paper fig11 "Fig 11: the speed against h near the pitchfork at γ = −0.5, κ = 0.5: simulation (symbols) and v_pf (dotted, from (h_p, 0))."
 
+figure fig4_branches "Fig 4's three orbits followed by continuation (spp continue on the Fig 4 scan): stable parts solid, unstable dashed, each special point marked; zigzag-2 ends at two tori, circular-drift at a fold of cycles, zigzag-1 at a torus below which it goes on unstable (docs/continuation.md)." \
+  continue scenes/paper/fig4_frequency_gravity.toml -o OUT
+
 figure fig1a_refined "Fig 1(a) with its region boundaries refined: each pair of neighbouring grid points whose motions differ bisected three times, the boundaries drawn through the bisection points." \
   diagram scenes/paper/fig1a_gravity_kappa02.toml -o OUT --refine 3
 
