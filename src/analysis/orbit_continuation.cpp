@@ -192,7 +192,12 @@ struct WithPosition {
   }
 };
 
-// The orbit run for a few periods and named by the classifier.
+// The orbit named by the classifier from a few periods of it: one period
+// integrated from u0 (the shooting's own steps, so that it closes on u0 to
+// Newton's tolerance) and repeated, its position moved on by the drift and
+// its angles by their turns each period. Repeated rather than run on: an
+// unstable orbit run for eight periods leaves itself (by a factor |mu|^8)
+// and would be named as whatever it goes to.
 template <class Flow>
 Classification classifyOrbit(const Orbits<Flow>& orbits, const OrbitPoint& p) {
   constexpr int kD = Flow::kDim;
@@ -202,15 +207,30 @@ Classification classifyOrbit(const Orbits<Flow>& orbits, const OrbitPoint& p) {
   const double dt = p.period / static_cast<double>(perPeriod);
   typename WithPosition<Flow>::State y, f, next;
   y << 0.0, 0.0, p.state;
-  std::vector<TrajectorySample> samples;
-  for (long k = 0; k <= kClassifiedPeriods * perPeriod; ++k) {
+  std::vector<TrajectorySample> period;
+  for (long k = 0; k < perPeriod; ++k) {
     if (k % 2 == 0) {
       const model::PolarState q = model.polar(y.template tail<kD>());
-      samples.push_back({static_cast<double>(k) * dt, y[0], y[1], q.v, q.phi, q.psi, q.s});
+      period.push_back({static_cast<double>(k) * dt, y[0], y[1], q.v, q.phi, q.psi, q.s});
     }
     system.derivative(y, f);
     integrate::rk4Step(system, y, f, dt, next);
     y = next;
+  }
+  // The drift a period; the angles' turns (the reduced equations' winding:
+  // the full flow's polar angles are read afresh each sample, in their
+  // ranges, and close with u).
+  const double dx = y[0], dy = y[1];
+  const double phiTurn = Flow::kPeriods[0] * p.winding[0];
+  const double psiTurn = Flow::kDim > 1 ? Flow::kPeriods[1] * p.winding[1] : 0.0;
+  std::vector<TrajectorySample> samples;
+  samples.reserve(period.size() * kClassifiedPeriods + 1);
+  for (int j = 0; j <= kClassifiedPeriods; ++j) {
+    for (const TrajectorySample& q : period) {
+      if (j == kClassifiedPeriods && q.t > 0.0) break;  // the last period's first sample closes it
+      samples.push_back({q.t + j * p.period, q.x + j * dx, q.y + j * dy, q.v, q.phi + j * phiTurn,
+                         q.psi + j * psiTurn, q.s});
+    }
   }
   return classifyTrajectory(samples, orbits.parametersAt(p.param));
 }
