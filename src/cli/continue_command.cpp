@@ -11,7 +11,6 @@
 #include "pipeline/continuation_run.h"
 #include "pipeline/scan_continuation.h"
 #include "scene/sweep.h"
-#include "scene/toml_document.h"
 #include "pipeline/run_limits.h"
 #include "scene/input_error.h"
 #include "scene/limits.h"
@@ -34,16 +33,6 @@ struct ContinueOptions {
   FigureOptions figureOptions;
   std::vector<std::string> sets;
 };
-
-// Whether `path` is a sweep file (it has [sweep]); a file that cannot be
-// read is left to the scene loader, which says why.
-bool isScanFile(const std::string& path) {
-  try {
-    return scene::readToml(path, "scene file").contains("sweep");
-  } catch (const scene::InputError&) {
-    return false;
-  }
-}
 
 // A sweep file without y (docs/sweep-format.md): its branches, each
 // attractor its initial states fall into at its start followed to both ends
@@ -255,7 +244,7 @@ void addContinueCommand(CLI::App& app, Action& action) {
   command->callback([&action, options, to, measure] {
     const bool toGiven = to->count() > 0, measureGiven = measure->count() > 0;
     action = [options, toGiven, measureGiven] {
-      if (isScanFile(options->scenePath)) {
+      if (scene::isSweepFile(options->scenePath)) {
         if (toGiven) {
           throw scene::InputError({.origin = "--to"}, "",
                                   "a scan is followed to both ends of its own axis (sweep.x); "

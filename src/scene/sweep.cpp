@@ -102,6 +102,14 @@ Sweep sweepFromDocument(toml::table doc, const std::string& path,
                         const std::vector<Override>& overrides);
 }  // namespace
 
+bool isSweepFile(const std::string& path) {
+  try {
+    return readToml(path, "sweep file").contains("sweep");
+  } catch (const InputError&) {
+    return false;
+  }
+}
+
 Sweep loadSweep(const std::string& path, const std::vector<Override>& overrides) {
   return sweepFromDocument(readToml(path, "sweep file"), path, overrides);
 }

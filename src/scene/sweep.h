@@ -79,6 +79,10 @@ struct Sweep {
   const std::string& displayTitle() const { return title.empty() ? path : title; }
 };
 
+// Whether the file at `path` is a sweep file (it has [sweep]); false for
+// one that cannot be read or parsed, which the scene loader then explains.
+bool isSweepFile(const std::string& path);
+
 // Reads and validates a sweep file, every grid point included; errors name
 // file:line:col and the key (exit 2).
 Sweep loadSweep(const std::string& path, const std::vector<Override>& overrides = {});
