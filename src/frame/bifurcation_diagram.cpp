@@ -116,11 +116,7 @@ void describeBifurcationDiagram(const BifurcationDiagram& d, const PixelRect& re
   const double left = rect.x + margins.left, right = rect.x + rect.width - t.px(layout.edge);
   const int rows = legendRows(legend, right - left, layout, t);
   const PixelRect plot = plotArea(rect, margins, roomForRows(rows, layout, t));
-  // The view's world is the plot in pixels, origin at its lower left.
-  View view;
-  view.camera.viewport = plot;
-  view.camera.pixelsPerUnit = 1;
-  view.camera.center = {0.5 * plot.width, 0.5 * plot.height};
+  View view = plotView(plot);
   auto toPlot = [&](double px, double py) {
     return Vec2((px - x0) / (x1 - x0) * plot.width, (py - y0) / (y1 - y0) * plot.height);
   };

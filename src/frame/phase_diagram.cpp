@@ -174,11 +174,7 @@ void describePhaseDiagram(const PhaseDiagram& d, const PixelRect& rect, const Ty
   const double left = rect.x + margins.left, right = rect.x + rect.width - t.px(layout.edge);
   const int rows = std::max(d.legendRows, legendRows(legend, right - left, layout, t));
   const PixelRect plot = plotArea(rect, margins, roomForRows(rows, layout, t));
-  // The view's world is the plot in pixels, origin at its lower left.
-  View view;
-  view.camera.viewport = plot;
-  view.camera.pixelsPerUnit = 1;
-  view.camera.center = {0.5 * plot.width, 0.5 * plot.height};
+  View view = plotView(plot);
   auto toPlot = [&](double px, double py) {
     return Vec2((px - d.x0) / (d.x1 - d.x0) * plot.width,
                 (py - d.y0) / (d.y1 - d.y0) * plot.height);

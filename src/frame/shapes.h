@@ -38,4 +38,14 @@ inline View pixelView(const PixelRect& rect) {
 }
 inline Vec2 toWorld(const Vec2& pixel) { return {pixel.x(), -pixel.y()}; }
 
+// A view over a plot whose world is the plot in pixels, origin at its lower
+// left: for data mapped onto the plot's width and height.
+inline View plotView(const PixelRect& plot) {
+  View view;
+  view.camera.viewport = plot;
+  view.camera.pixelsPerUnit = 1;
+  view.camera.center = {0.5 * plot.width, 0.5 * plot.height};
+  return view;
+}
+
 }  // namespace spp::frame
