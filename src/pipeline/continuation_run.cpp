@@ -105,13 +105,24 @@ const model::ParameterInfo& continuationParameter(const std::string& key, const 
                           "expected one of " + names + ", got \"" + key + "\"" + hint);
 }
 
+FoundAttractor findAttractor(const scene::Scene& scene) {
+  checkEquations(scene);
+  FoundAttractor found;
+  found.classification = classifyRun(scene.run, kClassifyTimeLimit, &found.end);
+  return found;
+}
+
 ContinuationResult continueAttractor(const scene::Scene& scene,
                                      const model::ParameterInfo& parameter, double to) {
-  checkEquations(scene);
+  return continueAttractor(scene, findAttractor(scene), parameter, to);
+}
+
+ContinuationResult continueAttractor(const scene::Scene& scene, const FoundAttractor& found,
+                                     const model::ParameterInfo& parameter, double to) {
   ContinuationResult result;
   result.parameter = &parameter;
-  simulation::InitialState end;
-  result.attractor = classifyRun(scene.run, kClassifyTimeLimit, &end);
+  result.attractor = found.classification;
+  const simulation::InitialState& end = found.end;
   const analysis::Classification& c = result.attractor;
   model::FullModel::Core start;
   start << end.v[0], end.v[1], end.S[0], end.S[1];

@@ -43,6 +43,17 @@ const model::ParameterInfo& continuationParameter(const std::string& key, const 
 ContinuationResult continueAttractor(const scene::Scene& scene,
                                      const model::ParameterInfo& parameter, double to);
 
+// The same in two steps, for several branches from one run: the scene's run
+// classified and its end state (InputError for equations continuation does
+// not follow), then the attractor found there followed to `to`.
+struct FoundAttractor {
+  analysis::Classification classification;
+  simulation::InitialState end;
+};
+FoundAttractor findAttractor(const scene::Scene& scene);
+ContinuationResult continueAttractor(const scene::Scene& scene, const FoundAttractor& found,
+                                     const model::ParameterInfo& parameter, double to);
+
 // The branch that starts at a special point of an earlier run (--start):
 // from a Hopf point, the periodic orbit born there (orbitNearHopf); from a
 // branch point, the other branch of equilibria (continueFromBranchPoint);

@@ -11,25 +11,22 @@ namespace spp::pipeline {
 namespace {
 
 // Two starts on one attractor give the same branch (or its mirror image,
-// drawn on top of it): the same motion, and period and measure within this.
-constexpr double kSameAttractor = 1e-6;
+// drawn on top of it), which is continued once: the same motion, and the
+// same period (an orbit's, placed to about 1e-8 by the run) or, for a fixed
+// point, the same speed and deformation. Not an orbit's means: over a window
+// of whole and part periods they differ by 1e-3 between two runs on one
+// orbit (Fig 9(b)'s two circular starts at h = 0.53).
+constexpr double kSamePeriod = 1e-5, kSameMeans = 1e-4;
 
-bool close(double a, double b) {
-  return std::abs(a - b) <= kSameAttractor * std::max({1.0, std::abs(a), std::abs(b)});
+bool close(const std::optional<double>& a, const std::optional<double>& b, double tolerance) {
+  if (!a || !b) return a.has_value() == b.has_value();
+  return std::abs(*a - *b) <= tolerance * std::max({1.0, std::abs(*a), std::abs(*b)});
 }
 
-bool sameAttractor(const ContinuationResult& a, const ContinuationResult& b) {
-  if (a.attractor.motion != b.attractor.motion) return false;
-  if (a.equilibria && b.equilibria) {
-    const analysis::EquilibriumPoint &p = a.equilibria->points.front(),
-                                     &q = b.equilibria->points.front();
-    return close(p.speed, q.speed) && close(p.deformation, q.deformation);
-  }
-  if (a.orbits && b.orbits) {
-    const analysis::OrbitPoint &p = a.orbits->points.front(), &q = b.orbits->points.front();
-    return close(p.period, q.period) && close(p.vMean, q.vMean);
-  }
-  return false;
+bool sameAttractor(const analysis::Classification& a, const analysis::Classification& b) {
+  if (a.motion != b.motion) return false;
+  if (a.period || b.period) return close(a.period, b.period, kSamePeriod);
+  return close(a.vMean, b.vMean, kSameMeans) && close(a.sMean, b.sMean, kSameMeans);
 }
 
 }  // namespace
@@ -49,11 +46,16 @@ std::vector<ScanBranch> continueScan(const scene::Sweep& scan) {
     for (std::size_t k = 0; k < scan.initialCount(); ++k) {
       scene::Scene scene = scan.base;
       scene.run = scan.runAtValues(at, 0.0, k);
+      const FoundAttractor found = findAttractor(scene);
+      const bool known = std::any_of(branches.begin(), branches.end(), [&](const ScanBranch& o) {
+        return sameAttractor(o.up.attractor, found.classification);
+      });
+      if (known) continue;
       ScanBranch b;
       b.initial = k;
       b.startValue = at;
       try {
-        b.up = continueAttractor(scene, parameter, hi);
+        b.up = continueAttractor(scene, found, parameter, hi);
       } catch (const scene::InputError& e) {
         // Not an equilibrium or an orbit (quasi-periodic, say): the other
         // states may still give branches.
@@ -62,11 +64,7 @@ std::vector<ScanBranch> continueScan(const scene::Sweep& scan) {
                    e.message() + "; no branch from it");
         continue;
       }
-      const bool known = std::any_of(branches.begin(), branches.end(), [&](const ScanBranch& o) {
-        return sameAttractor(o.up, b.up);
-      });
-      if (known) continue;
-      b.down = continueAttractor(scene, parameter, lo);
+      b.down = continueAttractor(scene, found, parameter, lo);
       b.name = std::string(analysis::toString(b.up.attractor.motion));
       branches.push_back(std::move(b));
     }

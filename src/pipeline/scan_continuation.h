@@ -24,9 +24,10 @@ struct ScanBranch {
 
 // Every attractor the scan's initial states fall into at each start value
 // (the scan's `start`, else its lower end), once: a state that falls into
-// an attractor already followed (the same motion, its period or its state
-// within 1e-6) adds no branch. Throws as continueAttractor does, naming the
-// initial state; a scan whose x is not a model number is refused there.
+// an attractor already followed (the same motion and its run's period, or a
+// fixed point's speed and deformation) adds no branch and is not continued. A state whose
+// attractor cannot be followed is skipped with a warning; InputError where
+// none can, or where the scan's x is not a model number.
 std::vector<ScanBranch> continueScan(const scene::Sweep& scan);
 
 // The table of writeContinuationTable for all of them: branch k is the k-th
