@@ -148,6 +148,7 @@ add_library(spp_pipeline STATIC
   pipeline/boundary_refinement.cpp
   pipeline/classify_run.cpp
   pipeline/computed_lines.cpp
+  pipeline/followed_lines.cpp
   pipeline/bifurcation_figure.cpp
   pipeline/continuation_run.cpp
   pipeline/scan_continuation.cpp

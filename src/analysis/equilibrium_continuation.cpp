@@ -10,6 +10,7 @@
 
 #include "analysis/arclength.h"
 #include "analysis/continuation_flows.h"
+#include "util/stop.h"
 
 namespace spp::analysis {
 namespace {
@@ -199,6 +200,7 @@ EquilibriumBranch continueBranch(const model::Parameters& base,
   double step = settings.step;
   const double span = std::abs(settings.to - from);
   while (static_cast<int>(branch.points.size()) < settings.maxPoints) {
+    util::throwIfStopped();
     const X predicted = x + step * t;
     int iterations = 0;
     const std::optional<X> next = arclength::correct<kN>(

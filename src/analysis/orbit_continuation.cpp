@@ -10,6 +10,7 @@
 #include "analysis/continuation_flows.h"
 #include "analysis/two_parameter.h"
 #include "integrate/rk4.h"
+#include "util/stop.h"
 
 namespace spp::analysis {
 namespace {
@@ -91,6 +92,9 @@ class Orbits {
     y.template segment<kD>(V::kU) = u0;
     Eigen::Map<J>(y.data() + V::kM).setIdentity();
     for (long k = 0; k < steps; ++k) {
+      // Ctrl-C within a shooting, not after a branch of them (a long orbit
+      // is seconds of them): every 16384 steps, as a simulation asks.
+      if ((k & 0x3fff) == 0x3fff) util::throwIfStopped();
       v.derivative(y, f);
       integrate::rk4Step(v, y, f, dt, next);
       y = next;
@@ -547,6 +551,7 @@ OrbitBranch continueBranch(const model::Parameters& base, const model::Parameter
                   ": a homoclinic orbit ends the branch at " + describeValue(parameter, s.at.param);
   };
   while (static_cast<int>(branch.points.size()) < settings.maxPoints) {
+    util::throwIfStopped();
     const Y predicted = x + step * t;
     int iterations = 0;
     const auto next = arclength::correct<kN>(orbits, predicted, t, predicted, settings.tolerance,

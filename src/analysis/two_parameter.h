@@ -10,6 +10,7 @@
 #include "analysis/equilibrium_continuation.h"
 #include "model/full_model.h"
 #include "model/parameter_info.h"
+#include "util/stop.h"
 
 // What the lines of special points in two parameters share (the Hopf line,
 // folds, folds of cycles, period doublings, tori): the unknowns end with
@@ -57,6 +58,17 @@ inline std::string describe(const model::ParameterInfo& q, double value) {
   return text;
 }
 
+// A line taken this many points in a row at steps under kStallFraction of
+// its largest step ends.
+inline constexpr double kStallFraction = 0.01;
+inline constexpr int kStalledPoints = 20;
+
+inline std::string describeStep(double step) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.2g", step);
+  return text;
+}
+
 template <int N>
 struct Line {
   std::vector<arclength::Vector<N>> points;
@@ -87,7 +99,9 @@ Line<N> follow(const System& system, arclength::Vector<N> x, const model::Parame
   Line<N> line;
   line.points.push_back(x);
   double step = settings.step;
+  int stalled = 0;  // points in a row taken at steps below kStallFraction of the largest
   while (static_cast<int>(line.points.size()) < settings.maxPoints) {
+    util::throwIfStopped();
     const X predicted = x + step * t;
     int iterations = 0;
     const auto next = arclength::correct<N>(system, predicted, t, predicted, settings.tolerance,
@@ -120,6 +134,17 @@ Line<N> follow(const System& system, arclength::Vector<N> x, const model::Parame
     x = *next;
     accept(x);
     line.points.push_back(x);
+    // Where a line runs into a point its test function does not resolve (the
+    // zigzag-1 torus line near gamma = 1.34, g = 0.285 at kappa = 0.2),
+    // Newton's method converges slowly at steps that never grow again, each
+    // point a second's work: stop there and say so.
+    stalled = step < kStallFraction * settings.maxStep ? stalled + 1 : 0;
+    if (stalled == kStalledPoints) {
+      line.stop = "no progress beyond " + describe(q, x[N - 1]) + " (its steps fell below " +
+                  describeStep(kStallFraction * settings.maxStep) + ")";
+      line.converged = false;
+      return line;
+    }
     if (!p.range.contains(x[N - 2]) || !q.range.contains(x[N - 1])) {
       line.stop = "left the range of " + std::string(p.key) + " or " + std::string(q.key);
       return line;

@@ -11,6 +11,7 @@
 #include "output/progress.h"
 #include "pipeline/boundary_refinement.h"
 #include "pipeline/computed_lines.h"
+#include "pipeline/followed_lines.h"
 #include "pipeline/diagram_figure.h"
 #include "pipeline/run_limits.h"
 #include "pipeline/sweep_resume.h"
@@ -110,6 +111,9 @@ int runDiagram(const DiagramOptions& o) {
   } else {
     lines = pipeline::analyticLines(sweep);
     for (frame::DiagramLine& l : pipeline::computedLines(sweep, o.threads)) lines.push_back(l);
+    std::vector<std::string> ends;
+    for (frame::DiagramLine& l : pipeline::followedLines(sweep, &ends)) lines.push_back(l);
+    for (const std::string& end : ends) std::fprintf(stderr, "spp: %s\n", end.c_str());
     lines = pipeline::linesInPlot(std::move(lines), sweep);
     const frame::PhaseDiagram grid = pipeline::describeDiagram(sweep, points, lines);
     if (o.refine > 0) {

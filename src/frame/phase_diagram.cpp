@@ -34,7 +34,16 @@ Marker::Kind markerOf(DiagramSymbol s) {
   return Marker::Kind::kFilledCircle;
 }
 
-// One colour a motion, besides the shape (Okabe-Ito).
+
+// Dots 2.5 widths apart, and at least 4 px between a thin line's dots, which
+// antialiasing would otherwise join into a solid line.
+// Points: dots their own width long, a gap of at least 1.5 pt between them.
+double dotPeriod(const DiagramLine& l, const Typesetting& t) {
+  return t.px(std::max(2.5 * l.widthPt, l.widthPt + 1.5));
+}
+
+}  // namespace
+
 Color colorOf(DiagramSymbol s) {
   switch (s) {
     case DiagramSymbol::kCross:
@@ -54,15 +63,6 @@ Color colorOf(DiagramSymbol s) {
   }
   return {};
 }
-
-// Dots 2.5 widths apart, and at least 4 px between a thin line's dots, which
-// antialiasing would otherwise join into a solid line.
-// Points: dots their own width long, a gap of at least 1.5 pt between them.
-double dotPeriod(const DiagramLine& l, const Typesetting& t) {
-  return t.px(std::max(2.5 * l.widthPt, l.widthPt + 1.5));
-}
-
-}  // namespace
 
 DiagramSymbol symbolOf(const analysis::Classification& c, bool byElongation) {
   switch (c.motion) {

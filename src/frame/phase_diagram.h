@@ -23,6 +23,8 @@ enum class DiagramSymbol {
 // `byElongation`: straight motions split by n against the field (a tensor on
 // S), as Fig 6's triangles; else one circle, as Fig 1's straight-falling.
 DiagramSymbol symbolOf(const analysis::Classification& c, bool byElongation);
+// One colour a motion, besides the shape (Okabe-Ito).
+Color colorOf(DiagramSymbol s);
 
 struct DiagramPoint {
   double x, y;

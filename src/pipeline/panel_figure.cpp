@@ -11,6 +11,7 @@
 #include "frame/phase_portrait.h"
 #include "frame/trace_figure.h"
 #include "pipeline/computed_lines.h"
+#include "pipeline/followed_lines.h"
 #include "pipeline/description_sink.h"
 #include "pipeline/diagram_figure.h"
 #include "pipeline/portrait_figure.h"
@@ -134,6 +135,7 @@ Content compute(const scene::Panel& p) {
       const std::vector<SweepPoint> points = runSweep(sweep, {}, {});
       std::vector<frame::DiagramLine> lines = analyticLines(sweep);
       for (frame::DiagramLine& l : computedLines(sweep, 0)) lines.push_back(std::move(l));
+      for (frame::DiagramLine& l : followedLines(sweep)) lines.push_back(std::move(l));
       frame::PhaseDiagram d = describeDiagram(sweep, points, lines);
       d.title.clear();
       return {d};

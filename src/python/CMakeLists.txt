@@ -18,6 +18,10 @@ pybind11_add_module(spp_python MODULE
 )
 target_include_directories(spp_python PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(spp_python PRIVATE spp_pipeline spp_warnings)
+# Named by the package when another interpreter imports it and lacks numpy.
+file(CONFIGURE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/built_for.h
+     CONTENT "#define SPP_PYTHON_BUILT_FOR \"${Python_EXECUTABLE} (Python ${Python_VERSION})\"\n")
+target_include_directories(spp_python PRIVATE ${CMAKE_CURRENT_BINARY_DIR})
 set_target_properties(spp_python PROPERTIES OUTPUT_NAME _core
                       LIBRARY_OUTPUT_DIRECTORY ${SPP_PYTHON_PACKAGE})
 

@@ -1,5 +1,6 @@
 #include "scene/sweep.h"
 
+#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -73,6 +74,59 @@ void checkAxis(const SweepAxis& axis, const model::Parameters& base, const Table
       throw InputError(sweep.locationOf(name), sweep.dotted(name), message.str());
     }
   }
+}
+
+std::string number(double x) {
+  std::ostringstream text;
+  text << x;
+  return text.str();
+}
+
+bool within(double v, const SweepAxis& axis) {
+  return v >= std::min(axis.from, axis.to) && v <= std::max(axis.from, axis.to);
+}
+
+// One [[diagram.follow]] entry: its start inside the grid, where the sweep's
+// runs are (its parameters checked as theirs are), and its line followed in
+// the full equations, which lines of special points are computed in.
+FollowedLine readFollowedLine(TableReader entry, const Sweep& s) {
+  FollowedLine f;
+  if (s.isScan()) entry.fail("point", "lines of special points are drawn on a two-parameter "
+                                      "diagram; this sweep is a scan (no y axis)");
+  const std::optional<FollowedPoint> point = entry.enumeration("point", kFollowedPointNames);
+  if (!point) throw InputError(entry.locationOf(""), entry.dotted("point"), "required key is missing");
+  f.point = *point;
+  const std::optional<analysis::Motion> of = entry.enumeration("of", kFollowedMotionNames);
+  if (!of) throw InputError(entry.locationOf(""), entry.dotted("of"), "required key is missing");
+  f.of = *of;
+  const std::optional<Eigen::Vector2d> at = entry.pair("at");
+  if (!at) throw InputError(entry.locationOf(""), entry.dotted("at"), "required key is missing");
+  if (!within((*at)[0], s.x) || !within((*at)[1], *s.y)) {
+    entry.fail("at", "must lie on the diagram: " + s.x.key.name + " from " + number(s.x.from) +
+                         " to " + number(s.x.to) + ", " + s.y->key.name + " from " +
+                         number(s.y->from) + " to " + number(s.y->to));
+  }
+  f.x = (*at)[0];
+  f.y = (*at)[1];
+  f.toward = entry.requiredNumber("toward");
+  if (!within(f.toward, *s.y) || f.toward == f.y) {
+    entry.fail("toward", "must be another value of " + s.y->key.name + " on the diagram (from " +
+                             number(s.y->from) + " to " + number(s.y->to) + "), not at's " +
+                             number(f.y));
+  }
+  if (s.base.run.equations != simulation::Equations::kFull) {
+    entry.fail("point", "lines of special points are followed in the full equations; this "
+                        "sweep's base uses the reduced ones");
+  }
+  f.label = entry.string("label").value_or(std::string(analysis::toString(f.of)) + " " +
+                                           std::string(util::nameOf(kFollowedPointNames, f.point)) +
+                                           " (continuation)");
+  f.whereOf = entry.locationOf("of");
+  f.keyOf = entry.dotted("of");
+  f.wherePoint = entry.locationOf("point");
+  f.keyPoint = entry.dotted("point");
+  entry.finish();
+  return f;
 }
 
 }  // namespace
@@ -230,6 +284,9 @@ Sweep sweepFromDocument(toml::table doc, const std::string& path,
       diagram.fail("lines",
                    "computed lines are drawn on a two-parameter diagram; this sweep is a "
                    "scan (no y axis)");
+    }
+    for (TableReader& entry : diagram.tableArray("follow")) {
+      s.follow.push_back(readFollowedLine(std::move(entry), s));
     }
     diagram.finish();
   }

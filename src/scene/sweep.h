@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "analysis/measure.h"
+#include "analysis/motion_classifier.h"
 #include "scene/overrides.h"
 #include "scene/scene.h"
 #include "util/enum_names.h"
@@ -47,6 +48,39 @@ inline constexpr util::NameTable<ReducedLine, 2> kReducedLineNames{{
     {"circular-zigzag1", ReducedLine::kCircularZigzag1},
 }};
 
+// A line of special points that continuation computes across a two-axis
+// diagram ([[diagram.follow]]): the attractor `of` is found at (x, y) =
+// `at` (from the sweep's initial states), followed in y towards `toward`
+// until its first special point of kind `point`, and that point followed in
+// x to both ends of the grid.
+enum class FollowedPoint { kHopf, kFold, kFoldOfCycles, kPeriodDoubling, kTorus };
+inline constexpr util::NameTable<FollowedPoint, 5> kFollowedPointNames{{
+    {"hopf", FollowedPoint::kHopf},
+    {"fold", FollowedPoint::kFold},
+    {"fold-of-cycles", FollowedPoint::kFoldOfCycles},
+    {"period-doubling", FollowedPoint::kPeriodDoubling},
+    {"torus", FollowedPoint::kTorus},
+}};
+inline constexpr util::NameTable<analysis::Motion, 6> kFollowedMotionNames{{
+    {"motionless", analysis::Motion::kMotionless},
+    {"straight", analysis::Motion::kStraight},
+    {"circular", analysis::Motion::kCircular},
+    {"circular-drift", analysis::Motion::kCircularDrift},
+    {"zigzag-1", analysis::Motion::kZigzag1},
+    {"zigzag-2", analysis::Motion::kZigzag2},
+}};
+struct FollowedLine {
+  FollowedPoint point = FollowedPoint::kHopf;
+  analysis::Motion of = analysis::Motion::kZigzag1;
+  double x = 0.0, y = 0.0;  // `at`
+  double toward = 0.0;
+  std::string label;  // in the legend: "zigzag-1 torus (continuation)" unless given
+  // Where a line that cannot be found is reported: `of` (no initial state
+  // reaches it) and `point` (its branch has no such point).
+  SourceLocation whereOf, wherePoint;
+  std::string keyOf, keyPoint;
+};
+
 // A sweep file: a base scene, one or two axes, the initial states to run from
 // at every point; its [time] and [integrator] override the base scene's.
 struct Sweep {
@@ -65,6 +99,7 @@ struct Sweep {
   std::vector<double> start;
   std::vector<simulation::InitialState> initial;  // empty: the base's
   std::vector<ReducedLine> lines;                 // [diagram] lines, in the file's order
+  std::vector<FollowedLine> follow;               // [[diagram.follow]], in the file's order
 
   bool isScan() const { return !y.has_value(); }
   int rows() const { return y ? y->steps : 1; }

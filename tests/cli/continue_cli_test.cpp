@@ -3,11 +3,14 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <chrono>
+#include <csignal>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "analysis/analytic.h"
@@ -322,6 +325,30 @@ TEST(ContinueCli, RefusesWhatItCannotFollowWithOneLine) {
     EXPECT_NE(r.err.find(c.says), std::string::npos) << c.args << "\n" << r.err;
     EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
   }
+}
+
+// Ctrl-C stops continuation within a shooting: zigzag-1 followed from g = 1.2
+// down past its torus point is most of a minute of orbits of growing period;
+// stopped after 1.5 s it ends at once with the signal's exit code and
+// writes neither its table nor its points.
+TEST(ContinueCli, SigintStopsALongContinuationAndWritesNothing) {
+  TempDir dir;
+  const fs::path table = dir.path() / "branch.csv", points = dir.path() / "points.json";
+  RunningSpp spp("continue " + std::string(SPP_SOURCE_DIR) +
+                 "/scenes/gravity/zigzag1.toml --set model.gamma=3 --set model.g=1.2 "
+                 "--param model.g --to 0.3 --table " + table.string() + " --points " +
+                 points.string());
+  std::this_thread::sleep_for(std::chrono::milliseconds(1500));
+  const auto asked = std::chrono::steady_clock::now();
+  spp.signal(SIGINT);
+  const int code = spp.wait();
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - asked).count();
+  EXPECT_EQ(code, 130) << spp.err();
+  EXPECT_NE(spp.err().find("stopped by SIGINT"), std::string::npos) << spp.err();
+  EXPECT_LT(seconds, 5.0) << "the branch ran on after the signal";
+  EXPECT_FALSE(fs::exists(table));
+  EXPECT_FALSE(fs::exists(points));
 }
 
 }  // namespace

@@ -1,3 +1,7 @@
+import os
+import subprocess
+import sys
+
 import pytest
 
 import spp
@@ -84,3 +88,16 @@ def test_help_shows_docstrings():
     for f in (spp.load_scene, spp.simulate, spp.classify, spp.basins, spp.sweep,
               spp.continue_branch, spp.render_still, spp.render, spp.portrait, spp.Scene):
         assert f.__doc__ and len(f.__doc__) > 40, f.__name__
+
+
+def test_an_interpreter_without_numpy_is_told_which_one_spp_was_built_for():
+    # -S leaves dist-packages (and so Debian's numpy) off the path, as a
+    # pyenv or venv python3 first on PATH would.
+    package = os.path.dirname(os.path.dirname(spp.__file__))
+    code = f"import sys; sys.path.insert(0, {package!r}); import spp"
+    done = subprocess.run([sys.executable, "-S", "-c", code], capture_output=True, text=True)
+    assert done.returncode != 0
+    last = done.stderr.strip().splitlines()[-1]
+    assert last.startswith("ImportError: spp needs numpy, which ")
+    assert "spp was built for " + spp._core.built_for in last
+    assert "-DPython_EXECUTABLE=" in last

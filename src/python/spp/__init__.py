@@ -15,9 +15,22 @@ raises spp.NumericalFailure with its time and state.
 """
 import json
 import os
+import sys
 import tempfile
 
-from . import _core, _tables, _toml
+from . import _core
+
+try:
+    import numpy  # noqa: F401  (the arrays spp returns)
+except ImportError as missing:
+    # pyenv or a virtual environment first on PATH finds the package but not
+    # the numpy of the interpreter it was built for: say which one that is.
+    raise ImportError(
+        f"spp needs numpy, which {os.path.realpath(sys.executable)} lacks: spp was built for "
+        f"{_core.built_for}; run that interpreter (its python3-numpy), or build spp with "
+        "-DPython_EXECUTABLE=" + sys.executable) from missing
+
+from . import _tables, _toml
 from ._core import InputError, NumericalFailure
 from ._tables import Table
 

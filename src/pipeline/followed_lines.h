@@ -1,0 +1,24 @@
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "frame/phase_diagram.h"
+#include "scene/sweep.h"
+
+namespace spp::pipeline {
+
+// The lines of special points a sweep asks continuation for
+// ([[diagram.follow]]), in the file's order: each attractor found where its
+// entry says (the first initial state that reaches the motion named), its
+// branch followed in y to the first point of the kind named, and that point
+// followed in x to both ends of the grid, the two halves on two threads.
+// Drawn thin in the motion's colour, named "<point>" in --lines. A line that
+// stalls (a torus line where its complex pair meets the real axis) ends
+// there, and `stops` is told why (a line that ends inside the grid).
+// Throws scene::InputError at the entry's `of` where no initial state
+// reaches that motion, at its `point` where the branch has no such point.
+std::vector<frame::DiagramLine> followedLines(const scene::Sweep& sweep,
+                                              std::vector<std::string>* stops = nullptr);
+
+}  // namespace spp::pipeline
