@@ -97,6 +97,9 @@ figure fig4_branches "Fig 4's three orbits followed by continuation (spp continu
 figure fig1a_refined "Fig 1(a) with its region boundaries refined: each pair of neighbouring grid points whose motions differ bisected three times, the boundaries drawn through the bisection points." \
   diagram scenes/paper/fig1a_gravity_kappa02.toml -o OUT --refine 3
 
+figure fig1a_zigzag1_stability "Fig 1(a) with the line where zigzag-1 loses stability (its torus bifurcation, by continuation, [[diagram.follow]]): zigzag-1 is stable above the line and coexists with circular-drift between it and the grid's zigzag-1 points; the line stops near γ = 1.34, where continuation makes no progress." \
+  diagram scenes/paper/fig1a_zigzag1_stability.toml -o OUT
+
 # Beyond the paper's figures: coexisting attractors of Fig 1(a) in one plot,
 # and an animation frame with the particle and its portrait side by side.
 figure coexistence "Three attractors coexisting at γ = 3, κ = 0.2, g = 1 (Fig 1(a)): circular-drift, zigzag-1 and zigzag-2, with the nullclines of the reduced equations." \

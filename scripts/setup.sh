@@ -118,6 +118,10 @@ case "$job" in
     # With the MPI build this includes the "mpi" tests; they run mpirun -n 2
     # --oversubscribe, as root too (they set OMPI_ALLOW_RUN_AS_ROOT).
     ctest --test-dir build --output-on-failure -j "$(nproc)"
+    # CTest prints "Passed" for the Python tests; pytest's own summary line
+    # (how many passed, skipped and why) is in its log.
+    sed -n -E 's/^([0-9]+ (passed|failed).* in [0-9.]+s)$/python (pytest): \1/p' \
+      build/Testing/Temporary/LastTest.log
     # The unit tests again under ASan + UBSan (with float-cast-overflow),
     # leaks checked; the GL tests stay out (Mesa's allocations are Mesa's).
     cmake --preset sanitize >/dev/null

@@ -226,6 +226,11 @@ EquilibriumBranch continueBranch(const model::Parameters& base,
       SpecialPoint s{.type = type, .at = pointAt(f, *found), .after = branch.points.size() - 1};
       if (type == SpecialType::kHopf && !hasImaginaryPair(s.at.eigenvalues)) continue;
       branch.special.push_back(s);
+      if (toString(type) == settings.stopAt) {
+        branch.points.push_back(s.at);
+        branch.stop = "stopped at the first " + std::string(settings.stopAt) + " point";
+        return branch;
+      }
     }
     const bool passed = (x[kD] - settings.to) * ((*next)[kD] - settings.to) <= 0.0;
     if (passed) {

@@ -2,6 +2,7 @@
 
 #include <Eigen/Core>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "model/full_model.h"
@@ -28,6 +29,10 @@ struct ContinuationSettings {
   double maxStep = 0.05;   // the largest step, so that no special point is stepped over unseen
   int maxPoints = 20000;   // a bound on the work, never reached by the paper's branches
   double tolerance = 1e-11;  // Newton: |F| and the last correction
+  // A special point's name ("hopf", "torus", ...): the branch ends at the
+  // first one it passes, that point its last (a line is to start there, and
+  // an orbit followed far beyond can be minutes of work). Empty: none.
+  std::string_view stopAt = {};
 };
 
 enum class SpecialType { kHopf, kFold, kBranchPoint };

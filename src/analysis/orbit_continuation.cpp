@@ -353,6 +353,7 @@ class OrbitLineSystem {
   void accept(const Z& z) {
     const U u0 = z.template head<kD>();
     orbits_.anchorAt(u0, orbitsAt(z[kN]).at(z[kD + 1]).derivative(u0));
+    gradient_.reset();
   }
   // The turns the angles make, from the first point's orbit.
   void windAt(const Z& z) { orbits_.windAt(z.template head<kN>()); }
@@ -393,7 +394,10 @@ class OrbitLineSystem {
     const auto down = orbitsAt(z[kN] - h)(z.template head<kN>());
     if (!up || !down) return std::nullopt;
     out.jacobian.col(kN).template head<kD + 1>() = (up->residual - down->residual) / (2.0 * h);
-    out.jacobian.row(kD + 1) = two_parameter::gradient<kL>([&](const Z& y) { return test(y); }, z);
+    if (!gradient_) {
+      gradient_ = two_parameter::gradient<kL>([&](const Z& y) { return test(y); }, z);
+    }
+    out.jacobian.row(kD + 1) = *gradient_;
     if (!out.jacobian.allFinite()) return std::nullopt;
     return out;
   }
@@ -403,6 +407,11 @@ class OrbitLineSystem {
   const model::ParameterInfo& q_;
   OrbitSpecialType type_;
   Orbits<Flow> orbits_;
+  // The test function's row of the Jacobian, taken once a correction (at its
+  // first iterate after each accepted point) and kept for its other
+  // iterations: a chord step in that row, 14 shootings a point instead of 14
+  // an iteration. The residual, computed afresh, still decides convergence.
+  mutable std::optional<Eigen::Matrix<double, 1, kL>> gradient_;
 };
 
 std::string describeValue(const model::ParameterInfo& parameter, double value) {
@@ -598,6 +607,11 @@ OrbitBranch continueBranch(const model::Parameters& base, const model::Parameter
           .type = types[k], .at = pointAt(orbits, *found), .after = branch.points.size() - 1};
       if (types[k] == OrbitSpecialType::kTorus && !complexPairOnCircle(s.at.multipliers)) continue;
       branch.special.push_back(s);
+      if (toString(types[k]) == settings.stopAt) {
+        branch.points.push_back(s.at);
+        branch.stop = "stopped at the first " + std::string(settings.stopAt) + " point";
+        return branch;
+      }
     }
     if ((x[kD + 1] - settings.to) * ((*next)[kD + 1] - settings.to) <= 0.0) {
       const auto end = arclength::correct<kN>(

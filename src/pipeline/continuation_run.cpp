@@ -118,7 +118,8 @@ ContinuationResult continueAttractor(const scene::Scene& scene,
 }
 
 ContinuationResult continueAttractor(const scene::Scene& scene, const FoundAttractor& found,
-                                     const model::ParameterInfo& parameter, double to) {
+                                     const model::ParameterInfo& parameter, double to,
+                                     std::string_view stopAt) {
   ContinuationResult result;
   result.parameter = &parameter;
   result.attractor = found.classification;
@@ -128,7 +129,7 @@ ContinuationResult continueAttractor(const scene::Scene& scene, const FoundAttra
   start << end.v[0], end.v[1], end.S[0], end.S[1];
   const Eigen::Vector2d angles(end.phi, end.psi);
   const bool reduced = isReduced(scene);
-  const analysis::ContinuationSettings settings{.to = to};
+  const analysis::ContinuationSettings settings{.to = to, .stopAt = stopAt};
   const model::Parameters& base = scene.run.parameters;
   try {
     if (c.motion == Motion::kStraight || c.motion == Motion::kMotionless) {

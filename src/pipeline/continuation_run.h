@@ -3,6 +3,7 @@
 #include <cstdio>
 #include <optional>
 #include <string>
+#include <string_view>
 
 #include "analysis/equilibrium_continuation.h"
 #include "analysis/hopf_curve.h"
@@ -45,14 +46,16 @@ ContinuationResult continueAttractor(const scene::Scene& scene,
 
 // The same in two steps, for several branches from one run: the scene's run
 // classified and its end state (InputError for equations continuation does
-// not follow), then the attractor found there followed to `to`.
+// not follow), then the attractor found there followed to `to`, or to its
+// first special point named `stopAt` ("torus") where one is given.
 struct FoundAttractor {
   analysis::Classification classification;
   simulation::InitialState end;
 };
 FoundAttractor findAttractor(const scene::Scene& scene);
 ContinuationResult continueAttractor(const scene::Scene& scene, const FoundAttractor& found,
-                                     const model::ParameterInfo& parameter, double to);
+                                     const model::ParameterInfo& parameter, double to,
+                                     std::string_view stopAt = {});
 
 // The branch that starts at a special point of an earlier run (--start):
 // from a Hopf point, the periodic orbit born there (orbitNearHopf); from a

@@ -39,7 +39,8 @@ Start startOf(const scene::Sweep& sweep, const scene::FollowedLine& f,
     scene.run = sweep.runAtValues(f.x, f.y, k);
     const FoundAttractor found = findAttractor(scene);
     if (found.classification.motion == f.of) {
-      return {scene, continueAttractor(scene, found, y, f.toward)};
+      return {scene, continueAttractor(scene, found, y, f.toward,
+                                       util::nameOf(scene::kFollowedPointNames, f.point))};
     }
     const std::string name(analysis::toString(found.classification.motion));
     if (reached.find(name) == std::string::npos) reached += (reached.empty() ? "" : ", ") + name;

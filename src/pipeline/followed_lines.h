@@ -11,7 +11,7 @@ namespace spp::pipeline {
 // The lines of special points a sweep asks continuation for
 // ([[diagram.follow]]), in the file's order: each attractor found where its
 // entry says (the first initial state that reaches the motion named), its
-// branch followed in y to the first point of the kind named, and that point
+// branch followed in y until its first point of the kind named, and that point
 // followed in x to both ends of the grid, the two halves on two threads.
 // Drawn thin in the motion's colour, named "<point>" in --lines. A line that
 // stalls (a torus line where its complex pair meets the real axis) ends

@@ -157,6 +157,21 @@ TEST(OrbitLines, TheZigzag1TorusPointFollowedInGamma) {
                   1e-6);
 }
 
+// Asked to stop at its first torus point (settings.stopAt), the branch of
+// the test above ends there, the point its last, though `to` lies far
+// beyond (below the torus the orbit's period grows and followed on to
+// g = 0.3 the branch is most of a minute of work).
+TEST(OrbitLines, ABranchAskedToStopAtItsFirstTorusEndsThere) {
+  const model::Parameters p = test::params(3.0, 0.2, 1.2);
+  const OrbitBranch b = continueOrbit(p, parameter("g"), settled(p, 0.5, 0.1, 0.1), 8.4,
+                                      {.to = 0.3, .step = 0.01, .stopAt = "torus"});
+  ASSERT_EQ(b.special.size(), 1u) << b.stop;
+  EXPECT_EQ(b.special.back().type, OrbitSpecialType::kTorus);
+  EXPECT_EQ(b.stop, "stopped at the first torus point");
+  EXPECT_NEAR(b.points.back().param, 0.628329341862, 1e-9);
+  EXPECT_EQ(b.points.back().param, b.special.back().at.param);
+}
+
 // The torus point of zigzag-1 by direct simulation: the orbit continued to
 // 0.01 either side of it, perturbed along the leading multiplier's
 // eigenvector, decays above it and grows below; and each orbit's period is

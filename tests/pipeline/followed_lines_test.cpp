@@ -70,7 +70,7 @@ TEST(FollowedLines, TheZigzag1TorusLineBoundsZigzag1OnTheGrid) {
       "y = { key = \"model.g\", from = 0.2, to = 1.4, steps = 7 }\n"
       "initial = [ { v = [0.5, 0.1], S = [0.1, 0.0] }, { v = [-0.2, 0.6], S = [-0.3, 0.2] } ]\n"
       "[time]\ntransient = 1500.0\nduration = 500.0\n"
-      "[[diagram.follow]]\npoint = \"torus\"\nof = \"zigzag-1\"\nat = [3.0, 1.2]\ntoward = 0.6\n");
+      "[[diagram.follow]]\npoint = \"torus\"\nof = \"zigzag-1\"\nat = [3.0, 1.2]\ntoward = 0.3\n");
   const std::vector<frame::DiagramLine> lines = followedLines(sweep);
   ASSERT_EQ(lines.size(), 1u);
   const frame::DiagramLine& l = lines[0];
