@@ -4,8 +4,10 @@
 #include <functional>
 #include <future>
 #include <optional>
+#include <sstream>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "analysis/hopf_curve.h"
 #include "analysis/orbit_continuation.h"
@@ -29,11 +31,18 @@ struct Start {
   ContinuationResult branch;
 };
 
+// 2.5, 0.628329: a number as the sweep file would write it.
+std::string number(double x) {
+  std::ostringstream text;
+  text << x;
+  return text.str();
+}
+
 // The first initial state whose run ends on `f.of` at `at`, its branch
-// followed in y towards `toward`.
+// followed in y towards `toward` until its first point of the kind asked.
 Start startOf(const scene::Sweep& sweep, const scene::FollowedLine& f,
               const model::ParameterInfo& y) {
-  std::string reached;
+  std::vector<std::string> reached;
   for (std::size_t k = 0; k < sweep.initialCount(); ++k) {
     scene::Scene scene = sweep.base;
     scene.run = sweep.runAtValues(f.x, f.y, k);
@@ -43,14 +52,15 @@ Start startOf(const scene::Sweep& sweep, const scene::FollowedLine& f,
                                        util::nameOf(scene::kFollowedPointNames, f.point))};
     }
     const std::string name(analysis::toString(found.classification.motion));
-    if (reached.find(name) == std::string::npos) reached += (reached.empty() ? "" : ", ") + name;
+    if (std::find(reached.begin(), reached.end(), name) == reached.end()) reached.push_back(name);
   }
+  std::string list;
+  for (const std::string& name : reached) list += (list.empty() ? "" : ", ") + name;
   throw scene::InputError(f.whereOf, f.keyOf,
                           "no initial state of the sweep reaches " +
-                              std::string(analysis::toString(f.of)) + " at (" +
-                              sweep.x.key.name + ", " + sweep.y->key.name + ") = (" +
-                              std::to_string(f.x) + ", " + std::to_string(f.y) +
-                              "); they reach " + reached);
+                              std::string(analysis::toString(f.of)) + " at " + sweep.x.key.name +
+                              " = " + number(f.x) + ", " + sweep.y->key.name + " = " +
+                              number(f.y) + "; they reach " + list);
 }
 
 // Each special point's line between its value and `to` in x, as (x, y),
@@ -94,8 +104,8 @@ frame::DiagramLine followed(const scene::Sweep& sweep, const scene::FollowedLine
     return scene::InputError(
         f.wherePoint, f.keyPoint,
         "the " + std::string(analysis::toString(f.of)) + " branch from " + sweep.y->key.name +
-            " = " + std::to_string(f.y) + " towards " + std::to_string(f.toward) + " has no " +
-            pointName + " point (it " + start.branch.stop() + ")");
+            " = " + number(f.y) + " towards " + number(f.toward) + " has no " + pointName +
+            " point (it " + start.branch.stop() + ")");
   };
   // One half of the line, from the point to `end` in x.
   std::function<Ended(double)> half;

@@ -1,6 +1,8 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
+#include <fstream>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -170,6 +172,39 @@ TEST(DiagramCli, LinesTableHoldsAnalyticAndComputedLines) {
   EXPECT_NEAR(g, 0.24513, 1e-4);
   EXPECT_GT(g, 0.245132);
   EXPECT_LT(g, 0.245133);
+}
+
+// [[diagram.follow]] from the command line: a motion no initial state
+// reaches is one line at the entry's `of` (file:line:column, the key), exit
+// 2, no figure and no --lines table; the line found writes its rows under
+// the point's name.
+TEST(DiagramCli, AFollowedLineIsWrittenOrItsStartRefusedWhereItIs) {
+  TempDir dir;
+  const auto sweep = dir.path() / "follow.toml";
+  const std::string head =
+      "base = \"" + std::string(SPP_SOURCE_DIR) + "/scenes/gravity/circular_drift_kappa075.toml\"\n"
+      "[sweep]\n"
+      "x = { key = \"model.gamma\", from = 2.0, to = 3.2, steps = 4 }\n"
+      "y = { key = \"model.g\", from = 0.0, to = 3.0, steps = 4 }\n"
+      "initial = [ { v = [0.1, 0.5], S = [-0.05, 0.0] } ]\n"
+      "[[diagram.follow]]\n";
+  std::ofstream(sweep) << head
+                       << "point = \"torus\"\nof = \"zigzag-2\"\nat = [2.5, 2.5]\ntoward = 1.0\n";
+  const auto png = dir.path() / "d.png", csv = dir.path() / "lines.csv";
+  ProgramResult r =
+      runSpp("diagram " + sweep.string() + " -o " + png.string() + " --lines " + csv.string());
+  EXPECT_EQ(r.exitCode, 2) << r.err;
+  EXPECT_EQ(r.err.find(sweep.string() + ":8:6: error: diagram.follow[0].of: no initial state"), 0u)
+      << r.err;
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+  EXPECT_FALSE(std::filesystem::exists(png));
+  EXPECT_FALSE(std::filesystem::exists(csv));
+  std::ofstream(sweep) << head
+                       << "point = \"hopf\"\nof = \"straight\"\nat = [2.5, 2.5]\ntoward = 1.0\n";
+  r = runSpp("diagram " + sweep.string() + " -q -o " + png.string() + " --lines " + csv.string());
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  EXPECT_NE(readFile(csv).find("\nhopf,2,"), std::string::npos) << readFile(csv);
+  EXPECT_NE(readFile(csv).find("\nhopf,3.2,"), std::string::npos) << readFile(csv);
 }
 
 }  // namespace

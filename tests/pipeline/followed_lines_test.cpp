@@ -107,7 +107,9 @@ TEST(FollowedLines, AMotionNotReachedOrAPointNotOnItsBranchIsAnInputError) {
     EXPECT_NE(e.message().find("no initial state of the sweep reaches zigzag-2"),
               std::string::npos)
         << e.message();
-    EXPECT_NE(e.message().find("they reach straight"), std::string::npos) << e.message();
+    EXPECT_EQ(e.message(),
+              "no initial state of the sweep reaches zigzag-2 at model.gamma = 2.5, model.g = "
+              "2.5; they reach straight");
   }
   try {
     followedLines(sweepOf("../gravity/circular_drift_kappa075.toml",
@@ -116,7 +118,9 @@ TEST(FollowedLines, AMotionNotReachedOrAPointNotOnItsBranchIsAnInputError) {
     FAIL() << "a fold found";
   } catch (const scene::InputError& e) {
     EXPECT_EQ(e.key(), "diagram.follow[0].point");
-    EXPECT_NE(e.message().find("has no fold point"), std::string::npos) << e.message();
+    EXPECT_EQ(e.message(),
+              "the straight branch from model.g = 2.5 towards 2 has no fold point (it reached g "
+              "= 2)");
   }
 }
 
