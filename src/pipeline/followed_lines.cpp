@@ -73,7 +73,7 @@ struct Ended {
 
 template <class Line>
 Ended endedOf(const Line& line) {
-  Ended e{.stop = line.stop};
+  Ended e{.points = {}, .stop = line.stop};
   for (const auto& p : line.points) e.points.emplace_back(p.param2, p.param);
   return e;
 }
@@ -162,7 +162,9 @@ frame::DiagramLine followed(const scene::Sweep& sweep, const scene::FollowedLine
 
   frame::DiagramLine l;
   l.points = std::move(line);
-  l.color = frame::colorOf(frame::symbolOf({.motion = f.of}, false));
+  analysis::Classification motion;
+  motion.motion = f.of;
+  l.color = frame::colorOf(frame::symbolOf(motion, false));
   l.widthPt = 1.0;
   l.label = f.label;
   l.name = pointName;
