@@ -8,8 +8,12 @@
 namespace spp::integrate {
 
 // One classical Runge-Kutta step of size dt from y, given f0 = f(y).
+// Always inlined: GCC kept it out of line in every loop that calls it (the
+// run, the shooting), and the call with its states passed through memory
+// made a step 1.15 times the plain C loop's arithmetic (bench: spp_bench
+// --benchmark_filter=Step).
 template <class Model>
-void rk4Step(const Model& model, const typename Model::State& y, const typename Model::State& f0,
+[[gnu::always_inline]] inline void rk4Step(const Model& model, const typename Model::State& y, const typename Model::State& f0,
              double dt, typename Model::State& out) {
   using State = typename Model::State;
   State k2, k3, k4, tmp;

@@ -78,7 +78,6 @@ class ReducedSModel {
   static constexpr bool isUnbounded(int i) { return i != kS; }
 
  private:
-  Eigen::Vector3d flowAt(double phi, double psi, double s, double v) const;
   Parameters p_;
   ForceTerms forces_;
 };
