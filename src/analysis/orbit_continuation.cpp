@@ -260,6 +260,12 @@ OrbitPoint pointAt(const Orbits<Flow>& orbits, const typename Orbits<Flow>::Y& x
 // Test functions of the nontrivial multipliers: real-valued, 0 where a real
 // one crosses -1 (period doubling) or a pair's product crosses 1 (a complex
 // pair on the unit circle: torus; none with one multiplier, in the plane).
+// A real one through +1 is a fold of cycles (the tangent's p component) or a
+// branch point, which the multipliers cannot place: the trivial one sits
+// beside it, 1 only to the shooting's truncation error (5e-5), and the two
+// trade places. Its test is the bordered Jacobian's determinant instead, as
+// for equilibria: det [DG; t^T], t oriented continuously, keeps its sign
+// through a fold and changes it where another branch crosses.
 double periodDoublingTest(const Eigen::VectorXcd& mu) {
   std::complex<double> product = 1.0;
   for (int i = 0; i < mu.size(); ++i) product *= mu[i] + 1.0;
@@ -432,6 +438,8 @@ std::string_view toString(OrbitSpecialType t) {
       return "torus";
     case OrbitSpecialType::kHomoclinic:
       return "homoclinic";
+    case OrbitSpecialType::kBranchPoint:
+      return "branch-point";
   }
   return "?";
 }
@@ -540,17 +548,19 @@ OrbitBranch continueBranch(const model::Parameters& base, const model::Parameter
   orbits.anchorAt(x);
   Y direction = Y::Zero();
   direction[kD + 1] = settings.to >= from ? 1.0 : -1.0;
-  Y t = arclength::tangent<kN>(orbits(x)->jacobian, direction);
+  const arclength::Jacobian<kN> firstJacobian = orbits(x)->jacobian;
+  Y t = arclength::tangent<kN>(firstJacobian, direction);
 
   OrbitBranch branch;
   branch.points.push_back(pointAt(orbits, x));
   const double firstPeriod = x[kD];
   double step = settings.step;
-  auto tests = [&](const OrbitPoint& p, const Y& tangent) {
-    return std::array<double, 3>{tangent[kD + 1], periodDoublingTest(p.multipliers),
-                                 torusTest(p.multipliers)};
+  auto tests = [&](const OrbitPoint& p, const Y& tangent, const arclength::Jacobian<kN>& jacobian) {
+    return std::array<double, 4>{tangent[kD + 1], periodDoublingTest(p.multipliers),
+                                 torusTest(p.multipliers),
+                                 arclength::bordered<kN>(jacobian, tangent).determinant()};
   };
-  std::array<double, 3> before = tests(branch.points.back(), t);
+  std::array<double, 4> before = tests(branch.points.back(), t, firstJacobian);
   auto endAtHomoclinic = [&](const OrbitPoint& last) {
     OrbitSpecialPoint s{
         .type = OrbitSpecialType::kHomoclinic, .at = last, .after = branch.points.size() - 1};
@@ -588,13 +598,18 @@ OrbitBranch continueBranch(const model::Parameters& base, const model::Parameter
     }
     const Y tNext = arclength::tangent<kN>(l->jacobian, t);
     const OrbitPoint point = pointAt(orbits, *next);
-    const std::array<double, 3> after = tests(point, tNext);
+    const std::array<double, 4> after = tests(point, tNext, l->jacobian);
     const OrbitSpecialType types[] = {OrbitSpecialType::kFoldOfCycles,
-                                      OrbitSpecialType::kPeriodDoubling, OrbitSpecialType::kTorus};
-    for (int k = 0; k < 3; ++k) {
+                                      OrbitSpecialType::kPeriodDoubling, OrbitSpecialType::kTorus,
+                                      OrbitSpecialType::kBranchPoint};
+    for (int k = 0; k < 4; ++k) {
       if ((before[k] < 0.0) == (after[k] < 0.0)) continue;
       auto test = [&](const Y& at, const Y& tangent) {
         if (k == 0) return tangent[kD + 1];
+        if (k == 3) {
+          const auto lAt = orbits(at);
+          return lAt ? arclength::bordered<kN>(lAt->jacobian, tangent).determinant() : NAN;
+        }
         OrbitPoint q;
         if (const auto s = orbits.shoot(at.template head<kD>(), at[kD], at[kD + 1]))
           splitMultipliers(s->monodromy, q);
@@ -652,6 +667,10 @@ SpecialLine followOrbitLine(const model::Parameters& base, const model::Paramete
   constexpr int kD = Flow::kDim, kL = System::kL;
   if (type == OrbitSpecialType::kHomoclinic)
     throw std::invalid_argument("a homoclinic end is not followed in two parameters");
+  // The orbit's equations are singular there, and so would be any system
+  // built on them without the symmetry the crossing branch breaks.
+  if (type == OrbitSpecialType::kBranchPoint)
+    throw std::invalid_argument("a branch point of cycles is not followed in two parameters");
   System system(base, parameter, param2, type);
   typename System::Z z;
   z << state, period, value, param2.of(base);

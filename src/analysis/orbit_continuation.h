@@ -47,8 +47,12 @@ struct OrbitPoint {
   double largestMultiplier() const { return multipliers.cwiseAbs().maxCoeff(); }
 };
 
-enum class OrbitSpecialType { kFoldOfCycles, kPeriodDoubling, kTorus, kHomoclinic };
-std::string_view toString(OrbitSpecialType t);  // "fold-of-cycles", "period-doubling", ...
+// kBranchPoint: a real multiplier through +1 where the branch does not turn
+// (no fold of cycles), so another branch of orbits crosses it there (the
+// symmetry-breaking pitchfork of cycles of the mirror-symmetric zigzag-2).
+enum class OrbitSpecialType { kFoldOfCycles, kPeriodDoubling, kTorus, kHomoclinic, kBranchPoint };
+// "fold-of-cycles", "period-doubling", "torus", "homoclinic", "branch-point"
+std::string_view toString(OrbitSpecialType t);
 
 struct OrbitSpecialPoint {
   OrbitSpecialType type = OrbitSpecialType::kFoldOfCycles;
@@ -121,7 +125,7 @@ OrbitBranch continueReducedOrbit(const model::Parameters& base,
 // and one test function of the monodromy (orbit_continuation.cpp says
 // which), its derivatives by central differences. Throws
 // std::invalid_argument where the point is not one to the tolerance, or
-// for a homoclinic end.
+// for a homoclinic end or a branch point.
 // The full equations only (continuation_run refuses reduced scenes).
 SpecialLine continueOrbitSpecialLine(const model::Parameters& base,
                                      const model::ParameterInfo& parameter,

@@ -195,7 +195,7 @@ void addContinueCommand(CLI::App& app, Action& action) {
   command
       ->add_option("--points", options->points,
                    "The special points: Hopf, fold, branch point; fold of cycles, period "
-                   "doubling, torus, homoclinic (JSON)")
+                   "doubling, torus, branch point, homoclinic (JSON)")
       ->type_name("FILE.json");
   command
       ->add_option("--start", options->start,

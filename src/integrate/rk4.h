@@ -13,8 +13,9 @@ namespace spp::integrate {
 // made a step 1.15 times the plain C loop's arithmetic (bench: spp_bench
 // --benchmark_filter=Step).
 template <class Model>
-[[gnu::always_inline]] inline void rk4Step(const Model& model, const typename Model::State& y, const typename Model::State& f0,
-             double dt, typename Model::State& out) {
+[[gnu::always_inline]] inline void rk4Step(const Model& model, const typename Model::State& y,
+                                           const typename Model::State& f0, double dt,
+                                           typename Model::State& out) {
   using State = typename Model::State;
   State k2, k3, k4, tmp;
   tmp.noalias() = y + (0.5 * dt) * f0;

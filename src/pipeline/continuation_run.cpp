@@ -172,6 +172,13 @@ ContinuationResult continueFromPoint(const scene::Scene& scene,
                                 " point; a branch is started from a hopf, branch-point or "
                                 "period-doubling point");
   }
+  if (start.type == "branch-point" && start.period > 0.0) {
+    throw scene::InputError({.origin = "--start"}, "",
+                            where +
+                                " is a branch point of periodic orbits; a branch is started from "
+                                "a branch point of equilibria (follow the other orbit from a "
+                                "scene whose initial state falls into it)");
+  }
   checkEquations(scene);
   model::Parameters at = scene.run.parameters;
   parameter.of(at) = start.value;
@@ -292,7 +299,10 @@ std::vector<analysis::SpecialLine> specialPointLines(const scene::Scene& scene,
   model::Parameters at = base;
   result.parameter->of(at) = result.orbits->points.front().param;
   for (const analysis::OrbitSpecialPoint& s : result.orbits->special) {
-    if (s.type == analysis::OrbitSpecialType::kHomoclinic) continue;
+    // Neither has a line of its own here (continueOrbitSpecialLine says why).
+    if (s.type == analysis::OrbitSpecialType::kHomoclinic ||
+        s.type == analysis::OrbitSpecialType::kBranchPoint)
+      continue;
     try {
       lines.push_back(analysis::continueOrbitSpecialLine(
           at, *result.parameter, param2, s.type, s.at.state, s.at.period, s.at.param, settings));

@@ -3,6 +3,7 @@
 #include <Eigen/Eigenvalues>
 #include <cmath>
 #include <cstdio>
+#include <stdexcept>
 
 #include "analysis/orbit_continuation.h"
 #include "integrate/rk4.h"
@@ -85,8 +86,8 @@ double returnTime(const model::FullModel& m, const Core& u0, double period) {
 // orbit's distance from itself across the flow, its largest over the last
 // tenth of `periods` (at most 5) against the first: the growth a period
 // that ratio implies, > 1 where it grows, < 1 where it decays.
-double growthPerPeriod(const model::FullModel& m, const Core& u0, double period,
-                       double size = 1e-4, int periods = 50) {
+double growthPerPeriod(const model::FullModel& m, const Core& u0, double period, double size = 1e-4,
+                       int periods = 50) {
   Eigen::Matrix4d monodromy;
   for (int i = 0; i < 4; ++i) {
     const Core h = 1e-6 * Core::Unit(i);
@@ -99,8 +100,7 @@ double growthPerPeriod(const model::FullModel& m, const Core& u0, double period,
     // Not the trivial one, the flow's own (its eigenvector along f).
     const Core w = eigen.eigenvectors().col(i).real().normalized();
     if (std::abs(eigen.eigenvalues()[i] - 1.0) < 1e-4 && std::abs(w.dot(f)) > 0.99) continue;
-    if (largest < 0 ||
-        std::abs(eigen.eigenvalues()[i]) > std::abs(eigen.eigenvalues()[largest]))
+    if (largest < 0 || std::abs(eigen.eigenvalues()[i]) > std::abs(eigen.eigenvalues()[largest]))
       largest = i;
   }
   Core u = u0 + size * eigen.eigenvectors().col(largest).real().normalized();
@@ -121,14 +121,14 @@ double growthPerPeriod(const model::FullModel& m, const Core& u0, double period,
 // The line's end (q, p) is where one-parameter continuation in p at that q
 // finds the same special point again, from an orbit `offset` away in p.
 void expectOnTheLine(const model::Parameters& base, const model::ParameterInfo& p,
-                     const model::ParameterInfo& q, const SpecialLine& line,
-                     OrbitSpecialType type, double offset, double tolerance) {
+                     const model::ParameterInfo& q, const SpecialLine& line, OrbitSpecialType type,
+                     double offset, double tolerance) {
   const SpecialLinePoint& end = line.points.back();
   model::Parameters at = base;
   q.of(at) = end.param2;
   p.of(at) = end.param + offset;
-  const OrbitBranch b =
-      continueOrbit(at, p, end.state, end.period, {.to = end.param - offset, .step = 0.002, .maxPoints = 20});
+  const OrbitBranch b = continueOrbit(at, p, end.state, end.period,
+                                      {.to = end.param - offset, .step = 0.002, .maxPoints = 20});
   const OrbitSpecialPoint* again = first(b, type);
   ASSERT_NE(again, nullptr) << b.stop;
   EXPECT_NEAR(again->at.param, end.param, tolerance);
@@ -139,14 +139,13 @@ void expectOnTheLine(const model::Parameters& base, const model::ParameterInfo& 
 TEST(OrbitLines, TheZigzag1TorusPointFollowedInGamma) {
   // From g = 1.2: at g = 0.65 the scene's start falls into a circular drift.
   const model::Parameters p = test::params(3.0, 0.2, 1.2);
-  const OrbitBranch b = continueOrbit(p, parameter("g"), settled(p, 0.5, 0.1, 0.1), 8.4,
-                                      {.to = 0.6, .step = 0.01});
+  const OrbitBranch b =
+      continueOrbit(p, parameter("g"), settled(p, 0.5, 0.1, 0.1), 8.4, {.to = 0.6, .step = 0.01});
   const OrbitSpecialPoint* torus = first(b, OrbitSpecialType::kTorus);
   ASSERT_NE(torus, nullptr) << b.stop;
-  const SpecialLine line =
-      continueOrbitSpecialLine(p, parameter("g"), parameter("gamma"), OrbitSpecialType::kTorus,
-                               torus->at.state, torus->at.period, torus->at.param,
-                               {.to = 3.2, .step = 0.02});
+  const SpecialLine line = continueOrbitSpecialLine(
+      p, parameter("g"), parameter("gamma"), OrbitSpecialType::kTorus, torus->at.state,
+      torus->at.period, torus->at.param, {.to = 3.2, .step = 0.02});
   ASSERT_GE(line.points.size(), 3u) << line.stop;
   EXPECT_EQ(line.stop.find("reached"), 0u) << line.stop;
   EXPECT_NEAR(line.points.front().param, torus->at.param, 1e-9);
@@ -194,9 +193,10 @@ TEST(OrbitLines, TheZigzag1TorusPointChangesStabilityInDirectSimulation) {
     const model::FullModel m(at);
     const double rate = growthPerPeriod(m, o.state, o.period);
     const double period = returnTime(m, o.state, o.period);
-    std::printf("g = %.6f: period %.12f (shooting) %.12f (simulation), |mu| %.6f, growth %.6f a "
-                "period\n",
-                at.g, o.period, period, o.largestMultiplier(), rate);
+    std::printf(
+        "g = %.6f: period %.12f (shooting) %.12f (simulation), |mu| %.6f, growth %.6f a "
+        "period\n",
+        at.g, o.period, period, o.largestMultiplier(), rate);
     EXPECT_NEAR(period, o.period, 1e-8);
     EXPECT_EQ(o.stable, side > 0);
     if (side > 0) {
@@ -235,8 +235,8 @@ TEST(OrbitLines, TheElectricZigzag2FoldOfCyclesFollowedInGamma) {
 TEST(OrbitLines, TheElectricZigzag2FoldOfCyclesChangesStabilityInDirectSimulation) {
   const model::Parameters p = test::params(4.0, 0.5, 0.0, 0.78);
   const model::ParameterInfo& h = parameter("h");
-  const OrbitBranch b = continueOrbit(p, h, settled(p, 0.5, 0.1, 0.4), 17.5,
-                                      {.to = 0.9, .maxPoints = 150});
+  const OrbitBranch b =
+      continueOrbit(p, h, settled(p, 0.5, 0.1, 0.4), 17.5, {.to = 0.9, .maxPoints = 150});
   const OrbitSpecialPoint* fold = first(b, OrbitSpecialType::kFoldOfCycles);
   ASSERT_NE(fold, nullptr) << b.stop;
   const double below = fold->at.param - 0.01;
@@ -249,8 +249,8 @@ TEST(OrbitLines, TheElectricZigzag2FoldOfCyclesChangesStabilityInDirectSimulatio
     ASSERT_LT(std::abs(b.points[k].param - below), 0.01) << "the branch reaches below the fold";
     model::Parameters from = p;
     from.h = b.points[k].param;
-    const OrbitBranch near = continueOrbit(from, h, b.points[k].state, b.points[k].period,
-                                           {.to = below, .step = 0.001});
+    const OrbitBranch near =
+        continueOrbit(from, h, b.points[k].state, b.points[k].period, {.to = below, .step = 0.001});
     ASSERT_NEAR(near.points.back().param, below, 1e-12) << near.stop;
     const OrbitPoint& o = near.points.back();
     model::Parameters at = p;
@@ -261,10 +261,10 @@ TEST(OrbitLines, TheElectricZigzag2FoldOfCyclesChangesStabilityInDirectSimulatio
     const double rate = beyond ? growthPerPeriod(m, o.state, o.period, 1e-9, 1)
                                : growthPerPeriod(m, o.state, o.period);
     const double period = returnTime(m, o.state, o.period);
-    std::printf("h = %.6f %s the fold: period %.12f (shooting) %.12f (simulation), |mu| %.6f, "
-                "growth %.6f a period\n",
-                below, beyond ? "beyond" : "before", o.period, period, o.largestMultiplier(),
-                rate);
+    std::printf(
+        "h = %.6f %s the fold: period %.12f (shooting) %.12f (simulation), |mu| %.6f, "
+        "growth %.6f a period\n",
+        below, beyond ? "beyond" : "before", o.period, period, o.largestMultiplier(), rate);
     // The shooting's orbit (RK4, h = 0.005) is off the true one by its
     // truncation error times |mu|: 1e-5 in the period beyond the fold.
     EXPECT_NEAR(period, o.period, beyond ? 1e-4 : 1e-8);
@@ -274,6 +274,90 @@ TEST(OrbitLines, TheElectricZigzag2FoldOfCyclesChangesStabilityInDirectSimulatio
     } else {
       EXPECT_LT(rate, 1.0);
     }
+  }
+}
+
+}  // namespace
+}  // namespace spp::analysis
+
+namespace spp::analysis {
+namespace {
+
+// Electric zigzag-2 followed down in h loses stability where a real
+// multiplier goes through +1 with the branch not turning: a branch point of
+// cycles (the bordered Jacobian's determinant changes sign), not a fold
+// (none is flagged). Located at gamma = 3 from two starts, which agree, and
+// at gamma = 4 (the lower end of Fig 9(b)'s zigzag-2, which the scan by
+// simulation puts between its grid points 0.48 and 0.51); the stability on
+// either side by direct simulation.
+struct BranchPointCase {
+  double gamma, hStart, hEnd, vx, vy, sx, guess;
+};
+
+const OrbitSpecialPoint& onlyBranchPoint(const OrbitBranch& b) {
+  EXPECT_EQ(b.special.size(), 1u) << b.stop;
+  EXPECT_EQ(first(b, OrbitSpecialType::kFoldOfCycles), nullptr);
+  const OrbitSpecialPoint* bp = first(b, OrbitSpecialType::kBranchPoint);
+  if (!bp) throw std::runtime_error("no branch point: " + b.stop);
+  return *bp;
+}
+
+OrbitBranch zigzag2Branch(const BranchPointCase& c) {
+  const model::Parameters p = test::params(c.gamma, 0.5, 0.0, c.hStart);
+  return continueOrbit(p, parameter("h"), settled(p, c.vx, c.vy, c.sx), c.guess,
+                       {.to = c.hEnd, .step = 0.001});
+}
+
+TEST(OrbitLines, TheElectricZigzag2LosesStabilityAtABranchPointOfCyclesNotAFold) {
+  const OrbitBranch near = zigzag2Branch({3.0, 0.362, 0.354, 0.5, 0.1, 0.4, 26.0});
+  const OrbitSpecialPoint& bp = onlyBranchPoint(near);
+  EXPECT_NEAR(bp.at.param, 0.3575995, 1e-6);
+  for (const OrbitPoint& q : near.points) {
+    EXPECT_EQ(q.motion.motion, Motion::kZigzag2) << q.param;
+    if (std::abs(q.param - bp.at.param) > 1e-4) {
+      EXPECT_EQ(q.stable, q.param > bp.at.param) << q.param;
+    }
+  }
+  // A branch from further away finds the same point: a property of the
+  // orbit, not of where the branch started.
+  const OrbitBranch far = zigzag2Branch({3.0, 0.45, 0.354, 0.5, 0.1, 0.4, 21.3});
+  EXPECT_NEAR(onlyBranchPoint(far).at.param, bp.at.param, 3e-7);
+
+  const OrbitBranch other = zigzag2Branch({4.0, 0.53, 0.50, 0.5, 0.5, 0.1, 19.0});
+  const OrbitSpecialPoint& bp4 = onlyBranchPoint(other);
+  EXPECT_GT(bp4.at.param, 0.48);
+  EXPECT_LT(bp4.at.param, 0.51);
+  std::printf("branch points of cycles: h = %.9f (gamma 3), %.9f (from h = 0.45), %.9f (gamma 4)\n",
+              bp.at.param, far.special.front().at.param, bp4.at.param);
+}
+
+TEST(OrbitLines, TheElectricZigzag2BranchPointChangesStabilityInDirectSimulation) {
+  const BranchPointCase c{3.0, 0.362, 0.354, 0.5, 0.1, 0.4, 26.0};
+  const OrbitBranch b = zigzag2Branch(c);
+  const OrbitSpecialPoint& bp = onlyBranchPoint(b);
+  const model::ParameterInfo& h = parameter("h");
+  for (const double side : {+0.002, -0.002}) {
+    const double at = bp.at.param + side;
+    model::Parameters from = test::params(c.gamma, 0.5, 0.0, bp.at.param);
+    const OrbitBranch to =
+        continueOrbit(from, h, bp.at.state, bp.at.period, {.to = at, .step = 0.0005});
+    ASSERT_NEAR(to.points.back().param, at, 1e-12) << to.stop;
+    const OrbitPoint& o = to.points.back();
+    model::Parameters here = from;
+    here.h = at;
+    const model::FullModel m(here);
+    const bool grows = side < 0.0;
+    // Sizes and spans that keep the perturbation linear and well above the
+    // 1e-9 by which the fine run's orbit differs from the shooting's.
+    const double rate = grows ? growthPerPeriod(m, o.state, o.period, 1e-6, 1)
+                              : growthPerPeriod(m, o.state, o.period, 1e-4, 6);
+    const double period = returnTime(m, o.state, o.period);
+    std::printf("h = %.6f: period %.12f (shooting) %.12f (simulation), |mu| %.6f, growth %.6f\n",
+                at, o.period, period, o.largestMultiplier(), rate);
+    EXPECT_NEAR(period, o.period, 1e-7);
+    EXPECT_EQ(o.stable, !grows);
+    EXPECT_EQ(rate > 1.0, grows) << rate;
+    EXPECT_NEAR(rate, o.largestMultiplier(), 0.01 * o.largestMultiplier());
   }
 }
 

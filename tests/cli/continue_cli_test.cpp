@@ -4,8 +4,8 @@
 
 #include <algorithm>
 #include <chrono>
-#include <csignal>
 #include <cmath>
+#include <csignal>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -56,7 +56,8 @@ TEST(ContinueCli, FollowsTheReducedEquationsStraightFallingFixedPoint) {
       std::string(SPP_SOURCE_DIR) + "/scenes/paper/fig10c_reduced_g0245132.toml";
   const ProgramResult r = runSpp("continue " + reduced +
                                  " --set model.g=3.2 --set initial.phi=4.6 --set initial.psi=1.6"
-                                 " --param model.g --to 2 --points " + points.string());
+                                 " --param model.g --to 2 --points " +
+                                 points.string());
   ASSERT_EQ(r.exitCode, 0) << r.err;
   ASSERT_EQ(r.out.rfind("hopf model.g = ", 0), 0u) << r.out;
   EXPECT_NEAR(std::stod(r.out.substr(15)), analysis::hopfForceGravity(params(3.0, 0.75)), 1e-8);
@@ -84,7 +85,8 @@ TEST(ContinueCli, DrawsTheBranchWithItsUnstablePartDashed) {
   r = runSpp("continue " + kFalling + " --param model.g --to 0.3 --measure speed -o " +
              (dir.path() / "p.png").string());
   EXPECT_EQ(r.exitCode, 2) << r.err;
-  EXPECT_NE(r.err.find("--measure: error: expected v_mean, s_mean, period or omega_over_omega0"), std::string::npos)
+  EXPECT_NE(r.err.find("--measure: error: expected v_mean, s_mean, period or omega_over_omega0"),
+            std::string::npos)
       << r.err;
 }
 
@@ -95,8 +97,8 @@ TEST(ContinueCli, DrawsTheBranchWithItsUnstablePartDashed) {
 TEST(ContinueCli, StartsTheOrbitBornAtAHopfPoint) {
   TempDir dir;
   const fs::path points = dir.path() / "points.json", table = dir.path() / "zz.csv";
-  ProgramResult r = runSpp("continue " + kFalling + " --param model.g --to 0.5 --points " +
-                           points.string());
+  ProgramResult r =
+      runSpp("continue " + kFalling + " --param model.g --to 0.5 --points " + points.string());
   ASSERT_EQ(r.exitCode, 0) << r.err;
   const std::string json = readFile(points);
   const std::size_t at = json.find("\"period\": ");
@@ -148,8 +150,8 @@ TEST(ContinueCli, StartsTheOtherBranchAtABranchPoint) {
       runSpp("continue " + scene + " --param model.h --to 1 --points " + points.string());
   ASSERT_EQ(r.exitCode, 0) << r.err;
   ASSERT_EQ(r.out.rfind("branch-point model.h = ", 0), 0u) << r.out;
-  EXPECT_NEAR(std::stod(r.out.substr(23)),
-              analysis::pitchforkForce(params(-0.5, 0.5, 0.0, 0.1)), 1e-8);
+  EXPECT_NEAR(std::stod(r.out.substr(23)), analysis::pitchforkForce(params(-0.5, 0.5, 0.0, 0.1)),
+              1e-8);
   r = runSpp("continue " + scene + " --param model.h --to 1 --start " + points.string() +
              "#1 --table " + table.string());
   ASSERT_EQ(r.exitCode, 0) << r.err;
@@ -165,9 +167,9 @@ TEST(ContinueCli, StartsTheOtherBranchAtABranchPoint) {
 TEST(ContinueCli, FollowsTheHopfPointInASecondParameter) {
   TempDir dir;
   const fs::path lines = dir.path() / "hopf.csv";
-  ProgramResult r = runSpp("continue " + kFalling +
-                           " --param model.g --to 0.5 --param2 model.gamma --to2 3 --lines " +
-                           lines.string());
+  ProgramResult r =
+      runSpp("continue " + kFalling +
+             " --param model.g --to 0.5 --param2 model.gamma --to2 3 --lines " + lines.string());
   ASSERT_EQ(r.exitCode, 0) << r.err;
   std::istringstream in(readFile(lines));
   std::string row;
@@ -265,8 +267,8 @@ TEST(ContinueCli, FollowsEveryBranchOfAScanBothWaysOnce) {
   // Against simulation: the scan's own runs (spp diagram) at g = 1 give each
   // motion's frequency; the orbits continuation converged agree to 1e-6.
   const fs::path simulated = dir.path() / "simulated.csv";
-  ASSERT_EQ(runSpp("diagram " + scan + " -o " + (dir.path() / "scan.png").string() +
-                   " --table " + simulated.string())
+  ASSERT_EQ(runSpp("diagram " + scan + " -o " + (dir.path() / "scan.png").string() + " --table " +
+                   simulated.string())
                 .exitCode,
             0);
   int compared = 0;
@@ -305,6 +307,10 @@ TEST(ContinueCli, RefusesWhatItCannotFollowWithOneLine) {
   const fs::path doubling = dir.path() / "doubling.json";
   std::ofstream(doubling) << R"([{"id": 1, "type": "period-doubling", "param": "model.g", )"
                           << R"("value": 0.24, "period": 30, "state": [0.1, 0.2]}])";
+  // A branch point of cycles (it has a period): no switching there.
+  const fs::path cycles = dir.path() / "cycles.json";
+  std::ofstream(cycles) << R"([{"id": 1, "type": "branch-point", "param": "model.g", )"
+                        << R"("value": 0.6, "period": 27, "state": [0.1, 0.2, 0.0, 0.0]}])";
   struct Case {
     std::string args, says;
   } cases[] = {
@@ -315,6 +321,8 @@ TEST(ContinueCli, RefusesWhatItCannotFollowWithOneLine) {
        "--param2: error: follows special points of the full equations in two parameters"},
       {"continue " + reduced + " --param model.g --to 0.3 --start " + doubling.string() + "#1",
        "whose orbits do not double"},
+      {"continue " + kFalling + " --param model.g --to 0.8 --start " + cycles.string() + "#1",
+       "--start: error: point 1 is a branch point of periodic orbits"},
       {"continue " + kFalling + " --param model.gg --to 1", "--param: error: expected one of"},
       {"continue " + kFalling + " --param model.kappa --to -1", "--to: error: must be > 0"},
       {"continue " + kFalling + " --param model.g", "--to: error: is required for a scene"},
@@ -336,8 +344,8 @@ TEST(ContinueCli, SigintStopsALongContinuationAndWritesNothing) {
   const fs::path table = dir.path() / "branch.csv", points = dir.path() / "points.json";
   RunningSpp spp("continue " + std::string(SPP_SOURCE_DIR) +
                  "/scenes/gravity/zigzag1.toml --set model.gamma=3 --set model.g=1.2 "
-                 "--param model.g --to 0.3 --table " + table.string() + " --points " +
-                 points.string());
+                 "--param model.g --to 0.3 --table " +
+                 table.string() + " --points " + points.string());
   std::this_thread::sleep_for(std::chrono::milliseconds(1500));
   const auto asked = std::chrono::steady_clock::now();
   spp.signal(SIGINT);
