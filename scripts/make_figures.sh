@@ -100,6 +100,9 @@ figure fig1a_refined "Fig 1(a) with its region boundaries refined: each pair of 
 figure fig1a_zigzag1_stability "Fig 1(a) with the line where zigzag-1 loses stability (its torus bifurcation, by continuation, [[diagram.follow]]): zigzag-1 is stable above the line and coexists with circular-drift between it and the grid's zigzag-1 points; the line stops near γ = 1.34, where continuation makes no progress." \
   diagram scenes/paper/fig1a_zigzag1_stability.toml -o OUT
 
+figure fig6_zigzag2_stability "Fig 6 with the line where zigzag-2 ends (its fold of cycles, by continuation, [[diagram.follow]]): zigzag-2 exists below the line only, and above it the grid's two initial states find zigzag-1; the line stops near γ = 2.59, where continuation makes no progress. Zigzag-2's lower end is a branch point of cycles, not followed in two parameters." \
+  diagram scenes/paper/fig6_zigzag2_stability.toml -o OUT
+
 # Beyond the paper's figures: coexisting attractors of Fig 1(a) in one plot,
 # and an animation frame with the particle and its portrait side by side.
 figure coexistence "Three attractors coexisting at γ = 3, κ = 0.2, g = 1 (Fig 1(a)): circular-drift, zigzag-1 and zigzag-2, with the nullclines of the reduced equations." \

@@ -118,10 +118,12 @@ Line<N> follow(const System& system, arclength::Vector<N> x, const model::Parame
     if ((x[N - 1] - settings.to) * ((*next)[N - 1] - settings.to) <= 0.0) {
       X through = *next;
       through[N - 1] = settings.to;
-      if (const auto end = arclength::correct<N>(system, through, fixed, through,
-                                                 settings.tolerance, maxIterations)) {
-        line.points.push_back(*end);
-      }
+      // Where the point at q = to does not converge (the orbit lines' chord
+      // row, taken at the first iterate, can fall short over the last step)
+      // the converged point just beyond it still ends the line at its end.
+      const auto end = arclength::correct<N>(system, through, fixed, through, settings.tolerance,
+                                             maxIterations);
+      line.points.push_back(end ? *end : *next);
       line.stop = "reached " + describe(q, settings.to);
       return line;
     }

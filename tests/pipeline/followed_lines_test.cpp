@@ -89,6 +89,41 @@ TEST(FollowedLines, TheZigzag1TorusLineBoundsZigzag1OnTheGrid) {
   EXPECT_GT(zigzag1, 0);
 }
 
+// The electric zigzag-2's fold-of-cycles line at kappa = 0.5 (Fig 6's
+// plane), over gamma 3.6 to 4: at gamma = 4 the fold one-parameter
+// continuation finds (0.804949433392, OrbitLines), falling with gamma, and
+// no grid point of the sweep is zigzag-2 above it by more than a grid step
+// (zigzag-2 ends there; above it the grid's states find zigzag-1).
+TEST(FollowedLines, TheZigzag2FoldOfCyclesLineBoundsZigzag2OnTheGrid) {
+  const scene::Sweep sweep = sweepOf(
+      "../electric/zigzag1.toml",
+      "x = { key = \"model.gamma\", from = 3.6, to = 4.0, steps = 3 }\n"
+      "y = { key = \"model.h\", from = 0.4, to = 1.0, steps = 7 }\n"
+      "initial = [ { v = [0.5, 0.1], S = [0.1, 0.0] }, { v = [-0.2, 0.6], S = [-0.3, 0.2] } ]\n"
+      "[time]\ntransient = 1500.0\nduration = 500.0\n"
+      "[[diagram.follow]]\npoint = \"fold-of-cycles\"\nof = \"zigzag-2\"\nat = [4.0, 0.7]\n"
+      "toward = 0.9\n");
+  const std::vector<frame::DiagramLine> lines = followedLines(sweep);
+  ASSERT_EQ(lines.size(), 1u);
+  const frame::DiagramLine& l = lines[0];
+  EXPECT_EQ(l.name, "fold-of-cycles");
+  // Across the whole width: at its ends, or a step beyond where the point at
+  // the end does not converge.
+  EXPECT_LE(l.points.front().x(), 3.6 + 1e-12);
+  EXPECT_GT(l.points.front().x(), 3.6 - 0.01);
+  EXPECT_NEAR(l.points.back().x(), 4.0, 1e-12);
+  EXPECT_NEAR(lineAt(l, 4.0), 0.804949433392, 1e-6);
+  EXPECT_LT(lineAt(l, 3.6), lineAt(l, 4.0));
+  const double step = sweep.y->spacing();
+  int zigzag2 = 0;
+  for (const SweepPoint& q : runSweep(sweep, {}, {})) {
+    if (q.result.motion != analysis::Motion::kZigzag2) continue;
+    ++zigzag2;
+    EXPECT_LT(q.y, lineAt(l, q.x) + step) << "zigzag-2 at (" << q.x << ", " << q.y << ")";
+  }
+  EXPECT_GT(zigzag2, 0);
+}
+
 // A start that the sweep's states do not reach, and a branch without the
 // point asked for: one error each, at the entry's key, naming what is there.
 TEST(FollowedLines, AMotionNotReachedOrAPointNotOnItsBranchIsAnInputError) {
