@@ -89,6 +89,17 @@ int runDiagram(const DiagramOptions& o) {
       std::fprintf(stderr, "spp diagram: going on from %s: %zu runs done\n", partial.c_str(),
                    resumed->points.size());
   }
+  // Lines followed by continuation first: they do not depend on the grid,
+  // and a start the sweep's states do not reach, or a branch without the
+  // point, is an input error that should not wait for the sweep. Under
+  // mpirun rank 0 alone follows them (the others go on to serve the runs).
+  std::vector<frame::DiagramLine> followed;
+  std::vector<std::string> ends;
+  bool follows = !sweep.isScan();
+#ifdef SPP_HAVE_MPI
+  follows = follows && (!distributed::active() || distributed::isRoot());
+#endif
+  if (follows) followed = pipeline::followedLines(sweep, &ends);
   const auto start = util::SteadyClock::now();
   output::Progress progress("diagram", 0.0, "runs");
   auto classify = sweep.isScan() ? pipeline::runScan : pipeline::runSweep;
@@ -111,8 +122,7 @@ int runDiagram(const DiagramOptions& o) {
   } else {
     lines = pipeline::analyticLines(sweep);
     for (frame::DiagramLine& l : pipeline::computedLines(sweep, o.threads)) lines.push_back(l);
-    std::vector<std::string> ends;
-    for (frame::DiagramLine& l : pipeline::followedLines(sweep, &ends)) lines.push_back(l);
+    for (frame::DiagramLine& l : followed) lines.push_back(std::move(l));
     for (const std::string& end : ends) std::fprintf(stderr, "spp: %s\n", end.c_str());
     lines = pipeline::linesInPlot(std::move(lines), sweep);
     const frame::PhaseDiagram grid = pipeline::describeDiagram(sweep, points, lines);
