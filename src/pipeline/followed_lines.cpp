@@ -4,7 +4,6 @@
 #include <functional>
 #include <future>
 #include <optional>
-#include <sstream>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -14,6 +13,7 @@
 #include "frame/phase_diagram.h"
 #include "pipeline/continuation_run.h"
 #include "scene/input_error.h"
+#include "util/number_text.h"
 
 namespace spp::pipeline {
 namespace {
@@ -32,11 +32,7 @@ struct Start {
 };
 
 // 2.5, 0.628329: a number as the sweep file would write it.
-std::string number(double x) {
-  std::ostringstream text;
-  text << x;
-  return text.str();
-}
+std::string number(double x) { return util::numberText(x); }
 
 // The first initial state whose run ends on `f.of` at `at`, its branch
 // followed in y towards `toward` until its first point of the kind asked.

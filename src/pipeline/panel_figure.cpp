@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <optional>
+#include <string>
 #include <variant>
 #include <vector>
 
@@ -21,6 +22,7 @@
 #include "scene/input_error.h"
 #include "scene/scene_loader.h"
 #include "scene/sweep.h"
+#include "util/warn.h"
 
 namespace spp::pipeline {
 namespace {
@@ -135,7 +137,9 @@ Content compute(const scene::Panel& p) {
       const std::vector<SweepPoint> points = runSweep(sweep, {}, {});
       std::vector<frame::DiagramLine> lines = analyticLines(sweep);
       for (frame::DiagramLine& l : computedLines(sweep, 0)) lines.push_back(std::move(l));
-      for (frame::DiagramLine& l : followedLines(sweep)) lines.push_back(std::move(l));
+      std::vector<std::string> ends;
+      for (frame::DiagramLine& l : followedLines(sweep, &ends)) lines.push_back(std::move(l));
+      for (const std::string& end : ends) util::warn(end);
       frame::PhaseDiagram d = describeDiagram(sweep, points, lines);
       d.title.clear();
       return {d};

@@ -1,13 +1,13 @@
 #include "pipeline/trace_figure.h"
 
 #include <algorithm>
-#include <charconv>
 #include <cmath>
 #include <tuple>
 
 #include "scene/input_error.h"
 #include "scene/limits.h"
 #include "simulation/run.h"
+#include "util/number_text.h"
 
 namespace spp::pipeline {
 namespace {
@@ -22,10 +22,7 @@ double spacingOf(double from, double to) {
 }
 
 // The shortest text that reads back to the same double: "520", "0.25".
-std::string number(double x) {
-  char buffer[32];
-  return std::string(buffer, std::to_chars(buffer, buffer + sizeof buffer, x).ptr);
-}
+std::string number(double x) { return util::exactNumberText(x); }
 
 }  // namespace
 

@@ -1,7 +1,6 @@
 #include "scene/resolved_scene.h"
 
 #include <Eigen/Core>
-#include <charconv>
 #include <cmath>
 #include <cstdint>
 #include <variant>
@@ -9,6 +8,7 @@
 
 #include "model/parameter_list.h"
 #include "output/json_writer.h"
+#include "util/number_text.h"
 
 namespace spp::scene {
 namespace {
@@ -28,9 +28,7 @@ struct Section {
 };
 
 std::string number(double x) {
-  char buffer[40];
-  const auto end = std::to_chars(buffer, buffer + sizeof buffer, x).ptr;
-  std::string s(buffer, end);
+  std::string s = util::exactNumberText(x);
   // TOML tells a float from an integer by its point or exponent.
   if (s.find_first_of(".en") == std::string::npos) s += ".0";
   return s;

@@ -13,6 +13,7 @@
 #include "scene/limits.h"
 #include "scene/table_reader.h"
 #include "scene/toml_document.h"
+#include "util/number_text.h"
 
 namespace spp::scene {
 namespace {
@@ -76,11 +77,7 @@ void checkAxis(const SweepAxis& axis, const model::Parameters& base, const Table
   }
 }
 
-std::string number(double x) {
-  std::ostringstream text;
-  text << x;
-  return text.str();
-}
+std::string number(double x) { return util::numberText(x); }
 
 bool within(double v, const SweepAxis& axis) {
   return v >= std::min(axis.from, axis.to) && v <= std::max(axis.from, axis.to);

@@ -1,0 +1,25 @@
+#pragma once
+
+#include <charconv>
+#include <sstream>
+#include <string>
+
+// Numbers in text, the two ways spp writes them.
+namespace spp::util {
+
+// As a message quotes a value the user gave: six significant digits, the way
+// a file writes it ("model.gamma = 2.5", not 2.500000 or 2.5000000000000004).
+inline std::string numberText(double x) {
+  std::ostringstream text;
+  text << x;
+  return text.str();
+}
+
+// The shortest text that reads back as the same double ("0.1",
+// "0.30000000000000004"): for files read again and figures' own labels.
+inline std::string exactNumberText(double x) {
+  char buffer[32];
+  return std::string(buffer, std::to_chars(buffer, buffer + sizeof buffer, x).ptr);
+}
+
+}  // namespace spp::util
