@@ -8,11 +8,14 @@
 #include "pipeline/classify_run.h"
 #include "pipeline/continuation_run.h"
 #include "pipeline/run_limits.h"
+#include "pipeline/scan_continuation.h"
 #include "python/bindings.h"
 #include "python/interruptible.h"
 #include "python/scene_handle.h"
 #include "scene/input_error.h"
 #include "scene/limits.h"
+#include "scene/overrides.h"
+#include "scene/sweep.h"
 
 // classify, basins and continue: the runs of those commands, their JSON as the
 // commands print it (the package's __init__.py reads it with json.loads).
@@ -83,6 +86,31 @@ std::vector<std::string> continueBranch(const SceneHandle& h, const std::string&
   return lines;
 }
 
+// The lines of `spp continue SCAN.toml` ("branch 2 torus model.g = ..."), its
+// table and points written where the caller says.
+std::vector<std::string> continueScan(const std::string& path,
+                                      const std::vector<std::pair<std::string, std::string>>& sets,
+                                      const std::string& table, const std::string& points,
+                                      const py::object& progress) {
+  std::vector<scene::Override> overrides;
+  for (const auto& [key, value] : sets)
+    overrides.push_back(scene::parseOverride(key + "=" + value));
+  const scene::Sweep scan = scene::loadSweep(path, overrides);
+  std::vector<std::string> lines;
+  runInterruptibly(progress, [&](const Report&) {
+    const std::vector<pipeline::ScanBranch> branches = pipeline::continueScan(scan);
+    pipeline::writeScanTable(branches, table);
+    pipeline::writeScanSpecialPoints(branches, points);
+    for (std::size_t k = 0; k < branches.size(); ++k) {
+      for (const pipeline::ContinuationResult* r : {&branches[k].down, &branches[k].up}) {
+        for (const std::string& line : r->specialLines())
+          lines.push_back("branch " + std::to_string(k) + " " + line);
+      }
+    }
+  });
+  return lines;
+}
+
 }  // namespace
 
 void bindAnalysis(py::module_& m) {
@@ -91,6 +119,8 @@ void bindAnalysis(py::module_& m) {
         py::arg("threads"), py::arg("progress"));
   m.def("continue_branch", &continueBranch, py::arg("scene"), py::arg("param"), py::arg("to"),
         py::arg("table"), py::arg("points"), py::arg("progress"));
+  m.def("continue_scan", &continueScan, py::arg("path"), py::arg("overrides"), py::arg("table"),
+        py::arg("points"), py::arg("progress"));
 }
 
 }  // namespace spp::python

@@ -46,6 +46,26 @@ def test_continue_branch_is_the_cli_continuation(tmp_path):
     assert len(got["table"]) == len(table.read_text().splitlines()) - 1
 
 
+def test_continue_scan_is_the_cli_scan_continuation(tmp_path):
+    # Fig 4's three orbits at gamma = 3, kappa = 0.2, over 0.95 <= g <= 1.05.
+    path = scene_path("paper/fig4_frequency_gravity.toml")
+    near = ["--set", "sweep.x.from=0.95", "--set", "sweep.x.to=1.05"]
+    table, points = tmp_path / "cli.csv", tmp_path / "cli.json"
+    cli = run_spp("continue", path, *near, "--table", str(table), "--points", str(points))
+    got = spp.continue_scan(path, table=tmp_path / "py.csv", points=tmp_path / "py.json",
+                            **{"sweep.x.from": 0.95, "sweep.x.to": 1.05})
+    assert got["special"] == cli.stdout.splitlines()
+    assert (tmp_path / "py.csv").read_text() == table.read_text()
+    assert got["points"] == json.loads(points.read_text())
+    assert sorted(set(got["table"]["branch"].tolist())) == [0, 1, 2]
+    assert set(got["table"]["motion"].tolist()) >= {"circular-drift", "zigzag-1", "zigzag-2"}
+
+
+def test_continue_scan_names_a_mistyped_key():
+    with pytest.raises(spp.InputError, match="did you mean"):
+        spp.continue_scan(scene_path("paper/fig4_frequency_gravity.toml"), **{"sweep.strat": 1.0})
+
+
 def test_continue_branch_names_a_mistyped_parameter():
     with pytest.raises(spp.InputError, match='param: error: expected one of .*did you mean "model.kappa"'):
         spp.continue_branch(spp.load_scene(scene_path("gravity/straight_falling.toml")),

@@ -86,7 +86,7 @@ def test_a_missing_file_is_a_value_error():
 
 def test_help_shows_docstrings():
     for f in (spp.load_scene, spp.simulate, spp.classify, spp.basins, spp.sweep,
-              spp.continue_branch, spp.render_still, spp.render, spp.portrait, spp.Scene):
+              spp.continue_branch, spp.continue_scan, spp.render_still, spp.render, spp.portrait, spp.Scene):
         assert f.__doc__ and len(f.__doc__) > 40, f.__name__
 
 

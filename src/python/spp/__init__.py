@@ -36,8 +36,8 @@ from ._tables import Table
 
 __all__ = [
     "Scene", "Table", "Trajectory", "InputError", "NumericalFailure", "load_scene", "simulate",
-    "classify", "basins", "sweep", "continue_branch", "render_still", "render", "portrait",
-    "figure",
+    "classify", "basins", "sweep", "continue_branch", "continue_scan", "render_still", "render",
+    "portrait", "figure",
 ]
 
 COLUMNS = ("t", "x", "y", "v1", "v2", "S11", "S12", "v", "phi", "s", "theta", "psi")
@@ -198,6 +198,26 @@ def continue_branch(scene, param, to, *, table=None, points=None, progress=None)
 
     with tempfile.TemporaryDirectory(prefix="spp-") as folder:
         return run(os.fspath(table) if table is not None else os.path.join(folder, "branch.csv"),
+                   os.fspath(points) if points is not None else os.path.join(folder, "points.json"))
+
+
+def continue_scan(scan, *, table=None, points=None, progress=None, **overrides):
+    """Follows every attractor a scan file's initial states fall into at its
+    starts to both ends of its axis, as ``spp continue SCAN.toml``: a dict
+    with ``special`` (the lines spp prints: "branch 2 torus model.g = ..."),
+    ``table`` (every branch, a Table of --table's columns with ``branch``)
+    and ``points`` (the special points of --points, each with its
+    ``branch``). Keyword overrides change the file's keys."""
+    sets = _toml.overrides(overrides)
+
+    def run(table_path, points_path):
+        lines = _core.continue_scan(os.fspath(scan), sets, table_path, points_path, progress)
+        with open(points_path) as f:
+            found = json.load(f)
+        return {"special": lines, "table": _tables.read_csv(table_path), "points": found}
+
+    with tempfile.TemporaryDirectory(prefix="spp-") as folder:
+        return run(os.fspath(table) if table is not None else os.path.join(folder, "branches.csv"),
                    os.fspath(points) if points is not None else os.path.join(folder, "points.json"))
 
 
