@@ -1,5 +1,6 @@
 #include "cli/continue_command.h"
 
+#include <algorithm>
 #include <cstdio>
 #include <memory>
 
@@ -29,6 +30,7 @@ struct ContinueOptions {
   std::string start;
   std::string param2, lines;
   double to2 = 0.0;
+  double maxStep2 = analysis::ContinuationSettings{}.maxStep;
   std::string measure = "v_mean";
   FigureOptions figureOptions;
   std::vector<std::string> sets;
@@ -117,6 +119,8 @@ int runContinue(const ContinueOptions& o) {
     if (const auto problem = scene::rangeProblem(o.to2, param2->range))
       throw scene::InputError({.origin = "--to2"}, "", *problem);
   }
+  if (const auto problem = scene::rangeProblem(o.maxStep2, scene::kLineStep))
+    throw scene::InputError({.origin = "--max-step2"}, "", *problem);
   std::optional<pipeline::FigureSize> size;
   if (!o.figure.empty()) {
     checkFigurePath(o.figure);
@@ -137,8 +141,12 @@ int runContinue(const ContinueOptions& o) {
   std::vector<analysis::HopfLine> lines;
   std::vector<analysis::SpecialLine> others;
   if (param2) {
-    lines = pipeline::hopfLines(scene, r, *param2, o.to2);
-    others = pipeline::specialPointLines(scene, r, *param2, o.to2);
+    const analysis::ContinuationSettings along{
+        .to = o.to2,
+        .step = std::min(analysis::ContinuationSettings{}.step, o.maxStep2),
+        .maxStep = o.maxStep2};
+    lines = pipeline::hopfLines(scene, r, *param2, along);
+    others = pipeline::specialPointLines(scene, r, *param2, along);
   }
   if (size) {
     pipeline::writeBifurcationFigure(
@@ -226,10 +234,18 @@ void addContinueCommand(CLI::App& app, Action& action) {
   CLI::Option* to2 =
       command->add_option("--to2", options->to2, "The value of --param2 to follow the line to")
           ->type_name("VALUE2");
+  CLI::Option* maxStep2 =
+      command
+          ->add_option("--max-step2", options->maxStep2,
+                       "The largest arclength step of the --param2 lines, in (KEY, KEY2): "
+                       "smaller draws them more finely")
+          ->type_name("S")
+          ->default_str("0.05");
   CLI::Option* lines =
       command->add_option("--lines", options->lines, "The lines, name,x,y (x: KEY2, y: KEY; name hopf, fold, fold-of-cycles, period-doubling or torus)")
           ->type_name("FILE.csv");
   param2->needs(to2)->needs(lines);
+  maxStep2->needs(param2);
   to2->needs(param2);
   lines->needs(param2);
   addFigureOptions(*command, options->figureOptions, "8.6cm wide, a journal's column");

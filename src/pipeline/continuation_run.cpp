@@ -249,7 +249,8 @@ void refuseReducedLines(const scene::Scene& scene) {
 
 std::vector<analysis::HopfLine> hopfLines(const scene::Scene& scene,
                                           const ContinuationResult& result,
-                                          const model::ParameterInfo& param2, double to2) {
+                                          const model::ParameterInfo& param2,
+                                          const analysis::ContinuationSettings& along) {
   if (&param2 == result.parameter) {
     throw scene::InputError({.origin = "--param2"}, "", "must differ from --param");
   }
@@ -260,7 +261,7 @@ std::vector<analysis::HopfLine> hopfLines(const scene::Scene& scene,
     if (s.type != analysis::SpecialType::kHopf) continue;
     try {
       lines.push_back(analysis::continueHopfLine(scene.run.parameters, *result.parameter, param2,
-                                                 s.at.state, s.at.param, {.to = to2}));
+                                                 s.at.state, s.at.param, along));
     } catch (const std::invalid_argument& e) {
       throw scene::InputError(
           {.origin = "--param2"}, "",
@@ -273,10 +274,10 @@ std::vector<analysis::HopfLine> hopfLines(const scene::Scene& scene,
 std::vector<analysis::SpecialLine> specialPointLines(const scene::Scene& scene,
                                                      const ContinuationResult& result,
                                                      const model::ParameterInfo& param2,
-                                                     double to2) {
+                                                     const analysis::ContinuationSettings& along) {
   refuseReducedLines(scene);
   std::vector<analysis::SpecialLine> lines;
-  const analysis::ContinuationSettings settings{.to = to2};
+  const analysis::ContinuationSettings& settings = along;
   const model::Parameters& base = scene.run.parameters;
   auto refuse = [&](std::string_view type, double value, const std::invalid_argument& e) {
     return scene::InputError({.origin = "--param2"}, "",

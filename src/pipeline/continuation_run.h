@@ -76,11 +76,13 @@ ContinuationResult continueFromPoint(const scene::Scene& scene,
 void refuseReducedLines(const scene::Scene& scene);
 
 // The line of each Hopf point of an equilibrium branch in (--param,
-// `param2`), followed until param2 reaches `to2`; none for a branch of
-// orbits. InputError at --param2 where param2 is --param.
+// `param2`), followed until param2 reaches `along.to` in steps up to
+// `along.maxStep`; none for a branch of orbits. InputError at --param2
+// where param2 is --param.
 std::vector<analysis::HopfLine> hopfLines(const scene::Scene& scene,
                                           const ContinuationResult& result,
-                                          const model::ParameterInfo& param2, double to2);
+                                          const model::ParameterInfo& param2,
+                                          const analysis::ContinuationSettings& along);
 
 // Likewise the line of each fold of an equilibrium branch, or of each fold
 // of cycles, period doubling and torus point of a branch of orbits (not
@@ -88,7 +90,7 @@ std::vector<analysis::HopfLine> hopfLines(const scene::Scene& scene,
 std::vector<analysis::SpecialLine> specialPointLines(const scene::Scene& scene,
                                                      const ContinuationResult& result,
                                                      const model::ParameterInfo& param2,
-                                                     double to2);
+                                                     const analysis::ContinuationSettings& along);
 
 // name,x,y rows as `spp diagram --lines` writes them: "hopf" (then the
 // others' names: "fold", "torus", ...), x the second parameter, y the first

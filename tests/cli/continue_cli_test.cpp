@@ -187,6 +187,35 @@ TEST(ContinueCli, FollowsTheHopfPointInASecondParameter) {
   }
   EXPECT_GE(rows, 3);
   EXPECT_DOUBLE_EQ(lastGamma, 3.0);
+  // --max-step2: the same line in steps of at most 0.01, so more rows, each
+  // still on g*; a step out of range is one line at the option.
+  const fs::path fine = dir.path() / "fine.csv";
+  r = runSpp("continue " + kFalling +
+             " --param model.g --to 0.5 --param2 model.gamma --to2 3 --max-step2 0.01 --lines " +
+             fine.string());
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  std::istringstream fineRows(readFile(fine));
+  std::getline(fineRows, row);
+  int fineCount = 0;
+  double previous = NAN;
+  while (std::getline(fineRows, row)) {
+    const std::size_t comma = row.find(',', 5);
+    const double gamma = std::stod(row.substr(5, comma - 5)), g = std::stod(row.substr(comma + 1));
+    EXPECT_NEAR(g, analysis::hopfForceGravity(params(gamma, 0.75)), 1e-6) << row;
+    // The arclength step bounds the step in gamma.
+    if (std::isfinite(previous)) {
+      EXPECT_LE(std::abs(gamma - previous), 0.0101) << row;
+    }
+    previous = gamma;
+    ++fineCount;
+  }
+  EXPECT_GT(fineCount, 2 * rows);
+  r = runSpp("continue " + kFalling +
+             " --param model.g --to 0.5 --param2 model.gamma --to2 3 --max-step2 5 --lines " +
+             fine.string());
+  EXPECT_EQ(r.exitCode, 2) << r.err;
+  EXPECT_NE(r.err.find("--max-step2: error: must be at most 1"), std::string::npos) << r.err;
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
   r = runSpp("continue " + kFalling + " --param model.g --to 0.5 --param2 model.gamma --to2 3");
   EXPECT_EQ(r.exitCode, 2) << r.err;
   EXPECT_NE(r.err.find("--lines"), std::string::npos) << r.err;
