@@ -555,6 +555,7 @@ OrbitBranch continueBranch(const model::Parameters& base, const model::Parameter
   branch.points.push_back(pointAt(orbits, x));
   const double firstPeriod = x[kD];
   double step = settings.step;
+  int stalled = 0;  // points in a row taken at steps below kStallFraction of the largest
   auto tests = [&](const OrbitPoint& p, const Y& tangent, const arclength::Jacobian<kN>& jacobian) {
     return std::array<double, 4>{tangent[kD + 1], periodDoublingTest(p.multipliers),
                                  torusTest(p.multipliers),
@@ -643,6 +644,24 @@ OrbitBranch continueBranch(const model::Parameters& base, const model::Parameter
     branch.points.push_back(point);
     if (x[kD] > kHomoclinicGrowth * firstPeriod) {
       endAtHomoclinic(point);
+      return branch;
+    }
+    // Where |mu| grows past 1e5 the shooting's Newton converges only at
+    // steps that never grow again: the zigzag-2 ends of Figs 4 and 9(b)
+    // crawled 3,000 points over 8e-4 in g, most of those scans' minutes.
+    // Stop there and say so (or name the homoclinic end it may be).
+    stalled = step < two_parameter::kStallFraction * settings.maxStep ? stalled + 1 : 0;
+    if (stalled == two_parameter::kStalledPoints) {
+      if (std::abs(t[kD + 1]) < kHomoclinicSlope && t[kD] > 0.5) {
+        endAtHomoclinic(point);
+      } else {
+        branch.stop =
+            "no progress beyond " + describeValue(parameter, x[kD + 1]) +
+            " (its steps fell below " +
+            two_parameter::describeStep(two_parameter::kStallFraction * settings.maxStep) +
+            ", the largest multiplier " + two_parameter::describeStep(point.largestMultiplier()) +
+            ")";
+      }
       return branch;
     }
     if (!parameter.range.contains(x[kD + 1])) {

@@ -363,3 +363,28 @@ TEST(OrbitLines, TheElectricZigzag2BranchPointChangesStabilityInDirectSimulation
 
 }  // namespace
 }  // namespace spp::analysis
+
+namespace spp::analysis {
+namespace {
+
+// Gravity zigzag-2 (gamma = 3, kappa = 0.2) followed down from g = 1: past
+// its torus point the multiplier grows to 1e5 and more, where shooting
+// converges only in steps that never grow again. The branch ends there,
+// saying so, in hundreds of orbits (it crawled 3,600 to "no convergence"
+// before), and keeps the torus it passed.
+TEST(OrbitLines, ABranchWhoseStepsStallEndsThereNamingItsMultiplier) {
+  const model::Parameters p = test::params(3.0, 0.2, 1.0);
+  const OrbitBranch b =
+      continueOrbit(p, parameter("g"), settled(p, 0.1, -1.0, 0.1), 18.8, {.to = 0.5});
+  std::printf("%zu orbits: %s\n", b.points.size(), b.stop.c_str());
+  EXPECT_EQ(b.stop.rfind("no progress beyond g = 0.81", 0), 0u) << b.stop;
+  EXPECT_NE(b.stop.find("the largest multiplier"), std::string::npos) << b.stop;
+  EXPECT_LT(b.points.size(), 1500u);
+  EXPECT_GT(b.points.back().largestMultiplier(), 1e4);
+  const OrbitSpecialPoint* torus = first(b, OrbitSpecialType::kTorus);
+  ASSERT_NE(torus, nullptr);
+  EXPECT_NEAR(torus->at.param, 0.885958756547, 1e-6);
+}
+
+}  // namespace
+}  // namespace spp::analysis
