@@ -605,6 +605,16 @@ OrbitBranch continueBranch(const model::Parameters& base, const model::Parameter
                                       OrbitSpecialType::kBranchPoint};
     for (int k = 0; k < 4; ++k) {
       if ((before[k] < 0.0) == (after[k] < 0.0)) continue;
+      // The bordered determinant holds the phase condition's row, whose
+      // anchor moved on to x after `before` was taken: near a branch point
+      // the move alone can flip its sign. Taken again under this anchor, as
+      // `after` and locate's trials are, or the change is no crossing.
+      if (k == 3) {
+        const auto here = orbits(x);
+        if (!here || (arclength::bordered<kN>(here->jacobian, t).determinant() < 0.0) ==
+                         (after[3] < 0.0))
+          continue;
+      }
       auto test = [&](const Y& at, const Y& tangent) {
         if (k == 0) return tangent[kD + 1];
         if (k == 3) {

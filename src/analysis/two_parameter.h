@@ -118,12 +118,16 @@ Line<N> follow(const System& system, arclength::Vector<N> x, const model::Parame
     if ((x[N - 1] - settings.to) * ((*next)[N - 1] - settings.to) <= 0.0) {
       X through = *next;
       through[N - 1] = settings.to;
-      // Where the point at q = to does not converge (the orbit lines' chord
-      // row, taken at the first iterate, can fall short over the last step)
-      // the converged point just beyond it still ends the line at its end.
+      // Where the point at q = to does not converge (the zigzag-2 fold of
+      // cycles line at gamma = 3.6) the converged point just beyond it ends
+      // the line, so that it spans its range, where both numbers are valid.
       const auto end = arclength::correct<N>(system, through, fixed, through, settings.tolerance,
                                              maxIterations);
-      line.points.push_back(end ? *end : *next);
+      if (end) {
+        line.points.push_back(*end);
+      } else if (p.range.contains((*next)[N - 2]) && q.range.contains((*next)[N - 1])) {
+        line.points.push_back(*next);
+      }
       line.stop = "reached " + describe(q, settings.to);
       return line;
     }

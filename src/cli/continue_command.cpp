@@ -119,7 +119,7 @@ int runContinue(const ContinueOptions& o) {
     if (const auto problem = scene::rangeProblem(o.to2, param2->range))
       throw scene::InputError({.origin = "--to2"}, "", *problem);
   }
-  if (const auto problem = scene::rangeProblem(o.maxStep2, scene::kLineStep))
+  if (const auto problem = scene::rangeProblem(o.maxStep2, scene::kLineMaxStep))
     throw scene::InputError({.origin = "--max-step2"}, "", *problem);
   std::optional<pipeline::FigureSize> size;
   if (!o.figure.empty()) {
@@ -237,10 +237,10 @@ void addContinueCommand(CLI::App& app, Action& action) {
   CLI::Option* maxStep2 =
       command
           ->add_option("--max-step2", options->maxStep2,
-                       "The largest arclength step of the --param2 lines, in (KEY, KEY2): "
-                       "smaller draws them more finely")
+                       "The largest arclength step of the --param2 lines (over the orbit or "
+                       "state and both parameters): smaller draws them more finely")
           ->type_name("S")
-          ->default_str("0.05");
+          ->capture_default_str();
   CLI::Option* lines =
       command->add_option("--lines", options->lines, "The lines, name,x,y (x: KEY2, y: KEY; name hopf, fold, fold-of-cycles, period-doubling or torus)")
           ->type_name("FILE.csv");

@@ -26,9 +26,8 @@ inline constexpr Range kAbsoluteTolerance{0.0, 1.0, true, "a tolerance is a smal
 // An RK4 run beyond this many steps takes over half a day (46 ns a step).
 inline constexpr double kMaxRk4Steps = 1e12;
 // spp continue --max-step2: the largest step of a line in two parameters.
-// Below 1e-4 its stall guard (steps under 1 % of it) stops nothing.
-inline constexpr Range kLineStep{1e-4, 1.0, false, "a larger step jumps across a whole diagram",
-                                 "a line stops where its steps fall below 1 % of this"};
+inline constexpr Range kLineMaxStep{1e-4, 1.0, false, "a larger step jumps across a whole diagram",
+                                    "a smaller one takes over 10^4 points a unit of the line"};
 // [time]: a billion time units is hours of integration even with dopri5.
 inline constexpr Range kTimeSpan{0.0, 1e9, false, "a billion time units is hours of integration"};
 // [render]

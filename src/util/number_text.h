@@ -7,8 +7,9 @@
 // Numbers in text, the two ways spp writes them.
 namespace spp::util {
 
-// As a message quotes a value the user gave: six significant digits, the way
-// a file writes it ("model.gamma = 2.5", not 2.500000 or 2.5000000000000004).
+// As a message quotes a value the user gave: six significant digits, which
+// is how a file writes most of them ("model.gamma = 2.5", not 2.500000 or
+// 2.5000000000000004).
 inline std::string numberText(double x) {
   std::ostringstream text;
   text << x;

@@ -325,8 +325,9 @@ TEST(OrbitLines, TheElectricZigzag2LosesStabilityAtABranchPointOfCyclesNotAFold)
 
   const OrbitBranch other = zigzag2Branch({4.0, 0.53, 0.50, 0.5, 0.5, 0.1, 19.0});
   const OrbitSpecialPoint& bp4 = onlyBranchPoint(other);
-  EXPECT_GT(bp4.at.param, 0.48);
-  EXPECT_LT(bp4.at.param, 0.51);
+  // Between the Fig 9(b) scan's grid points 0.48 and 0.51, where its
+  // zigzag-2 begins; docs/continuation.md quotes it to seven digits.
+  EXPECT_NEAR(bp4.at.param, 0.5087685, 1e-6);
   std::printf("branch points of cycles: h = %.9f (gamma 3), %.9f (from h = 0.45), %.9f (gamma 4)\n",
               bp.at.param, far.special.front().at.param, bp4.at.param);
 }
@@ -338,11 +339,18 @@ TEST(OrbitLines, TheElectricZigzag2BranchPointChangesStabilityInDirectSimulation
   const model::ParameterInfo& h = parameter("h");
   for (const double side : {+0.002, -0.002}) {
     const double at = bp.at.param + side;
-    model::Parameters from = test::params(c.gamma, 0.5, 0.0, bp.at.param);
-    const OrbitBranch to =
-        continueOrbit(from, h, bp.at.state, bp.at.period, {.to = at, .step = 0.0005});
+    // From the branch's orbit nearest `at` on that side, not from the branch
+    // point itself, where the crossing branch could take over.
+    std::size_t k = side > 0.0 ? 0 : bp.after + 1;
+    for (std::size_t i = k; i < (side > 0.0 ? bp.after + 1 : b.points.size()); ++i) {
+      if (std::abs(b.points[i].param - at) < std::abs(b.points[k].param - at)) k = i;
+    }
+    model::Parameters from = test::params(c.gamma, 0.5, 0.0, b.points[k].param);
+    const OrbitBranch to = continueOrbit(from, h, b.points[k].state, b.points[k].period,
+                                         {.to = at, .step = 0.0005});
     ASSERT_NEAR(to.points.back().param, at, 1e-12) << to.stop;
     const OrbitPoint& o = to.points.back();
+    EXPECT_EQ(o.motion.motion, Motion::kZigzag2) << o.motion.reason;
     model::Parameters here = from;
     here.h = at;
     const model::FullModel m(here);
@@ -370,8 +378,8 @@ namespace {
 // Gravity zigzag-2 (gamma = 3, kappa = 0.2) followed down from g = 1: past
 // its torus point the multiplier grows to 1e5 and more, where shooting
 // converges only in steps that never grow again. The branch ends there,
-// saying so, in hundreds of orbits (it crawled 3,600 to "no convergence"
-// before), and keeps the torus it passed.
+// saying so, in about a thousand orbits (it crawled 3,600 to "no
+// convergence" before), and keeps the torus it passed.
 TEST(OrbitLines, ABranchWhoseStepsStallEndsThereNamingItsMultiplier) {
   const model::Parameters p = test::params(3.0, 0.2, 1.0);
   const OrbitBranch b =
@@ -379,7 +387,7 @@ TEST(OrbitLines, ABranchWhoseStepsStallEndsThereNamingItsMultiplier) {
   std::printf("%zu orbits: %s\n", b.points.size(), b.stop.c_str());
   EXPECT_EQ(b.stop.rfind("no progress beyond g = 0.81", 0), 0u) << b.stop;
   EXPECT_NE(b.stop.find("the largest multiplier"), std::string::npos) << b.stop;
-  EXPECT_LT(b.points.size(), 1500u);
+  EXPECT_LT(b.points.size(), 1300u);
   EXPECT_GT(b.points.back().largestMultiplier(), 1e4);
   const OrbitSpecialPoint* torus = first(b, OrbitSpecialType::kTorus);
   ASSERT_NE(torus, nullptr);
