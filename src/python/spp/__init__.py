@@ -189,16 +189,10 @@ def continue_branch(scene, param, to, *, table=None, points=None, progress=None)
     ``table`` (the branch, a Table of --table's columns) and ``points`` (the
     special points of --points, a list of dicts)."""
 
-    def run(table_path, points_path):
-        lines = _core.continue_branch(_scene(scene), param, float(to), table_path, points_path,
-                                      progress)
-        with open(points_path) as f:
-            found = json.load(f)
-        return {"special": lines, "table": _tables.read_csv(table_path), "points": found}
-
-    with tempfile.TemporaryDirectory(prefix="spp-") as folder:
-        return run(os.fspath(table) if table is not None else os.path.join(folder, "branch.csv"),
-                   os.fspath(points) if points is not None else os.path.join(folder, "points.json"))
+    data = _scene(scene)
+    return _continuation(
+        lambda t, p: _core.continue_branch(data, param, float(to), t, p, progress), table, points,
+        "branch.csv")
 
 
 def continue_scan(scan, *, table=None, points=None, progress=None, **overrides):
@@ -209,16 +203,22 @@ def continue_scan(scan, *, table=None, points=None, progress=None, **overrides):
     and ``points`` (the special points of --points, each with its
     ``branch``). Keyword overrides change the file's keys."""
     sets = _toml.overrides(overrides)
+    return _continuation(
+        lambda t, p: _core.continue_scan(os.fspath(scan), sets, t, p, progress), table, points,
+        "branches.csv")
 
-    def run(table_path, points_path):
-        lines = _core.continue_scan(os.fspath(scan), sets, table_path, points_path, progress)
+
+def _continuation(call, table, points, table_name):
+    # The core writes the table and the points to files (the command's own
+    # writers, so the bytes are the command's); read back, in a temporary
+    # folder where the caller keeps neither.
+    with tempfile.TemporaryDirectory(prefix="spp-") as folder:
+        table_path = os.path.join(folder, table_name) if table is None else os.fspath(table)
+        points_path = os.path.join(folder, "points.json") if points is None else os.fspath(points)
+        lines = call(table_path, points_path)
         with open(points_path) as f:
             found = json.load(f)
         return {"special": lines, "table": _tables.read_csv(table_path), "points": found}
-
-    with tempfile.TemporaryDirectory(prefix="spp-") as folder:
-        return run(os.fspath(table) if table is not None else os.path.join(folder, "branches.csv"),
-                   os.fspath(points) if points is not None else os.path.join(folder, "points.json"))
 
 
 def render_still(scene, t, size=None, *, progress=None):
