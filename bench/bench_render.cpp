@@ -105,7 +105,7 @@ BENCHMARK(BM_RenderScene)->Unit(benchmark::kMillisecond)->Iterations(2);
 // As spp's own main: every benchmark that draws frames runs under the
 // allocator setting that spp renders with.
 int main(int argc, char** argv) {
-  spp::util::tuneAllocatorForFrames();
+  spp::util::tuneAllocator();
   benchmark::Initialize(&argc, argv);
   if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
   benchmark::RunSpecifiedBenchmarks();

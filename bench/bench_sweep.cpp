@@ -19,6 +19,7 @@
 
 #include "pipeline/early_classify.h"
 #include "scene/sweep.h"
+#include "util/allocator.h"
 #include "util/worker_pool.h"
 
 namespace {
@@ -61,6 +62,7 @@ std::string shortest(double x) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  spp::util::tuneAllocator();  // as spp's main does
   std::string sweepPath = std::string(SPP_SOURCE_DIR) + "/scenes/paper/fig1a_gravity_kappa02.toml";
   std::string reference =
       std::string(SPP_SOURCE_DIR) + "/tests/fixtures/sweeps/fig1a_reference_rk4.csv";

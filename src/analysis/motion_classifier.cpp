@@ -87,7 +87,7 @@ struct Series {
 std::vector<double> unwrap(const std::vector<double>& angle, double period) {
   std::vector<double> out(angle.size());
   for (std::size_t i = 0; i < angle.size(); ++i) {
-    out[i] = i == 0 ? angle[0] : out[i - 1] + std::remainder(angle[i] - angle[i - 1], period);
+    out[i] = i == 0 ? angle[0] : out[i - 1] + model::remainderOf(angle[i] - angle[i - 1], period);
   }
   return out;
 }
@@ -96,7 +96,8 @@ Series toSeries(const std::vector<TrajectorySample>& samples) {
   Series series;
   series.n = samples.size();
   std::vector<double> phi, psi;
-  for (auto* x : {&series.t, &series.x, &series.y, &series.v, &series.s, &phi, &psi}) x->reserve(series.n);
+  for (auto* x : {&series.t, &series.x, &series.y, &series.v, &series.s, &phi, &psi})
+    x->reserve(series.n);
   for (const TrajectorySample& p : samples) {
     series.t.push_back(p.t);
     series.x.push_back(p.x);
@@ -267,8 +268,8 @@ Classification fixedDirection(const Series& series, const Orbit& o, Classificati
   if (!o.vStill() && headsToZero(d, series.quarterDuration())) {
     c.motion = Motion::kMotionless;
     std::snprintf(why, sizeof why,
-                  "still decaying to rest: v falls from %.3g to %.3g over the window", series.v.front(),
-                  series.v.back());
+                  "still decaying to rest: v falls from %.3g to %.3g over the window",
+                  series.v.front(), series.v.back());
   } else {
     setStraight(c, series.phi.back(), series.psi.back(), o);
     std::snprintf(why, sizeof why,
@@ -346,7 +347,8 @@ struct ReturnMetric {
     double d = std::max(std::abs(interpolate(series.v, a) - interpolate(series.v, b)) / vTolerance,
                         std::abs(interpolate(series.s, a) - interpolate(series.s, b)) / sTolerance);
     if (!o.round) {
-      d = std::max(d, std::abs(std::remainder(interpolate(series.psi, a) - interpolate(series.psi, b), kPi)) /
+      d = std::max(d, std::abs(std::remainder(
+                          interpolate(series.psi, a) - interpolate(series.psi, b), kPi)) /
                           psiTolerance);
     }
     return d;
@@ -403,10 +405,10 @@ double windingAround(const Series& series, double from, double to, double phi0, 
   double total = 0, previous = angle(from);
   for (auto i = static_cast<std::size_t>(std::ceil(from)); static_cast<double>(i) < to; ++i) {
     const double a = angle(static_cast<double>(i));
-    total += std::remainder(a - previous, kTwoPi);
+    total += model::remainderOf(a - previous, kTwoPi);
     previous = a;
   }
-  total += std::remainder(angle(to) - previous, kTwoPi);
+  total += model::remainderOf(angle(to) - previous, kTwoPi);
   return total / kTwoPi;
 }
 
@@ -616,7 +618,8 @@ Classification classifyTrajectory(const std::vector<TrajectorySample>& samples,
     if (trend == Trend::kDecaying && !winding && o.phi.size() < kTwoPi &&
         everyAmplitudeFalls(series, o) && headsToZero(amplitude, series.quarterDuration())) {
       // The fixed point: the centre the last quarter swings around.
-      setStraight(c, meanOf(series.phi, series.at(3), series.at(4)), meanOf(series.psi, series.at(3), series.at(4)), o);
+      setStraight(c, meanOf(series.phi, series.at(3), series.at(4)),
+                  meanOf(series.psi, series.at(3), series.at(4)), o);
       std::snprintf(why, sizeof why,
                     "an oscillation still decaying towards a straight motion: amplitude %.3g, "
                     "%.3g, %.3g, %.3g in the window's quarters",

@@ -9,7 +9,7 @@
 #endif
 
 int main(int argc, char** argv) {
-  spp::util::tuneAllocatorForFrames();
+  spp::util::tuneAllocator();
   // A closed pipe (ffmpeg gone, `| head`) is a write error to handle, not a
   // reason to die; a file beyond `ulimit -f` a write error to report, not a
   // signal that kills.
