@@ -15,6 +15,8 @@ std::string failure(const std::string& what, const std::string& path) {
   return "cannot " + what + " " + path + ": " + std::strerror(errno);
 }
 
+constexpr std::size_t kBufferBytes = 1 << 20;
+
 }  // namespace
 
 AtomicFile::AtomicFile(std::string path) : path_(std::move(path)) {
@@ -25,8 +27,10 @@ AtomicFile::AtomicFile(std::string path) : path_(std::move(path)) {
   temporary_ = special ? path_ : path_ + ".part-" + std::to_string(::getpid());
   file_ = std::fopen(temporary_.c_str(), "wb");
   if (file_ == nullptr) throw IoError(failure("write", path_));
-  // Large writes: the CSV of a long run is tens of megabytes.
-  std::setvbuf(file_, nullptr, _IOFBF, 1 << 20);
+  // Large writes: the CSV of a long run is tens of megabytes. The buffer is
+  // ours: without one, glibc keeps its 4 KiB whatever size is asked for.
+  buffer_ = std::make_unique<char[]>(kBufferBytes);
+  std::setvbuf(file_, buffer_.get(), _IOFBF, kBufferBytes);
 }
 
 AtomicFile::~AtomicFile() {

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <cstdio>
+#include <memory>
 #include <string>
 
 namespace spp::output {
@@ -25,6 +26,7 @@ class AtomicFile {
  private:
   std::string path_;
   std::string temporary_;
+  std::unique_ptr<char[]> buffer_;  // stdio's; outlives the FILE, closed first
   std::FILE* file_ = nullptr;
 };
 

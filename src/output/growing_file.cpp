@@ -12,6 +12,11 @@
 namespace spp::output {
 namespace {
 
+// Records leave the buffer only when flush() says they are whole: callers
+// flush before this much is written (sweep_run.cpp: 2,048 rows under 256
+// bytes each).
+constexpr std::size_t kBufferBytes = 1 << 20;
+
 std::string failure(const std::string& what, const std::string& path) {
   return "cannot " + what + " " + path + ": " + std::strerror(errno);
 }
@@ -24,8 +29,8 @@ GrowingFile::GrowingFile(std::string path) : path_(std::move(path)) {
   partial_ = special ? path_ : path_ + ".partial";
   file_ = std::fopen(partial_.c_str(), "wb");
   if (file_ == nullptr) throw IoError(failure("write", partial_));
-  // Records leave the buffer only when flush() says they are whole.
-  std::setvbuf(file_, nullptr, _IOFBF, 1 << 20);
+  buffer_ = std::make_unique<char[]>(kBufferBytes);
+  std::setvbuf(file_, buffer_.get(), _IOFBF, kBufferBytes);
 }
 
 GrowingFile::GrowingFile(std::string path, long keep) : path_(std::move(path)) {
@@ -35,7 +40,8 @@ GrowingFile::GrowingFile(std::string path, long keep) : path_(std::move(path)) {
   // after a seek.
   file_ = std::fopen(partial_.c_str(), "r+b");
   if (file_ == nullptr) throw IoError(failure("write", partial_));
-  std::setvbuf(file_, nullptr, _IOFBF, 1 << 20);
+  buffer_ = std::make_unique<char[]>(kBufferBytes);
+  std::setvbuf(file_, buffer_.get(), _IOFBF, kBufferBytes);
   if (std::fseek(file_, keep, SEEK_SET) != 0) {
     const std::string message = failure("write", partial_);
     std::fclose(file_);

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <cstdio>
+#include <memory>
 #include <string>
 
 namespace spp::output {
@@ -35,6 +36,11 @@ class GrowingFile {
  private:
   std::string path_;
   std::string partial_;
+  // stdio's buffer, ours: setvbuf without one keeps glibc's 4 KiB whatever
+  // size it is asked for, and a full buffer is written out mid-record (a
+  // sweep killed after 1.5 s left half a row). It outlives the FILE: the
+  // destructor and commit() close the file before it is freed.
+  std::unique_ptr<char[]> buffer_;
   std::FILE* file_ = nullptr;
   long whole_ = 0;  // bytes of whole records on disk
 };
