@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 
 #include "integrate/checkpoint.h"
@@ -17,6 +18,18 @@ struct Dopri5Settings {
   double firstStep = 1e-4;
   double maxStep = std::numeric_limits<double>::infinity();
 };
+
+// A run stuck at steps that no longer shrink to the collapse floor: where the
+// reduced equations' s = 0 line traps a state (the electric force at h = h*,
+// the Fig 6 line's gamma = 0.6 column), steps of 3e-7 were accepted and
+// rejected by the million, 1.3 s a run, before the step finally collapsed.
+// kCollapseSteps accepted steps in a row averaging under kCollapsedMeanStep
+// time units are a collapse too: no orbit or fixed point of spp's equations needs them (at
+// rtol 1e-9 their steps are 0.01 and more). Absolute, not relative to t like
+// the floor (which is where t + h no longer differs from t): a long run's
+// ordinary steps would fall under a fraction of its time.
+inline constexpr std::int64_t kCollapseSteps = 100000;
+inline constexpr double kCollapsedMeanStep = 1e-6;
 
 // Adaptive Dormand-Prince 5(4) with Hairer's fourth-order dense output (the
 // coefficients of his DOPRI5 code), one accepted step at a time, so that a
@@ -34,7 +47,7 @@ class Dopri5Stepper {
   using State = typename Model::State;
 
   Dopri5Stepper(const Model& model, const State& y0, double t0, const Dopri5Settings& settings)
-      : model_(model), settings_(settings), t_(t0), y_(y0) {
+      : model_(model), settings_(settings), t_(t0), windowStart_(t0), y_(y0) {
     model_.derivative(y_, k1_);
     ++stats_.evaluations;
     h_ = std::min(settings_.firstStep, settings_.maxStep);
@@ -43,7 +56,13 @@ class Dopri5Stepper {
   // Taken up at a checkpoint of a run with the same model and settings: the
   // steps from there are that run's steps, bit for bit.
   Dopri5Stepper(const Model& model, const Checkpoint<State>& from, const Dopri5Settings& settings)
-      : model_(model), settings_(settings), t_(from.t), h_(from.h), y_(from.y), k1_(from.slope) {}
+      : model_(model),
+        settings_(settings),
+        t_(from.t),
+        h_(from.h),
+        windowStart_(from.t),
+        y_(from.y),
+        k1_(from.slope) {}
 
   // One accepted step, shortened so as not to pass tEnd (it lands on tEnd
   // exactly). Throws NumericalFailure.
@@ -96,6 +115,15 @@ class Dopri5Stepper {
       y_ = y1_;
       k1_ = k7_;  // first same as last
       h_ = std::min(h_ * factor, settings_.maxStep);
+      if (++windowSteps_ == kCollapseSteps) {
+        if (t_ - windowStart_ < kCollapsedMeanStep * static_cast<double>(kCollapseSteps)) {
+          throw NumericalFailure(
+              "the adaptive step size collapsed (the equations are singular here)", t_,
+              toVector(y_));
+        }
+        windowSteps_ = 0;
+        windowStart_ = t_;
+      }
       return;
     }
   }
@@ -174,6 +202,9 @@ class Dopri5Stepper {
   Dopri5Settings settings_;
   StepStatistics stats_;
   double t_, h_ = 0, t0_ = 0, h0_ = 1;
+  // The accepted steps since windowStart_ (kCollapseSteps).
+  double windowStart_;
+  std::int64_t windowSteps_ = 0;
   double hTried_ = 0;  // h_ as the last step() began
   bool lastRejected_ = false, denseReady_ = false;
   State y_, k1_, k2_, k3_, k4_, k5_, k6_, k7_, tmp_, y1_, err_;

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <string>
 #include <vector>
 
 #include "model/full_model.h"
@@ -82,6 +83,39 @@ TEST(Dopri5, StopsWhereTheReducedEquationsBecomeSingular) {
   } sink;
   EXPECT_THROW(integrateDopri5(m, y, 0.0, Dopri5Settings{}, SampleClock(0.0, 1.0, 10.0), sink),
                NumericalFailure);
+}
+
+// The electric force at h = h* = |b| gamma (gamma 0.6, kappa 0.5: a row of
+// Fig 6's line), from phi = 0: the state is trapped by the s = 0 line and
+// steps of 3e-7 were taken and rejected by the million (1.9e6 of them, 1.3 s)
+// before the step shrank to the collapse floor at t = 0.415. A hundred
+// thousand steps in a row that hardly advance are the same collapse, said
+// within them.
+TEST(Dopri5, StepsThatStopAdvancingAreACollapse) {
+  model::Parameters p;
+  p.gamma = 0.6;
+  p.kappa = 0.5;
+  p.h = 0.3;
+  const model::ReducedModel m(p);
+  const model::ReducedModel::State y(0.0, 0.0, 0.0, 1.2);
+  struct Counting {
+    long steps = 0;
+    void sample(double, const model::ReducedModel::State&) {}
+    void stepped(double) { ++steps; }
+  } sink;
+  try {
+    integrateDopri5(m, y, 0.0, Dopri5Settings{}, SampleClock(0.0, 0.05, 240.0), sink);
+    FAIL() << "the run went through";
+  } catch (const NumericalFailure& f) {
+    EXPECT_NE(std::string(f.what()).find("the adaptive step size collapsed"), std::string::npos)
+        << f.what();
+    EXPECT_LT(f.time(), 0.1);
+    EXPECT_LE(sink.steps, kCollapseSteps);
+  }
+  // A little off the trap (h = 0.35) the same start runs its whole time.
+  p.h = 0.35;
+  EXPECT_NO_THROW(integrateDopri5(model::ReducedModel(p), y, 0.0, Dopri5Settings{},
+                                  SampleClock(0.0, 0.05, 240.0), sink));
 }
 
 }  // namespace
