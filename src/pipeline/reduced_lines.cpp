@@ -43,6 +43,19 @@ constexpr std::array<simulation::TimeSettings, 5> kTimes{{
 // same as at 0.01 (at 0.1 the first rung mostly fails).
 constexpr double kSampling = 0.05;
 
+// The classifier names a periodic orbit from four returns to its section: a
+// window under three periods cannot hold them, and its rung would only end
+// unclassified (near the lines, where the periods grow past 100 on both
+// sides, the first three rungs were 3,040 time units spent on each run for
+// nothing, a third of the Fig 1(a) line's time in its gamma = 0.2 column).
+constexpr double kFewestPeriods = 3.0;
+
+// What one run ended in, and the period where it is periodic.
+struct Verdict {
+  Motion motion = Motion::kUnclassified;
+  double period = 0.0;  // 0: none
+};
+
 simulation::InitialState reducedState(double phi, double psi) {
   simulation::InitialState init;
   init.phi = phi;
@@ -51,24 +64,30 @@ simulation::InitialState reducedState(double phi, double psi) {
 }
 
 // What one run ends in; with belowEnd, the end state where it is `below`.
-Motion motionFrom(simulation::RunSpec run, Motion below, simulation::InitialState* belowEnd) {
-  Motion m = Motion::kUnclassified;
+// `shortest`: a period the orbit is known to have at least (0: none known);
+// the rungs whose window cannot hold kFewestPeriods of it are skipped.
+Verdict motionFrom(simulation::RunSpec run, Motion below, simulation::InitialState* belowEnd,
+                   double shortest = 0.0) {
+  Verdict v;
   for (const simulation::TimeSettings& times : kTimes) {
+    if (times.duration < kFewestPeriods * shortest && &times != &kTimes.back()) continue;
     run.time = times;
     simulation::InitialState end;
     try {
-      m = classifyRun(run, simulation::endTime(run), &end, {}, kSampling).motion;
+      const analysis::Classification c =
+          classifyRun(run, simulation::endTime(run), &end, {}, kSampling);
+      v = {c.motion, c.periodic && c.period ? *c.period : 0.0};
     } catch (const simulation::SimulationFailure&) {
       // The reduction is singular on the way (v = 0 under gravity for
       // gamma <= 0, no speed moving against a large g, s = 0 at h = h*
       // under the electric force): this start gives no motion; the other
       // starts may.
-      return Motion::kUnclassified;
+      return {};
     }
-    if (m == below && belowEnd) *belowEnd = end;
-    if (m != Motion::kUnclassified) return m;
+    if (v.motion == below && belowEnd) *belowEnd = end;
+    if (v.motion != Motion::kUnclassified) return v;
   }
-  return m;
+  return v;
 }
 
 // A bracket [lo, hi] between neighbouring grid rows, its motions at both ends
@@ -77,7 +96,12 @@ struct Bracket {
   double lo, hi;
   Motion atLo, atHi;
   std::optional<simulation::InitialState> branch;
+  double periodLo = 0.0, periodHi = 0.0;  // of the orbits at lo and hi (0: none)
 };
+
+Verdict probeAt(const scene::Sweep& sweep, int i, double y, Motion below, Motion above,
+                const simulation::InitialState* from, simulation::InitialState* belowEnd,
+                double shortest);
 
 // Bisects a bracket to ytol for a below -> above change; NaN where there is
 // none.
@@ -101,8 +125,14 @@ double bisect(const scene::Sweep& sweep, int i, Bracket b, Motion below, Motion 
     const double mid = 0.5 * (b.lo + b.hi);
     if (mid <= b.lo || mid >= b.hi) break;  // no double between them
     simulation::InitialState end;
-    const Motion m =
-        reducedMotionAt(sweep, i, mid, below, above, b.branch ? &*b.branch : nullptr, &end);
+    // Between an orbit of each line's motion the midpoint's orbit, on one
+    // side or the other, is at least as long as the shorter: both periods
+    // grow towards the line (the homoclinic orbit's logarithmic law).
+    const bool bothPeriodic = b.atLo == below && b.atHi == above;
+    const double shortest = bothPeriodic ? std::min(b.periodLo, b.periodHi) : 0.0;
+    const Verdict v =
+        probeAt(sweep, i, mid, below, above, b.branch ? &*b.branch : nullptr, &end, shortest);
+    const Motion m = v.motion;
     const bool bracketed = b.atLo == below && b.atHi == above;
     if (bracketed && m != below && m != above) return kNaN;
     // The midpoint replaces the end it sides with: `below`, and a third
@@ -112,10 +142,12 @@ double bisect(const scene::Sweep& sweep, int i, Bracket b, Motion below, Motion 
     if (low) {
       b.lo = mid;
       b.atLo = m;
+      b.periodLo = v.period;
       if (m == below) b.branch = end;
     } else {
       b.hi = mid;
       b.atHi = m;
+      b.periodHi = v.period;
     }
   }
   return b.atLo == below && b.atHi == above ? 0.5 * (b.lo + b.hi) : kNaN;
@@ -138,6 +170,7 @@ double columnPoint(const scene::Sweep& sweep, int i, Motion below, Motion above,
   std::iota(rows.begin(), rows.end(), 0);
   if (axis.to < axis.from) std::reverse(rows.begin(), rows.end());
   Motion previous = Motion::kUnclassified;
+  double previousPeriod = 0.0;
   bool previousPossible = false;
   std::optional<simulation::InitialState> branch;  // on `below` at the previous row
   for (std::size_t n = 0; n < rows.size(); ++n) {
@@ -145,18 +178,25 @@ double columnPoint(const scene::Sweep& sweep, int i, Motion below, Motion above,
     const bool possible = belowPossible(sweep, i, y, below);
     // A row is run where `below` could be, or could be just under it (the
     // row that closes a bracket below -> X must be known to bisect it).
-    Motion m = Motion::kUnclassified;
+    Verdict v;
     simulation::InitialState end;
     if (possible || previousPossible) {
-      m = reducedMotionAt(sweep, i, y, below, above, branch ? &*branch : nullptr, &end);
+      v = probeAt(sweep, i, y, below, above, branch ? &*branch : nullptr, &end, 0.0);
     }
+    const Motion m = v.motion;
     if (n > 0 && m != previous && (previous == below || m == above)) {
-      const Bracket b{
-          .lo = axis.value(rows[n - 1]), .hi = y, .atLo = previous, .atHi = m, .branch = branch};
+      const Bracket b{.lo = axis.value(rows[n - 1]),
+                      .hi = y,
+                      .atLo = previous,
+                      .atHi = m,
+                      .branch = branch,
+                      .periodLo = previousPeriod,
+                      .periodHi = v.period};
       const double found = bisect(sweep, i, b, below, above, ytol);
       if (std::isfinite(found)) return found;
     }
     previous = m;
+    previousPeriod = v.period;
     previousPossible = possible;
     branch.reset();
     if (m == below) branch = end;
@@ -196,27 +236,39 @@ const std::vector<simulation::InitialState>& reducedInitialStates() {
 
 Motion reducedMotionAt(const scene::Sweep& sweep, int i, double y, Motion below, Motion above,
                        const simulation::InitialState* from, simulation::InitialState* belowEnd) {
+  return probeAt(sweep, i, y, below, above, from, belowEnd, 0.0).motion;
+}
+
+namespace {
+
+// reducedMotionAt, with the period of the orbit it names; `shortest`, a
+// period the orbit from `from` is known to have at least (motionFrom).
+Verdict probeAt(const scene::Sweep& sweep, int i, double y, Motion below, Motion above,
+                const simulation::InitialState* from, simulation::InitialState* belowEnd,
+                double shortest) {
   simulation::RunSpec run = reducedRunAt(sweep, i, y);
   if (from) {
     // The branch decides where it ends in either: whether `below` still
     // exists here is what following it asks. The fixed starts only speak
     // where its run fails or ends in a third motion.
     run.initial = *from;
-    const Motion m = motionFrom(run, below, belowEnd);
-    if (m == below || m == above) return m;
+    const Verdict v = motionFrom(run, below, belowEnd, shortest);
+    if (v.motion == below || v.motion == above) return v;
   }
-  Motion first = Motion::kUnclassified;
-  bool seenAbove = false;
+  Verdict first, seenAbove;
   const std::vector<simulation::InitialState>& starts = reducedInitialStates();
   for (std::size_t n = 0; n < starts.size(); ++n) {
     run.initial = starts[n];
-    const Motion m = motionFrom(run, below, belowEnd);
-    if (m == below) return below;  // the rest could only add what is not `below`
-    if (m == above) seenAbove = true;
-    if (n == 0) first = m;
+    // From afar, with every rung: the hint is the branch's.
+    const Verdict v = motionFrom(run, below, belowEnd);
+    if (v.motion == below) return v;  // the rest could only add what is not `below`
+    if (v.motion == above && seenAbove.motion != above) seenAbove = v;
+    if (n == 0) first = v;
   }
-  return seenAbove ? above : first;
+  return seenAbove.motion == above ? seenAbove : first;
 }
+
+}  // namespace
 
 ComputedLine reducedTransitionLine(const scene::Sweep& sweep, Motion below, Motion above,
                                    double ytol, unsigned threads, const std::string& name) {
