@@ -10,6 +10,7 @@
 #include "analysis/continuation_flows.h"
 #include "analysis/two_parameter.h"
 #include "integrate/rk4.h"
+#include "util/number_text.h"
 #include "util/stop.h"
 
 namespace spp::analysis {
@@ -611,8 +612,8 @@ OrbitBranch continueBranch(const model::Parameters& base, const model::Parameter
       // `after` and locate's trials are, or the change is no crossing.
       if (k == 3) {
         const auto here = orbits(x);
-        if (!here || (arclength::bordered<kN>(here->jacobian, t).determinant() < 0.0) ==
-                         (after[3] < 0.0))
+        if (!here ||
+            (arclength::bordered<kN>(here->jacobian, t).determinant() < 0.0) == (after[3] < 0.0))
           continue;
       }
       auto test = [&](const Y& at, const Y& tangent) {
@@ -665,12 +666,11 @@ OrbitBranch continueBranch(const model::Parameters& base, const model::Parameter
       if (std::abs(t[kD + 1]) < kHomoclinicSlope && t[kD] > 0.5) {
         endAtHomoclinic(point);
       } else {
-        branch.stop =
-            "no progress beyond " + describeValue(parameter, x[kD + 1]) +
-            " (its steps fell below " +
-            two_parameter::describeStep(two_parameter::kStallFraction * settings.maxStep) +
-            ", the largest multiplier " + two_parameter::describeStep(point.largestMultiplier()) +
-            ")";
+        branch.stop = "no progress beyond " + describeValue(parameter, x[kD + 1]) +
+                      " (its steps fell below " +
+                      util::roughNumberText(two_parameter::kStallFraction * settings.maxStep) +
+                      ", the largest multiplier " +
+                      util::roughNumberText(point.largestMultiplier()) + ")";
       }
       return branch;
     }

@@ -10,6 +10,7 @@
 #include "analysis/equilibrium_continuation.h"
 #include "model/full_model.h"
 #include "model/parameter_info.h"
+#include "util/number_text.h"
 #include "util/stop.h"
 
 // What the lines of special points in two parameters share (the Hopf line,
@@ -63,12 +64,6 @@ inline std::string describe(const model::ParameterInfo& q, double value) {
 inline constexpr double kStallFraction = 0.01;
 inline constexpr int kStalledPoints = 20;
 
-inline std::string describeStep(double step) {
-  char text[32];
-  std::snprintf(text, sizeof text, "%.2g", step);
-  return text;
-}
-
 template <int N>
 struct Line {
   std::vector<arclength::Vector<N>> points;
@@ -86,8 +81,7 @@ Line<N> follow(const System& system, arclength::Vector<N> x, const model::Parame
   using X = arclength::Vector<N>;
   X fixed = X::Zero();
   fixed[N - 1] = 1.0;
-  const auto first =
-      arclength::correct<N>(system, x, fixed, x, settings.tolerance, maxIterations);
+  const auto first = arclength::correct<N>(system, x, fixed, x, settings.tolerance, maxIterations);
   if (!first) throw std::invalid_argument("Newton's method finds no special point near the start");
   x = *first;
   accept(x);
@@ -121,8 +115,8 @@ Line<N> follow(const System& system, arclength::Vector<N> x, const model::Parame
       // Where the point at q = to does not converge (the zigzag-2 fold of
       // cycles line at gamma = 3.6) the converged point just beyond it ends
       // the line, so that it spans its range, where both numbers are valid.
-      const auto end = arclength::correct<N>(system, through, fixed, through, settings.tolerance,
-                                             maxIterations);
+      const auto end =
+          arclength::correct<N>(system, through, fixed, through, settings.tolerance, maxIterations);
       if (end) {
         line.points.push_back(*end);
       } else if (p.range.contains((*next)[N - 2]) && q.range.contains((*next)[N - 1])) {
@@ -147,7 +141,7 @@ Line<N> follow(const System& system, arclength::Vector<N> x, const model::Parame
     stalled = step < kStallFraction * settings.maxStep ? stalled + 1 : 0;
     if (stalled == kStalledPoints) {
       line.stop = "no progress beyond " + describe(q, x[N - 1]) + " (its steps fell below " +
-                  describeStep(kStallFraction * settings.maxStep) + ")";
+                  util::roughNumberText(kStallFraction * settings.maxStep) + ")";
       line.converged = false;
       return line;
     }

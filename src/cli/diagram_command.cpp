@@ -11,8 +11,8 @@
 #include "output/progress.h"
 #include "pipeline/boundary_refinement.h"
 #include "pipeline/computed_lines.h"
-#include "pipeline/followed_lines.h"
 #include "pipeline/diagram_figure.h"
+#include "pipeline/followed_lines.h"
 #include "pipeline/run_limits.h"
 #include "pipeline/sweep_resume.h"
 #include "pipeline/sweep_run.h"
@@ -20,6 +20,7 @@
 #include "scene/sweep.h"
 #include "util/elapsed.h"
 #include "util/exit_codes.h"
+#include "util/warn.h"
 #ifdef SPP_HAVE_MPI
 #include "distributed/session.h"
 #include "distributed/sweeps.h"
@@ -123,7 +124,7 @@ int runDiagram(const DiagramOptions& o) {
     lines = pipeline::analyticLines(sweep);
     for (frame::DiagramLine& l : pipeline::computedLines(sweep, o.threads)) lines.push_back(l);
     for (frame::DiagramLine& l : followed) lines.push_back(std::move(l));
-    for (const std::string& end : ends) std::fprintf(stderr, "spp: %s\n", end.c_str());
+    for (const std::string& end : ends) util::warn(end);
     lines = pipeline::linesInPlot(std::move(lines), sweep);
     const frame::PhaseDiagram grid = pipeline::describeDiagram(sweep, points, lines);
     if (o.refine > 0) {

@@ -1,10 +1,11 @@
 #pragma once
 
 #include <charconv>
+#include <cstdio>
 #include <sstream>
 #include <string>
 
-// Numbers in text, the two ways spp writes them.
+// Numbers in text, the three ways spp writes them.
 namespace spp::util {
 
 // As a message quotes a value the user gave: six significant digits, which
@@ -21,6 +22,14 @@ inline std::string numberText(double x) {
 inline std::string exactNumberText(double x) {
   char buffer[32];
   return std::string(buffer, std::to_chars(buffer, buffer + sizeof buffer, x).ptr);
+}
+
+// Two significant digits, where a message gives a size rather than a value
+// (a continuation's smallest step "0.0005", a multiplier "6e+05").
+inline std::string roughNumberText(double x) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.2g", x);
+  return text;
 }
 
 }  // namespace spp::util
