@@ -97,8 +97,8 @@ figure fig4_branches "Fig 4's three orbits followed by continuation (spp continu
 figure fig1a_refined "Fig 1(a) with its region boundaries refined: each pair of neighbouring grid points whose motions differ bisected three times, the boundaries drawn through the bisection points." \
   diagram scenes/paper/fig1a_gravity_kappa02.toml -o OUT --refine 3
 
-figure fig1a_zigzag1_stability "Fig 1(a) with the line where zigzag-1 loses stability (its torus bifurcation, by continuation, [[diagram.follow]]): zigzag-1 is stable above the line and coexists with circular-drift between it and the grid's zigzag-1 points; the line stops near γ = 1.34, where continuation makes no progress." \
-  diagram scenes/paper/fig1a_zigzag1_stability.toml -o OUT
+figure fig1a_stability "Fig 1(a) with the lines where zigzag-1 and zigzag-2 lose stability (their torus bifurcations, by continuation, [[diagram.follow]]): zigzag-1 is stable above its line (orange) and coexists with circular-drift between it and the grid's zigzag-1 points; zigzag-2 is stable between its two lines (green), where the grid's states find it at a few points only. The lines stop near γ = 1.34 (zigzag-1), 2.05 and 2.55 (zigzag-2), where continuation makes no progress." \
+  diagram scenes/paper/fig1a_stability.toml -o OUT
 
 figure fig6_zigzag2_stability "Fig 6 with the line where zigzag-2 ends (its fold of cycles, by continuation, [[diagram.follow]]): zigzag-2 exists below the line only, and above it the grid's two initial states find zigzag-1; the line stops near γ = 2.59, where continuation makes no progress. Zigzag-2's lower end is a branch point of cycles, not followed in two parameters." \
   diagram scenes/paper/fig6_zigzag2_stability.toml -o OUT

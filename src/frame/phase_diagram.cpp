@@ -34,7 +34,6 @@ Marker::Kind markerOf(DiagramSymbol s) {
   return Marker::Kind::kFilledCircle;
 }
 
-
 // Dots 2.5 widths apart, and at least 4 px between a thin line's dots, which
 // antialiasing would otherwise join into a solid line.
 // Points: dots their own width long, a gap of at least 1.5 pt between them.
@@ -137,9 +136,19 @@ std::vector<LegendEntry> diagramLegend(const PhaseDiagram& d, const Typesetting&
                    colorOf(s), t.px(0.75)};
     legend.push_back(markerEntry(m, symbolMeaning(s, d)));
   }
+  std::vector<const DiagramLine*> listed;
   for (const DiagramLine& l : d.lines) {
+    if (l.label.empty()) continue;
+    // A line drawn in pieces (zigzag-2's two torus lines, one at each end of
+    // its band) is named once: the same words in the same style.
+    const bool named = std::any_of(listed.begin(), listed.end(), [&](const DiagramLine* o) {
+      return o->label == l.label && o->color == l.color && o->widthPt == l.widthPt &&
+             o->dotted == l.dotted;
+    });
+    if (named) continue;
+    listed.push_back(&l);
     // The sample in the line's own dash and width, so a dotted h* is not read as h_H.
-    if (!l.label.empty()) legend.push_back(lineEntry(lineShape(l, {}, t), l.label));
+    legend.push_back(lineEntry(lineShape(l, {}, t), l.label));
   }
   if (paired) {
     legend.push_back(

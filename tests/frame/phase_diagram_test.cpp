@@ -2,6 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <string>
+#include <vector>
+
 #include "support/frame_shapes.h"
 
 namespace spp::frame {
@@ -54,6 +57,46 @@ TEST(PhaseDiagram, LegendSamplesCarryTheirLinesDash) {
   }
   EXPECT_EQ(solidSeen, 2) << "the line and its legend sample";
   EXPECT_EQ(dottedSeen, 2);
+}
+
+// A line drawn in two pieces under one name (zigzag-2's torus lines, one on
+// each side of its band) is one legend entry; another name in the same
+// colour, or the same name in another colour, is an entry of its own.
+TEST(PhaseDiagram, LinesOfOneNameAndStyleShareOneLegendEntry) {
+  const Color green = Color::rgb(0x009e73), orange = Color::rgb(0xd55e00);
+  auto lineOf = [](double y, Color c, const std::string& label) {
+    return DiagramLine{.points = {{0.5, y}, {3.5, y + 0.5}},
+                       .color = c,
+                       .widthPt = 1,
+                       .label = label,
+                       .name = "torus",
+                       .dotted = false,
+                       .segments = false};
+  };
+  // The polylines of colour c in the figure: the lines and their samples.
+  auto drawn = [](const std::vector<DiagramLine>& lines, Color c) {
+    PhaseDiagram d;
+    d.x0 = 0;
+    d.x1 = 4;
+    d.y0 = 0;
+    d.y1 = 3;
+    d.lines = lines;
+    Frame f;
+    f.width = 800;
+    f.height = 600;
+    describePhaseDiagram(d, {0, 0, 800, 600}, Typesetting{2.0}, f);
+    int n = 0;
+    for (const View& v : f.views) {
+      for (const Polyline* p : shapesOf<Polyline>(v))
+        n += p->colors.size() == 1 && p->colors[0] == c;
+    }
+    return n;
+  };
+  const std::string torus = "zigzag-2 torus (continuation)";
+  EXPECT_EQ(drawn({lineOf(1.0, green, torus), lineOf(2.0, green, torus)}, green), 3)
+      << "two lines, one sample";
+  EXPECT_EQ(drawn({lineOf(1.0, green, torus), lineOf(2.0, green, "zigzag-2 fold")}, green), 4);
+  EXPECT_EQ(drawn({lineOf(1.0, green, torus), lineOf(2.0, orange, torus)}, orange), 2);
 }
 
 }  // namespace

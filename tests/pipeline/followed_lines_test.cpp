@@ -89,6 +89,52 @@ TEST(FollowedLines, TheZigzag1TorusLineBoundsZigzag1OnTheGrid) {
   EXPECT_GT(zigzag1, 0);
 }
 
+// Zigzag-2's two torus lines at kappa = 0.2 (Fig 1(a)'s plane), over gamma
+// 3 to 3.4, found from the same start towards either side: at gamma = 3 the
+// two tori one-parameter continuation finds on Fig 4's zigzag-2 branch
+// (0.885958756547 and 1.48094722503, OrbitLines), and every zigzag-2 point
+// of the grid inside the band between them, to a grid step (zigzag-2 is
+// stable inside it only).
+TEST(FollowedLines, TheZigzag2TorusLinesBoundZigzag2OnTheGridFromBothSides) {
+  const std::string entry =
+      "[[diagram.follow]]\npoint = \"torus\"\nof = \"zigzag-2\"\n"
+      "at = [3.4, 1.3]\n";
+  const scene::Sweep sweep = sweepOf(
+      "../gravity/zigzag1.toml",
+      "x = { key = \"model.gamma\", from = 3.0, to = 3.4, steps = 3 }\n"
+      "y = { key = \"model.g\", from = 0.8, to = 2.0, steps = 13 }\n"
+      "initial = [ { v = [0.5, 0.1], S = [0.1, 0.0] }, { v = [-0.2, 0.6], S = [-0.3, 0.2] } ]\n"
+      "[time]\ntransient = 1500.0\nduration = 500.0\n" +
+          entry + "toward = 0.8\n" + entry + "toward = 2.0\n");
+  const std::vector<frame::DiagramLine> lines = followedLines(sweep);
+  ASSERT_EQ(lines.size(), 2u);
+  const frame::DiagramLine &lower = lines[0], &upper = lines[1];
+  for (const frame::DiagramLine* l : {&lower, &upper}) {
+    EXPECT_EQ(l->name, "torus");
+    EXPECT_EQ(l->label, "zigzag-2 torus (continuation)");
+    EXPECT_NEAR(l->points.front().x(), 3.0, 1e-12);
+    EXPECT_NEAR(l->points.back().x(), 3.4, 1e-12);
+  }
+  EXPECT_NEAR(lineAt(lower, 3.0), 0.885958756547, 1e-6);
+  EXPECT_NEAR(lineAt(upper, 3.0), 1.48094722503, 1e-6);
+  EXPECT_LT(lineAt(lower, 3.0), lineAt(lower, 3.4));  // both rise with gamma
+  EXPECT_LT(lineAt(upper, 3.0), lineAt(upper, 3.4));
+  const double step = sweep.y->spacing();
+  int zigzag2 = 0, outside = 0;
+  for (const SweepPoint& q : runSweep(sweep, {}, {})) {
+    const bool inBand = q.y > lineAt(lower, q.x) && q.y < lineAt(upper, q.x);
+    if (q.result.motion != analysis::Motion::kZigzag2) {
+      outside += !inBand;
+      continue;
+    }
+    ++zigzag2;
+    EXPECT_GT(q.y, lineAt(lower, q.x) - step) << "zigzag-2 at (" << q.x << ", " << q.y << ")";
+    EXPECT_LT(q.y, lineAt(upper, q.x) + step) << "zigzag-2 at (" << q.x << ", " << q.y << ")";
+  }
+  EXPECT_GT(zigzag2, 0);
+  EXPECT_GT(outside, 0);  // the grid reaches beyond the band on one side at least
+}
+
 // The electric zigzag-2's fold-of-cycles line at kappa = 0.5 (Fig 6's
 // plane), over gamma 3.6 to 4: at gamma = 4 the fold one-parameter
 // continuation finds (0.804949433392, OrbitLines), falling with gamma, and
@@ -139,8 +185,7 @@ TEST(FollowedLines, AMotionNotReachedOrAPointNotOnItsBranchIsAnInputError) {
   } catch (const scene::InputError& e) {
     EXPECT_EQ(e.key(), "diagram.follow[0].of");
     EXPECT_EQ(e.where().line, 8);
-    EXPECT_NE(e.message().find("no initial state of the sweep reaches zigzag-2"),
-              std::string::npos)
+    EXPECT_NE(e.message().find("no initial state of the sweep reaches zigzag-2"), std::string::npos)
         << e.message();
     EXPECT_EQ(e.message(),
               "no initial state of the sweep reaches zigzag-2 at model.gamma = 2.5, model.g = "
