@@ -45,9 +45,9 @@ constexpr double kSampling = 0.05;
 
 // The classifier names a periodic orbit from four returns to its section: a
 // window under three periods cannot hold them, and its rung would only end
-// unclassified (near the lines, where the periods grow past 100 on both
-// sides, the first three rungs were 3,040 time units spent on each run for
-// nothing, a third of the Fig 1(a) line's time in its gamma = 0.2 column).
+// unclassified (in Fig 1(a)'s gamma = 0.2 column, where the periods near the
+// line reach 250 below it and 540 above, each run there spent 3,040 time
+// units on the first three rungs before the fourth named its orbit).
 constexpr double kFewestPeriods = 3.0;
 
 // What one run ended in, and the period where it is periodic.
