@@ -57,6 +57,7 @@ void put(Writer& out, const simulation::Checkpoint& c) {
   put(out, c.slope);
   out.f64(c.h).i64(c.step).i64(c.sample);
   out.f64(c.lastV[0]).f64(c.lastV[1]).f64(c.lastS[0]).f64(c.lastS[1]);
+  out.f64(c.windowStart).i64(c.windowSteps);
 }
 
 simulation::Checkpoint getCheckpoint(Reader& in) {
@@ -69,6 +70,8 @@ simulation::Checkpoint getCheckpoint(Reader& in) {
   c.sample = in.i64();
   c.lastV = {in.f64(), in.f64()};
   c.lastS = {in.f64(), in.f64()};
+  c.windowStart = in.f64();
+  c.windowSteps = in.i64();
   return c;
 }
 

@@ -24,6 +24,10 @@ struct Checkpoint {
   double h = 0;             // Dormand-Prince: the step size it tries first from t
   std::int64_t step = 0;    // RK4: the steps taken, t = t0 + step * dt
   std::int64_t sample = 0;  // the first sample of the clock the run taken up gives
+  // Dormand-Prince: the collapse rule's count (kCollapseSteps), so that a run
+  // taken up fails where the whole run fails.
+  double windowStart = 0;
+  std::int64_t windowSteps = 0;
 };
 
 // Asks a run for checkpoints: for each sample index in `before` (ascending),

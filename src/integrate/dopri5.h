@@ -23,9 +23,12 @@ struct Dopri5Settings {
 // reduced equations' s = 0 line traps a state (the electric force at h = h*,
 // the Fig 6 line's gamma = 0.6 column), steps of 3e-7 were accepted and
 // rejected by the million, 1.3 s a run, before the step finally collapsed.
-// kCollapseSteps accepted steps in a row averaging under kCollapsedMeanStep
-// time units are a collapse too: no orbit or fixed point of spp's equations needs them (at
-// rtol 1e-9 their steps are 0.01 and more). Absolute, not relative to t like
+// Each block of kCollapseSteps accepted steps that advances less than
+// kCollapseSteps x kCollapsedMeanStep time units is a collapse too (a trap is
+// caught within two blocks). A smooth attractor needs nothing like them:
+// dopri5's steps shrink only as rtol^(1/5), ten times from rtol 1e-9 to the
+// tightest a scene allows (1e-14). The count goes into checkpoints, so a run
+// taken up fails where the whole run fails. Absolute, not relative to t like
 // the floor (which is where t + h no longer differs from t): a long run's
 // ordinary steps would fall under a fraction of its time.
 inline constexpr std::int64_t kCollapseSteps = 100000;
@@ -60,7 +63,8 @@ class Dopri5Stepper {
         settings_(settings),
         t_(from.t),
         h_(from.h),
-        windowStart_(from.t),
+        windowStart_(from.windowStart),
+        windowSteps_(from.windowSteps),
         y_(from.y),
         k1_(from.slope) {}
 
@@ -71,6 +75,8 @@ class Dopri5Stepper {
     constexpr double e1 = 71.0 / 57600, e3 = -71.0 / 16695, e4 = 71.0 / 1920,
                      e5 = -17253.0 / 339200, e6 = 22.0 / 525, e7 = -1.0 / 40;
     hTried_ = h_;
+    windowStartTried_ = windowStart_;
+    windowStepsTried_ = windowSteps_;
     while (true) {
       const bool finalStep = t_ + h_ >= tEnd;
       if (finalStep) h_ = tEnd - t_;
@@ -116,7 +122,9 @@ class Dopri5Stepper {
       k1_ = k7_;  // first same as last
       h_ = std::min(h_ * factor, settings_.maxStep);
       if (++windowSteps_ == kCollapseSteps) {
-        if (t_ - windowStart_ < kCollapsedMeanStep * static_cast<double>(kCollapseSteps)) {
+        const double least = kCollapsedMeanStep * static_cast<double>(kCollapseSteps);
+        // A step cap under the mean (maxStep) would trip it on any run.
+        if (settings_.maxStep > kCollapsedMeanStep && t_ - windowStart_ < least) {
           throw NumericalFailure(
               "the adaptive step size collapsed (the equations are singular here)", t_,
               toVector(y_));
@@ -141,10 +149,22 @@ class Dopri5Stepper {
   // the stepper is now, and where the last step started. Every accepted step
   // leaves the stepper with nothing else: no rejection is carried over.
   Checkpoint<State> checkpoint(std::int64_t sample) const {
-    return {.t = t_, .y = y_, .slope = k1_, .h = h_, .sample = sample};
+    return {.t = t_,
+            .y = y_,
+            .slope = k1_,
+            .h = h_,
+            .sample = sample,
+            .windowStart = windowStart_,
+            .windowSteps = windowSteps_};
   }
   Checkpoint<State> lastStepCheckpoint(std::int64_t sample) const {
-    return {.t = t0_, .y = y0_, .slope = f0_, .h = hTried_, .sample = sample};
+    return {.t = t0_,
+            .y = y0_,
+            .slope = f0_,
+            .h = hTried_,
+            .sample = sample,
+            .windowStart = windowStartTried_,
+            .windowSteps = windowStepsTried_};
   }
 
   // The state at ts within the last step, from the dense output.
@@ -205,7 +225,9 @@ class Dopri5Stepper {
   // The accepted steps since windowStart_ (kCollapseSteps).
   double windowStart_;
   std::int64_t windowSteps_ = 0;
-  double hTried_ = 0;  // h_ as the last step() began
+  double hTried_ = 0;  // h_ as the last step() began, and the window's count
+  double windowStartTried_ = 0;
+  std::int64_t windowStepsTried_ = 0;
   bool lastRejected_ = false, denseReady_ = false;
   State y_, k1_, k2_, k3_, k4_, k5_, k6_, k7_, tmp_, y1_, err_;
   State y0_, f0_, r2_, r3_, r4_, r5_;

@@ -142,7 +142,9 @@ RunResult integrate(const Model& model, const typename Model::State& y0,
                                       .step = c.step,
                                       .sample = c.sample,
                                       .lastV = sink.lastV,
-                                      .lastS = sink.lastS};
+                                      .lastS = sink.lastS,
+                                      .windowStart = c.windowStart,
+                                      .windowSteps = c.windowSteps};
                        return !record->onCheckpoint || record->onCheckpoint(i, out);
                      });
   }
@@ -155,6 +157,8 @@ RunResult integrate(const Model& model, const typename Model::State& y0,
     start->h = from->h;
     start->step = from->step;
     start->sample = from->sample;
+    start->windowStart = from->windowStart;
+    start->windowSteps = from->windowSteps;
     // The view as it was after the samples before the checkpoint's first.
     sink.view(from->lastV[0], from->lastV[1], from->lastS[0], from->lastS[1]);
   }

@@ -81,6 +81,9 @@ struct Checkpoint {
   // keep the angle last seen, so a run taken up must have seen the same.
   std::array<double, 2> lastV{0.0, 0.0};
   std::array<double, 2> lastS{0.0, 0.0};
+  // dopri5: the collapse rule's count (integrate::Checkpoint).
+  double windowStart = 0;
+  std::int64_t windowSteps = 0;
 };
 
 // Checkpoints a run records on the way.

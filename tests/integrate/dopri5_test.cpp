@@ -88,9 +88,9 @@ TEST(Dopri5, StopsWhereTheReducedEquationsBecomeSingular) {
 // The electric force at h = h* = |b| gamma (gamma 0.6, kappa 0.5: a row of
 // Fig 6's line), from phi = 0: the state is trapped by the s = 0 line and
 // steps of 3e-7 were taken and rejected by the million (1.9e6 of them, 1.3 s)
-// before the step shrank to the collapse floor at t = 0.415. A hundred
-// thousand steps in a row that hardly advance are the same collapse, said
-// within them.
+// before the step shrank to the collapse floor at t = 0.415. A block of a
+// hundred thousand steps that hardly advances is the same collapse, said
+// at its end.
 TEST(Dopri5, StepsThatStopAdvancingAreACollapse) {
   model::Parameters p;
   p.gamma = 0.6;
@@ -116,6 +116,45 @@ TEST(Dopri5, StepsThatStopAdvancingAreACollapse) {
   p.h = 0.35;
   EXPECT_NO_THROW(integrateDopri5(model::ReducedModel(p), y, 0.0, Dopri5Settings{},
                                   SampleClock(0.0, 0.05, 240.0), sink));
+}
+
+// The collapse rule's count is carried by checkpoints: the trapped run taken
+// up at t = 0.01, part of the way through its block, fails at the time the
+// whole run fails (a count started afresh would go on for another block).
+TEST(Dopri5, ARunTakenUpFailsWhereTheWholeRunFails) {
+  model::Parameters p;
+  p.gamma = 0.6;
+  p.kappa = 0.5;
+  p.h = 0.3;
+  const model::ReducedModel m(p);
+  const model::ReducedModel::State y(0.0, 0.0, 0.0, 1.2);
+  const SampleClock clock(0.0, 1e-3, 1.0);
+  struct Null {
+    void sample(double, const model::ReducedModel::State&) {}
+    void stepped(double) {}
+  } sink;
+  auto failureTime = [&](auto&& integrate) {
+    try {
+      integrate();
+    } catch (const NumericalFailure& f) {
+      return f.time();
+    }
+    return -1.0;
+  };
+  std::vector<Checkpoint<model::ReducedModel::State>> taken;
+  CheckpointRecorder<model::ReducedModel::State> recorder(
+      {10}, [&](std::size_t, const Checkpoint<model::ReducedModel::State>& c) {
+        taken.push_back(c);
+        return true;
+      });
+  const double whole =
+      failureTime([&] { integrateDopri5(m, y, 0.0, Dopri5Settings{}, clock, sink, &recorder); });
+  ASSERT_GT(whole, 0.01);
+  ASSERT_EQ(taken.size(), 1u);
+  EXPECT_GT(taken[0].windowSteps, 0);
+  const double resumed =
+      failureTime([&] { integrateDopri5From(m, taken[0], Dopri5Settings{}, clock, sink); });
+  EXPECT_EQ(resumed, whole);
 }
 
 }  // namespace
