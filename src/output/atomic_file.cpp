@@ -25,11 +25,12 @@ AtomicFile::AtomicFile(std::string path) : path_(std::move(path)) {
   struct stat st {};
   const bool special = ::stat(path_.c_str(), &st) == 0 && !S_ISREG(st.st_mode);
   temporary_ = special ? path_ : path_ + ".part-" + std::to_string(::getpid());
+  // Large writes: the CSV of a long run is tens of megabytes. The buffer is
+  // ours (without one, glibc keeps its 4 KiB whatever size is asked for),
+  // made before the FILE it would leak.
+  buffer_ = std::make_unique<char[]>(kBufferBytes);
   file_ = std::fopen(temporary_.c_str(), "wb");
   if (file_ == nullptr) throw IoError(failure("write", path_));
-  // Large writes: the CSV of a long run is tens of megabytes. The buffer is
-  // ours: without one, glibc keeps its 4 KiB whatever size is asked for.
-  buffer_ = std::make_unique<char[]>(kBufferBytes);
   std::setvbuf(file_, buffer_.get(), _IOFBF, kBufferBytes);
 }
 

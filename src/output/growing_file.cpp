@@ -27,9 +27,9 @@ GrowingFile::GrowingFile(std::string path) : path_(std::move(path)) {
   struct stat st {};
   const bool special = ::stat(path_.c_str(), &st) == 0 && !S_ISREG(st.st_mode);
   partial_ = special ? path_ : path_ + ".partial";
+  buffer_ = std::make_unique<char[]>(kBufferBytes);  // before the FILE it would leak
   file_ = std::fopen(partial_.c_str(), "wb");
   if (file_ == nullptr) throw IoError(failure("write", partial_));
-  buffer_ = std::make_unique<char[]>(kBufferBytes);
   std::setvbuf(file_, buffer_.get(), _IOFBF, kBufferBytes);
 }
 
@@ -38,9 +38,9 @@ GrowingFile::GrowingFile(std::string path, long keep) : path_(std::move(path)) {
   if (::truncate(partial_.c_str(), keep) != 0) throw IoError(failure("write", partial_));
   // Not "ab": ftell, which flush() counts the whole records by, is exact
   // after a seek.
+  buffer_ = std::make_unique<char[]>(kBufferBytes);
   file_ = std::fopen(partial_.c_str(), "r+b");
   if (file_ == nullptr) throw IoError(failure("write", partial_));
-  buffer_ = std::make_unique<char[]>(kBufferBytes);
   std::setvbuf(file_, buffer_.get(), _IOFBF, kBufferBytes);
   if (std::fseek(file_, keep, SEEK_SET) != 0) {
     const std::string message = failure("write", partial_);

@@ -120,24 +120,25 @@ GridTable::GridTable(const std::string& path, bool scan, std::vector<SweepPoint>
 }
 
 void GridTable::finished(std::size_t j) {
+  // The one flush policy of both sweeps, one process or many: at most twice
+  // a second, since at rank 0's 200,000 rows a second (docs/mpi.md) a write
+  // call a row would take most of its time; and before 2,048 rows wait, so
+  // that they stay within GrowingFile's 1 MiB buffer (rows are under 256
+  // bytes) and stdio never hands the file half a row itself. Rows held back
+  // behind a slow point come out together, so that count is kept row by row.
+  // A stop or a failure flushes the rest (keep()); a SIGKILL loses the rows
+  // written since the last flush.
+  constexpr auto kFlushEvery = std::chrono::milliseconds(500);
+  constexpr std::size_t kRowsBuffered = 2048;
   finished_[j] = true;
   while (inOrder_ < points_.size() && finished_[inOrder_]) {
     if (file_) writeTableRow(file_->handle(), points_[inOrder_], scan_);
     std::string().swap(points_[inOrder_].result.reason);
     ++inOrder_;
+    if (file_ && inOrder_ - flushedRows_ >= kRowsBuffered) flush();
   }
-  // The one flush policy of both sweeps, one process or many: at most twice
-  // a second, since at rank 0's 200,000 rows a second (docs/mpi.md) a write
-  // call a row would take most of its time; and before 2,048 rows wait, so
-  // that they stay within GrowingFile's 1 MiB buffer (rows are under 256
-  // bytes) and stdio never hands the file half a row itself. A stop or a
-  // failure flushes the rest (keep()); a SIGKILL loses the rows written since
-  // the last flush.
-  constexpr auto kFlushEvery = std::chrono::milliseconds(500);
-  constexpr std::size_t kRowsBuffered = 2048;
   if (file_ && inOrder_ > flushedRows_ &&
-      (inOrder_ - flushedRows_ >= kRowsBuffered ||
-       std::chrono::steady_clock::now() - flushedAt_ >= kFlushEvery))
+      std::chrono::steady_clock::now() - flushedAt_ >= kFlushEvery)
     flush();
 }
 
