@@ -10,9 +10,9 @@ inline constexpr double kTwoPi = 2.0 * std::numbers::pi;
 
 // x folded into [0, period); never returns period itself.
 inline double wrap(double x, double period) {
-  // An angle already within a period either side (every atan2 of a sample)
-  // skips fmod, which is exact and would return x itself: the same result,
-  // where fmod was a tenth of a sweep's time.
+  // An angle already within a period either side (every atan2 of a sample,
+  // several a sample) skips fmod, which is exact and would return x itself:
+  // the same result without the call.
   if (x >= 0.0 && x < period) return x;
   if (x < 0.0 && x > -period) {
     const double r = x + period;

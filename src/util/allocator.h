@@ -12,8 +12,9 @@ namespace spp::util {
 //  - Mmap threshold: setting the trim threshold turns off glibc's adaptive
 //    mmap threshold, so every block over 128 KiB (a classification window:
 //    50,000 samples, 2.8 MB) was mapped, faulted in page by page and unmapped
-//    again, run after run; from the heap the Fig 6 sweep took 1.25 s instead
-//    of 1.88 s (a sixth of its time was page faults), with the same bytes out.
+//    again, run after run; from the heap the Fig 6 sweep took 1.26 s instead
+//    of 1.88 s, its kernel time 0.16 s instead of 0.74 s, with the same bytes
+//    out (measured with this threshold alone).
 inline void tuneAllocator() {
   mallopt(M_TRIM_THRESHOLD, 512 << 20);
   mallopt(M_MMAP_THRESHOLD, 32 << 20);  // glibc's largest on 64-bit

@@ -3,6 +3,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstring>
+#include <limits>
+#include <vector>
 
 #include "model/angles.h"
 
@@ -54,6 +57,37 @@ TEST(Angles, WrapNeverReturnsThePeriod) {
   EXPECT_EQ(wrap(-1e-18, kTwoPi), 0.0);
   EXPECT_EQ(wrap(kTwoPi, kTwoPi), 0.0);
   EXPECT_NEAR(wrap(-0.5, kPi), kPi - 0.5, 1e-15);
+}
+
+// wrap and remainderOf skip their libm call for angles within a period (half
+// a period for remainderOf); every result, signed zeros and NaN included, is
+// the bits the call alone gives, at the edges of the shortcut and beside
+// them.
+TEST(Angles, ShortcutsGiveTheBitsOfTheLibmCalls) {
+  auto byFmod = [](double x, double period) {
+    double r = std::fmod(x, period);
+    if (r < 0.0) r += period;
+    if (r >= period) r = 0.0;
+    return r;
+  };
+  auto sameBits = [](double a, double b) {
+    return std::memcmp(&a, &b, sizeof a) == 0 || (std::isnan(a) && std::isnan(b));
+  };
+  const double inf = std::numeric_limits<double>::infinity();
+  for (const double period : {kPi, kTwoPi}) {
+    std::vector<double> xs{0.0,    -0.0,    NAN,    inf,          -inf,
+                           1e-300, -1e-300, -1e-18, 3.0 * period, -7.5 * period};
+    for (const double edge : {period, -period, 0.5 * period, -0.5 * period}) {
+      xs.push_back(edge);
+      xs.push_back(std::nextafter(edge, inf));
+      xs.push_back(std::nextafter(edge, -inf));
+    }
+    for (const double x : xs) {
+      EXPECT_TRUE(sameBits(wrap(x, period), byFmod(x, period))) << x << " mod " << period;
+      EXPECT_TRUE(sameBits(remainderOf(x, period), std::remainder(x, period)))
+          << x << " rem " << period;
+    }
+  }
 }
 
 }  // namespace
