@@ -43,11 +43,14 @@ constexpr std::array<simulation::TimeSettings, 5> kTimes{{
 // same as at 0.01 (at 0.1 the first rung mostly fails).
 constexpr double kSampling = 0.05;
 
-// The classifier names a periodic orbit from four returns to its section: a
-// window under three periods cannot hold them, and its rung would only end
-// unclassified (in Fig 1(a)'s gamma = 0.2 column, where the periods near the
-// line reach 250 below it and 540 above, each run there spent 3,040 time
-// units on the first three rungs before the fourth named its orbit).
+// The classifier names a periodic orbit from four returns to its section (one
+// a period for the lines' motions): a window under three periods cannot hold
+// them. Such a rung could still name a fixed point the orbit lingers near
+// (an unsettled straight), which the ladder would take for a third motion;
+// the longer window names the orbit. The lines of Figs 1(a), 1(b) and 6 came
+// out byte-identical without those rungs (in Fig 1(a)'s gamma = 0.2 column, where the periods near
+// the line reach 250 below it and 540 above, each run there spent 3,040 time units on the first
+// three rungs before the fourth named its orbit).
 constexpr double kFewestPeriods = 3.0;
 
 // What one run ended in, and the period where it is periodic.
@@ -127,13 +130,13 @@ double bisect(const scene::Sweep& sweep, int i, Bracket b, Motion below, Motion 
     simulation::InitialState end;
     // Between an orbit of each line's motion the midpoint's orbit, on one
     // side or the other, is at least as long as the shorter: both periods
-    // grow towards the line (the homoclinic orbit's logarithmic law).
-    const bool bothPeriodic = b.atLo == below && b.atHi == above;
-    const double shortest = bothPeriodic ? std::min(b.periodLo, b.periodHi) : 0.0;
+    // grow towards the line (the homoclinic orbit's logarithmic law; seen on
+    // both sides of both lines).
+    const bool bracketed = b.atLo == below && b.atHi == above;
+    const double shortest = bracketed ? std::min(b.periodLo, b.periodHi) : 0.0;
     const Verdict v =
         probeAt(sweep, i, mid, below, above, b.branch ? &*b.branch : nullptr, &end, shortest);
     const Motion m = v.motion;
-    const bool bracketed = b.atLo == below && b.atHi == above;
     if (bracketed && m != below && m != above) return kNaN;
     // The midpoint replaces the end it sides with: `below`, and a third
     // motion while above is at hi, go low; `above`, and a third motion while

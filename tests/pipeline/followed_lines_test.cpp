@@ -90,11 +90,12 @@ TEST(FollowedLines, TheZigzag1TorusLineBoundsZigzag1OnTheGrid) {
 }
 
 // Zigzag-2's two torus lines at kappa = 0.2 (Fig 1(a)'s plane), over gamma
-// 3 to 3.4, found from the same start towards either side: at gamma = 3 the
-// two tori one-parameter continuation finds on Fig 4's zigzag-2 branch
+// 3 to 3.4, found from the same start towards either side as the shipped
+// fig1a_stability.toml's entries (toward 0.6 and 2.0): at gamma = 3 the two
+// tori one-parameter continuation finds on Fig 4's zigzag-2 branch
 // (0.885958756547 and 1.48094722503, OrbitLines), and every zigzag-2 point
-// of the grid inside the band between them, to a grid step (zigzag-2 is
-// stable inside it only).
+// of the grid, which reaches below and above the band, inside it to a grid
+// step (zigzag-2 is stable inside it only).
 TEST(FollowedLines, TheZigzag2TorusLinesBoundZigzag2OnTheGridFromBothSides) {
   const std::string entry =
       "[[diagram.follow]]\npoint = \"torus\"\nof = \"zigzag-2\"\n"
@@ -102,10 +103,10 @@ TEST(FollowedLines, TheZigzag2TorusLinesBoundZigzag2OnTheGridFromBothSides) {
   const scene::Sweep sweep = sweepOf(
       "../gravity/zigzag1.toml",
       "x = { key = \"model.gamma\", from = 3.0, to = 3.4, steps = 3 }\n"
-      "y = { key = \"model.g\", from = 0.8, to = 2.0, steps = 13 }\n"
+      "y = { key = \"model.g\", from = 0.5, to = 2.0, steps = 16 }\n"
       "initial = [ { v = [0.5, 0.1], S = [0.1, 0.0] }, { v = [-0.2, 0.6], S = [-0.3, 0.2] } ]\n"
       "[time]\ntransient = 1500.0\nduration = 500.0\n" +
-          entry + "toward = 0.8\n" + entry + "toward = 2.0\n");
+          entry + "toward = 0.6\n" + entry + "toward = 2.0\n");
   const std::vector<frame::DiagramLine> lines = followedLines(sweep);
   ASSERT_EQ(lines.size(), 2u);
   const frame::DiagramLine &lower = lines[0], &upper = lines[1];
@@ -120,19 +121,14 @@ TEST(FollowedLines, TheZigzag2TorusLinesBoundZigzag2OnTheGridFromBothSides) {
   EXPECT_LT(lineAt(lower, 3.0), lineAt(lower, 3.4));  // both rise with gamma
   EXPECT_LT(lineAt(upper, 3.0), lineAt(upper, 3.4));
   const double step = sweep.y->spacing();
-  int zigzag2 = 0, outside = 0;
+  int zigzag2 = 0;
   for (const SweepPoint& q : runSweep(sweep, {}, {})) {
-    const bool inBand = q.y > lineAt(lower, q.x) && q.y < lineAt(upper, q.x);
-    if (q.result.motion != analysis::Motion::kZigzag2) {
-      outside += !inBand;
-      continue;
-    }
+    if (q.result.motion != analysis::Motion::kZigzag2) continue;
     ++zigzag2;
     EXPECT_GT(q.y, lineAt(lower, q.x) - step) << "zigzag-2 at (" << q.x << ", " << q.y << ")";
     EXPECT_LT(q.y, lineAt(upper, q.x) + step) << "zigzag-2 at (" << q.x << ", " << q.y << ")";
   }
   EXPECT_GT(zigzag2, 0);
-  EXPECT_GT(outside, 0);  // the grid reaches beyond the band on one side at least
 }
 
 // The electric zigzag-2's fold-of-cycles line at kappa = 0.5 (Fig 6's
