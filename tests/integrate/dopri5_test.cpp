@@ -85,6 +85,15 @@ TEST(Dopri5, StopsWhereTheReducedEquationsBecomeSingular) {
                NumericalFailure);
 }
 
+// gamma 0.6, kappa 0.5 and h = h* = 0.3: the trap of the two tests below.
+model::Parameters trappedAtHStar() {
+  model::Parameters p;
+  p.gamma = 0.6;
+  p.kappa = 0.5;
+  p.h = 0.3;
+  return p;
+}
+
 // The electric force at h = h* = |b| gamma (gamma 0.6, kappa 0.5: a row of
 // Fig 6's line), from phi = 0: the state is trapped by the s = 0 line and
 // steps of 3e-7 were taken and rejected by the million (1.9e6 of them, 1.3 s)
@@ -92,10 +101,7 @@ TEST(Dopri5, StopsWhereTheReducedEquationsBecomeSingular) {
 // hundred thousand steps that hardly advances is the same collapse, said
 // at its end.
 TEST(Dopri5, StepsThatStopAdvancingAreACollapse) {
-  model::Parameters p;
-  p.gamma = 0.6;
-  p.kappa = 0.5;
-  p.h = 0.3;
+  model::Parameters p = trappedAtHStar();
   const model::ReducedModel m(p);
   const model::ReducedModel::State y(0.0, 0.0, 0.0, 1.2);
   struct Counting {
@@ -122,11 +128,7 @@ TEST(Dopri5, StepsThatStopAdvancingAreACollapse) {
 // up at t = 0.01, part of the way through its block, fails at the time the
 // whole run fails (a count started afresh would go on for another block).
 TEST(Dopri5, ARunTakenUpFailsWhereTheWholeRunFails) {
-  model::Parameters p;
-  p.gamma = 0.6;
-  p.kappa = 0.5;
-  p.h = 0.3;
-  const model::ReducedModel m(p);
+  const model::ReducedModel m(trappedAtHStar());
   const model::ReducedModel::State y(0.0, 0.0, 0.0, 1.2);
   const SampleClock clock(0.0, 1e-3, 1.0);
   struct Null {
