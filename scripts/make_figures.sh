@@ -100,7 +100,7 @@ figure fig1a_refined "Fig 1(a) with its region boundaries refined: each pair of 
 figure fig1a_stability "Fig 1(a) with the lines where zigzag-1 and zigzag-2 lose stability (their torus bifurcations, by continuation, [[diagram.follow]]): zigzag-1 is stable above its line (orange) and coexists with circular-drift between it and the grid's zigzag-1 points; zigzag-2 is stable between its two lines (green), where the grid's states find it at a few points only. The lines stop near γ = 1.34 (zigzag-1), 2.05 and 2.55 (zigzag-2), where continuation makes no progress or does not converge." \
   diagram scenes/paper/fig1a_stability.toml -o OUT
 
-figure fig6_zigzag2_stability "Fig 6 with the line where zigzag-2 ends (its fold of cycles, by continuation, [[diagram.follow]]): zigzag-2 exists below the line only, and above it the grid's two initial states find zigzag-1; the line stops near γ = 2.59, where continuation makes no progress. Zigzag-2's lower end is a branch point of cycles, not followed in two parameters." \
+figure fig6_zigzag2_stability "Fig 6 with the lines where zigzag-2 begins and ends (by continuation, [[diagram.follow]]): zigzag-2 exists below its fold of cycles only (above it the grid's two initial states find zigzag-1; the line stops near γ = 2.59, where continuation makes no progress), and is stable above its branch point of cycles, where the mirror-symmetric orbit loses its symmetry (below it the grid's states find circular; the line stops after its 400 points near γ = 1.54, the orbit's period grown from 19 to 53)." \
   diagram scenes/paper/fig6_zigzag2_stability.toml -o OUT
 
 # Beyond the paper's figures: coexisting attractors of Fig 1(a) in one plot,

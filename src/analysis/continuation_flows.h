@@ -36,6 +36,16 @@ struct Full {
   static bool runaway(const U& u) { return u.norm() > model::FullModel::kRunaway; }
   // No variable is an angle: an orbit closes with u_T = u_0.
   static constexpr std::array<double, kDim> kPeriods{0.0, 0.0, 0.0, 0.0};
+  // The mirror images (v, S) may have, as signs of (v1, v2, S11, S12): across
+  // the y axis (x -> -x), across the x axis, and v -> -v (a half turn, which
+  // leaves S as it is). Which of them the equations keep depends on the
+  // forces (gravity along -y keeps the first; the electric force along the
+  // x axis all three): isMirrorOf tells.
+  static constexpr std::array<std::array<double, kDim>, 3> kMirrors{{
+      {-1.0, 1.0, 1.0, -1.0},
+      {1.0, -1.0, 1.0, -1.0},
+      {-1.0, -1.0, 1.0, 1.0},
+  }};
 
   model::FullModel model;
 };

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <optional>
 #include <stdexcept>
 
 #include "analysis/arclength.h"
@@ -112,9 +113,31 @@ class Orbits {
     return s;
   }
 
-  // phi_T(u0) - u0 - turns = 0 and the phase condition against `anchor`.
+  // An orbit that is its own mirror image half a period on, sigma
+  // phi_{T/2}(u0) = u0 (the electric zigzag-2, sigma the reflection x -> -x),
+  // is a fixed point of the half-period map sigma phi_{T/2}: with the mirror
+  // set, the shooting equations are that map's (the end, slope d/dT,
+  // monodromy and d/dp below are its own; the means and drift stay a half
+  // period's). Its multipliers lambda square to M's, and the pitchfork of
+  // cycles that breaks the symmetry is lambda = -1 (mu = +1): a period
+  // doubling of the half map, regular in its equations, where the full
+  // period's are singular.
+  void setMirror(const J& sigma) { mirror_ = sigma; }
+  std::optional<Shot<Flow>> shootMap(const U& u0, double period, double value) const {
+    if (!mirror_) return shoot(u0, period, value);
+    std::optional<Shot<Flow>> s = shoot(u0, 0.5 * period, value);
+    if (!s) return s;
+    s->end = *mirror_ * s->end;
+    s->slope = 0.5 * (*mirror_ * s->slope);
+    s->monodromy = *mirror_ * s->monodromy;
+    s->byParameter = *mirror_ * s->byParameter;
+    return s;
+  }
+
+  // phi_T(u0) - u0 - turns = 0 (or the mirror's half map's) and the phase
+  // condition against `anchor`.
   std::optional<arclength::Linearisation<kN>> operator()(const Y& x) const {
-    const std::optional<Shot<Flow>> s = shoot(x.template head<kD>(), x[kD], x[kD + 1]);
+    const std::optional<Shot<Flow>> s = shootMap(x.template head<kD>(), x[kD], x[kD + 1]);
     if (!s) return std::nullopt;
     arclength::Linearisation<kN> l;
     l.residual.template head<kD>() = s->end - x.template head<kD>() - turns_;
@@ -165,7 +188,36 @@ class Orbits {
   const model::ParameterInfo& parameter_;
   U anchor_ = U::Zero(), anchorSlope_ = U::Zero(), turns_ = U::Zero();
   std::array<int, 2> winding_{0, 0};
+  std::optional<J> mirror_;
 };
+
+// The mirror of Flow::kMirrors that the orbit (u0, period) at `value` is its
+// own image under half a period on, among those the equations keep; none:
+// nullopt. Kept: f(sigma u) = sigma f(u), checked at the orbit's point and
+// at an arbitrary one (a force that breaks the mirror is a constant term,
+// wrong everywhere). Its image: sigma phi_{T/2}(u0) = u0 to 1e-6 of the
+// orbit's size (a converged orbit closes to the shooting's 1e-10).
+template <class Flow>
+std::optional<typename Flow::J> mirrorOf(const Orbits<Flow>& orbits, const typename Flow::U& u0,
+                                         double period, double value) {
+  using U = typename Flow::U;
+  using J = typename Flow::J;
+  const Flow flow = orbits.at(value);
+  const std::optional<Shot<Flow>> half = orbits.shoot(u0, 0.5 * period, value);
+  if (!half) return std::nullopt;
+  U arbitrary;
+  for (int i = 0; i < Flow::kDim; ++i) arbitrary[i] = 0.3 + 0.17 * i;
+  for (const auto& signs : Flow::kMirrors) {
+    const J sigma = Eigen::Map<const U>(signs.data()).asDiagonal();
+    bool kept = true;
+    for (const U& u : {u0, arbitrary}) {
+      const U f = flow.derivative(u);
+      kept = kept && (flow.derivative(sigma * u) - sigma * f).norm() <= 1e-12 * (1.0 + f.norm());
+    }
+    if (kept && (sigma * half->end - u0).norm() <= 1e-6 * (1.0 + u0.norm())) return sigma;
+  }
+  return std::nullopt;
+}
 
 // The trivial multiplier is the one closest to 1 (its eigenvector the flow).
 template <class J>
@@ -337,7 +389,10 @@ double homoclinicEnd(const std::vector<OrbitPoint>& points) {
 // the equations of the orbit and a test function that is 0 on the line:
 // for a fold of cycles det d(phi_T - u0, phase)/d(u0, T), singular where the
 // branch turns; for a period doubling mu + 1, mu the real multiplier nearest
-// -1; for a torus |mu|^2 - 1, mu the complex one nearest the unit circle.
+// -1; for a torus |mu|^2 - 1, mu the complex one nearest the unit circle;
+// for a branch point of a mirror-symmetric orbit lambda + 1, lambda the real
+// multiplier of the half map nearest -1, the orbit's equations the half
+// map's (Orbits::setMirror).
 template <class Flow>
 class OrbitLineSystem {
  public:
@@ -361,9 +416,21 @@ class OrbitLineSystem {
     const U u0 = z.template head<kD>();
     orbits_.anchorAt(u0, orbitsAt(z[kN]).at(z[kD + 1]).derivative(u0));
     gradient_.reset();
+    period_ = z[kD];
   }
   // The turns the angles make, from the first point's orbit.
   void windAt(const Z& z) { orbits_.windAt(z.template head<kN>()); }
+  // A branch point of cycles is followed on the half-period map of the
+  // mirror the orbit keeps (Orbits::setMirror), where it is regular.
+  void mirrorAt(const Z& z) {
+    const auto sigma = mirrorOf(orbitsAt(z[kN]), U(z.template head<kD>()), z[kD], z[kD + 1]);
+    if (!sigma) {
+      throw std::invalid_argument(
+          "a branch point of cycles is followed where the orbit is its own mirror image half a "
+          "period on (the symmetry that the branch crossing it breaks); this orbit is not");
+    }
+    orbits_.setMirror(*sigma);
+  }
 
   double test(const Z& z) const {
     const Orbits<Flow> o = orbitsAt(z[kN]);
@@ -371,22 +438,28 @@ class OrbitLineSystem {
       const auto l = o(z.template head<kN>());
       return l ? l->jacobian.template leftCols<kD + 1>().determinant() : NAN;
     }
-    const auto s = o.shoot(z.template head<kD>(), z[kD], z[kD + 1]);
+    // A branch point: the half map's period doubling (Orbits::setMirror).
+    const auto s = o.shootMap(z.template head<kD>(), z[kD], z[kD + 1]);
     if (!s) return NAN;
     OrbitPoint p;
     splitMultipliers(s->monodromy, p);
     double best = NAN;
     for (int i = 0; i < p.multipliers.size(); ++i) {
       const std::complex<double> mu = p.multipliers[i];
-      const double g = type_ == OrbitSpecialType::kPeriodDoubling
-                           ? (std::abs(mu.imag()) < 1e-9 ? mu.real() + 1.0 : NAN)
-                           : (std::abs(mu.imag()) > 1e-9 ? std::norm(mu) - 1.0 : NAN);
+      const double g =
+          type_ == OrbitSpecialType::kPeriodDoubling || type_ == OrbitSpecialType::kBranchPoint
+              ? (std::abs(mu.imag()) < 1e-9 ? mu.real() + 1.0 : NAN)
+              : (std::abs(mu.imag()) > 1e-9 ? std::norm(mu) - 1.0 : NAN);
       if (std::isfinite(g) && !(std::abs(g) >= std::abs(best))) best = g;
     }
     return best;
   }
 
   std::optional<arclength::Linearisation<kL>> operator()(const Z& z) const {
+    // Newton's iterates stay within half the last point's period of it: one
+    // that wanders off to long periods (from a start that is no special
+    // point) would make each shooting seconds long before it failed.
+    if (!(std::abs(z[kD] - period_) <= kPeriodTrust * period_)) return std::nullopt;
     const auto l = orbitsAt(z[kN])(z.template head<kN>());
     if (!l) return std::nullopt;
     arclength::Linearisation<kL> out;
@@ -419,6 +492,8 @@ class OrbitLineSystem {
   // iterations: a chord step in that row, 14 shootings a point instead of 14
   // an iteration. The residual, computed afresh, still decides convergence.
   mutable std::optional<Eigen::Matrix<double, 1, kL>> gradient_;
+  double period_ = 0.0;  // the last accepted point's
+  static constexpr double kPeriodTrust = 0.5;
 };
 
 std::string describeValue(const model::ParameterInfo& parameter, double value) {
@@ -696,14 +771,13 @@ SpecialLine followOrbitLine(const model::Parameters& base, const model::Paramete
   constexpr int kD = Flow::kDim, kL = System::kL;
   if (type == OrbitSpecialType::kHomoclinic)
     throw std::invalid_argument("a homoclinic end is not followed in two parameters");
-  // The orbit's equations are singular there, and so would be any system
-  // built on them without the symmetry the crossing branch breaks.
-  if (type == OrbitSpecialType::kBranchPoint)
-    throw std::invalid_argument("a branch point of cycles is not followed in two parameters");
   System system(base, parameter, param2, type);
   typename System::Z z;
   z << state, period, value, param2.of(base);
   system.windAt(z);
+  // The orbit's equations are singular at a branch point; its mirror's half
+  // map's are not.
+  if (type == OrbitSpecialType::kBranchPoint) system.mirrorAt(z);
   system.accept(z);
   const two_parameter::Line<kL> found =
       two_parameter::follow<kL>(system, z, parameter, param2, settings, kNewtonIterations,

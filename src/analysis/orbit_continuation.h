@@ -99,8 +99,8 @@ OrbitGuess orbitNearHopf(const model::Parameters& base, const model::ParameterIn
 // nontrivial multiplier, det M > 0, and none doubles.
 OrbitGuess orbitNearPeriodDoubling(const model::Parameters& base,
                                    const model::ParameterInfo& parameter,
-                                   const model::FullModel::Core& state, double period,
-                                   double value, double amplitude);
+                                   const model::FullModel::Core& state, double period, double value,
+                                   double amplitude);
 
 OrbitBranch continueOrbit(const model::Parameters& base, const model::ParameterInfo& parameter,
                           const model::FullModel::Core& start, double period,
@@ -119,13 +119,16 @@ OrbitBranch continueReducedOrbit(const model::Parameters& base,
                                  const Eigen::Vector2d& start, double period,
                                  const ContinuationSettings& settings);
 
-// A fold of cycles, period doubling or torus point (the orbit `state`,
-// `period` at `parameter` = value) followed in (parameter, param2) until
-// param2 reaches settings.to: unknowns (u0, T, p, q), the orbit's equations
-// and one test function of the monodromy (orbit_continuation.cpp says
-// which), its derivatives by central differences. Throws
-// std::invalid_argument where the point is not one to the tolerance, or
-// for a homoclinic end or a branch point.
+// A fold of cycles, period doubling, torus or branch point (the orbit
+// `state`, `period` at `parameter` = value) followed in (parameter, param2)
+// until param2 reaches settings.to: unknowns (u0, T, p, q), the orbit's
+// equations and one test function of the monodromy (orbit_continuation.cpp
+// says which), its derivatives by central differences. A branch point is
+// followed where the orbit is its own mirror image half a period on (the
+// electric zigzag-2: the pitchfork of cycles breaks that symmetry), on the
+// half-period map, which is regular there. Throws std::invalid_argument
+// where the point is not one to the tolerance, for a homoclinic end, or for
+// a branch point of an orbit without such a mirror.
 // The full equations only (continuation_run refuses reduced scenes).
 SpecialLine continueOrbitSpecialLine(const model::Parameters& base,
                                      const model::ParameterInfo& parameter,

@@ -154,7 +154,8 @@ Line<N> follow(const System& system, arclength::Vector<N> x, const model::Parame
                                        : step,
                      settings.maxStep});
   }
-  line.stop = "stopped after " + std::to_string(settings.maxPoints) + " points";
+  line.stop = "stopped after " + std::to_string(settings.maxPoints) + " points, at " +
+              describe(q, x[N - 1]);
   return line;
 }
 

@@ -227,9 +227,9 @@ void addContinueCommand(CLI::App& app, Action& action) {
   CLI::Option* param2 =
       command
           ->add_option("--param2", options->param2,
-                       "Also follow each Hopf, fold, fold of cycles, period doubling and torus "
-                       "point found in a second parameter: its line in (KEY2, KEY), written to "
-                       "--lines")
+                       "Also follow each Hopf, fold, fold of cycles, period doubling, torus and "
+                       "branch point (of a mirror-symmetric orbit) found in a second parameter: "
+                       "its line in (KEY2, KEY), written to --lines")
           ->type_name("KEY2");
   CLI::Option* to2 =
       command->add_option("--to2", options->to2, "The value of --param2 to follow the line to")
@@ -242,7 +242,7 @@ void addContinueCommand(CLI::App& app, Action& action) {
           ->type_name("S")
           ->capture_default_str();
   CLI::Option* lines =
-      command->add_option("--lines", options->lines, "The lines, name,x,y (x: KEY2, y: KEY; name hopf, fold, fold-of-cycles, period-doubling or torus)")
+      command->add_option("--lines", options->lines, "The lines, name,x,y (x: KEY2, y: KEY; name hopf, fold, fold-of-cycles, period-doubling, torus or branch-point)")
           ->type_name("FILE.csv");
   param2->needs(to2)->needs(lines);
   maxStep2->needs(param2);

@@ -12,6 +12,7 @@
 #include "pipeline/classify_run.h"
 #include "scene/edit_distance.h"
 #include "scene/input_error.h"
+#include "util/warn.h"
 
 namespace spp::pipeline {
 namespace {
@@ -300,15 +301,19 @@ std::vector<analysis::SpecialLine> specialPointLines(const scene::Scene& scene,
   model::Parameters at = base;
   result.parameter->of(at) = result.orbits->points.front().param;
   for (const analysis::OrbitSpecialPoint& s : result.orbits->special) {
-    // Neither has a line of its own here (continueOrbitSpecialLine says why).
-    if (s.type == analysis::OrbitSpecialType::kHomoclinic ||
-        s.type == analysis::OrbitSpecialType::kBranchPoint)
-      continue;
+    // A homoclinic end has no line of its own here (continueOrbitSpecialLine
+    // says why).
+    if (s.type == analysis::OrbitSpecialType::kHomoclinic) continue;
     try {
       lines.push_back(analysis::continueOrbitSpecialLine(
           at, *result.parameter, param2, s.type, s.at.state, s.at.period, s.at.param, settings));
     } catch (const std::invalid_argument& e) {
-      throw refuse(analysis::toString(s.type), s.at.param, e);
+      // A branch point of an orbit without a mirror symmetry has no line,
+      // the branch's other lines still do.
+      if (s.type != analysis::OrbitSpecialType::kBranchPoint) {
+        throw refuse(analysis::toString(s.type), s.at.param, e);
+      }
+      util::warn(refuse(analysis::toString(s.type), s.at.param, e).what());
     }
   }
   return lines;

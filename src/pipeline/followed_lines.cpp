@@ -55,8 +55,8 @@ Start startOf(const scene::Sweep& sweep, const scene::FollowedLine& f,
   throw scene::InputError(f.whereOf, f.keyOf,
                           "no initial state of the sweep reaches " +
                               std::string(analysis::toString(f.of)) + " at " + sweep.x.key.name +
-                              " = " + number(f.x) + ", " + sweep.y->key.name + " = " +
-                              number(f.y) + "; they reach " + list);
+                              " = " + number(f.x) + ", " + sweep.y->key.name + " = " + number(f.y) +
+                              "; they reach " + list);
 }
 
 // Each special point's line between its value and `to` in x, as (x, y),
@@ -82,6 +82,8 @@ std::optional<analysis::OrbitSpecialType> orbitType(FollowedPoint p) {
       return analysis::OrbitSpecialType::kPeriodDoubling;
     case FollowedPoint::kTorus:
       return analysis::OrbitSpecialType::kTorus;
+    case FollowedPoint::kBranchPoint:
+      return analysis::OrbitSpecialType::kBranchPoint;
     case FollowedPoint::kHopf:
     case FollowedPoint::kFold:
       return std::nullopt;
@@ -89,42 +91,59 @@ std::optional<analysis::OrbitSpecialType> orbitType(FollowedPoint p) {
   return std::nullopt;
 }
 
-frame::DiagramLine followed(const scene::Sweep& sweep, const scene::FollowedLine& f,
-                            std::vector<std::string>* stops) {
+// An entry's line, ready to follow: `half` follows the special point from
+// its value to `end` in x.
+struct Prepared {
+  const scene::FollowedLine* entry;
+  std::string pointName;
+  std::function<Ended(double)> half;
+};
+
+// Finds the entry's special point (its errors, at the entry's keys, come
+// here, before any line is followed).
+Prepared prepare(const scene::Sweep& sweep, const scene::FollowedLine& f) {
   const model::ParameterInfo& y = continuationParameter(sweep.y->key.name, "[diagram.follow]");
   const model::ParameterInfo& x = continuationParameter(sweep.x.key.name, "[diagram.follow]");
   const Start start = startOf(sweep, f, y);
-  const model::Parameters& base = start.scene.run.parameters;
-  const std::string pointName(util::nameOf(scene::kFollowedPointNames, f.point));
+  const model::Parameters base = start.scene.run.parameters;
+  Prepared prepared{.entry = &f,
+                    .pointName = std::string(util::nameOf(scene::kFollowedPointNames, f.point)),
+                    .half = {}};
   auto missing = [&] {
-    return scene::InputError(
-        f.wherePoint, f.keyPoint,
-        "the " + std::string(analysis::toString(f.of)) + " branch from " + sweep.y->key.name +
-            " = " + number(f.y) + " towards " + number(f.toward) + " has no " + pointName +
-            " point (it " + start.branch.stop() + ")");
+    return scene::InputError(f.wherePoint, f.keyPoint,
+                             "the " + std::string(analysis::toString(f.of)) + " branch from " +
+                                 sweep.y->key.name + " = " + number(f.y) + " towards " +
+                                 number(f.toward) + " has no " + prepared.pointName +
+                                 " point (it " + start.branch.stop() + ")");
   };
-  // One half of the line, from the point to `end` in x.
-  std::function<Ended(double)> half;
   if (const auto type = orbitType(f.point)) {
+    if (!start.branch.orbits && f.point == FollowedPoint::kBranchPoint) {
+      throw scene::InputError(f.wherePoint, f.keyPoint,
+                              "a branch point is followed on a branch of periodic orbits; " +
+                                  std::string(analysis::toString(f.of)) +
+                                  " is a branch of equilibria");
+    }
     if (!start.branch.orbits) throw missing();
     const auto& special = start.branch.orbits->special;
-    const auto s = std::find_if(special.begin(), special.end(),
-                                [&](const analysis::OrbitSpecialPoint& p) { return p.type == *type; });
+    const auto s =
+        std::find_if(special.begin(), special.end(),
+                     [&](const analysis::OrbitSpecialPoint& p) { return p.type == *type; });
     if (s == special.end()) throw missing();
-    half = [&base, &x, &y, t = *type, at = s->at](double end) {
+    prepared.half = [base, &x, &y, t = *type, at = s->at](double end) {
       return endedOf(analysis::continueOrbitSpecialLine(
-          base, y, x, t, at.state, at.period, at.param, {.to = end, .maxStep = kLineStep, .maxPoints = kMaxPointsEachWay}));
+          base, y, x, t, at.state, at.period, at.param,
+          {.to = end, .maxStep = kLineStep, .maxPoints = kMaxPointsEachWay}));
     };
   } else {
     if (!start.branch.equilibria) throw missing();
-    const auto want =
-        f.point == FollowedPoint::kHopf ? analysis::SpecialType::kHopf : analysis::SpecialType::kFold;
+    const auto want = f.point == FollowedPoint::kHopf ? analysis::SpecialType::kHopf
+                                                      : analysis::SpecialType::kFold;
     const auto& special = start.branch.equilibria->special;
     const auto s = std::find_if(special.begin(), special.end(),
                                 [&](const analysis::SpecialPoint& p) { return p.type == want; });
     if (s == special.end()) throw missing();
     const model::FullModel::Core state = s->at.state.head<4>();
-    half = [&base, &x, &y, want, state, value = s->at.param](double end) {
+    prepared.half = [base, &x, &y, want, state, value = s->at.param](double end) {
       const analysis::ContinuationSettings settings{
           .to = end, .maxStep = kLineStep, .maxPoints = kMaxPointsEachWay};
       return want == analysis::SpecialType::kHopf
@@ -132,26 +151,24 @@ frame::DiagramLine followed(const scene::Sweep& sweep, const scene::FollowedLine
                  : endedOf(analysis::continueFoldLine(base, y, x, state, value, settings));
     };
   }
-  const double lo = std::min(sweep.x.from, sweep.x.to), hi = std::max(sweep.x.from, sweep.x.to);
-  // Two threads, one half each: a line's points are found one after another.
-  std::future<Ended> down;
-  Ended up, low;
-  try {
-    if (f.x > lo) down = std::async(std::launch::async, half, lo);
-    if (f.x < hi) up = half(hi);
-    if (down.valid()) low = down.get();
-  } catch (const std::invalid_argument& e) {
-    throw scene::InputError(f.wherePoint, f.keyPoint,
-                            "the " + pointName + " point cannot be followed: " + e.what());
-  }
+  return prepared;
+}
+
+// The line from its two halves (followed down and up in x from the point).
+frame::DiagramLine lineOf(const Prepared& p, Ended low, Ended up, std::vector<std::string>* stops) {
+  const scene::FollowedLine& f = *p.entry;
   Half line = std::move(low.points);
   std::reverse(line.begin(), line.end());
   if (!line.empty() && !up.points.empty()) up.points.erase(up.points.begin());  // the start, twice
   line.insert(line.end(), up.points.begin(), up.points.end());
   if (stops) {
+    // The entry's at and toward: two entries of one label (a torus's two
+    // lines) tell apart.
+    const std::string entry = " line (at = [" + number(f.x) + ", " + number(f.y) +
+                              "], toward = " + number(f.toward) + "): ";
     for (const std::string* why : {&low.stop, &up.stop}) {
       if (!why->empty() && why->find("reached") != 0) {
-        stops->push_back("the " + f.label + " line: " + *why);
+        stops->push_back("the " + f.label + entry + *why);
       }
     }
   }
@@ -162,17 +179,47 @@ frame::DiagramLine followed(const scene::Sweep& sweep, const scene::FollowedLine
   motion.motion = f.of;
   l.color = frame::colorOf(frame::symbolOf(motion, false));
   l.widthPt = 1.0;
+  // Dotted: a motion's branch point line beside its fold or torus line, in
+  // the same colour, (Fig 6's zigzag-2 is bounded by both) is told apart.
+  l.dotted = f.point == FollowedPoint::kBranchPoint;
   l.label = f.label;
-  l.name = pointName;
+  l.name = p.pointName;
   return l;
 }
 
 }  // namespace
 
 std::vector<frame::DiagramLine> followedLines(const scene::Sweep& sweep,
-                                             std::vector<std::string>* stops) {
+                                              std::vector<std::string>* stops) {
+  std::vector<Prepared> prepared;
+  for (const scene::FollowedLine& f : sweep.follow) prepared.push_back(prepare(sweep, f));
+  // Every half of every line on a thread of its own: a line's points are
+  // found one after another, and an entry at the grid's edge has one half
+  // (Fig 6's zigzag-2 lines from gamma = 4 run side by side, not in turn).
+  const double lo = std::min(sweep.x.from, sweep.x.to), hi = std::max(sweep.x.from, sweep.x.to);
+  struct Running {
+    std::future<Ended> down, up;
+  };
+  std::vector<Running> running(prepared.size());
+  for (std::size_t k = 0; k < prepared.size(); ++k) {
+    const Prepared& p = prepared[k];
+    if (p.entry->x > lo) running[k].down = std::async(std::launch::async, p.half, lo);
+    if (p.entry->x < hi) running[k].up = std::async(std::launch::async, p.half, hi);
+  }
   std::vector<frame::DiagramLine> lines;
-  for (const scene::FollowedLine& f : sweep.follow) lines.push_back(followed(sweep, f, stops));
+  for (std::size_t k = 0; k < prepared.size(); ++k) {
+    Ended low, up;
+    try {
+      if (running[k].down.valid()) low = running[k].down.get();
+      if (running[k].up.valid()) up = running[k].up.get();
+    } catch (const std::invalid_argument& e) {
+      const scene::FollowedLine& f = *prepared[k].entry;
+      throw scene::InputError(
+          f.wherePoint, f.keyPoint,
+          "the " + prepared[k].pointName + " point cannot be followed: " + e.what());
+    }
+    lines.push_back(lineOf(prepared[k], std::move(low), std::move(up), stops));
+  }
   return lines;
 }
 

@@ -53,13 +53,15 @@ inline constexpr util::NameTable<ReducedLine, 2> kReducedLineNames{{
 // `at` (from the sweep's initial states), followed in y towards `toward`
 // until its first special point of kind `point`, and that point followed in
 // x to both ends of the grid.
-enum class FollowedPoint { kHopf, kFold, kFoldOfCycles, kPeriodDoubling, kTorus };
-inline constexpr util::NameTable<FollowedPoint, 5> kFollowedPointNames{{
+// "branch-point" is a branch point of cycles (of a mirror-symmetric orbit).
+enum class FollowedPoint { kHopf, kFold, kFoldOfCycles, kPeriodDoubling, kTorus, kBranchPoint };
+inline constexpr util::NameTable<FollowedPoint, 6> kFollowedPointNames{{
     {"hopf", FollowedPoint::kHopf},
     {"fold", FollowedPoint::kFold},
     {"fold-of-cycles", FollowedPoint::kFoldOfCycles},
     {"period-doubling", FollowedPoint::kPeriodDoubling},
     {"torus", FollowedPoint::kTorus},
+    {"branch-point", FollowedPoint::kBranchPoint},
 }};
 inline constexpr util::NameTable<analysis::Motion, 6> kFollowedMotionNames{{
     {"motionless", analysis::Motion::kMotionless},

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <stdexcept>
+#include <string>
 
 #include "analysis/orbit_continuation.h"
 #include "integrate/rk4.h"
@@ -332,6 +333,71 @@ TEST(OrbitLines, TheElectricZigzag2LosesStabilityAtABranchPointOfCyclesNotAFold)
               bp.at.param, far.special.front().at.param, bp4.at.param);
 }
 
+// The branch point of cycles at gamma = 4 (h = 0.5087685, the lower end of
+// Fig 9(b)'s zigzag-2) followed in gamma, on the half-period map of the
+// orbit's mirror (x -> -x half a period on): down to gamma = 3 it lands on
+// the branch point one-parameter continuation locates there by another test
+// (the full period's bordered determinant: 0.3575995); and at gamma = 3.5,
+// where neither was tuned, one-parameter continuation through the line's h
+// finds a branch point again.
+TEST(OrbitLines, TheElectricZigzag2BranchPointOfCyclesFollowedInGamma) {
+  const OrbitBranch b = zigzag2Branch({4.0, 0.53, 0.50, 0.5, 0.5, 0.1, 19.0});
+  const OrbitSpecialPoint& bp = onlyBranchPoint(b);
+  const model::Parameters p = test::params(4.0, 0.5, 0.0, 0.53);
+  auto line = [&](double to) {
+    return continueOrbitSpecialLine(p, parameter("h"), parameter("gamma"),
+                                    OrbitSpecialType::kBranchPoint, bp.at.state, bp.at.period,
+                                    bp.at.param, {.to = to, .maxStep = 0.1});
+  };
+  const SpecialLine down = line(3.0);
+  EXPECT_EQ(down.stop.find("reached"), 0u) << down.stop;
+  EXPECT_EQ(down.name, "branch-point");
+  ASSERT_GE(down.points.size(), 3u);
+  EXPECT_NEAR(down.points.back().param2, 3.0, 1e-12);
+  EXPECT_NEAR(down.points.back().param, 0.3575995, 1e-6);
+  for (std::size_t i = 1; i < down.points.size(); ++i) {
+    EXPECT_LT(down.points[i].param, down.points[i - 1].param);  // h falls with gamma
+  }
+  const SpecialLine half = line(3.5);
+  // The branch at gamma = 3.5, from zigzag-2 at h = 0.5 downwards.
+  const OrbitBranch at35 = zigzag2Branch({3.5, 0.5, 0.42, 0.5, 0.5, 0.1, 19.33});
+  std::printf(
+      "branch-point line: h = %.10f at gamma = 3, %.10f at 3.5 (%zu, %zu points); the branch at "
+      "3.5: %.10f\n",
+      down.points.back().param, half.points.back().param, down.points.size(), half.points.size(),
+      onlyBranchPoint(at35).at.param);
+  EXPECT_NEAR(onlyBranchPoint(at35).at.param, half.points.back().param, 1e-6);
+}
+
+// Where the orbit has no mirror image of itself half a period on (the
+// circular drift, whose mirror image turns the other way), a branch point
+// is not followed; and an orbit with one that is not at a branch point
+// (zigzag-1 at its torus) is not on the line.
+TEST(OrbitLines, ABranchPointLineNeedsAMirrorSymmetricOrbitAtABranchPoint) {
+  const model::Parameters drift = test::params(3.0, 0.2, 0.7);
+  const OrbitBranch d = continueOrbit(drift, parameter("g"), settled(drift, -0.5, 0.1, 0.1), 10.97,
+                                      {.to = 0.69, .maxPoints = 2});
+  ASSERT_FALSE(d.points.empty()) << d.stop;
+  EXPECT_EQ(d.points.front().motion.motion, Motion::kCircularDrift);
+  try {
+    continueOrbitSpecialLine(drift, parameter("g"), parameter("gamma"),
+                             OrbitSpecialType::kBranchPoint, d.points.front().state,
+                             d.points.front().period, d.points.front().param, {.to = 3.2});
+    ADD_FAILURE() << "a circular drift's branch point line";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("mirror image"), std::string::npos) << e.what();
+  }
+  const model::Parameters zig = test::params(3.0, 0.2, 1.2);
+  const OrbitBranch z = continueOrbit(zig, parameter("g"), settled(zig, 0.5, 0.1, 0.1), 8.4,
+                                      {.to = 0.6, .step = 0.01});
+  const OrbitSpecialPoint* torus = first(z, OrbitSpecialType::kTorus);
+  ASSERT_NE(torus, nullptr) << z.stop;
+  EXPECT_THROW(continueOrbitSpecialLine(zig, parameter("g"), parameter("gamma"),
+                                        OrbitSpecialType::kBranchPoint, torus->at.state,
+                                        torus->at.period, torus->at.param, {.to = 3.2}),
+               std::invalid_argument);
+}
+
 TEST(OrbitLines, TheElectricZigzag2BranchPointChangesStabilityInDirectSimulation) {
   const BranchPointCase c{3.0, 0.362, 0.354, 0.5, 0.1, 0.4, 26.0};
   const OrbitBranch b = zigzag2Branch(c);
@@ -346,8 +412,8 @@ TEST(OrbitLines, TheElectricZigzag2BranchPointChangesStabilityInDirectSimulation
       if (std::abs(b.points[i].param - at) < std::abs(b.points[k].param - at)) k = i;
     }
     model::Parameters from = test::params(c.gamma, 0.5, 0.0, b.points[k].param);
-    const OrbitBranch to = continueOrbit(from, h, b.points[k].state, b.points[k].period,
-                                         {.to = at, .step = 0.0005});
+    const OrbitBranch to =
+        continueOrbit(from, h, b.points[k].state, b.points[k].period, {.to = at, .step = 0.0005});
     ASSERT_NEAR(to.points.back().param, at, 1e-12) << to.stop;
     const OrbitPoint& o = to.points.back();
     EXPECT_EQ(o.motion.motion, Motion::kZigzag2) << o.motion.reason;

@@ -221,6 +221,42 @@ TEST(ContinueCli, FollowsTheHopfPointInASecondParameter) {
   EXPECT_NE(r.err.find("--lines"), std::string::npos) << r.err;
 }
 
+// Electric zigzag-2 (gamma = 4, kappa = 0.5) followed down in h to its
+// branch point of cycles, and that point followed in gamma to 3.9: a
+// branch-point line in --lines, from h = 0.5087685 at gamma = 4 down to
+// gamma = 3.9, where it ends on the value the diagram's line gives there
+// (0.4939181, FollowedLines) to 1e-6.
+TEST(ContinueCli, FollowsAMirrorSymmetricOrbitsBranchPointInASecondParameter) {
+  TempDir dir;
+  const fs::path lines = dir.path() / "branch.csv";
+  const ProgramResult r = runSpp(
+      "continue " + std::string(SPP_SOURCE_DIR) +
+      "/scenes/electric/zigzag1.toml --set model.gamma=4.0 --set model.h=0.53 --set "
+      "model.kappa=0.5 --set initial.v=[0.5,0.5] --set initial.S=[0.1,0.0] --param model.h --to "
+      "0.5 --param2 model.gamma --to2 3.9 --lines " +
+      lines.string());
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  EXPECT_NE(r.err.find("the branch-point line from model.h = 0.508769: reached gamma = 3.9"),
+            std::string::npos)
+      << r.err;
+  std::istringstream in(readFile(lines));
+  std::string row, last;
+  std::getline(in, row);
+  EXPECT_EQ(row, "name,x,y");
+  int rows = 0;
+  while (std::getline(in, row)) {
+    ASSERT_EQ(row.rfind("branch-point,", 0), 0u) << row;
+    if (rows == 0) {
+      EXPECT_EQ(row.rfind("branch-point,4,0.50876", 0), 0u) << row;
+    }
+    last = row;
+    ++rows;
+  }
+  EXPECT_GE(rows, 3);
+  ASSERT_EQ(last.rfind("branch-point,3.9,", 0), 0u) << last;
+  EXPECT_NEAR(std::stod(last.substr(17)), 0.4939181, 1e-6) << last;
+}
+
 // A scan of Fig 4's plane (gamma = 3, kappa = 0.2) near g = 1, where
 // circular-drift, zigzag-1 and zigzag-2 coexist: four initial states, the
 // fourth on zigzag-1 again.

@@ -131,43 +131,58 @@ TEST(FollowedLines, TheZigzag2TorusLinesBoundZigzag2OnTheGridFromBothSides) {
   EXPECT_GT(zigzag2, 0);
 }
 
-// The electric zigzag-2's fold-of-cycles line at kappa = 0.5 (Fig 6's
-// plane), over gamma 3.6 to 4: at gamma = 4 the fold one-parameter
-// continuation finds (0.804949433392, OrbitLines), falling with gamma, and
-// no grid point of the sweep is zigzag-2 above it by more than a grid step
-// (zigzag-2 ends there; above it the grid's states find zigzag-1).
-TEST(FollowedLines, TheZigzag2FoldOfCyclesLineBoundsZigzag2OnTheGrid) {
+// The electric zigzag-2's fold-of-cycles and branch-point lines at kappa =
+// 0.5 (Fig 6's plane, the shipped fig6_zigzag2_stability.toml's entries),
+// over gamma 3.6 to 4: at gamma = 4 the fold and the branch point of cycles
+// one-parameter continuation finds (0.804949433392 and 0.5087685,
+// OrbitLines), both rising with gamma, and every zigzag-2 point of the grid,
+// which reaches below and above the band, between them to a grid step
+// (zigzag-2 is stable there only: below the branch point the grid's states
+// find circular, above the fold zigzag-1).
+TEST(FollowedLines, TheZigzag2FoldOfCyclesAndBranchPointLinesBoundZigzag2OnTheGrid) {
+  const std::string entry = "[[diagram.follow]]\nof = \"zigzag-2\"\nat = [4.0, 0.7]\n";
   const scene::Sweep sweep = sweepOf(
       "../electric/zigzag1.toml",
       "x = { key = \"model.gamma\", from = 3.6, to = 4.0, steps = 3 }\n"
-      "y = { key = \"model.h\", from = 0.4, to = 1.0, steps = 7 }\n"
+      "y = { key = \"model.h\", from = 0.3, to = 1.0, steps = 15 }\n"
       "initial = [ { v = [0.5, 0.1], S = [0.1, 0.0] }, { v = [-0.2, 0.6], S = [-0.3, 0.2] } ]\n"
-      "[time]\ntransient = 1500.0\nduration = 500.0\n"
-      "[[diagram.follow]]\npoint = \"fold-of-cycles\"\nof = \"zigzag-2\"\nat = [4.0, 0.7]\n"
-      "toward = 0.9\n");
+      "[time]\ntransient = 1500.0\nduration = 500.0\n" +
+          entry + "point = \"fold-of-cycles\"\ntoward = 0.9\n" + entry +
+          "point = \"branch-point\"\ntoward = 0.3\n");
   const std::vector<frame::DiagramLine> lines = followedLines(sweep);
-  ASSERT_EQ(lines.size(), 1u);
-  const frame::DiagramLine& l = lines[0];
-  EXPECT_EQ(l.name, "fold-of-cycles");
-  // Across the whole width: at its ends, or a step beyond where the point at
-  // the end does not converge.
-  EXPECT_LE(l.points.front().x(), 3.6 + 1e-12);
-  EXPECT_GT(l.points.front().x(), 3.6 - 0.01);
-  EXPECT_NEAR(l.points.back().x(), 4.0, 1e-12);
-  EXPECT_NEAR(lineAt(l, 4.0), 0.804949433392, 1e-6);
-  EXPECT_LT(lineAt(l, 3.6), lineAt(l, 4.0));
+  ASSERT_EQ(lines.size(), 2u);
+  const frame::DiagramLine &fold = lines[0], &branch = lines[1];
+  EXPECT_EQ(fold.name, "fold-of-cycles");
+  EXPECT_EQ(branch.name, "branch-point");
+  EXPECT_EQ(branch.label, "zigzag-2 branch-point (continuation)");
+  EXPECT_FALSE(fold.dotted);
+  EXPECT_TRUE(branch.dotted);  // told apart from the fold's line in the same colour
+  for (const frame::DiagramLine* l : {&fold, &branch}) {
+    // Across the whole width: at its ends, or a step beyond where the point
+    // at the end does not converge.
+    EXPECT_LE(l->points.front().x(), 3.6 + 1e-12);
+    EXPECT_GT(l->points.front().x(), 3.6 - 0.01);
+    EXPECT_NEAR(l->points.back().x(), 4.0, 1e-12);
+    EXPECT_LT(lineAt(*l, 3.6), lineAt(*l, 4.0));
+  }
+  EXPECT_NEAR(lineAt(fold, 4.0), 0.804949433392, 1e-6);
+  EXPECT_NEAR(lineAt(branch, 4.0), 0.5087685, 1e-6);
   const double step = sweep.y->spacing();
-  int zigzag2 = 0;
+  int zigzag2 = 0, below = 0;
   for (const SweepPoint& q : runSweep(sweep, {}, {})) {
+    if (q.y < lineAt(branch, q.x) - step) ++below;
     if (q.result.motion != analysis::Motion::kZigzag2) continue;
     ++zigzag2;
-    EXPECT_LT(q.y, lineAt(l, q.x) + step) << "zigzag-2 at (" << q.x << ", " << q.y << ")";
+    EXPECT_GT(q.y, lineAt(branch, q.x) - step) << "zigzag-2 at (" << q.x << ", " << q.y << ")";
+    EXPECT_LT(q.y, lineAt(fold, q.x) + step) << "zigzag-2 at (" << q.x << ", " << q.y << ")";
   }
   EXPECT_GT(zigzag2, 0);
+  EXPECT_GT(below, 0);
 }
 
-// A start that the sweep's states do not reach, and a branch without the
-// point asked for: one error each, at the entry's key, naming what is there.
+// A start that the sweep's states do not reach, a branch without the point
+// asked for, and a branch point asked of equilibria: one error each, at the
+// entry's key, naming what is there.
 TEST(FollowedLines, AMotionNotReachedOrAPointNotOnItsBranchIsAnInputError) {
   const std::string grid =
       "x = { key = \"model.gamma\", from = 2.0, to = 3.2, steps = 4 }\n"
@@ -197,6 +212,17 @@ TEST(FollowedLines, AMotionNotReachedOrAPointNotOnItsBranchIsAnInputError) {
     EXPECT_EQ(e.message(),
               "the straight branch from model.g = 2.5 towards 2 has no fold point (it reached g "
               "= 2)");
+  }
+  try {
+    followedLines(sweepOf("../gravity/circular_drift_kappa075.toml",
+                          grid + "[[diagram.follow]]\npoint = \"branch-point\"\nof = \"straight\"\n"
+                                 "at = [2.5, 2.5]\ntoward = 2.0\n"));
+    FAIL() << "a branch point of equilibria followed";
+  } catch (const scene::InputError& e) {
+    EXPECT_EQ(e.key(), "diagram.follow[0].point");
+    EXPECT_EQ(e.message(),
+              "a branch point is followed on a branch of periodic orbits; straight is a branch of "
+              "equilibria");
   }
 }
 
