@@ -91,7 +91,7 @@ spp_test(compare_tests
 spp_test(pipeline_tests
   SOURCES pipeline/classify_run_test.cpp pipeline/basins_test.cpp pipeline/early_classify_test.cpp
           pipeline/boundary_refinement_test.cpp pipeline/computed_lines_test.cpp
-          pipeline/followed_lines_test.cpp
+          pipeline/followed_lines_test.cpp pipeline/special_point_lines_test.cpp
           pipeline/reduced_lines_test.cpp pipeline/portrait_figure_test.cpp
   LIBS spp_pipeline LABELS pipeline)
 

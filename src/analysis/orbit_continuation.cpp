@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <optional>
 #include <stdexcept>
+#include <vector>
 
 #include "analysis/arclength.h"
 #include "analysis/continuation_flows.h"
@@ -191,20 +192,22 @@ class Orbits {
   std::optional<J> mirror_;
 };
 
-// The mirror of Flow::kMirrors that the orbit (u0, period) at `value` is its
-// own image under half a period on, among those the equations keep; none:
-// nullopt. Kept: f(sigma u) = sigma f(u), checked at the orbit's point and
-// at an arbitrary one (a force that breaks the mirror is a constant term,
-// wrong everywhere). Its image: sigma phi_{T/2}(u0) = u0 to 1e-6 of the
-// orbit's size (a converged orbit closes to the shooting's 1e-10).
+// The mirrors of Flow::kMirrors that the orbit (u0, period) at `value` is
+// its own image under half a period on, among those the equations keep.
+// Kept: f(sigma u) = sigma f(u), checked at the orbit's point and at an
+// arbitrary one (a force that breaks the mirror is a constant term, wrong
+// everywhere). Its image: sigma phi_{T/2}(u0) = u0 to 1e-6 of the orbit's
+// size (a converged orbit closes to the shooting's 1e-10). An orbit inside
+// an invariant plane can keep two.
 template <class Flow>
-std::optional<typename Flow::J> mirrorOf(const Orbits<Flow>& orbits, const typename Flow::U& u0,
-                                         double period, double value) {
+std::vector<typename Flow::J> mirrorsOf(const Orbits<Flow>& orbits, const typename Flow::U& u0,
+                                        double period, double value) {
   using U = typename Flow::U;
   using J = typename Flow::J;
+  std::vector<J> found;
   const Flow flow = orbits.at(value);
   const std::optional<Shot<Flow>> half = orbits.shoot(u0, 0.5 * period, value);
-  if (!half) return std::nullopt;
+  if (!half) return found;
   U arbitrary;
   for (int i = 0; i < Flow::kDim; ++i) arbitrary[i] = 0.3 + 0.17 * i;
   for (const auto& signs : Flow::kMirrors) {
@@ -214,9 +217,9 @@ std::optional<typename Flow::J> mirrorOf(const Orbits<Flow>& orbits, const typen
       const U f = flow.derivative(u);
       kept = kept && (flow.derivative(sigma * u) - sigma * f).norm() <= 1e-12 * (1.0 + f.norm());
     }
-    if (kept && (sigma * half->end - u0).norm() <= 1e-6 * (1.0 + u0.norm())) return sigma;
+    if (kept && (sigma * half->end - u0).norm() <= 1e-6 * (1.0 + u0.norm())) found.push_back(sigma);
   }
-  return std::nullopt;
+  return found;
 }
 
 // The trivial multiplier is the one closest to 1 (its eigenvector the flow).
@@ -422,14 +425,23 @@ class OrbitLineSystem {
   void windAt(const Z& z) { orbits_.windAt(z.template head<kN>()); }
   // A branch point of cycles is followed on the half-period map of the
   // mirror the orbit keeps (Orbits::setMirror), where it is regular.
+  // Of two it keeps, the one whose half map has a multiplier nearer -1 (the
+  // symmetry the branch point breaks).
   void mirrorAt(const Z& z) {
-    const auto sigma = mirrorOf(orbitsAt(z[kN]), U(z.template head<kD>()), z[kD], z[kD + 1]);
-    if (!sigma) {
+    const auto mirrors = mirrorsOf(orbitsAt(z[kN]), U(z.template head<kD>()), z[kD], z[kD + 1]);
+    if (mirrors.empty()) {
       throw std::invalid_argument(
-          "a branch point of cycles is followed where the orbit is its own mirror image half a "
-          "period on (the symmetry that the branch crossing it breaks); this orbit is not");
+          "a branch point of cycles is followed on an orbit that is its own mirror image half a "
+          "period on (the symmetry the crossing branch breaks); this one is not");
     }
-    orbits_.setMirror(*sigma);
+    std::size_t best = 0;
+    double nearest = INFINITY;
+    for (std::size_t k = 0; k < mirrors.size(); ++k) {
+      orbits_.setMirror(mirrors[k]);
+      const double miss = std::abs(test(z));
+      if (miss < nearest) best = k, nearest = miss;
+    }
+    orbits_.setMirror(mirrors[best]);
   }
 
   double test(const Z& z) const {

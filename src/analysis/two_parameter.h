@@ -14,7 +14,7 @@
 #include "util/stop.h"
 
 // What the lines of special points in two parameters share (the Hopf line,
-// folds, folds of cycles, period doublings, tori): the unknowns end with
+// folds, folds of cycles, period doublings, tori, branch points of cycles): the unknowns end with
 // (p, q), the equations with one test function g = 0 that holds on the line
 // only, its row of the Jacobian by central differences (it sets how
 // Newton's method converges; the residual, not it, sets where the line is),
@@ -22,7 +22,8 @@
 namespace spp::analysis {
 
 // A line of special points other than Hopf points: "fold", "fold-of-cycles",
-// "period-doubling", "torus"; for an orbit, the period and a point on it.
+// "period-doubling", "torus", "branch-point"; for an orbit, the period and a
+// point on it.
 struct SpecialLinePoint {
   double param = 0.0, param2 = 0.0;
   model::FullModel::Core state = model::FullModel::Core::Zero();

@@ -272,6 +272,10 @@ std::vector<analysis::HopfLine> hopfLines(const scene::Scene& scene,
   return lines;
 }
 
+std::string pointWords(std::string_view type) {
+  return type == "branch-point" ? "branch point" : std::string(type) + " point";
+}
+
 std::vector<analysis::SpecialLine> specialPointLines(const scene::Scene& scene,
                                                      const ContinuationResult& result,
                                                      const model::ParameterInfo& param2,
@@ -281,9 +285,9 @@ std::vector<analysis::SpecialLine> specialPointLines(const scene::Scene& scene,
   const analysis::ContinuationSettings& settings = along;
   const model::Parameters& base = scene.run.parameters;
   auto refuse = [&](std::string_view type, double value, const std::invalid_argument& e) {
-    return scene::InputError({.origin = "--param2"}, "",
-                             "the " + std::string(type) + " point at " + number(value) +
-                                 " cannot be followed: " + e.what());
+    return scene::InputError(
+        {.origin = "--param2"}, "",
+        "the " + pointWords(type) + " at " + number(value) + " cannot be followed: " + e.what());
   };
   if (result.equilibria) {
     for (const analysis::SpecialPoint& s : result.equilibria->special) {
@@ -308,12 +312,13 @@ std::vector<analysis::SpecialLine> specialPointLines(const scene::Scene& scene,
       lines.push_back(analysis::continueOrbitSpecialLine(
           at, *result.parameter, param2, s.type, s.at.state, s.at.period, s.at.param, settings));
     } catch (const std::invalid_argument& e) {
-      // A branch point of an orbit without a mirror symmetry has no line,
-      // the branch's other lines still do.
+      // A branch point of cycles that cannot be followed (an orbit without
+      // a mirror symmetry) has no line; the branch's other points still do.
       if (s.type != analysis::OrbitSpecialType::kBranchPoint) {
         throw refuse(analysis::toString(s.type), s.at.param, e);
       }
-      util::warn(refuse(analysis::toString(s.type), s.at.param, e).what());
+      util::warn("--param2: the branch point of cycles at " + number(s.at.param) +
+                 " has no line: " + e.what());
     }
   }
   return lines;

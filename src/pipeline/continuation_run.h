@@ -85,12 +85,18 @@ std::vector<analysis::HopfLine> hopfLines(const scene::Scene& scene,
                                           const analysis::ContinuationSettings& along);
 
 // Likewise the line of each fold of an equilibrium branch, or of each fold
-// of cycles, period doubling and torus point of a branch of orbits (not
-// the homoclinic end). InputError at --param2 where one cannot be followed.
+// of cycles, period doubling, torus and branch point of a branch of orbits
+// (not the homoclinic end). InputError at --param2 where one cannot be
+// followed; a branch point of cycles that cannot (an orbit without a mirror
+// symmetry) is warned of on stderr and left out, the others still drawn.
 std::vector<analysis::SpecialLine> specialPointLines(const scene::Scene& scene,
                                                      const ContinuationResult& result,
                                                      const model::ParameterInfo& param2,
                                                      const analysis::ContinuationSettings& along);
+
+// "fold point", "torus point", "branch point": a special point's type
+// ("fold", "branch-point") in a sentence.
+std::string pointWords(std::string_view type);
 
 // name,x,y rows as `spp diagram --lines` writes them: "hopf" (then the
 // others' names: "fold", "torus", ...), x the second parameter, y the first

@@ -113,8 +113,8 @@ Prepared prepare(const scene::Sweep& sweep, const scene::FollowedLine& f) {
     return scene::InputError(f.wherePoint, f.keyPoint,
                              "the " + std::string(analysis::toString(f.of)) + " branch from " +
                                  sweep.y->key.name + " = " + number(f.y) + " towards " +
-                                 number(f.toward) + " has no " + prepared.pointName +
-                                 " point (it " + start.branch.stop() + ")");
+                                 number(f.toward) + " has no " + pointWords(prepared.pointName) +
+                                 " (it " + start.branch.stop() + ")");
   };
   if (const auto type = orbitType(f.point)) {
     if (!start.branch.orbits && f.point == FollowedPoint::kBranchPoint) {
@@ -216,7 +216,7 @@ std::vector<frame::DiagramLine> followedLines(const scene::Sweep& sweep,
       const scene::FollowedLine& f = *prepared[k].entry;
       throw scene::InputError(
           f.wherePoint, f.keyPoint,
-          "the " + prepared[k].pointName + " point cannot be followed: " + e.what());
+          "the " + pointWords(prepared[k].pointName) + " cannot be followed: " + e.what());
     }
     lines.push_back(lineOf(prepared[k], std::move(low), std::move(up), stops));
   }

@@ -356,9 +356,12 @@ TEST(OrbitLines, TheElectricZigzag2BranchPointOfCyclesFollowedInGamma) {
   EXPECT_NEAR(down.points.back().param2, 3.0, 1e-12);
   EXPECT_NEAR(down.points.back().param, 0.3575995, 1e-6);
   for (std::size_t i = 1; i < down.points.size(); ++i) {
-    EXPECT_LT(down.points[i].param, down.points[i - 1].param);  // h falls with gamma
+    EXPECT_LT(down.points[i].param, down.points[i - 1].param);  // h falls as gamma falls
   }
   const SpecialLine half = line(3.5);
+  EXPECT_EQ(half.stop.find("reached"), 0u) << half.stop;
+  ASSERT_FALSE(half.points.empty());
+  EXPECT_NEAR(half.points.back().param2, 3.5, 1e-12);
   // The branch at gamma = 3.5, from zigzag-2 at h = 0.5 downwards.
   const OrbitBranch at35 = zigzag2Branch({3.5, 0.5, 0.42, 0.5, 0.5, 0.1, 19.33});
   std::printf(
@@ -392,10 +395,16 @@ TEST(OrbitLines, ABranchPointLineNeedsAMirrorSymmetricOrbitAtABranchPoint) {
                                       {.to = 0.6, .step = 0.01});
   const OrbitSpecialPoint* torus = first(z, OrbitSpecialType::kTorus);
   ASSERT_NE(torus, nullptr) << z.stop;
-  EXPECT_THROW(continueOrbitSpecialLine(zig, parameter("g"), parameter("gamma"),
-                                        OrbitSpecialType::kBranchPoint, torus->at.state,
-                                        torus->at.period, torus->at.param, {.to = 3.2}),
-               std::invalid_argument);
+  try {
+    continueOrbitSpecialLine(zig, parameter("g"), parameter("gamma"),
+                             OrbitSpecialType::kBranchPoint, torus->at.state, torus->at.period,
+                             torus->at.param, {.to = 3.2});
+    ADD_FAILURE() << "a branch point line from zigzag-1's torus";
+  } catch (const std::invalid_argument& e) {
+    // It has the mirror: what it lacks is the point.
+    EXPECT_NE(std::string(e.what()).find("no special point near the start"), std::string::npos)
+        << e.what();
+  }
 }
 
 TEST(OrbitLines, TheElectricZigzag2BranchPointChangesStabilityInDirectSimulation) {

@@ -223,38 +223,55 @@ TEST(ContinueCli, FollowsTheHopfPointInASecondParameter) {
 
 // Electric zigzag-2 (gamma = 4, kappa = 0.5) followed down in h to its
 // branch point of cycles, and that point followed in gamma to 3.9: a
-// branch-point line in --lines, from h = 0.5087685 at gamma = 4 down to
-// gamma = 3.9, where it ends on the value the diagram's line gives there
-// (0.4939181, FollowedLines) to 1e-6.
+// branch-point line in --lines from h = 0.50876 at gamma = 4. At gamma =
+// 3.9 the branch point one-parameter continuation finds there (from
+// zigzag-2 at h = 0.6) lies on it to 2e-6 (that location's own spread, from
+// three starts, is 1e-6), and its own line, started there, begins where the
+// first ends, to 1e-9: one line, from either end.
 TEST(ContinueCli, FollowsAMirrorSymmetricOrbitsBranchPointInASecondParameter) {
   TempDir dir;
-  const fs::path lines = dir.path() / "branch.csv";
-  const ProgramResult r = runSpp(
-      "continue " + std::string(SPP_SOURCE_DIR) +
-      "/scenes/electric/zigzag1.toml --set model.gamma=4.0 --set model.h=0.53 --set "
-      "model.kappa=0.5 --set initial.v=[0.5,0.5] --set initial.S=[0.1,0.0] --param model.h --to "
-      "0.5 --param2 model.gamma --to2 3.9 --lines " +
-      lines.string());
+  const std::string zigzag2 = std::string(SPP_SOURCE_DIR) +
+                              "/scenes/electric/zigzag1.toml --set model.kappa=0.5 --set "
+                              "initial.v=[0.5,0.5] --set initial.S=[0.1,0.0]";
+  // The rows of a --lines file, each branch-point,gamma,h.
+  auto rowsOf = [](const fs::path& file) {
+    std::istringstream in(readFile(file));
+    std::string row;
+    std::getline(in, row);
+    EXPECT_EQ(row, "name,x,y");
+    std::vector<std::pair<double, double>> rows;
+    while (std::getline(in, row)) {
+      EXPECT_EQ(row.rfind("branch-point,", 0), 0u) << row;
+      const std::size_t comma = row.find(',', 13);
+      rows.emplace_back(std::stod(row.substr(13, comma - 13)), std::stod(row.substr(comma + 1)));
+    }
+    return rows;
+  };
+  const fs::path down = dir.path() / "down.csv", up = dir.path() / "up.csv";
+  ProgramResult r = runSpp("continue " + zigzag2 +
+                           " --set model.gamma=4.0 --set model.h=0.53 --param model.h --to 0.5 "
+                           "--param2 model.gamma --to2 3.9 --lines " +
+                           down.string());
   ASSERT_EQ(r.exitCode, 0) << r.err;
   EXPECT_NE(r.err.find("the branch-point line from model.h = 0.508769: reached gamma = 3.9"),
             std::string::npos)
       << r.err;
-  std::istringstream in(readFile(lines));
-  std::string row, last;
-  std::getline(in, row);
-  EXPECT_EQ(row, "name,x,y");
-  int rows = 0;
-  while (std::getline(in, row)) {
-    ASSERT_EQ(row.rfind("branch-point,", 0), 0u) << row;
-    if (rows == 0) {
-      EXPECT_EQ(row.rfind("branch-point,4,0.50876", 0), 0u) << row;
-    }
-    last = row;
-    ++rows;
-  }
-  EXPECT_GE(rows, 3);
-  ASSERT_EQ(last.rfind("branch-point,3.9,", 0), 0u) << last;
-  EXPECT_NEAR(std::stod(last.substr(17)), 0.4939181, 1e-6) << last;
+  const auto first = rowsOf(down);
+  ASSERT_GE(first.size(), 3u);
+  EXPECT_EQ(first.front().first, 4.0);
+  EXPECT_NEAR(first.front().second, 0.5087685, 1e-6);
+  EXPECT_EQ(first.back().first, 3.9);
+  r = runSpp("continue " + zigzag2 +
+             " --set model.gamma=3.9 --set model.h=0.6 --param model.h --to 0.48 --param2 "
+             "model.gamma --to2 3.95 --lines " +
+             up.string());
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  ASSERT_EQ(r.out.rfind("branch-point model.h = ", 0), 0u) << r.out;
+  EXPECT_NEAR(std::stod(r.out.substr(23)), first.back().second, 2e-6) << r.out;
+  const auto second = rowsOf(up);
+  ASSERT_FALSE(second.empty());
+  EXPECT_EQ(second.front().first, 3.9);
+  EXPECT_NEAR(second.front().second, first.back().second, 1e-9);
 }
 
 // A scan of Fig 4's plane (gamma = 3, kappa = 0.2) near g = 1, where

@@ -170,14 +170,16 @@ TEST(FollowedLines, TheZigzag2FoldOfCyclesAndBranchPointLinesBoundZigzag2OnTheGr
   const double step = sweep.y->spacing();
   int zigzag2 = 0, below = 0;
   for (const SweepPoint& q : runSweep(sweep, {}, {})) {
-    if (q.y < lineAt(branch, q.x) - step) ++below;
+    if (q.y < lineAt(branch, q.x) - step && q.result.motion == analysis::Motion::kCircular) {
+      ++below;
+    }
     if (q.result.motion != analysis::Motion::kZigzag2) continue;
     ++zigzag2;
     EXPECT_GT(q.y, lineAt(branch, q.x) - step) << "zigzag-2 at (" << q.x << ", " << q.y << ")";
     EXPECT_LT(q.y, lineAt(fold, q.x) + step) << "zigzag-2 at (" << q.x << ", " << q.y << ")";
   }
   EXPECT_GT(zigzag2, 0);
-  EXPECT_GT(below, 0);
+  EXPECT_GT(below, 0);  // circular, a step and more below the branch point
 }
 
 // A start that the sweep's states do not reach, a branch without the point
