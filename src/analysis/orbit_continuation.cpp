@@ -3,6 +3,7 @@
 #include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
+#include <complex>
 #include <cstdio>
 #include <optional>
 #include <stdexcept>
@@ -614,6 +615,80 @@ OrbitGuess nearPeriodDoubling(const model::Parameters& base, const model::Parame
   return {.param = (*found)[kD + 1], .state = found->template head<kD>(), .period = (*found)[kD]};
 }
 
+// The other branch at a branch point of cycles of a mirror-symmetric orbit:
+// the orbit converged again on its mirror's half map (regular there, where
+// the full period's equations are singular), w the unit eigenvector of the
+// half map's multiplier nearest -1 (the direction that breaks the
+// symmetry), the guess u0 + amplitude w with the same period, converged by
+// full-period shooting with the parameter free and w . (u0' - u0) =
+// amplitude held (as nearPeriodDoubling does for the doubled orbit).
+template <class Flow>
+OrbitGuess nearCycleBranchPoint(const model::Parameters& base,
+                                const model::ParameterInfo& parameter,
+                                const typename Flow::U& state, double period, double value,
+                                double amplitude) {
+  constexpr int kD = Flow::kDim, kN = kD + 2;
+  using Y = arclength::Vector<kN>;
+  using U = typename Flow::U;
+  model::Parameters at = base;
+  parameter.of(at) = value;
+  Orbits<Flow> orbits(at, parameter);
+  Y x;
+  x << state, period, value;
+  orbits.anchorAt(x);
+  orbits.windAt(x);
+  // An orbit of these equations at all, to the stored digits (the scene may
+  // give other numbers than the run that found it).
+  const auto closes = orbits.shoot(state, period, value);
+  if (!closes || !((closes->end - state).norm() <= 1e-6 * (1.0 + state.norm()))) {
+    throw std::invalid_argument("shooting finds no orbit at the point");
+  }
+  const std::vector<typename Flow::J> mirrors = mirrorsOf(orbits, state, period, value);
+  if (mirrors.empty()) {
+    throw std::invalid_argument(
+        "the orbit at the point is not its own mirror image half a period on (a branch is "
+        "started at a branch point of a mirror-symmetric orbit)");
+  }
+  Y fixed = Y::Zero();
+  fixed[kD + 1] = 1.0;
+  // Of the mirrors the orbit keeps, the one whose half map has a multiplier
+  // nearest -1: the symmetry the point breaks.
+  double nearest = INFINITY;
+  U w = U::Zero();
+  Y orbit = x;
+  for (const typename Flow::J& sigma : mirrors) {
+    Orbits<Flow> half = orbits;
+    half.setMirror(sigma);
+    const auto converged = arclength::correct<kN>(half, x, fixed, x, 1e-12, 2 * kNewtonIterations);
+    if (!converged) continue;
+    const auto shot = half.shootMap(converged->template head<kD>(), (*converged)[kD], value);
+    if (!shot) continue;
+    const Eigen::EigenSolver<typename Flow::J> eigen(shot->monodromy);
+    for (int i = 0; i < kD; ++i) {
+      const std::complex<double> lambda = eigen.eigenvalues()[i];
+      if (std::abs(lambda.imag()) > 1e-9 || !(std::abs(lambda + 1.0) < nearest)) continue;
+      nearest = std::abs(lambda + 1.0);
+      w = eigen.eigenvectors().col(i).real().normalized();
+      orbit = *converged;
+    }
+  }
+  if (!(nearest <= 1e-3)) {
+    throw std::invalid_argument("the orbit's half-period map has no multiplier near -1");
+  }
+  x << orbit.template head<kD>() + amplitude * w, orbit[kD], value;
+  orbits.anchorAt(x);
+  Y normal = Y::Zero();
+  normal.template head<kD>() = w;
+  const auto found = arclength::correct<kN>(orbits, x, normal, x, 1e-12, 2 * kNewtonIterations);
+  if (!found) throw std::invalid_argument("shooting finds no orbit of the other branch");
+  // Held offset or not, Newton's method may land on the symmetric branch
+  // again (its tangent is not normal to w).
+  if (!mirrorsOf(orbits, U(found->template head<kD>()), (*found)[kD], (*found)[kD + 1]).empty()) {
+    throw std::invalid_argument("shooting finds the symmetric orbit again, not the other branch");
+  }
+  return {.param = (*found)[kD + 1], .state = found->template head<kD>(), .period = (*found)[kD]};
+}
+
 template <class Flow>
 OrbitBranch continueBranch(const model::Parameters& base, const model::ParameterInfo& parameter,
                            const typename Flow::U& start, double period,
@@ -815,6 +890,13 @@ OrbitGuess orbitNearPeriodDoubling(const model::Parameters& base,
                                    const model::FullModel::Core& state, double period, double value,
                                    double amplitude) {
   return nearPeriodDoubling<flows::Full>(base, parameter, state, period, value, amplitude);
+}
+
+OrbitGuess orbitNearCycleBranchPoint(const model::Parameters& base,
+                                     const model::ParameterInfo& parameter,
+                                     const model::FullModel::Core& state, double period,
+                                     double value, double amplitude) {
+  return nearCycleBranchPoint<flows::Full>(base, parameter, state, period, value, amplitude);
 }
 
 OrbitBranch continueOrbit(const model::Parameters& base, const model::ParameterInfo& parameter,

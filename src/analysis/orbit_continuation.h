@@ -102,6 +102,20 @@ OrbitGuess orbitNearPeriodDoubling(const model::Parameters& base,
                                    const model::FullModel::Core& state, double period, double value,
                                    double amplitude);
 
+// The orbit of the other branch at a branch point of cycles (state,
+// period: the orbit at `parameter` = value, its own mirror image half a
+// period on, its half-period map's multiplier -1): guessed as u0 +
+// amplitude w, w the unit eigenvector of that multiplier (the direction that
+// breaks the mirror symmetry), the same period, then converged by shooting
+// with the parameter free and w . (u0' - u0) = amplitude held. Throws
+// std::invalid_argument where the orbit keeps no mirror, its half map has
+// no multiplier within 1e-3 of -1, or shooting does not converge. The full
+// equations only.
+OrbitGuess orbitNearCycleBranchPoint(const model::Parameters& base,
+                                     const model::ParameterInfo& parameter,
+                                     const model::FullModel::Core& state, double period,
+                                     double value, double amplitude);
+
 OrbitBranch continueOrbit(const model::Parameters& base, const model::ParameterInfo& parameter,
                           const model::FullModel::Core& start, double period,
                           const ContinuationSettings& settings);

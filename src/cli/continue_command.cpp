@@ -209,8 +209,9 @@ void addContinueCommand(CLI::App& app, Action& action) {
       ->add_option("--start", options->start,
                    "Start at a special point of an earlier run's --points file instead of the "
                    "scene's attractor: from a Hopf point, the periodic orbit born there; from a "
-                   "branch point, the other branch of equilibria; from a period doubling, the "
-                   "orbit of twice the period")
+                   "branch point, the other branch of equilibria (of orbits, at one of a "
+                   "mirror-symmetric orbit: those that break its symmetry); from a period "
+                   "doubling, the orbit of twice the period")
       ->type_name("POINTS.json#ID");
   command
       ->add_option("-o,--output", options->figure,

@@ -76,8 +76,8 @@ std::string line(std::string_view type, const model::ParameterInfo& parameter, d
 // is the normal form's circle (the parameter off by its square, 1e-6), large
 // enough that shooting tells it from the equilibrium.
 constexpr double kHopfAmplitude = 1e-3;
-// The doubled orbit's first offset from the orbit that doubles: as small
-// for the same reasons.
+// The doubled orbit's first offset from the orbit that doubles, and the
+// other branch's at a branch point of cycles: as small for the same reasons.
 constexpr double kDoublingAmplitude = 1e-3;
 
 }  // namespace
@@ -166,19 +166,15 @@ ContinuationResult continueFromPoint(const scene::Scene& scene,
     throw scene::InputError({.origin = "--start"}, "",
                             where + " is of " + start.param + ", not of --param " + key);
   }
-  const bool fromOrbit = start.type == "period-doubling";
+  // A branch point with a period is one of cycles: the other branch there is
+  // of orbits too.
+  const bool fromCycles = start.type == "branch-point" && start.period > 0.0;
+  const bool fromOrbit = start.type == "period-doubling" || fromCycles;
   if (start.type != "hopf" && start.type != "branch-point" && !fromOrbit) {
     throw scene::InputError({.origin = "--start"}, "",
                             where + " is a " + start.type +
                                 " point; a branch is started from a hopf, branch-point or "
                                 "period-doubling point");
-  }
-  if (start.type == "branch-point" && start.period > 0.0) {
-    throw scene::InputError({.origin = "--start"}, "",
-                            where +
-                                " is a branch point of periodic orbits; a branch is started from "
-                                "a branch point of equilibria (follow the other orbit from a "
-                                "scene whose initial state falls into it)");
   }
   checkEquations(scene);
   model::Parameters at = scene.run.parameters;
@@ -186,11 +182,17 @@ ContinuationResult continueFromPoint(const scene::Scene& scene,
   const bool reduced = isReduced(scene);
   // The reduced equations' flow is in the plane: an orbit's one nontrivial
   // multiplier is positive, and none doubles its period.
-  if (reduced && fromOrbit) {
+  if (reduced && start.type == "period-doubling") {
     throw scene::InputError({.origin = "--start"}, "",
                             where +
                                 " is a period-doubling point; this scene uses the reduced "
                                 "equations, whose orbits do not double");
+  }
+  if (reduced && fromCycles) {
+    throw scene::InputError({.origin = "--start"}, "",
+                            where +
+                                " is a branch point of cycles; the other branch there is started "
+                                "in the full equations (this scene uses the reduced ones)");
   }
   const Eigen::Index size = reduced ? 2 : 4;
   // A Hopf or branch point of the scene's equations, to the file's 12 digits.
@@ -210,7 +212,7 @@ ContinuationResult continueFromPoint(const scene::Scene& scene,
   const analysis::ContinuationSettings settings{.to = to};
   try {
     const model::Parameters& base = scene.run.parameters;
-    if (start.type == "branch-point") {
+    if (start.type == "branch-point" && !fromCycles) {
       result.equilibria = reduced
                               ? analysis::continueReducedFromBranchPoint(
                                     base, parameter, start.state.head<2>(), start.value, settings)
@@ -222,8 +224,10 @@ ContinuationResult continueFromPoint(const scene::Scene& scene,
       return result;
     }
     const analysis::OrbitGuess guess =
-        fromOrbit ? analysis::orbitNearPeriodDoubling(base, parameter, start.state, start.period,
-                                                      start.value, kDoublingAmplitude)
+        fromCycles ? analysis::orbitNearCycleBranchPoint(base, parameter, start.state, start.period,
+                                                         start.value, kDoublingAmplitude)
+        : fromOrbit ? analysis::orbitNearPeriodDoubling(base, parameter, start.state, start.period,
+                                                        start.value, kDoublingAmplitude)
         : reduced
             ? analysis::reducedOrbitNearHopf(base, parameter, start.state.head<2>(), start.value,
                                              kHopfAmplitude)

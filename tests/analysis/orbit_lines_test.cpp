@@ -372,6 +372,82 @@ TEST(OrbitLines, TheElectricZigzag2BranchPointOfCyclesFollowedInGamma) {
   EXPECT_NEAR(onlyBranchPoint(at35).at.param, half.points.back().param, 1e-6);
 }
 
+// The other branch at the branch point of cycles (gamma = 3, kappa = 0.5,
+// h = 0.3575995): started from the symmetric zigzag-2 along the direction
+// that breaks its mirror symmetry, its orbits are not their own mirror images
+// half a period on (by direct simulation: sigma phi_{T/2}(u0) - u0 grows
+// along the branch from the 2e-3 it starts at), their period is the direct
+// flow's return time, and the branch starts at the branch point (its
+// parameter within 1e-5 of it: a pitchfork, p - p_b ~ amplitude^2). It runs
+// below the branch point, steeply (the asymmetry reaches 0.4 within 1e-3 in
+// h), stable down to its fold of cycles, below.
+TEST(OrbitLines, TheOtherBranchAtTheElectricZigzag2BranchPointBreaksItsMirrorSymmetry) {
+  const BranchPointCase c{3.0, 0.362, 0.354, 0.5, 0.1, 0.4, 26.0};
+  const OrbitBranch symmetric = zigzag2Branch(c);
+  const OrbitSpecialPoint& bp = onlyBranchPoint(symmetric);
+  const model::Parameters p = test::params(c.gamma, 0.5, 0.0, c.hStart);
+  const model::ParameterInfo& h = parameter("h");
+  const OrbitGuess guess =
+      orbitNearCycleBranchPoint(p, h, bp.at.state, bp.at.period, bp.at.param, 1e-3);
+  EXPECT_NEAR(guess.param, bp.at.param, 1e-5);
+  EXPECT_NEAR(guess.period, bp.at.period, 1e-2);
+  const Core mirror(-1.0, 1.0, 1.0, -1.0);
+  auto asymmetry = [&](double at, const Core& u0, double period) {
+    model::Parameters here = p;
+    here.h = at;
+    return (mirror.cwiseProduct(flow(model::FullModel(here), u0, 0.5 * period)) - u0).norm();
+  };
+  const double initial = asymmetry(guess.param, guess.state, guess.period);
+  EXPECT_GT(initial, 1e-4);
+  model::Parameters from = p;
+  from.h = guess.param;
+  const OrbitBranch other = continueOrbit(from, h, guess.state, guess.period,
+                                          {.to = 0.35, .step = 0.001, .maxPoints = 40});
+  ASSERT_GE(other.points.size(), 10u) << other.stop;
+  const OrbitPoint& far = other.points.back();
+  const double last = asymmetry(far.param, far.state, far.period);
+  model::Parameters end = p;
+  end.h = far.param;
+  const double period = returnTime(model::FullModel(end), far.state, far.period);
+  std::printf(
+      "the other branch: from h = %.9f (branch point %.9f), asymmetry %.3g; at h = %.6f "
+      "asymmetry %.3g, period %.10f (shooting) %.10f (simulation), |mu| %.4f, %s\n",
+      guess.param, bp.at.param, initial, far.param, last, far.period, period,
+      far.largestMultiplier(), std::string(toString(far.motion.motion)).c_str());
+  EXPECT_GT(last, 10.0 * initial);
+  // The shooting's truncation error (RK4, h = 0.005), amplified as beyond
+  // the fold of cycles by |mu| = 38 there: 7e-7 measured. (Further on, the
+  // branch turns back above the branch point with |mu| near 1e4, where the
+  // two periods part by 3e-4.)
+  EXPECT_NEAR(period, far.period, 5e-6);
+  // The pitchfork is supercritical: the new orbits are stable below the
+  // branch point, where the symmetric one is not, down to their own fold of
+  // cycles (0.3562298 at gamma = 3: this code's own number, which the
+  // stability on either side bracket); beyond it the branch turns back,
+  // unstable. By direct simulation at h = 0.357 a perturbation decays.
+  const OrbitSpecialPoint* fold = first(other, OrbitSpecialType::kFoldOfCycles);
+  ASSERT_NE(fold, nullptr) << other.stop;
+  EXPECT_NEAR(fold->at.param, 0.3562298, 1e-6);
+  std::size_t nearest = 0;
+  for (std::size_t i = 0; i <= fold->after; ++i) {
+    const OrbitPoint& q = other.points[i];
+    if (q.param < bp.at.param - 1e-4 && q.param > fold->at.param + 1e-4) {
+      EXPECT_TRUE(q.stable) << q.param;
+    }
+    if (std::abs(q.param - 0.357) < std::abs(other.points[nearest].param - 0.357)) nearest = i;
+  }
+  EXPECT_FALSE(other.points.back().stable);
+  const OrbitPoint& o = other.points[nearest];
+  ASSERT_NEAR(o.param, 0.357, 1e-4);
+  model::Parameters here = p;
+  here.h = o.param;
+  const double rate = growthPerPeriod(model::FullModel(here), o.state, o.period, 1e-4, 6);
+  std::printf("at h = %.6f: |mu| %.6f, growth %.6f a period\n", o.param, o.largestMultiplier(),
+              rate);
+  EXPECT_LT(rate, 1.0);
+  EXPECT_NEAR(rate, o.largestMultiplier(), 0.02);
+}
+
 // Where the orbit has no mirror image of itself half a period on (the
 // circular drift, whose mirror image turns the other way), a branch point
 // is not followed; and an orbit with one that is not at a branch point

@@ -162,6 +162,44 @@ TEST(ContinueCli, StartsTheOtherBranchAtABranchPoint) {
               analysis::pitchforkSpeed(params(-0.5, 0.5, 0.0, 1.0)), 1e-9);
 }
 
+// The electric zigzag-2 (gamma = 3, kappa = 0.5) followed down to its
+// branch point of cycles (h = 0.3575995), and the other branch started
+// there: the pair of orbits that break its mirror symmetry, stable at first
+// (the pitchfork is supercritical), then through their own fold of cycles
+// at h = 0.3562298 (OrbitLines checks it by simulation).
+TEST(ContinueCli, StartsTheAsymmetricBranchAtABranchPointOfCycles) {
+  TempDir dir;
+  const fs::path points = dir.path() / "points.json", table = dir.path() / "other.csv";
+  const std::string scene = std::string(SPP_SOURCE_DIR) +
+                            "/scenes/electric/zigzag1.toml --set model.gamma=3.0 --set "
+                            "model.h=0.362 --set model.kappa=0.5 --set initial.v=[0.5,0.1] --set "
+                            "initial.S=[0.4,0.0]";
+  ProgramResult r =
+      runSpp("continue " + scene + " --param model.h --to 0.354 --points " + points.string());
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  ASSERT_EQ(r.out.rfind("branch-point model.h = 0.35759", 0), 0u) << r.out;
+  r = runSpp("continue " + scene + " --param model.h --to 0.35 --start " + points.string() +
+             "#1 --table " + table.string());
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  ASSERT_EQ(r.out.rfind("fold-of-cycles model.h = ", 0), 0u) << r.out;
+  EXPECT_NEAR(std::stod(r.out.substr(25)), 0.3562298, 1e-6) << r.out;
+  // Stable below the branch point, a little away from it (next to it the
+  // critical multiplier is 1 to 1e-6 and trades places with the trivial one).
+  std::istringstream rows(readFile(table));
+  std::string row;
+  std::getline(rows, row);
+  std::getline(rows, row);
+  EXPECT_NEAR(std::stod(row), 0.3575995, 1e-5) << row;  // the first: at the point
+  int stableBelow = 0;
+  while (std::getline(rows, row)) {
+    const double h = std::stod(row);
+    if (h > 0.3563 && h < 0.3574 && row.find(",true,zigzag-2,") != std::string::npos) {
+      ++stableBelow;
+    }
+  }
+  EXPECT_GT(stableBelow, 0);
+}
+
 // The Hopf point found in g followed in gamma: the line g*(gamma) of Eq. 48
 // as name,x,y rows, x = gamma, y = g, to 1e-6 (the line is solved to 1e-11).
 TEST(ContinueCli, FollowsTheHopfPointInASecondParameter) {
@@ -389,7 +427,7 @@ TEST(ContinueCli, RefusesWhatItCannotFollowWithOneLine) {
   const fs::path doubling = dir.path() / "doubling.json";
   std::ofstream(doubling) << R"([{"id": 1, "type": "period-doubling", "param": "model.g", )"
                           << R"("value": 0.24, "period": 30, "state": [0.1, 0.2]}])";
-  // A branch point of cycles (it has a period): no switching there.
+  // A branch point of cycles (it has a period) whose state is no orbit.
   const fs::path cycles = dir.path() / "cycles.json";
   std::ofstream(cycles) << R"([{"id": 1, "type": "branch-point", "param": "model.g", )"
                         << R"("value": 0.6, "period": 27, "state": [0.1, 0.2, 0.0, 0.0]}])";
@@ -404,7 +442,9 @@ TEST(ContinueCli, RefusesWhatItCannotFollowWithOneLine) {
       {"continue " + reduced + " --param model.g --to 0.3 --start " + doubling.string() + "#1",
        "whose orbits do not double"},
       {"continue " + kFalling + " --param model.g --to 0.8 --start " + cycles.string() + "#1",
-       "--start: error: point 1 is a branch point of periodic orbits"},
+       "--start: error: no orbit from point 1: shooting finds no orbit at the point"},
+      {"continue " + reduced + " --param model.g --to 0.3 --start " + cycles.string() + "#1",
+       "is a branch point of cycles; the other branch there is started in the full equations"},
       {"continue " + kFalling + " --param model.gg --to 1", "--param: error: expected one of"},
       {"continue " + kFalling + " --param model.kappa --to -1", "--to: error: must be > 0"},
       {"continue " + kFalling + " --param model.g", "--to: error: is required for a scene"},
