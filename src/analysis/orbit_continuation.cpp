@@ -574,6 +574,19 @@ OrbitGuess nearHopf(const model::Parameters& base, const model::ParameterInfo& p
   return {.param = (*found)[kD + 1], .state = found->template head<kD>(), .period = (*found)[kD]};
 }
 
+// The shooting equations at a stored orbit x = (u0, T, p) of an earlier
+// run, anchored and wound there: where a new branch starts from it.
+template <class Flow>
+Orbits<Flow> storedOrbits(const model::Parameters& base, const model::ParameterInfo& parameter,
+                          const arclength::Vector<Flow::kDim + 2>& x) {
+  model::Parameters at = base;
+  parameter.of(at) = x[Flow::kDim + 1];
+  Orbits<Flow> orbits(at, parameter);
+  orbits.anchorAt(x);
+  orbits.windAt(x);
+  return orbits;
+}
+
 template <class Flow>
 OrbitGuess nearPeriodDoubling(const model::Parameters& base, const model::ParameterInfo& parameter,
                               const typename Flow::U& state, double period, double value,
@@ -581,13 +594,9 @@ OrbitGuess nearPeriodDoubling(const model::Parameters& base, const model::Parame
   constexpr int kD = Flow::kDim, kN = kD + 2;
   using Y = arclength::Vector<kN>;
   using U = typename Flow::U;
-  model::Parameters at = base;
-  parameter.of(at) = value;
-  Orbits<Flow> orbits(at, parameter);
   Y x;
   x << state, period, value;
-  orbits.anchorAt(x);
-  orbits.windAt(x);
+  Orbits<Flow> orbits = storedOrbits<Flow>(base, parameter, x);
   // The stored orbit, to the file's digits, converged again at its value.
   Y fixed = Y::Zero();
   fixed[kD + 1] = 1.0;
@@ -630,13 +639,9 @@ OrbitGuess nearCycleBranchPoint(const model::Parameters& base,
   constexpr int kD = Flow::kDim, kN = kD + 2;
   using Y = arclength::Vector<kN>;
   using U = typename Flow::U;
-  model::Parameters at = base;
-  parameter.of(at) = value;
-  Orbits<Flow> orbits(at, parameter);
   Y x;
   x << state, period, value;
-  orbits.anchorAt(x);
-  orbits.windAt(x);
+  Orbits<Flow> orbits = storedOrbits<Flow>(base, parameter, x);
   // An orbit of these equations at all, to the stored digits (the scene may
   // give other numbers than the run that found it).
   const auto closes = orbits.shoot(state, period, value);
