@@ -29,6 +29,7 @@ add_library(spp_physics STATIC
   analysis/attractor_watch.cpp
   analysis/motion_classifier.cpp
   analysis/phase_fixed_points.cpp
+  analysis/saddle_loop.cpp
   analysis/stability.cpp
   analysis/equilibrium_continuation.cpp
   analysis/orbit_continuation.cpp

@@ -8,6 +8,8 @@
 #include <optional>
 #include <stdexcept>
 
+#include "analysis/phase_fixed_points.h"
+#include "analysis/saddle_loop.h"
 #include "analysis/winding_bound.h"
 #include "model/angles.h"
 #include "model/reduced_model.h"
@@ -273,8 +275,145 @@ Verdict probeAt(const scene::Sweep& sweep, int i, double y, Motion below, Motion
 
 }  // namespace
 
+namespace {
+
+// The loop's zero is found to this (in y): far below the bisection's ytol.
+constexpr double kLoopTolerance = 1e-10;
+// How far from a bisected change a loop's zero may lie and be taken for
+// it, in bisection tolerances: near g = 0 the bisection misses the loop by
+// more than its tolerance (1.2e-6 at gamma = 1.6 and 1.7, kappa = 0.75,
+// where the saddle's unstable manifold, integrated alone, stops winding
+// between the zero and the bisected point: the orbits there take longer
+// than the classifying runs to settle).
+constexpr double kLoopWidth = 10.0;
+// Columns a chain takes in turn (reducedTransitionLine): its first is
+// searched from the bottom row, the others from the line's course.
+constexpr int kChainColumns = 8;
+// Times a predicted bracket is widened (by 4) before its column is searched
+// from the bottom row.
+constexpr int kWidenings = 3;
+
+// The parameters of column i at y.
+model::Parameters parametersAt(const scene::Sweep& sweep, int i, double y) {
+  return reducedRunAt(sweep, i, y).parameters;
+}
+
+// The saddle loop whose split changes sign within `width` of y at column i,
+// from passing (below) to turning back (above), tried at each of the
+// reduced equations' saddles there in each sense of turning; with its zero.
+std::optional<std::pair<analysis::SaddleLoop, double>> loopAt(const scene::Sweep& sweep, int i,
+                                                              double y, double width) {
+  const model::Parameters p = parametersAt(sweep, i, y);
+  for (const analysis::PhaseFixedPoint& f :
+       analysis::findPhaseFixedPoints(model::ReducedModel(p), 16, 8)) {
+    if (f.stability != analysis::Stability::kSaddle) continue;
+    for (const int winding : {1, -1}) {
+      analysis::SaddleLoop loop{.saddle = {f.phi, f.psi}, .winding = winding};
+      const auto zero =
+          analysis::saddleLoopZero(p, sweep.y->key.member, y, width / 4.0, loop, kLoopTolerance);
+      if (zero && std::abs(*zero - y) <= width) return std::pair{loop, *zero};
+    }
+  }
+  return std::nullopt;
+}
+
+// The below -> above change at column i inside a bracket about `predicted`,
+// `step` either side, widened where an end is not what it should be
+// (`below` at the bottom, not `below` at the top), then bisected; NaN where
+// no such bracket is found within the y axis.
+double predictedPoint(const scene::Sweep& sweep, int i, double predicted, double step, Motion below,
+                      Motion above, double ytol) {
+  const double yMin = std::min(sweep.y->from, sweep.y->to);
+  const double yMax = std::max(sweep.y->from, sweep.y->to);
+  for (int k = 0; k <= kWidenings; ++k, step *= 4.0) {
+    const double lo = std::max(predicted - step, yMin), hi = std::min(predicted + step, yMax);
+    if (!(lo < hi)) return kNaN;
+    simulation::InitialState end;
+    const Verdict atLo = probeAt(sweep, i, lo, below, above, nullptr, &end, 0.0);
+    if (atLo.motion != below) continue;
+    const Verdict atHi = probeAt(sweep, i, hi, below, above, &end, nullptr, 0.0);
+    if (atHi.motion == below) continue;
+    return bisect(sweep, i,
+                  {.lo = lo,
+                   .hi = hi,
+                   .atLo = atLo.motion,
+                   .atHi = atHi.motion,
+                   .branch = end,
+                   .periodLo = atLo.period,
+                   .periodHi = atHi.period},
+                  below, above, ytol);
+  }
+  return kNaN;
+}
+
+// Columns [first, last) in order. The first, and any whose predicted search
+// fails, is searched from the bottom row (columnPoint). The others follow
+// the line's course: the points before extrapolated (to second order from
+// three), and
+//  - with `loops`, where the change is a saddle loop's (its split changes
+//    sign within kLoopWidth ytol of the change found), the loop's zero,
+//    followed from column to column by a root finder on its split (a few
+//    manifolds integrated over some tens of time units each, in place of a
+//    bisection's twenty classifying runs of hundreds); where the loop is
+//    lost (its saddle gone, as at kappa = 0.2, gamma > 2.1, where the
+//    reduction's speed jumps before any loop forms), the change is found
+//    again;
+//  - else a bracket about the prediction, bisected (predictedPoint): a
+//    dozen classifying runs in place of the column's rows and twenty.
+// A loop's zero outside the y axis is no point (the bisection looks between
+// its rows only); the loop is kept.
+void chain(const scene::Sweep& sweep, int first, int last, Motion below, Motion above, double ytol,
+           bool loops, std::vector<double>& found) {
+  std::optional<analysis::SaddleLoop> loop;
+  std::vector<double> course;  // the points of the columns before, in order, since the last gap
+  const double yMin = std::min(sweep.y->from, sweep.y->to);
+  const double yMax = std::max(sweep.y->from, sweep.y->to);
+  for (int i = first; i < last; ++i) {
+    double& point = found[static_cast<std::size_t>(i)];
+    if (!course.empty()) {
+      const std::size_t n = course.size();
+      const double* z = course.data() + n;
+      const double predicted = n >= 3   ? 3.0 * z[-1] - 3.0 * z[-2] + z[-3]
+                               : n == 2 ? 2.0 * z[-1] - z[-2]
+                                        : z[-1];
+      // What the extrapolation leaves unknown: the next order's difference.
+      const double step = n >= 3   ? 0.5 * std::abs(z[-1] - 2.0 * z[-2] + z[-3]) + ytol
+                          : n == 2 ? 0.25 * std::abs(z[-1] - z[-2]) + ytol
+                                   : 1e-3 + ytol;
+      if (loop) {
+        if (const auto zero =
+                analysis::saddleLoopZero(parametersAt(sweep, i, predicted), sweep.y->key.member,
+                                         predicted, step, *loop, kLoopTolerance)) {
+          point = *zero >= yMin && *zero <= yMax ? *zero : kNaN;
+          course.push_back(*zero);
+          continue;
+        }
+        loop.reset();
+      } else {
+        point = predictedPoint(sweep, i, predicted, step, below, above, ytol);
+        if (std::isfinite(point)) {
+          course.push_back(point);
+          continue;
+        }
+      }
+    }
+    point = columnPoint(sweep, i, below, above, ytol);
+    course.clear();
+    if (!std::isfinite(point)) continue;
+    course.push_back(point);
+    if (!loops) continue;
+    if (const auto l = loopAt(sweep, i, point, kLoopWidth * ytol)) {
+      loop = l->first;
+      point = course.back() = l->second;
+    }
+  }
+}
+
+}  // namespace
+
 ComputedLine reducedTransitionLine(const scene::Sweep& sweep, Motion below, Motion above,
-                                   double ytol, unsigned threads, const std::string& name) {
+                                   double ytol, unsigned threads, const std::string& name,
+                                   bool loops) {
   if (sweep.isScan()) {
     throw std::invalid_argument("a computed line needs a sweep with two axes: " + sweep.path +
                                 " has no y axis");
@@ -282,10 +421,13 @@ ComputedLine reducedTransitionLine(const scene::Sweep& sweep, Motion below, Moti
   if (!(ytol > 0.0)) throw std::invalid_argument("ytol must be positive");
   std::vector<double> found(static_cast<std::size_t>(sweep.x.steps), kNaN);
   util::WorkerPool pool(threads);
-  // A column is one task: its rows follow the `below` branch upwards, one
-  // after the other.
-  util::parallelFor(pool, found.size(), [&](std::size_t c) {
-    found[c] = columnPoint(sweep, static_cast<int>(c), below, above, ytol);
+  // A chain of columns is one task (chain): each column after its first
+  // follows the line from the ones before it.
+  const int chains = (sweep.x.steps + kChainColumns - 1) / kChainColumns;
+  util::parallelFor(pool, static_cast<std::size_t>(chains), [&](std::size_t c) {
+    const int first = static_cast<int>(c) * kChainColumns;
+    chain(sweep, first, std::min(first + kChainColumns, sweep.x.steps), below, above, ytol, loops,
+          found);
   });
   ComputedLine line{name, {}};
   for (int i = 0; i < sweep.x.steps; ++i) line.points.emplace_back(sweep.x.value(i), found[i]);
@@ -294,7 +436,7 @@ ComputedLine reducedTransitionLine(const scene::Sweep& sweep, Motion below, Moti
 
 ComputedLine saddleHomoclinicLine(const scene::Sweep& sweep, unsigned threads) {
   return reducedTransitionLine(sweep, Motion::kCircularDrift, Motion::kZigzag1, 1e-6, threads,
-                               "saddle-homoclinic");
+                               "saddle-homoclinic", true);
 }
 
 ComputedLine circularZigzagLine(const scene::Sweep& sweep, unsigned threads) {

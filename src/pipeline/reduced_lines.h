@@ -61,17 +61,31 @@ analysis::Motion reducedMotionAt(const scene::Sweep& sweep, int i, double y, ana
 // X -> above or below -> X (an interval of `below` or `above` narrower than
 // a row: reduced_lines.cpp, bisect) counts too. The column's rows above the
 // first change are not run; nor are rows where `below` is a winding motion
-// and no orbit can wind (analysis::windingPossible). One point a column, (x,
-// NaN) where there is none, which breaks the line. Columns run in parallel
-// on `threads` threads (0: one a core). Throws std::invalid_argument for a
-// one-axis scan or ytol <= 0.
+// and no orbit can wind (analysis::windingPossible).
+//
+// Columns are taken in chains of eight: the first of a chain is searched so;
+// the next ones follow the line's course from the points before them (the
+// change inside a bracket about their extrapolation, bisected), and are
+// searched from the bottom row where that bracket holds no change. With
+// `loops`, where the change found is a saddle's loop round the cylinder
+// (analysis/saddle_loop.h: its split changes sign within 1e-5 of it), the
+// point is the loop's zero instead, to 1e-10, and the next columns of the
+// chain follow that loop by its split (reduced_lines.cpp, chain, says why
+// and where it is lost). One point a column, (x, NaN) where there is none,
+// which breaks the line. Chains run in parallel on `threads` threads (0: one
+// a core), each the same whatever the threads. Throws std::invalid_argument
+// for a one-axis scan or ytol <= 0.
 ComputedLine reducedTransitionLine(const scene::Sweep& sweep, analysis::Motion below,
                                    analysis::Motion above, double ytol, unsigned threads,
-                                   const std::string& name);
+                                   const std::string& name, bool loops = false);
 
-// circular-drift -> zigzag-1 (gravity, Figs 1(a), 1(b) and 10), ytol 1e-6.
+// circular-drift -> zigzag-1 (gravity, Figs 1(a), 1(b) and 10), ytol 1e-6,
+// with loops: the line is the saddle's homoclinic orbit, where the
+// circular-drift orbit ends (Fig 10).
 ComputedLine saddleHomoclinicLine(const scene::Sweep& sweep, unsigned threads);
-// circular -> zigzag-1 (electric-like force, Fig 6), ytol 1e-6.
+// circular -> zigzag-1 (electric-like force, Fig 6), ytol 1e-6, without
+// loops: the circular orbit outlives the saddles' loop, which is where
+// zigzag-1 appears (8.7e-6 below the line at gamma = 1.4, 1.5e-6 at 3).
 ComputedLine circularZigzagLine(const scene::Sweep& sweep, unsigned threads);
 
 }  // namespace spp::pipeline

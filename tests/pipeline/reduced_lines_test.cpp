@@ -9,6 +9,7 @@
 
 #include "analysis/analytic.h"
 #include "analysis/phase_fixed_points.h"
+#include "analysis/saddle_loop.h"
 #include "model/angles.h"
 #include "pipeline/classify_run.h"
 #include "scene/overrides.h"
@@ -148,7 +149,77 @@ TEST(ReducedLines, SaddleHomoclinicLineIsWhereTheSaddlesManifoldStopsWinding) {
     const double line = saddleHomoclinicLine(sweep, 2).points.at(0).y();
     const double connection =
         saddleConnection(sweep.runAt(0, 0, 0).parameters, &model::Parameters::g, c.lo, c.hi);
-    EXPECT_NEAR(line, connection, 1e-6) << c.file << " at gamma " << c.gamma;
+    // The bisected change, pinned to the saddle loop's zero (saddle_loop.h).
+    EXPECT_NEAR(line, connection, 1e-8) << c.file << " at gamma " << c.gamma;
+  }
+}
+
+// Past a chain's first column the line follows the saddle loop (its split's
+// zero, extrapolated from column to column) rather than bisecting: at
+// gamma = 1.7 and 2.3 of a chain from 1.6 (kappa 0.75, not the shipped
+// columns' spacing) each point is the manifold's connection to 1e-8. The
+// bisection alone, in the same columns, is within its 1e-6 of it at 2.3 and
+// 1.25e-6 off at 1.7 (g = 0.017: the orbits there take longer than the
+// classifying runs to settle), which must come out differently.
+TEST(ReducedLines, SaddleHomoclinicLineFollowsTheLoopAlongAChain) {
+  const scene::Sweep sweep =
+      sweepOf(kGravity,
+              "x = { key = \"model.gamma\", from = 1.6, to = 2.3, steps = 8 }\n"
+              "y = { key = \"model.g\", from = 0.0, to = 0.3, steps = 7 }\n");
+  const ComputedLine line = saddleHomoclinicLine(sweep, 2);
+  const ComputedLine bisected =
+      reducedTransitionLine(sweep, Motion::kCircularDrift, Motion::kZigzag1, 1e-6, 2, "bisected");
+  ASSERT_EQ(line.points.size(), 8u);
+  struct Column {
+    int i;
+    double lo, hi;
+    bool bisectionMisses;  // by more than its 1e-6
+  };
+  for (const Column& c : {Column{1, 0.0165, 0.0175, true}, Column{7, 0.095, 0.11, false}}) {
+    const double connection =
+        saddleConnection(sweep.runAt(c.i, 0, 0).parameters, &model::Parameters::g, c.lo, c.hi);
+    EXPECT_NEAR(line.points[c.i].y(), connection, 1e-8) << "gamma " << line.points[c.i].x();
+    const double miss = std::abs(bisected.points[c.i].y() - connection);
+    if (c.bisectionMisses) {
+      EXPECT_GT(miss, 1e-6) << "gamma " << line.points[c.i].x();
+    } else {
+      EXPECT_LT(miss, 5e-7) << "gamma " << line.points[c.i].x();
+    }
+  }
+  for (int i = 0; i < 8; ++i) {
+    EXPECT_NEAR(line.points[i].y(), bisected.points[i].y(), 1.5e-6)
+        << "gamma " << line.points[i].x();
+  }
+}
+
+// At kappa 0.2 the saddle is gone below the line from gamma 2.1 on: the
+// loop is lost there and the chain bisects again, so the columns beyond
+// agree with the bisection's own line to its tolerance, and those before it
+// with the loop's zero.
+TEST(ReducedLines, SaddleHomoclinicLineBisectsWhereTheLoopIsLost) {
+  const scene::Sweep sweep =
+      sweepOf("../gravity/zigzag1.toml",
+              "x = { key = \"model.gamma\", from = 1.9, to = 2.6, steps = 8 }\n"
+              "y = { key = \"model.g\", from = 0.5, to = 1.2, steps = 8 }\n");
+  ASSERT_EQ(sweep.runAt(0, 0, 0).parameters.kappa, 0.2);
+  const ComputedLine line = saddleHomoclinicLine(sweep, 2);
+  const ComputedLine bisected =
+      reducedTransitionLine(sweep, Motion::kCircularDrift, Motion::kZigzag1, 1e-6, 2, "bisected");
+  for (int i = 0; i < 8; ++i) {
+    ASSERT_TRUE(std::isfinite(line.points[i].y())) << i;
+    EXPECT_NEAR(line.points[i].y(), bisected.points[i].y(), 1e-6) << "gamma " << line.points[i].x();
+  }
+  // gamma = 1.9 has the loop; 2.5 has no saddle near the line at all.
+  analysis::SaddleLoop loop{.saddle = {model::kPi / 2.0, model::kPi / 2.0}, .winding = 1};
+  const auto zero = analysis::saddleLoopZero(sweep.runAt(0, 0, 0).parameters, &model::Parameters::g,
+                                             line.points[0].y(), 1e-6, loop, 1e-12);
+  ASSERT_TRUE(zero);
+  EXPECT_NEAR(line.points[0].y(), *zero, 1e-9);
+  model::Parameters at = sweep.runAt(6, 0, 0).parameters;
+  at.g = line.points[6].y();
+  for (const analysis::PhaseFixedPoint& f :
+       analysis::findPhaseFixedPoints(model::ReducedModel(at), 16, 8)) {
+    EXPECT_NE(f.stability, analysis::Stability::kSaddle) << f.phi << ", " << f.psi;
   }
 }
 
