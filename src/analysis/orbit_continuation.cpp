@@ -29,6 +29,8 @@ constexpr double kHomoclinicGrowth = 12.0;
 // Or the branch stalls with its tangent this close to the period's axis
 // (dp/dT ~ exp(-lambda T) on the approach).
 constexpr double kHomoclinicSlope = 1e-6;
+// And its orbit passes a saddle this near (passesASaddle).
+constexpr double kSaddleReach = 0.5;
 // Periods the classifier is given to name an orbit.
 constexpr int kClassifiedPeriods = 8;
 
@@ -389,6 +391,40 @@ double homoclinicEnd(const std::vector<OrbitPoint>& points) {
   return last + direction * 0.5 * (lo + hi);
 }
 
+// Whether the orbit passes a saddle: from its slowest point, where a
+// homoclinic orbit lingers, Newton's method reaches an equilibrium with
+// eigenvalues on both sides of the imaginary axis within kSaddleReach of
+// it. The reduced saddle at gamma = 3, kappa = 0.75 is weak (its
+// eigenvalues 0.96 and -0.13), so the last orbit of its branch, 1e-14 from
+// the end, still passes 0.01 to 0.1 from it: nearness alone tells little.
+template <class Flow>
+bool passesASaddle(const Orbits<Flow>& orbits, const OrbitPoint& p) {
+  using U = typename Flow::U;
+  using J = typename Flow::J;
+  const Flow flow = orbits.at(p.param);
+  const auto steps = static_cast<long>(std::ceil(p.period * kStepsPerUnit));
+  const double dt = p.period / static_cast<double>(steps);
+  U u = p.state, slowestAt = u;
+  double slowest = INFINITY;
+  for (long k = 0; k < steps; ++k) {
+    const U k1 = flow.derivative(u), k2 = flow.derivative(u + 0.5 * dt * k1),
+            k3 = flow.derivative(u + 0.5 * dt * k2), k4 = flow.derivative(u + dt * k3);
+    if (k1.norm() < slowest) slowest = k1.norm(), slowestAt = u;
+    u += dt / 6.0 * (k1 + 2.0 * k2 + 2.0 * k3 + k4);
+  }
+  U e = slowestAt;
+  for (int k = 0; k < 40 && flow.derivative(e).norm() > 1e-12; ++k) {
+    U step = flow.jacobian(e).partialPivLu().solve(flow.derivative(e));
+    if (!step.allFinite()) return false;
+    if (step.norm() > 0.25 * kSaddleReach) step *= 0.25 * kSaddleReach / step.norm();
+    e -= step;
+    if ((e - slowestAt).norm() > kSaddleReach) return false;
+  }
+  if (!(flow.derivative(e).norm() <= 1e-10)) return false;
+  const Eigen::VectorXcd lambda = Eigen::EigenSolver<J>(flow.jacobian(e)).eigenvalues();
+  return lambda.real().maxCoeff() > 0.0 && lambda.real().minCoeff() < 0.0;
+}
+
 // A special point of a branch of cycles in two parameters: Z = (u0, T, p, q),
 // the equations of the orbit and a test function that is 0 on the line:
 // for a fold of cycles det d(phi_T - u0, phase)/d(u0, T), singular where the
@@ -731,6 +767,16 @@ OrbitBranch continueBranch(const model::Parameters& base, const model::Parameter
   };
   std::array<double, 4> before = tests(branch.points.back(), t, firstJacobian);
   auto endAtHomoclinic = [&](const OrbitPoint& last) {
+    // A homoclinic orbit lingers at its saddle, where the flow stops; an
+    // orbit whose period rises steeply without one near is something else
+    // (the reduced equations' circular-drift at kappa = 0.2, gamma = 3,
+    // where the slaved speed's root is about to vanish on the way round).
+    if (!passesASaddle(orbits, last)) {
+      branch.stop = "no progress beyond " + describeValue(parameter, last.param) +
+                    ": the period rose steeply, to " + util::roughNumberText(last.period) +
+                    ", with no saddle near the orbit: not a homoclinic orbit";
+      return;
+    }
     OrbitSpecialPoint s{
         .type = OrbitSpecialType::kHomoclinic, .at = last, .after = branch.points.size() - 1};
     s.at.param = homoclinicEnd(branch.points);

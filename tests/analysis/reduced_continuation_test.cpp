@@ -129,5 +129,25 @@ TEST(ReducedContinuation, TheCircularDriftOrbitEndsAtTheSaddleHomoclinicPoint) {
   EXPECT_GT(end.at.period, first.period + 10.0);
 }
 
+// At kappa = 0.2, gamma = 3 the circular-drift orbit's branch also stalls
+// with its tangent along the period (near g = 1.40132, where the
+// saddle-homoclinic line of Fig 1(a) is bisected), but no saddle is near its
+// orbits (the reduced equations have none there: the only fixed point moves
+// down, unstable), and its period stays near 19.6: not a homoclinic end,
+// and not named one.
+TEST(ReducedContinuation, ABranchThatStallsWithNoSaddleNearIsNoHomoclinicEnd) {
+  const model::Parameters base = test::params(3.0, 0.2, 1.4013);
+  const Start s = circularDrift(base, 0.0, 1.2);
+  const OrbitBranch b = continueReducedOrbit(base, *model::findParameter("g"), s.state, s.period,
+                                             {.to = 1.6, .step = 0.01, .maxStep = 0.5});
+  ASSERT_FALSE(b.points.empty());
+  EXPECT_EQ(b.points.front().motion.motion, Motion::kCircularDrift);
+  EXPECT_TRUE(b.special.empty()) << b.stop;
+  EXPECT_NE(b.stop.find("no saddle near the orbit"), std::string::npos) << b.stop;
+  EXPECT_GT(b.points.back().param, 1.40132);
+  EXPECT_LT(b.points.back().param, 1.40133);
+  EXPECT_LT(b.points.back().period, 20.0);
+}
+
 }  // namespace
 }  // namespace spp::analysis
