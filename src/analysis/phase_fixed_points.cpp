@@ -14,8 +14,14 @@ namespace {
 using model::kPi;
 using model::kTwoPi;
 
-// Newton from one seed; nullopt if it leaves the domain or does not converge.
-std::optional<Eigen::Vector2d> newton(const model::ReducedModel& m, Eigen::Vector2d x) {
+double torusDistance(double dphi, double dpsi) {
+  return std::hypot(std::remainder(dphi, kTwoPi), std::remainder(dpsi, kPi));
+}
+
+}  // namespace
+
+std::optional<Eigen::Vector2d> refinePhaseFixedPoint(const model::ReducedModel& m,
+                                                     Eigen::Vector2d x) {
   for (int i = 0; i < 40; ++i) {
     const Eigen::Vector2d f = m.flow(x[0], x[1]);
     if (!f.allFinite()) return std::nullopt;
@@ -31,12 +37,6 @@ std::optional<Eigen::Vector2d> newton(const model::ReducedModel& m, Eigen::Vecto
   const Eigen::Vector2d f = m.flow(x[0], x[1]);
   return f.allFinite() && f.norm() < 1e-10 ? std::optional(x) : std::nullopt;
 }
-
-double torusDistance(double dphi, double dpsi) {
-  return std::hypot(std::remainder(dphi, kTwoPi), std::remainder(dpsi, kPi));
-}
-
-}  // namespace
 
 std::string_view toString(Stability s) {
   switch (s) {
@@ -75,7 +75,7 @@ std::vector<PhaseFixedPoint> findPhaseFixedPoints(const model::ReducedModel& m, 
     for (int k = 0; k < seedsPsi; ++k) {
       // Seeds at cell centres, off the symmetry lines where the flow may be singular.
       const Eigen::Vector2d seed((i + 0.5) * kTwoPi / seedsPhi, (k + 0.5) * kPi / seedsPsi);
-      const std::optional<Eigen::Vector2d> root = newton(m, seed);
+      const std::optional<Eigen::Vector2d> root = refinePhaseFixedPoint(m, seed);
       if (!root) continue;
       const double phi = model::wrap((*root)[0], kTwoPi), psi = model::wrap((*root)[1], kPi);
       // s >= 0 (section 7): a root with s < 0 is the state (phi, psi + pi/2)

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <optional>
 #include <string_view>
 #include <vector>
 
@@ -28,6 +29,11 @@ Eigen::Matrix2d stabilityMatrix(const model::ReducedModel& model, double phi, do
 // Saddle where det L < 0; else stable or unstable by the sign of tr L
 // (neutral within `tolerance` of zero, on a Hopf line).
 Stability classify(const Eigen::Matrix2d& jacobian, double tolerance = 1e-9);
+
+// Newton's method (damped: a step of at most 0.25) from x; nullopt where it
+// leaves the domain or does not converge (|(F, G)| < 1e-10).
+std::optional<Eigen::Vector2d> refinePhaseFixedPoint(const model::ReducedModel& model,
+                                                     Eigen::Vector2d x);
 
 // Newton's method from a grid of seeds over the torus [0, 2 pi) x [0, pi);
 // roots merged modulo the periods; sorted by phi, then psi. Only roots with

@@ -1,10 +1,10 @@
 #include "analysis/saddle_loop.h"
 
 #include <Eigen/Eigenvalues>
-#include <Eigen/LU>
 #include <cmath>
 
 #include "analysis/phase_fixed_points.h"
+#include "integrate/rk4.h"
 #include "model/angles.h"
 
 namespace spp::analysis {
@@ -26,45 +26,50 @@ constexpr double kUnstableStart = 1e-6;
 constexpr double kStableStart = 1e-3;
 // Longer than either passage takes on the papers' planes (under 100).
 constexpr double kLongest = 400.0;
+// A manifold that passes keeps phi moving the winding way on the papers'
+// planes; one whose phi falls back this far is swinging back into a
+// zigzag-1, whose swing may never reach the section. (Chosen, not tuned: a
+// passing manifold taken for one turning back gives a sign without a zero,
+// which kJump refuses.)
 constexpr double kFallBack = 0.2;
+// The split where the unstable manifold turns back before the section.
+constexpr double kTurnedBack = 1.0;
+// The split's largest at the ends of a zero's last bracket.
+constexpr double kJump = 1e-3;
 
-std::optional<Vector2d> saddleNear(const model::ReducedModel& m, Vector2d x) {
-  for (int i = 0; i < 30; ++i) {
-    const Vector2d f = m.flow(x[0], x[1]);
-    if (!f.allFinite()) return std::nullopt;
-    if (f.norm() < 1e-14) break;
-    const Eigen::Matrix2d j = stabilityMatrix(m, x[0], x[1]);
-    x -= j.partialPivLu().solve(f);
-  }
-  const Vector2d f = m.flow(x[0], x[1]);
-  if (!(f.norm() < 1e-11)) return std::nullopt;
-  return x;
-}
+// The reduced flow as integrate::rk4Step takes it.
+struct PhaseFlow {
+  using State = Vector2d;
+  const model::ReducedModel& model;
+  void derivative(const State& y, State& d) const { d = model.flow(y[0], y[1]); }
+};
 
-// Integrates from x (backwards for dt < 0) until phi crosses `section`: psi
-// there; nullopt where phi turns back before it, or the flow fails.
-std::optional<double> psiAtSection(const model::ReducedModel& m, Vector2d x, double dt,
-                                   double section) {
-  auto f = [&](const Vector2d& y) { return m.flow(y[0], y[1]); };
+// Where an integration towards a section ends.
+struct Passage {
+  enum { kCrossed, kTurnedBack, kFailed } end = kFailed;
+  double psi = 0.0;  // where it crossed
+};
+
+// Integrates from x (backwards for dt < 0) until phi crosses `section`.
+Passage toSection(const model::ReducedModel& m, Vector2d x, double dt, double section) {
+  const PhaseFlow flow{m};
   const double towards = section > x[0] ? 1.0 : -1.0;
   double farthest = x[0];
+  Vector2d f, next;
   for (double t = 0.0; t < kLongest; t += std::abs(dt)) {
-    const Vector2d k1 = f(x), k2 = f(x + 0.5 * dt * k1), k3 = f(x + 0.5 * dt * k2),
-                   k4 = f(x + dt * k3);
-    const Vector2d next = x + dt / 6.0 * (k1 + 2.0 * k2 + 2.0 * k3 + k4);
-    if (!next.allFinite()) return std::nullopt;
+    flow.derivative(x, f);
+    integrate::rk4Step(flow, x, f, dt, next);
+    if (!next.allFinite()) return {};
     if ((next[0] - section) * (x[0] - section) <= 0.0) {
       const double s = (section - x[0]) / (next[0] - x[0]);
-      return x[1] + s * (next[1] - x[1]);
+      return {Passage::kCrossed, x[1] + s * (next[1] - x[1])};
     }
-    // Turned back: on the way round a winding orbit's phi does not fall back
-    // (dphi/dt keeps its sign); one that does is swinging back into a
-    // zigzag-1, whose swing may never reach the section.
+    // Turned back: phi fell back kFallBack from the farthest it reached.
     farthest = towards > 0.0 ? std::max(farthest, next[0]) : std::min(farthest, next[0]);
-    if (towards * (farthest - next[0]) > kFallBack) return std::nullopt;
+    if (towards * (farthest - next[0]) > kFallBack) return {Passage::kTurnedBack};
     x = next;
   }
-  return std::nullopt;
+  return {};
 }
 
 // pi where the flow repeats when phi gains pi (the electric-like force
@@ -80,7 +85,7 @@ double turnOf(const model::ReducedModel& m) {
 }  // namespace
 
 std::optional<double> saddleLoopSplit(const model::ReducedModel& m, SaddleLoop& loop) {
-  const std::optional<Vector2d> saddle = saddleNear(m, loop.saddle);
+  const std::optional<Vector2d> saddle = refinePhaseFixedPoint(m, loop.saddle);
   if (!saddle) return std::nullopt;
   loop.saddle = *saddle;
   const Eigen::EigenSolver<Eigen::Matrix2d> es(stabilityMatrix(m, (*saddle)[0], (*saddle)[1]));
@@ -98,19 +103,21 @@ std::optional<double> saddleLoopSplit(const model::ReducedModel& m, SaddleLoop& 
   if (stable[0] * w > 0.0) stable = -stable;
   const double turn = turnOf(m);
   const double sectionOffset = w * kSectionOffset;
-  const auto psiUnstable = psiAtSection(m, *saddle + kUnstableStart * unstable, kStep,
-                                        (*saddle)[0] + w * turn - sectionOffset);
-  const auto psiStable =
-      psiAtSection(m, *saddle + kStableStart * stable, -kStep, (*saddle)[0] - sectionOffset);
-  if (!psiStable) return std::nullopt;
-  if (!psiUnstable) return 1.0;
+  const Passage arriving =
+      toSection(m, *saddle + kStableStart * stable, -kStep, (*saddle)[0] - sectionOffset);
+  if (arriving.end != Passage::kCrossed) return std::nullopt;
+  const Passage leaving = toSection(m, *saddle + kUnstableStart * unstable, kStep,
+                                    (*saddle)[0] + w * turn - sectionOffset);
+  if (leaving.end == Passage::kTurnedBack) return kTurnedBack;
+  if (leaving.end == Passage::kFailed) return std::nullopt;
   // Which side of the stable manifold passes on: the side the unstable
   // eigenvector (pointing the winding way) lies on, read along the
   // section's direction (0, 1) in the eigenvectors' basis.
   Eigen::Matrix2d basis;
   basis << -stable, unstable;
   const double side = basis.partialPivLu().solve(Vector2d(0.0, 1.0))[1];
-  const double split = *psiUnstable - *psiStable;
+  // psi's period is pi: a loop may come back with psi a turn on.
+  const double split = std::remainder(leaving.psi - arriving.psi, model::kPi);
   return side > 0.0 ? -split : split;
 }
 
@@ -138,6 +145,8 @@ std::optional<double> saddleLoopZero(const model::Parameters& base, double model
     fb = *f;
   }
   if ((fb < 0.0) == (fa < 0.0)) return std::nullopt;
+  // The ends' values as the split gave them (the Illinois step halves fa).
+  double splitA = fa, splitB = fb;
   for (int k = 0; k < 100 && std::abs(b - a) > tolerance; ++k) {
     double c = b - fb * (b - a) / (fb - fa);
     if (!(c > std::min(a, b) && c < std::max(a, b))) c = 0.5 * (a + b);
@@ -147,12 +156,19 @@ std::optional<double> saddleLoopZero(const model::Parameters& base, double model
     if ((*fc < 0.0) != (fb < 0.0)) {
       a = b;
       fa = fb;
+      splitA = splitB;
     } else {
       fa *= 0.5;  // the same end kept again: the Illinois step
     }
     b = c;
-    fb = *fc;
+    fb = splitB = *fc;
   }
+  // A zero, not a jump: the split small at both ends of the last bracket
+  // (it changes by 1.5e3 a unit of g at gamma = 3, kappa = 0.75, so 1e-7
+  // at 1e-10 from the zero), not the turned-back stand-in at one of them
+  // (a manifold that turns back on one side and passes far off on the
+  // other, with no loop between).
+  if (!(std::max(std::abs(splitA), std::abs(splitB)) < kJump)) return std::nullopt;
   return 0.5 * (a + b);
 }
 

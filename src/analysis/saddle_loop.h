@@ -31,9 +31,10 @@ struct SaddleLoop {
 // + 2 pi, or + pi where the flow repeats in pi: the electric-like force's).
 // Signed so that it is negative where the unstable manifold passes the
 // image and winds on (the winding orbit exists), positive where it turns
-// back; 1 where it turns back before the section. nullopt where Newton's
-// method finds no saddle near loop.saddle or the stable manifold does not
-// reach the section.
+// back; 1 where it turns back before the section. The difference is taken
+// modulo pi, psi's period. nullopt where Newton's method finds no saddle
+// near loop.saddle, or either manifold's integration fails (the flow
+// singular on the way) or does not reach the section in 400 time units.
 inline constexpr double kSectionOffset = 0.4;
 std::optional<double> saddleLoopSplit(const model::ReducedModel& model, SaddleLoop& loop);
 
@@ -42,8 +43,11 @@ std::optional<double> saddleLoopSplit(const model::ReducedModel& model, SaddleLo
 // `tolerance`: bracketed from the guess in steps of `step`, doubling (at
 // most kBracketSteps), up where the split is negative and down where it is
 // positive, then the Illinois method; loop.saddle follows it. nullopt where
-// no bracket is found or the split cannot be evaluated on the way.
-inline constexpr int kBracketSteps = 6;
+// no bracket is found, the split cannot be evaluated on the way, or the
+// sign changes by a jump, not through zero (the split over 1e-3 at an end
+// of the last bracket: a manifold turning back on one side, passing far off
+// on the other).
+inline constexpr int kBracketSteps = 8;
 std::optional<double> saddleLoopZero(const model::Parameters& base, double model::Parameters::*y,
                                      double guess, double step, SaddleLoop& loop, double tolerance);
 

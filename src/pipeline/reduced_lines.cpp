@@ -281,11 +281,12 @@ namespace {
 constexpr double kLoopTolerance = 1e-10;
 // How far from a bisected change a loop's zero may lie and be taken for
 // it, in bisection tolerances: near g = 0 the bisection misses the loop by
-// more than its tolerance (1.2e-6 at gamma = 1.6 and 1.7, kappa = 0.75,
-// where the saddle's unstable manifold, integrated alone, stops winding
-// between the zero and the bisected point: the orbits there take longer
-// than the classifying runs to settle).
-constexpr double kLoopWidth = 10.0;
+// more than its tolerance (1.25e-6 at gamma = 1.7, kappa = 0.75, where the
+// saddle's unstable manifold, integrated alone, stops winding between the
+// zero and the bisected point: the orbits there take longer than the
+// classifying runs to settle). Under Fig 6's 8.7e-6 between the saddles'
+// loop and where the circular orbit ends (circularZigzagLine).
+constexpr double kLoopWidth = 4.0;
 // Columns a chain takes in turn (reducedTransitionLine): its first is
 // searched from the bottom row, the others from the line's course.
 constexpr int kChainColumns = 8;
@@ -363,13 +364,14 @@ double predictedPoint(const scene::Sweep& sweep, int i, double predicted, double
 // A loop's zero outside the y axis is no point (the bisection looks between
 // its rows only); the loop is kept.
 void chain(const scene::Sweep& sweep, int first, int last, Motion below, Motion above, double ytol,
-           bool loops, std::vector<double>& found) {
+           bool loops, std::vector<double>& found, std::vector<FoundBy>& foundBy) {
   std::optional<analysis::SaddleLoop> loop;
   std::vector<double> course;  // the points of the columns before, in order, since the last gap
   const double yMin = std::min(sweep.y->from, sweep.y->to);
   const double yMax = std::max(sweep.y->from, sweep.y->to);
   for (int i = first; i < last; ++i) {
     double& point = found[static_cast<std::size_t>(i)];
+    FoundBy& how = foundBy[static_cast<std::size_t>(i)];
     if (!course.empty()) {
       const std::size_t n = course.size();
       const double* z = course.data() + n;
@@ -385,6 +387,7 @@ void chain(const scene::Sweep& sweep, int first, int last, Motion below, Motion 
                 analysis::saddleLoopZero(parametersAt(sweep, i, predicted), sweep.y->key.member,
                                          predicted, step, *loop, kLoopTolerance)) {
           point = *zero >= yMin && *zero <= yMax ? *zero : kNaN;
+          how = FoundBy::kLoop;
           course.push_back(*zero);
           continue;
         }
@@ -392,19 +395,23 @@ void chain(const scene::Sweep& sweep, int first, int last, Motion below, Motion 
       } else {
         point = predictedPoint(sweep, i, predicted, step, below, above, ytol);
         if (std::isfinite(point)) {
+          how = FoundBy::kBracket;
           course.push_back(point);
           continue;
         }
       }
     }
     point = columnPoint(sweep, i, below, above, ytol);
+    how = FoundBy::kSearch;
     course.clear();
     if (!std::isfinite(point)) continue;
     course.push_back(point);
     if (!loops) continue;
     if (const auto l = loopAt(sweep, i, point, kLoopWidth * ytol)) {
       loop = l->first;
-      point = course.back() = l->second;
+      course.back() = l->second;
+      point = l->second >= yMin && l->second <= yMax ? l->second : kNaN;
+      how = FoundBy::kSearchedLoop;
     }
   }
 }
@@ -420,6 +427,7 @@ ComputedLine reducedTransitionLine(const scene::Sweep& sweep, Motion below, Moti
   }
   if (!(ytol > 0.0)) throw std::invalid_argument("ytol must be positive");
   std::vector<double> found(static_cast<std::size_t>(sweep.x.steps), kNaN);
+  std::vector<FoundBy> foundBy(found.size(), FoundBy::kSearch);
   util::WorkerPool pool(threads);
   // A chain of columns is one task (chain): each column after its first
   // follows the line from the ones before it.
@@ -427,9 +435,9 @@ ComputedLine reducedTransitionLine(const scene::Sweep& sweep, Motion below, Moti
   util::parallelFor(pool, static_cast<std::size_t>(chains), [&](std::size_t c) {
     const int first = static_cast<int>(c) * kChainColumns;
     chain(sweep, first, std::min(first + kChainColumns, sweep.x.steps), below, above, ytol, loops,
-          found);
+          found, foundBy);
   });
-  ComputedLine line{name, {}};
+  ComputedLine line{name, {}, foundBy};
   for (int i = 0; i < sweep.x.steps; ++i) line.points.emplace_back(sweep.x.value(i), found[i]);
   return line;
 }

@@ -14,10 +14,19 @@
 // the circular / zigzag-1 line of Fig 6 (thin dotted).
 namespace spp::pipeline {
 
+// How a column's point was found (reducedTransitionLine).
+enum class FoundBy {
+  kSearch,        // the column's rows from the bottom, the first change bisected
+  kSearchedLoop,  // so, then pinned to the saddle loop's zero there
+  kBracket,       // a bracket about the line's course, bisected
+  kLoop,          // the saddle loop of the column before, followed to its zero here
+};
+
 // A line in a sweep's (x, y) plane; NaN points break it.
 struct ComputedLine {
   std::string name;  // "saddle-homoclinic", "circular-zigzag1"
   std::vector<Eigen::Vector2d> points;
+  std::vector<FoundBy> foundBy;  // for each point (reducedTransitionLine's lines)
 };
 
 // The reduced-equation run behind the lines at column i and y-axis value y,
@@ -63,18 +72,21 @@ analysis::Motion reducedMotionAt(const scene::Sweep& sweep, int i, double y, ana
 // first change are not run; nor are rows where `below` is a winding motion
 // and no orbit can wind (analysis::windingPossible).
 //
-// Columns are taken in chains of eight: the first of a chain is searched so;
-// the next ones follow the line's course from the points before them (the
-// change inside a bracket about their extrapolation, bisected), and are
-// searched from the bottom row where that bracket holds no change. With
-// `loops`, where the change found is a saddle's loop round the cylinder
-// (analysis/saddle_loop.h: its split changes sign within 1e-5 of it), the
-// point is the loop's zero instead, to 1e-10, and the next columns of the
-// chain follow that loop by its split (reduced_lines.cpp, chain, says why
-// and where it is lost). One point a column, (x, NaN) where there is none,
-// which breaks the line. Chains run in parallel on `threads` threads (0: one
-// a core), each the same whatever the threads. Throws std::invalid_argument
-// for a one-axis scan or ytol <= 0.
+// Columns are taken in chains of eight along x, each chain the same
+// whatever the threads (the points depend on where chains start, not on
+// the threads). The first of a chain is searched as above; the next ones
+// follow the line's course from the points before them: the below -> above
+// change inside a bracket about their extrapolation, bisected to ytol,
+// which need not be the column's first change (its rows under the bracket
+// are not run), and searched as above where that bracket holds no change.
+// With `loops`, where the change found is a saddle's loop round the
+// cylinder (analysis/saddle_loop.h: its split changes sign within 4e-6 of
+// it), the point is the loop's zero instead, to 1e-10, and the next columns
+// of the chain follow that loop by its split (reduced_lines.cpp, chain,
+// says why and where it is lost). One point a column, (x, NaN) where there
+// is none, which breaks the line; foundBy says how each was found. Chains
+// run in parallel on `threads` threads (0: one a core). Throws
+// std::invalid_argument for a one-axis scan or ytol <= 0.
 ComputedLine reducedTransitionLine(const scene::Sweep& sweep, analysis::Motion below,
                                    analysis::Motion above, double ytol, unsigned threads,
                                    const std::string& name, bool loops = false);

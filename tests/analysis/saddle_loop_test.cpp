@@ -120,7 +120,7 @@ TEST(SaddleLoop, NoLoopWithoutASaddleOrASignChange) {
   EXPECT_FALSE(
       saddleLoopZero(gravity(3.0, 0.2, 1.4), &model::Parameters::g, 1.4, 1e-3, loop, 1e-12));
   // gamma = 3, kappa = 0.75: the split is negative from g = 0.1 up to
-  // 0.1 + 63e-4 (the bracket's reach), far below the loop at 0.245.
+  // 0.1 + 255e-4 (the bracket's reach), far below the loop at 0.245.
   SaddleLoop low{.saddle = kUpward, .winding = 1};
   EXPECT_FALSE(
       saddleLoopZero(gravity(3.0, 0.75, 0.0), &model::Parameters::g, 0.1, 1e-4, low, 1e-12));

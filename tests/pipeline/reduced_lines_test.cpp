@@ -6,6 +6,7 @@
 #include <cmath>
 #include <stdexcept>
 #include <string>
+#include <tuple>
 
 #include "analysis/analytic.h"
 #include "analysis/phase_fixed_points.h"
@@ -157,10 +158,12 @@ TEST(ReducedLines, SaddleHomoclinicLineIsWhereTheSaddlesManifoldStopsWinding) {
 // Past a chain's first column the line follows the saddle loop (its split's
 // zero, extrapolated from column to column) rather than bisecting: at
 // gamma = 1.7 and 2.3 of a chain from 1.6 (kappa 0.75, not the shipped
-// columns' spacing) each point is the manifold's connection to 1e-8. The
-// bisection alone, in the same columns, is within its 1e-6 of it at 2.3 and
-// 1.25e-6 off at 1.7 (g = 0.017: the orbits there take longer than the
-// classifying runs to settle), which must come out differently.
+// columns' spacing) each point is the manifold's connection to 1e-8, and
+// every column after the first was followed so. Without loops the same
+// columns are bisected (the first from the bottom row, the others in
+// brackets about the course), within 1.5e-6 of it (1.25e-6 off at gamma =
+// 1.7, g = 0.017, measured: the orbits there take longer than the
+// classifying runs to settle).
 TEST(ReducedLines, SaddleHomoclinicLineFollowsTheLoopAlongAChain) {
   const scene::Sweep sweep =
       sweepOf(kGravity,
@@ -170,21 +173,14 @@ TEST(ReducedLines, SaddleHomoclinicLineFollowsTheLoopAlongAChain) {
   const ComputedLine bisected =
       reducedTransitionLine(sweep, Motion::kCircularDrift, Motion::kZigzag1, 1e-6, 2, "bisected");
   ASSERT_EQ(line.points.size(), 8u);
-  struct Column {
-    int i;
-    double lo, hi;
-    bool bisectionMisses;  // by more than its 1e-6
-  };
-  for (const Column& c : {Column{1, 0.0165, 0.0175, true}, Column{7, 0.095, 0.11, false}}) {
+  ASSERT_EQ(line.foundBy.size(), 8u);
+  EXPECT_EQ(line.foundBy[0], FoundBy::kSearchedLoop);
+  for (int i = 1; i < 8; ++i) EXPECT_EQ(line.foundBy[i], FoundBy::kLoop) << i;
+  EXPECT_EQ(bisected.foundBy[0], FoundBy::kSearch);
+  for (const auto& [i, lo, hi] : {std::tuple{1, 0.0165, 0.0175}, std::tuple{7, 0.095, 0.11}}) {
     const double connection =
-        saddleConnection(sweep.runAt(c.i, 0, 0).parameters, &model::Parameters::g, c.lo, c.hi);
-    EXPECT_NEAR(line.points[c.i].y(), connection, 1e-8) << "gamma " << line.points[c.i].x();
-    const double miss = std::abs(bisected.points[c.i].y() - connection);
-    if (c.bisectionMisses) {
-      EXPECT_GT(miss, 1e-6) << "gamma " << line.points[c.i].x();
-    } else {
-      EXPECT_LT(miss, 5e-7) << "gamma " << line.points[c.i].x();
-    }
+        saddleConnection(sweep.runAt(i, 0, 0).parameters, &model::Parameters::g, lo, hi);
+    EXPECT_NEAR(line.points[i].y(), connection, 1e-8) << "gamma " << line.points[i].x();
   }
   for (int i = 0; i < 8; ++i) {
     EXPECT_NEAR(line.points[i].y(), bisected.points[i].y(), 1.5e-6)
@@ -192,10 +188,31 @@ TEST(ReducedLines, SaddleHomoclinicLineFollowsTheLoopAlongAChain) {
   }
 }
 
+// The same along kappa at gamma = 3, where no setting was chosen: the line
+// enters the grid (g <= 0.5) at kappa = 0.6, and the loop followed from
+// there lies on the manifold's connection to 1e-8 at 0.65 and 0.8.
+TEST(ReducedLines, SaddleHomoclinicLineFollowsTheLoopInKappa) {
+  const scene::Sweep sweep =
+      sweepOf(kGravity,
+              "x = { key = \"model.kappa\", from = 0.5, to = 0.85, steps = 8 }\n"
+              "y = { key = \"model.g\", from = 0.0, to = 0.5, steps = 6 }\n");
+  ASSERT_EQ(sweep.runAt(0, 0, 0).parameters.gamma, 3.0);
+  const ComputedLine line = saddleHomoclinicLine(sweep, 2);
+  EXPECT_FALSE(std::isfinite(line.points[1].y()));
+  EXPECT_EQ(line.foundBy[2], FoundBy::kSearchedLoop);
+  for (int i = 3; i < 8; ++i) EXPECT_EQ(line.foundBy[i], FoundBy::kLoop) << i;
+  for (const int i : {3, 6}) {
+    const double y = line.points[i].y();
+    const double connection = saddleConnection(sweep.runAt(i, 0, 0).parameters,
+                                               &model::Parameters::g, y - 1e-3, y + 1e-3);
+    EXPECT_NEAR(y, connection, 1e-8) << "kappa " << line.points[i].x();
+  }
+}
+
 // At kappa 0.2 the saddle is gone below the line from gamma 2.1 on: the
-// loop is lost there and the chain bisects again, so the columns beyond
-// agree with the bisection's own line to its tolerance, and those before it
-// with the loop's zero.
+// loop is lost there and the chain bisects again (in brackets about the
+// course), so the columns beyond agree with the line without loops to its
+// tolerance; the first is the manifold's connection.
 TEST(ReducedLines, SaddleHomoclinicLineBisectsWhereTheLoopIsLost) {
   const scene::Sweep sweep =
       sweepOf("../gravity/zigzag1.toml",
@@ -205,22 +222,45 @@ TEST(ReducedLines, SaddleHomoclinicLineBisectsWhereTheLoopIsLost) {
   const ComputedLine line = saddleHomoclinicLine(sweep, 2);
   const ComputedLine bisected =
       reducedTransitionLine(sweep, Motion::kCircularDrift, Motion::kZigzag1, 1e-6, 2, "bisected");
+  EXPECT_EQ(line.foundBy[0], FoundBy::kSearchedLoop);
+  for (int i = 3; i < 8; ++i) EXPECT_NE(line.foundBy[i], FoundBy::kLoop) << i;
   for (int i = 0; i < 8; ++i) {
     ASSERT_TRUE(std::isfinite(line.points[i].y())) << i;
     EXPECT_NEAR(line.points[i].y(), bisected.points[i].y(), 1e-6) << "gamma " << line.points[i].x();
   }
-  // gamma = 1.9 has the loop; 2.5 has no saddle near the line at all.
-  analysis::SaddleLoop loop{.saddle = {model::kPi / 2.0, model::kPi / 2.0}, .winding = 1};
-  const auto zero = analysis::saddleLoopZero(sweep.runAt(0, 0, 0).parameters, &model::Parameters::g,
-                                             line.points[0].y(), 1e-6, loop, 1e-12);
-  ASSERT_TRUE(zero);
-  EXPECT_NEAR(line.points[0].y(), *zero, 1e-9);
+  // (The saddle itself is gone above g = 4.5 (gamma / 6.75)^1.5 = 0.672.)
+  const double connection =
+      saddleConnection(sweep.runAt(0, 0, 0).parameters, &model::Parameters::g, 0.64, 0.67);
+  EXPECT_NEAR(line.points[0].y(), connection, 1e-8);
+  // gamma = 2.5 has no saddle near the line at all.
   model::Parameters at = sweep.runAt(6, 0, 0).parameters;
   at.g = line.points[6].y();
   for (const analysis::PhaseFixedPoint& f :
        analysis::findPhaseFixedPoints(model::ReducedModel(at), 16, 8)) {
     EXPECT_NE(f.stability, analysis::Stability::kSaddle) << f.phi << ", " << f.psi;
   }
+}
+
+// Why the circular / zigzag-1 line does not follow loops: at gamma = 1.4
+// (kappa 0.5) the saddles' loop, where zigzag-1 appears, lies 8.7e-6 below
+// where the circular orbit ends, which is the line: between them the first
+// fixed start already ends in zigzag-1 (the line's search follows the
+// circular branch up to its end).
+TEST(ReducedLines, TheElectricLoopLiesBelowTheCircularZigzag1Line) {
+  const scene::Sweep sweep =
+      sweepOf(kElectric,
+              "x = { key = \"model.gamma\", from = 1.4, to = 1.4, steps = 1 }\n"
+              "y = { key = \"model.h\", from = 0.1, to = 0.2, steps = 2 }\n");
+  const ComputedLine line = circularZigzagLine(sweep, 2);
+  ASSERT_EQ(line.foundBy.at(0), FoundBy::kSearch);
+  const double h = line.points[0].y();
+  analysis::SaddleLoop loop{.saddle = {model::kPi / 2.0, model::kPi / 2.0}, .winding = 1};
+  const auto zero = analysis::saddleLoopZero(sweep.runAt(0, 0, 0).parameters, &model::Parameters::h,
+                                             h, 1e-6, loop, 1e-12);
+  ASSERT_TRUE(zero);
+  EXPECT_GT(h - *zero, 5e-6);
+  EXPECT_LT(h - *zero, 1.2e-5);
+  EXPECT_EQ(classifyAt(sweep, 0, 0.5 * (h + *zero)), Motion::kZigzag1);
 }
 
 // gamma 1 < gamma_c = 1.5: no circular-drift at any g, no point; the column
