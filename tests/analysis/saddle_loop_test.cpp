@@ -8,16 +8,13 @@
 #include "analysis/phase_fixed_points.h"
 #include "model/angles.h"
 #include "model/reduced_model.h"
+#include "support/parameters.h"
 
 namespace spp::analysis {
 namespace {
 
 model::Parameters gravity(double gamma, double kappa, double g) {
-  model::Parameters p;
-  p.gamma = gamma;
-  p.kappa = kappa;
-  p.g = g;
-  return p;
+  return test::params(gamma, kappa, g);
 }
 
 // The saddle of the reduced equations under the gravity-like force that

@@ -6,16 +6,13 @@
 #include <cmath>
 
 #include "model/angles.h"
+#include "support/parameters.h"
 
 namespace spp::analysis {
 namespace {
 
 model::Parameters gravity(double gamma, double kappa, double g) {
-  model::Parameters p;
-  p.gamma = gamma;
-  p.kappa = kappa;
-  p.g = g;
-  return p;
+  return test::params(gamma, kappa, g);
 }
 
 // Moving across the gravity-like force (phi = 0 or pi, where q = 0 and
