@@ -255,6 +255,14 @@ struct WithPosition {
   }
 };
 
+// The flow alone, as integrate::rk4Step takes it.
+template <class Flow>
+struct StateOnly {
+  using State = typename Flow::U;
+  const Flow& flow;
+  void derivative(const State& y, State& d) const { d = flow.derivative(y); }
+};
+
 // The orbit named by the classifier from a few periods of it: one period
 // integrated from u0 (the shooting's own steps, so that it closes on u0 to
 // Newton's tolerance) and repeated, its position moved on by the drift and
@@ -404,13 +412,14 @@ bool passesASaddle(const Orbits<Flow>& orbits, const OrbitPoint& p) {
   const Flow flow = orbits.at(p.param);
   const auto steps = static_cast<long>(std::ceil(p.period * kStepsPerUnit));
   const double dt = p.period / static_cast<double>(steps);
-  U u = p.state, slowestAt = u;
+  const StateOnly<Flow> system{flow};
+  U u = p.state, slowestAt = u, f, next;
   double slowest = INFINITY;
   for (long k = 0; k < steps; ++k) {
-    const U k1 = flow.derivative(u), k2 = flow.derivative(u + 0.5 * dt * k1),
-            k3 = flow.derivative(u + 0.5 * dt * k2), k4 = flow.derivative(u + dt * k3);
-    if (k1.norm() < slowest) slowest = k1.norm(), slowestAt = u;
-    u += dt / 6.0 * (k1 + 2.0 * k2 + 2.0 * k3 + k4);
+    system.derivative(u, f);
+    if (f.norm() < slowest) slowest = f.norm(), slowestAt = u;
+    integrate::rk4Step(system, u, f, dt, next);
+    u = next;
   }
   U e = slowestAt;
   for (int k = 0; k < 40 && flow.derivative(e).norm() > 1e-12; ++k) {
