@@ -291,8 +291,9 @@ constexpr double kLoopWidth = 4.0;
 // searched from the bottom row, the others from the line's course.
 constexpr int kChainColumns = 8;
 // Times a predicted bracket is widened (by 4) before its column is searched
-// from the bottom row.
-constexpr int kWidenings = 3;
+// from the bottom row: 1e-3 about a point extrapolated from one point
+// reaches 0.256, beyond Fig 1(a)'s steepest, 0.087 a column at gamma = 4.
+constexpr int kWidenings = 4;
 
 // The parameters of column i at y.
 model::Parameters parametersAt(const scene::Sweep& sweep, int i, double y) {
@@ -403,8 +404,15 @@ void chain(const scene::Sweep& sweep, int first, int last, Motion below, Motion 
     }
     point = columnPoint(sweep, i, below, above, ytol);
     how = FoundBy::kSearch;
-    course.clear();
-    if (!std::isfinite(point)) continue;
+    if (!std::isfinite(point)) {
+      course.clear();
+      continue;
+    }
+    // A column searched after its prediction failed continues the course:
+    // cleared, the next column would again extrapolate from one point, a
+    // bracket of 1e-3 that must be widened to reach a line as steep as Fig
+    // 1(a)'s above gamma = 2.7 (0.07 a column), where three widenings (to
+    // 0.064) never did and every column to the chain's end was searched.
     course.push_back(point);
     if (!loops) continue;
     if (const auto l = loopAt(sweep, i, point, kLoopWidth * ytol)) {

@@ -241,6 +241,33 @@ TEST(ReducedLines, SaddleHomoclinicLineBisectsWhereTheLoopIsLost) {
   }
 }
 
+// Where the loop is lost the line is steep (0.072 a column at gamma = 2.7,
+// kappa 0.2): the chain's second column, extrapolated from one point, needs
+// its bracket widened four times, and the columns after it extrapolate from
+// the points before, not searched from the bottom row as each was when a
+// failed prediction cleared the course. Each point against its column
+// searched alone.
+TEST(ReducedLines, ASteepLineIsBracketedAlongItsChain) {
+  const std::string rows = "y = { key = \"model.g\", from = 1.0, to = 1.8, steps = 9 }\n";
+  const scene::Sweep sweep =
+      sweepOf("../gravity/zigzag1.toml",
+              "x = { key = \"model.gamma\", from = 2.7, to = 3.4, steps = 8 }\n" + rows);
+  const ComputedLine line = saddleHomoclinicLine(sweep, 2);
+  EXPECT_EQ(line.foundBy[0], FoundBy::kSearch);
+  for (int i = 1; i < 8; ++i) {
+    EXPECT_EQ(line.foundBy[i], FoundBy::kBracket) << "gamma " << line.points[i].x();
+    const std::string g = std::to_string(sweep.x.value(i));
+    const scene::Sweep column =
+        sweepOf("../gravity/zigzag1.toml", "x = { key = \"model.gamma\", from = " + g +
+                                               ", to = " + g + ", steps = 1 }\n" + rows);
+    const ComputedLine alone = saddleHomoclinicLine(column, 1);
+    ASSERT_EQ(alone.foundBy[0], FoundBy::kSearch);
+    ASSERT_TRUE(std::isfinite(alone.points[0].y()));
+    EXPECT_NEAR(line.points[i].y(), alone.points[0].y(), 1e-6) << "gamma " << g;
+  }
+  EXPECT_GT(line.points[1].y() - line.points[0].y(), 0.064);
+}
+
 // Why the circular / zigzag-1 line does not follow loops: at gamma = 1.4
 // (kappa 0.5) the saddles' loop, where zigzag-1 appears, lies 8.7e-6 below
 // where the circular orbit ends, which is the line: between them the first
