@@ -373,6 +373,9 @@ void chain(const scene::Sweep& sweep, int first, int last, Motion below, Motion 
   for (int i = first; i < last; ++i) {
     double& point = found[static_cast<std::size_t>(i)];
     FoundBy& how = foundBy[static_cast<std::size_t>(i)];
+    // Where the course put this column's point: the prediction and the
+    // widest bracket's half-width about it.
+    std::optional<std::pair<double, double>> expected;
     if (!course.empty()) {
       const std::size_t n = course.size();
       const double* z = course.data() + n;
@@ -383,6 +386,7 @@ void chain(const scene::Sweep& sweep, int first, int last, Motion below, Motion 
       const double step = n >= 3   ? 0.5 * std::abs(z[-1] - 2.0 * z[-2] + z[-3]) + ytol
                           : n == 2 ? 0.25 * std::abs(z[-1] - z[-2]) + ytol
                                    : 1e-3 + ytol;
+      expected = {predicted, step * std::pow(4.0, kWidenings) + ytol};
       if (loop) {
         if (const auto zero =
                 analysis::saddleLoopZero(parametersAt(sweep, i, predicted), sweep.y->key.member,
@@ -404,15 +408,17 @@ void chain(const scene::Sweep& sweep, int first, int last, Motion below, Motion 
     }
     point = columnPoint(sweep, i, below, above, ytol);
     how = FoundBy::kSearch;
-    if (!std::isfinite(point)) {
+    // A point searched where the course expected it (the bracket failed at
+    // its ends, or the loop was lost) extends the course: the next column
+    // extrapolates from the points before too, not from this one alone, a
+    // narrower bracket than a one-point one widened (Fig 1(a)'s line from
+    // gamma = 2.1 on, after the loop is lost: 4 % of its CPU time). One
+    // elsewhere, another branch of the line or past a jump, starts anew.
+    if (!std::isfinite(point) || !expected ||
+        !(std::abs(point - expected->first) <= expected->second)) {
       course.clear();
-      continue;
     }
-    // A column searched after its prediction failed continues the course:
-    // cleared, the next column would again extrapolate from one point, a
-    // bracket of 1e-3 that must be widened to reach a line as steep as Fig
-    // 1(a)'s above gamma = 2.7 (0.07 a column), where three widenings (to
-    // 0.064) never did and every column to the chain's end was searched.
+    if (!std::isfinite(point)) continue;
     course.push_back(point);
     if (!loops) continue;
     if (const auto l = loopAt(sweep, i, point, kLoopWidth * ytol)) {

@@ -243,10 +243,9 @@ TEST(ReducedLines, SaddleHomoclinicLineBisectsWhereTheLoopIsLost) {
 
 // Where the loop is lost the line is steep (0.072 a column at gamma = 2.7,
 // kappa 0.2): the chain's second column, extrapolated from one point, needs
-// its bracket widened four times, and the columns after it extrapolate from
-// the points before, not searched from the bottom row as each was when a
-// failed prediction cleared the course. Each point against its column
-// searched alone.
+// its bracket widened four times (three reached 0.064, and every column to
+// the chain's end was searched from the bottom row). Each point against its
+// column searched alone.
 TEST(ReducedLines, ASteepLineIsBracketedAlongItsChain) {
   const std::string rows = "y = { key = \"model.g\", from = 1.0, to = 1.8, steps = 9 }\n";
   const scene::Sweep sweep =
