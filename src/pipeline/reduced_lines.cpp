@@ -294,6 +294,13 @@ constexpr int kChainColumns = 8;
 // from the bottom row: 1e-3 about a point extrapolated from one point
 // reaches 0.256, beyond Fig 1(a)'s steepest, 0.087 a column at gamma = 4.
 constexpr int kWidenings = 4;
+constexpr double kWidening = 4.0;
+// The widest bracket's half-width over the first's.
+constexpr double kWidest = [] {
+  double w = 1.0;
+  for (int k = 0; k < kWidenings; ++k) w *= kWidening;
+  return w;
+}();
 
 // The parameters of column i at y.
 model::Parameters parametersAt(const scene::Sweep& sweep, int i, double y) {
@@ -327,7 +334,7 @@ double predictedPoint(const scene::Sweep& sweep, int i, double predicted, double
                       Motion above, double ytol) {
   const double yMin = std::min(sweep.y->from, sweep.y->to);
   const double yMax = std::max(sweep.y->from, sweep.y->to);
-  for (int k = 0; k <= kWidenings; ++k, step *= 4.0) {
+  for (int k = 0; k <= kWidenings; ++k, step *= kWidening) {
     const double lo = std::max(predicted - step, yMin), hi = std::min(predicted + step, yMax);
     if (!(lo < hi)) return kNaN;
     simulation::InitialState end;
@@ -386,7 +393,7 @@ void chain(const scene::Sweep& sweep, int first, int last, Motion below, Motion 
       const double step = n >= 3   ? 0.5 * std::abs(z[-1] - 2.0 * z[-2] + z[-3]) + ytol
                           : n == 2 ? 0.25 * std::abs(z[-1] - z[-2]) + ytol
                                    : 1e-3 + ytol;
-      expected = {predicted, step * std::pow(4.0, kWidenings) + ytol};
+      expected = {predicted, step * kWidest + ytol};
       if (loop) {
         if (const auto zero =
                 analysis::saddleLoopZero(parametersAt(sweep, i, predicted), sweep.y->key.member,
