@@ -33,7 +33,7 @@ constexpr double kLongest = 400.0;
 // which kJump refuses.)
 constexpr double kFallBack = 0.2;
 // The split where the unstable manifold turns back before the section.
-constexpr double kTurnedBack = 1.0;
+constexpr double kTurnedBackSplit = 1.0;
 // The split's largest at the ends of a zero's last bracket.
 constexpr double kJump = 1e-3;
 
@@ -108,7 +108,7 @@ std::optional<double> saddleLoopSplit(const model::ReducedModel& m, SaddleLoop& 
   if (arriving.end != Passage::kCrossed) return std::nullopt;
   const Passage leaving = toSection(m, *saddle + kUnstableStart * unstable, kStep,
                                     (*saddle)[0] + w * turn - sectionOffset);
-  if (leaving.end == Passage::kTurnedBack) return kTurnedBack;
+  if (leaving.end == Passage::kTurnedBack) return kTurnedBackSplit;
   if (leaving.end == Passage::kFailed) return std::nullopt;
   // Which side of the stable manifold passes on: the side the unstable
   // eigenvector (pointing the winding way) lies on, read along the
