@@ -658,15 +658,29 @@ OrbitGuess nearPeriodDoubling(const model::Parameters& base, const model::Parame
   if (std::abs(eigen.eigenvalues()[flip] + 1.0) > 1e-3)
     throw std::invalid_argument("the orbit has no multiplier near -1");
   const U w = eigen.eigenvectors().col(flip).real().normalized();
-  x << orbit->template head<kD>() + amplitude * w, 2.0 * (*orbit)[kD], value;
-  orbits.anchorAt(x);
-  // Twice the turns over twice the period.
-  orbits.windAt(x);
-  Y normal = Y::Zero();
-  normal.template head<kD>() = w;
-  const auto found = arclength::correct<kN>(orbits, x, normal, x, 1e-12, 2 * kNewtonIterations);
-  if (!found) throw std::invalid_argument("shooting finds no doubled orbit near the point");
-  return {.param = (*found)[kD + 1], .state = found->template head<kD>(), .period = (*found)[kD]};
+  // The orbit that doubles, run twice, solves the same equations, and
+  // shooting may slide along its branch onto it: where the doubled orbit's
+  // parameter range is narrower than amplitude^2 allows (the later
+  // doublings of a cascade), the first offset lands beyond it. The doubled
+  // orbit is the one that, half its period on, is on the other side of the
+  // old (u0 - amplitude w, about 2 amplitude away), not back at its start;
+  // failing that, a tenth of the offset, twice.
+  double offset = amplitude;
+  for (int attempt = 0; attempt < 3; ++attempt, offset *= 0.1) {
+    x << orbit->template head<kD>() + offset * w, 2.0 * (*orbit)[kD], value;
+    orbits.anchorAt(x);
+    // Twice the turns over twice the period.
+    orbits.windAt(x);
+    Y normal = Y::Zero();
+    normal.template head<kD>() = w;
+    const auto found = arclength::correct<kN>(orbits, x, normal, x, 1e-12, 2 * kNewtonIterations);
+    if (!found) continue;
+    const U u = found->template head<kD>();
+    const auto half = orbits.shoot(u, 0.5 * (*found)[kD], (*found)[kD + 1]);
+    if (!half || !((half->end - u).norm() > offset)) continue;
+    return {.param = (*found)[kD + 1], .state = u, .period = (*found)[kD]};
+  }
+  throw std::invalid_argument("shooting finds no doubled orbit near the point");
 }
 
 // The other branch at a branch point of cycles of a mirror-symmetric orbit:

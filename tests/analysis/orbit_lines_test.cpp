@@ -2,9 +2,11 @@
 
 #include <Eigen/Eigenvalues>
 #include <cmath>
+#include <complex>
 #include <cstdio>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "analysis/orbit_continuation.h"
 #include "integrate/rk4.h"
@@ -62,11 +64,13 @@ Core flow(const model::FullModel& m, const Core& u, double t) {
 }
 
 // The return time to the section through u0 normal to the flow there:
-// the crossing after half a period, bracketed by steps of 0.01 and bisected.
-double returnTime(const model::FullModel& m, const Core& u0, double period) {
+// the crossing after `after` of a period (half: a doubled orbit crosses it
+// once more, near the old orbit's period), bracketed by steps of 0.01 and
+// bisected.
+double returnTime(const model::FullModel& m, const Core& u0, double period, double after = 0.5) {
   const Core normal = m.coreDerivative(u0);
   auto side = [&](const Core& u) { return normal.dot(u - u0); };
-  double t = 0.5 * period;
+  double t = after * period;
   Core u = flow(m, u0, t);
   for (;;) {
     const Core next = flow(m, u, 0.01);
@@ -87,8 +91,13 @@ double returnTime(const model::FullModel& m, const Core& u0, double period) {
 // orbit's distance from itself across the flow, its largest over the last
 // tenth of `periods` (at most 5) against the first: the growth a period
 // that ratio implies, > 1 where it grows, < 1 where it decays.
-double growthPerPeriod(const model::FullModel& m, const Core& u0, double period, double size = 1e-4,
-                       int periods = 50) {
+// The nontrivial multiplier of largest modulus, of the monodromy by
+// central differences of the direct flow, and its eigenvector.
+struct Dominant {
+  std::complex<double> multiplier;
+  Core direction;
+};
+Dominant dominantMultiplier(const model::FullModel& m, const Core& u0, double period) {
   Eigen::Matrix4d monodromy;
   for (int i = 0; i < 4; ++i) {
     const Core h = 1e-6 * Core::Unit(i);
@@ -104,7 +113,13 @@ double growthPerPeriod(const model::FullModel& m, const Core& u0, double period,
     if (largest < 0 || std::abs(eigen.eigenvalues()[i]) > std::abs(eigen.eigenvalues()[largest]))
       largest = i;
   }
-  Core u = u0 + size * eigen.eigenvectors().col(largest).real().normalized();
+  return {eigen.eigenvalues()[largest], eigen.eigenvectors().col(largest).real().normalized()};
+}
+
+double growthPerPeriod(const model::FullModel& m, const Core& u0, double period, double size = 1e-4,
+                       int periods = 50) {
+  const Core f = m.coreDerivative(u0).normalized();
+  Core u = u0 + size * dominantMultiplier(m, u0, period).direction;
   auto across = [&](const Core& x) {
     const Core d = x - u0;
     return (d - d.dot(f) * f).norm();
@@ -543,6 +558,202 @@ TEST(OrbitLines, ABranchWhoseStepsStallEndsThereNamingItsMultiplier) {
   const OrbitSpecialPoint* torus = first(b, OrbitSpecialType::kTorus);
   ASSERT_NE(torus, nullptr);
   EXPECT_NEAR(torus->at.param, 0.885958756547, 1e-6);
+}
+
+}  // namespace
+}  // namespace spp::analysis
+
+namespace spp::analysis {
+namespace {
+
+// The asymmetric orbits born at the electric zigzag-2's branch point of
+// cycles at gamma = 4 (h = 0.5087685) are stable only just below it: a
+// real multiplier runs from +1 at the branch point down through -1, a
+// period doubling, the first of a cascade. Each branch of the cascade is
+// started at the doubling before (orbitNearPeriodDoubling) and followed
+// down in h to its own.
+struct Cascade {
+  model::Parameters p;
+  // branches[k]: the orbits of 2^k times the first's period, each ending at
+  // its period doubling (the first from the branch point to below its own).
+  std::vector<OrbitBranch> branches;
+  std::vector<OrbitGuess> starts;  // the doubled orbits' first, starts[k] of branches[k + 1]
+};
+
+Cascade asymmetricZigzag2Cascade(int doublings) {
+  const OrbitBranch symmetric = zigzag2Branch({4.0, 0.53, 0.50, 0.5, 0.5, 0.1, 19.0});
+  const OrbitSpecialPoint& bp = onlyBranchPoint(symmetric);
+  Cascade c{test::params(4.0, 0.5, 0.0, 0.53), {}, {}};
+  const model::ParameterInfo& h = parameter("h");
+  const OrbitGuess asymmetric =
+      orbitNearCycleBranchPoint(c.p, h, bp.at.state, bp.at.period, bp.at.param, 1e-3);
+  model::Parameters at = c.p;
+  at.h = asymmetric.param;
+  // Past the first doubling (at 0.5084153) to 0.5082, where the orbits
+  // below it are checked.
+  c.branches.push_back(continueOrbit(at, h, asymmetric.state, asymmetric.period,
+                                     {.to = 0.5082, .step = 1e-4, .maxStep = 1e-4}));
+  for (int k = 1; k < doublings; ++k) {
+    const OrbitSpecialPoint* pd = first(c.branches.back(), OrbitSpecialType::kPeriodDoubling);
+    if (!pd) throw std::runtime_error("no period doubling: " + c.branches.back().stop);
+    at.h = pd->at.param;
+    c.starts.push_back(
+        orbitNearPeriodDoubling(at, h, pd->at.state, pd->at.period, pd->at.param, 1e-3));
+    at.h = c.starts.back().param;
+    // The arclength is mostly the period's (dT/dh is some -400 on the
+    // doubled branch): steps that grow with it.
+    const double maxStep = 2e-3 * std::pow(2.0, k - 1);
+    c.branches.push_back(continueOrbit(
+        at, h, c.starts.back().state, c.starts.back().period,
+        {.to = 0.5082, .step = 1e-4, .maxStep = maxStep, .stopAt = "period-doubling"}));
+  }
+  return c;
+}
+
+// The branch's orbit nearest `value`.
+const OrbitPoint& nearest(const OrbitBranch& b, double value) {
+  const OrbitPoint* best = &b.points.front();
+  for (const OrbitPoint& q : b.points) {
+    if (std::abs(q.param - value) < std::abs(best->param - value)) best = &q;
+  }
+  return *best;
+}
+
+// The first doubling: the multiplier -1 there; either side of it, by direct
+// simulation, a real negative multiplier of the size continuation gives, a
+// perturbation decaying above and growing below; and the doubled orbit,
+// born below (where the old one is unstable) and stable there: the
+// doubling is supercritical. By direct simulation it closes after its
+// period, twice the old one's, and not after half of it.
+TEST(OrbitLines, TheAsymmetricElectricZigzag2PeriodDoublesInDirectSimulation) {
+  const Cascade c = asymmetricZigzag2Cascade(2);
+  const OrbitBranch& once = c.branches[0];
+  const OrbitSpecialPoint* pd = first(once, OrbitSpecialType::kPeriodDoubling);
+  ASSERT_NE(pd, nullptr) << once.stop;
+  // This code's own number, which the stability on either side brackets.
+  EXPECT_NEAR(pd->at.param, 0.5084153, 1e-6);
+  std::complex<double> flip = pd->at.multipliers[0];
+  for (const std::complex<double> mu : pd->at.multipliers) {
+    if (std::abs(mu + 1.0) < std::abs(flip + 1.0)) flip = mu;
+  }
+  EXPECT_NEAR(std::abs(flip + 1.0), 0.0, 1e-6) << flip;
+  const double bp = once.points.front().param;
+  for (const OrbitPoint& q : once.points) {
+    if (q.param < bp - 1e-4 && std::abs(q.param - pd->at.param) > 2e-5) {
+      EXPECT_EQ(q.stable, q.param > pd->at.param) << q.param;
+    }
+  }
+  for (const double side : {+1e-4, -1e-4}) {
+    const OrbitPoint& o = nearest(once, pd->at.param + side);
+    ASSERT_NEAR(o.param, pd->at.param + side, 1e-5);
+    model::Parameters here = c.p;
+    here.h = o.param;
+    const model::FullModel m(here);
+    const Dominant d = dominantMultiplier(m, o.state, o.period);
+    // Spans that keep the perturbation linear and well above the 1e-9 by
+    // which the fine run's orbit differs from the shooting's.
+    const double rate = side < 0.0 ? growthPerPeriod(m, o.state, o.period, 1e-6, 10)
+                                   : growthPerPeriod(m, o.state, o.period, 1e-4, 4);
+    std::printf("h = %.7f: mu %.6f (continuation) %.6f%+.1gi (simulation), growth %.6f a period\n",
+                o.param, o.largestMultiplier(), d.multiplier.real(), d.multiplier.imag(), rate);
+    EXPECT_LT(d.multiplier.real(), 0.0);
+    EXPECT_NEAR(d.multiplier.imag(), 0.0, 1e-9);
+    EXPECT_NEAR(std::abs(d.multiplier), o.largestMultiplier(), 0.01 * o.largestMultiplier());
+    EXPECT_EQ(o.stable, side > 0.0);
+    EXPECT_EQ(rate > 1.0, side < 0.0) << rate;
+    EXPECT_NEAR(rate, o.largestMultiplier(), 0.02 * o.largestMultiplier());
+  }
+
+  const OrbitGuess& born = c.starts[0];
+  EXPECT_LT(born.param, pd->at.param);
+  EXPECT_NEAR(born.param, pd->at.param, 1e-6);
+  EXPECT_NEAR(born.period, 2.0 * pd->at.period, 1e-4);
+  const OrbitBranch& twice = c.branches[1];
+  // Between the first doubling and the second (0.5083402).
+  const OrbitPoint& o = nearest(twice, pd->at.param - 4e-5);
+  ASSERT_NEAR(o.param, pd->at.param - 4e-5, 2e-6);
+  EXPECT_TRUE(o.stable);
+  model::Parameters here = c.p;
+  here.h = o.param;
+  const model::FullModel m(here);
+  // From 0.95 of the period: it crosses the section at 0.84 of it too.
+  const double period = returnTime(m, o.state, o.period, 0.95);
+  const double halfway = (flow(m, o.state, 0.5 * o.period) - o.state).norm();
+  const Dominant d = dominantMultiplier(m, o.state, o.period);
+  // Over one period: the multiplier is small, and a longer run reaches the
+  // floor of the two runs' difference.
+  const double rate = growthPerPeriod(m, o.state, o.period, 1e-5, 1);
+  std::printf(
+      "doubled, h = %.7f: period %.10f (shooting) %.10f (simulation), %.3g away half a "
+      "period on; |mu| %.6f (continuation) %.6f (simulation), growth %.3f a period\n",
+      o.param, o.period, period, halfway, o.largestMultiplier(), std::abs(d.multiplier), rate);
+  EXPECT_NEAR(period, o.period, 1e-7);
+  EXPECT_GT(halfway, 1e-3);
+  EXPECT_NEAR(std::abs(d.multiplier), o.largestMultiplier(), 0.01 * o.largestMultiplier());
+  EXPECT_LT(rate, 1.0);
+}
+
+// The first doubling (h = 0.5084153 at gamma = 4) followed in gamma, up
+// to 4.1 and down to 3.9: at each end, one-parameter continuation in h from
+// an orbit 1e-4 above it finds the doubling again, to 1e-6 (no number of
+// either end was tuned).
+TEST(OrbitLines, ThePeriodDoublingFollowedInGamma) {
+  const Cascade c = asymmetricZigzag2Cascade(1);
+  const OrbitSpecialPoint* pd = first(c.branches[0], OrbitSpecialType::kPeriodDoubling);
+  ASSERT_NE(pd, nullptr) << c.branches[0].stop;
+  for (const double to : {4.1, 3.9}) {
+    const SpecialLine line = continueOrbitSpecialLine(
+        c.p, parameter("h"), parameter("gamma"), OrbitSpecialType::kPeriodDoubling, pd->at.state,
+        pd->at.period, pd->at.param, {.to = to});
+    EXPECT_EQ(line.name, "period-doubling");
+    EXPECT_EQ(line.stop.find("reached"), 0u) << line.stop;
+    ASSERT_GE(line.points.size(), 5u);
+    EXPECT_NEAR(line.points.back().param2, to, 1e-12);
+    for (std::size_t i = 1; i < line.points.size(); ++i) {
+      // h rises with gamma.
+      EXPECT_GT((line.points[i].param - line.points[i - 1].param) *
+                    (line.points[i].param2 - line.points[i - 1].param2),
+                0.0);
+    }
+    std::printf("period-doubling line: h = %.10f at gamma = %.1f (%zu points)\n",
+                line.points.back().param, to, line.points.size());
+    expectOnTheLine(c.p, parameter("h"), parameter("gamma"), line,
+                    OrbitSpecialType::kPeriodDoubling, 1e-4, 1e-6);
+  }
+}
+
+// The cascade: each doubling's orbits, started at the one before, double
+// again further down in h, at intervals that shrink by Feigenbaum's delta =
+// 4.6692016 (the universal ratio of a period-doubling cascade, which nothing
+// here was tuned to): 4.734 and 4.666 from the first four doublings (0.06 %
+// from delta at the second).
+TEST(OrbitLines, TheAsymmetricElectricZigzag2DoublingsShrinkByFeigenbaumsDelta) {
+  const Cascade c = asymmetricZigzag2Cascade(4);
+  std::vector<double> at;
+  for (std::size_t k = 0; k < c.branches.size(); ++k) {
+    const OrbitBranch& b = c.branches[k];
+    const OrbitSpecialPoint* pd = first(b, OrbitSpecialType::kPeriodDoubling);
+    ASSERT_NE(pd, nullptr) << b.stop;
+    if (k > 0) {
+      EXPECT_LT(pd->at.param, at.back());
+      // Born with twice the period of the orbit that doubled (a little
+      // below it in h, where the doubled period has moved by dT/dh, some
+      // -440 on the second branch: 3.5e-5 of it there).
+      const OrbitPoint& before = first(c.branches[k - 1], OrbitSpecialType::kPeriodDoubling)->at;
+      EXPECT_NEAR(c.starts[k - 1].period, 2.0 * before.period, 1e-4 * before.period);
+      // Stable from where it is born to where it doubles.
+      for (std::size_t i = 0; i <= pd->after; ++i) {
+        EXPECT_TRUE(b.points[i].stable) << b.points[i].param;
+      }
+    }
+    at.push_back(pd->at.param);
+    std::printf("period %.9f doubles at h = %.12f\n", pd->at.period, pd->at.param);
+  }
+  const double first = (at[0] - at[1]) / (at[1] - at[2]);
+  const double second = (at[1] - at[2]) / (at[2] - at[3]);
+  std::printf("ratios %.6f %.6f\n", first, second);
+  EXPECT_NEAR(first, 4.6692016, 0.1);
+  EXPECT_NEAR(second, 4.6692016, 0.01);
 }
 
 }  // namespace

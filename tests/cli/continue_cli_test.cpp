@@ -200,6 +200,44 @@ TEST(ContinueCli, StartsTheAsymmetricBranchAtABranchPointOfCycles) {
   EXPECT_GT(stableBelow, 0);
 }
 
+// At gamma = 4 the asymmetric orbits born at zigzag-2's branch point of
+// cycles (h = 0.5087685) period-double at h = 0.5084153 (OrbitLines checks
+// it by simulation); the orbit of twice the period started there from the
+// points file doubles again at h = 0.5083402, the cascade's second.
+TEST(ContinueCli, StartsTheDoubledOrbitAtAPeriodDoubling) {
+  TempDir dir;
+  const fs::path symmetric = dir.path() / "symmetric.json",
+                 asymmetric = dir.path() / "asymmetric.json", table = dir.path() / "doubled.csv";
+  const std::string scene = std::string(SPP_SOURCE_DIR) +
+                            "/scenes/electric/zigzag2.toml --set model.gamma=4.0 --set "
+                            "model.h=0.55 --param model.h";
+  ProgramResult r = runSpp("continue " + scene + " --to 0.50 --points " + symmetric.string());
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  ASSERT_EQ(r.out.rfind("branch-point model.h = 0.50876", 0), 0u) << r.out;
+  r = runSpp("continue " + scene + " --to 0.5082 --start " + symmetric.string() + "#1 --points " +
+             asymmetric.string());
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  ASSERT_EQ(r.out.rfind("period-doubling model.h = 0.50841", 0), 0u) << r.out;
+  r = runSpp("continue " + scene + " --to 0.5082 --start " + asymmetric.string() + "#1 --table " +
+             table.string());
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  ASSERT_EQ(r.out.rfind("period-doubling model.h = ", 0), 0u) << r.out;
+  EXPECT_NEAR(std::stod(r.out.substr(26)), 0.5083402, 1e-6) << r.out;
+  // The first orbit: just below the first doubling, stable, of twice the
+  // period there (23.0490512).
+  std::istringstream rows(readFile(table));
+  std::string row;
+  std::getline(rows, row);
+  std::getline(rows, row);
+  std::vector<std::string> cells;
+  std::istringstream columns(row);
+  for (std::string cell; std::getline(columns, cell, ',');) cells.push_back(cell);
+  ASSERT_GE(cells.size(), 5u) << row;  // parameter,branch,stable,motion,period,...
+  EXPECT_NEAR(std::stod(cells[0]), 0.5084153, 1e-6) << row;
+  EXPECT_EQ(cells[2], "true") << row;
+  EXPECT_NEAR(std::stod(cells[4]), 2.0 * 23.0490512, 1e-4) << row;
+}
+
 // The Hopf point found in g followed in gamma: the line g*(gamma) of Eq. 48
 // as name,x,y rows, x = gamma, y = g, to 1e-6 (the line is solved to 1e-11).
 TEST(ContinueCli, FollowsTheHopfPointInASecondParameter) {
