@@ -2,6 +2,7 @@
 
 #include <Eigen/Core>
 #include <Eigen/LU>
+#include <cmath>
 #include <optional>
 
 // The steps that pseudo-arclength continuation takes on any branch: X in R^N
@@ -61,6 +62,20 @@ std::optional<Vector<N>> correct(const System& system, Vector<N> x, const Vector
     }
   }
   return std::nullopt;
+}
+
+// The point on the chord from x to y (two points of a branch either side of
+// `value` in component k) where that component is `value`: the guess for a
+// branch's end at `value`. Better than y with component k alone moved,
+// which lies off the branch by its slope times the overshoot (a doubled
+// orbit's period moves by some -450 per unit of h). Where x and y have the
+// same component k (both at `value`), y.
+template <int N>
+Vector<N> chordAt(const Vector<N>& x, const Vector<N>& y, int k, double value) {
+  const double along = (value - x[k]) / (y[k] - x[k]);
+  Vector<N> at = x + (std::isfinite(along) ? along : 1.0) * (y - x);
+  at[k] = value;
+  return at;
 }
 
 // Where `test` (a function of a corrected point and its tangent) changes

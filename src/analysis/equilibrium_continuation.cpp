@@ -234,7 +234,8 @@ EquilibriumBranch continueBranch(const model::Parameters& base,
     }
     const bool passed = (x[kD] - settings.to) * ((*next)[kD] - settings.to) <= 0.0;
     if (passed) {
-      if (const auto end = atValue(f, *next, settings.to, settings.tolerance)) {
+      if (const auto end = atValue(f, arclength::chordAt<kN>(x, *next, kD, settings.to),
+                                   settings.to, settings.tolerance)) {
         branch.points.push_back(pointAt(f, *end));
       }
       branch.stop = "reached " + describeValue(parameter, settings.to);

@@ -658,14 +658,16 @@ OrbitGuess nearPeriodDoubling(const model::Parameters& base, const model::Parame
   if (std::abs(eigen.eigenvalues()[flip] + 1.0) > 1e-3)
     throw std::invalid_argument("the orbit has no multiplier near -1");
   const U w = eigen.eigenvectors().col(flip).real().normalized();
-  // The orbit that doubles, run twice, solves the same equations, and
-  // shooting may slide along its branch onto it: where the doubled orbit's
-  // parameter range is narrower than amplitude^2 allows (the later
-  // doublings of a cascade), the first offset lands beyond it. The doubled
-  // orbit is the one that, half its period on, is on the other side of the
-  // old (u0 - amplitude w, about 2 amplitude away), not back at its start;
-  // failing that, a tenth of the offset, twice.
+  // The orbit that doubles, run twice (or a lower orbit of a cascade run
+  // 2^k times), solves the same equations, and shooting may slide along its
+  // branch onto it: where the doubled orbit's parameter range is narrower
+  // than the offset reaches (the later doublings of a cascade), the first
+  // offset lands beyond it. The doubled orbit is the one that, half its
+  // period on, is on the other side of the old (near u0 - offset w, about
+  // 2 offset away), not back at its start; failing that, a tenth of the
+  // offset, twice.
   double offset = amplitude;
+  bool lower = false;  // an orbit that closed in half its period was found
   for (int attempt = 0; attempt < 3; ++attempt, offset *= 0.1) {
     x << orbit->template head<kD>() + offset * w, 2.0 * (*orbit)[kD], value;
     orbits.anchorAt(x);
@@ -677,10 +679,16 @@ OrbitGuess nearPeriodDoubling(const model::Parameters& base, const model::Parame
     if (!found) continue;
     const U u = found->template head<kD>();
     const auto half = orbits.shoot(u, 0.5 * (*found)[kD], (*found)[kD + 1]);
-    if (!half || !((half->end - u).norm() > offset)) continue;
+    if (!half) continue;
+    if (!((half->end - u).norm() > offset)) {
+      lower = true;
+      continue;
+    }
     return {.param = (*found)[kD + 1], .state = u, .period = (*found)[kD]};
   }
-  throw std::invalid_argument("shooting finds no doubled orbit near the point");
+  throw std::invalid_argument(lower ? "shooting finds the orbit that doubles run twice near the "
+                                      "point, not the doubled one"
+                                    : "shooting finds no doubled orbit near the point");
 }
 
 // The other branch at a branch point of cycles of a mirror-symmetric orbit:
@@ -877,9 +885,9 @@ OrbitBranch continueBranch(const model::Parameters& base, const model::Parameter
       }
     }
     if ((x[kD + 1] - settings.to) * ((*next)[kD + 1] - settings.to) <= 0.0) {
-      const auto end = arclength::correct<kN>(
-          orbits, *next, fixed, (Y() << next->template head<kD + 1>(), settings.to).finished(),
-          settings.tolerance, kNewtonIterations);
+      const Y through = arclength::chordAt<kN>(x, *next, kD + 1, settings.to);
+      const auto end = arclength::correct<kN>(orbits, through, fixed, through, settings.tolerance,
+                                              kNewtonIterations);
       if (end) branch.points.push_back(pointAt(orbits, *end));
       branch.stop = "reached " + describeValue(parameter, settings.to);
       return branch;

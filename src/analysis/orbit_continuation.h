@@ -89,16 +89,16 @@ OrbitGuess orbitNearHopf(const model::Parameters& base, const model::ParameterIn
 
 // The orbit of twice the period born at a period doubling (state, period:
 // the orbit at `parameter` = value, a real multiplier -1): guessed as
-// u0 + amplitude w, w the unit eigenvector of M's multiplier nearest -1,
-// period 2T, then converged by shooting with the parameter free and the
-// offset held, w . (u0' - u0) = amplitude (the hyperplane normal to the
-// new branch's tangent; the old orbit's tangent has no w component, so it
-// crosses the plane only where its parameter has moved on). An orbit found
-// back at its start half its period on is the old one run twice, not the
-// doubled one: then the offset is cut tenfold, at most twice (a cascade's
-// later doublings have ever narrower ranges). Throws std::invalid_argument
-// where the orbit has no real multiplier near -1 or no doubled orbit is
-// found.
+// u0 + offset w, w the unit eigenvector of M's multiplier nearest -1,
+// period 2T, then converged by shooting with the parameter free and
+// w . (u0' - u0) = offset held (the hyperplane normal to the new branch's
+// tangent). The old orbit run twice solves the same equations, and its
+// branch crosses that plane O(offset) away in the parameter (the doubled
+// one O(offset^2)): an orbit found back at its start half its period on (a
+// lower orbit of a cascade run an even number of times) is refused, as is
+// no convergence, and the offset, `amplitude` at first, is cut tenfold, at
+// most twice. Throws std::invalid_argument where the orbit has no real
+// multiplier near -1 or no doubled orbit is found.
 // The full equations only: in the plane of the reduced ones an orbit has one
 // nontrivial multiplier, det M > 0, and none doubles.
 OrbitGuess orbitNearPeriodDoubling(const model::Parameters& base,

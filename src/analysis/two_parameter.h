@@ -111,13 +111,10 @@ Line<N> follow(const System& system, arclength::Vector<N> x, const model::Parame
       continue;
     }
     if ((x[N - 1] - settings.to) * ((*next)[N - 1] - settings.to) <= 0.0) {
-      // The guess at q = to: on the chord between the last two points, not
-      // the later one with q alone moved, which lies off the line by the
-      // line's slope times the overshoot (the period-doubling line at gamma
-      // = 4.1, where the multiplier moves by 6 per 1e-3 of h, failed so).
-      const double along = (settings.to - x[N - 1]) / ((*next)[N - 1] - x[N - 1]);
-      X through = x + (std::isfinite(along) ? along : 1.0) * (*next - x);
-      through[N - 1] = settings.to;
+      // On the chord (the period-doubling line ended past gamma = 4.1 from
+      // the later point with q alone moved: its multiplier moves by 6 per
+      // 1e-3 of h).
+      const X through = arclength::chordAt<N>(x, *next, N - 1, settings.to);
       // Where the point at q = to does not converge even so, the converged
       // point just beyond it ends the line, so that it spans its range, where
       // both numbers are valid.

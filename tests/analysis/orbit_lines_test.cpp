@@ -64,9 +64,10 @@ Core flow(const model::FullModel& m, const Core& u, double t) {
 }
 
 // The return time to the section through u0 normal to the flow there:
-// the crossing after `after` of a period (half: a doubled orbit crosses it
-// once more, near the old orbit's period), bracketed by steps of 0.01 and
-// bisected.
+// the first crossing (in the flow's direction) after `after` of a period,
+// bracketed by steps of 0.01 and bisected. Half a period passes the other
+// crossings of the papers' zigzag-1 and symmetric zigzag-2; an orbit that
+// crosses its section again later in its period needs more.
 double returnTime(const model::FullModel& m, const Core& u0, double period, double after = 0.5) {
   const Core normal = m.coreDerivative(u0);
   auto side = [&](const Core& u) { return normal.dot(u - u0); };
@@ -86,11 +87,6 @@ double returnTime(const model::FullModel& m, const Core& u0, double period, doub
   return t + 0.5 * (lo + hi);
 }
 
-// Perturbed by `size` along the eigenvector of the multiplier of largest
-// modulus (the monodromy by finite differences of the direct flow), the
-// orbit's distance from itself across the flow, its largest over the last
-// tenth of `periods` (at most 5) against the first: the growth a period
-// that ratio implies, > 1 where it grows, < 1 where it decays.
 // The nontrivial multiplier of largest modulus, of the monodromy by
 // central differences of the direct flow, and its eigenvector.
 struct Dominant {
@@ -116,6 +112,11 @@ Dominant dominantMultiplier(const model::FullModel& m, const Core& u0, double pe
   return {eigen.eigenvalues()[largest], eigen.eigenvectors().col(largest).real().normalized()};
 }
 
+// Perturbed by `size` along the eigenvector of the multiplier of largest
+// modulus (the monodromy by finite differences of the direct flow), the
+// orbit's distance from itself across the flow, its largest over the last
+// tenth of `periods` (at most 5) against the first: the growth a period
+// that ratio implies, > 1 where it grows, < 1 where it decays.
 double growthPerPeriod(const model::FullModel& m, const Core& u0, double period, double size = 1e-4,
                        int periods = 50) {
   const Core f = m.coreDerivative(u0).normalized();
@@ -187,40 +188,68 @@ TEST(OrbitLines, ABranchAskedToStopAtItsFirstTorusEndsThere) {
   EXPECT_EQ(b.points.back().param, b.special.back().at.param);
 }
 
-// The torus point of zigzag-1 by direct simulation: the orbit continued to
-// 0.01 either side of it, perturbed along the leading multiplier's
-// eigenvector, decays above it and grows below; and each orbit's period is
+// A torus point in g by direct simulation: the orbit continued to 0.01
+// either side of it, perturbed by `size` along the leading multiplier's
+// eigenvector and run for `periods`, decays on the side `stableAbove` says
+// and grows on the other, at |mu| a period to `growthTolerance`; the direct
+// flow's monodromy has that |mu| to 1e-5 of it; and each orbit's period is
 // the direct flow's return time to 1e-8.
-TEST(OrbitLines, TheZigzag1TorusPointChangesStabilityInDirectSimulation) {
-  const model::Parameters p = test::params(3.0, 0.2, 1.2);
+void expectTorusChangesStability(const model::Parameters& p, const OrbitSpecialPoint& torus,
+                                 bool stableAbove, double size, int periods,
+                                 double growthTolerance) {
   const model::ParameterInfo& g = parameter("g");
-  const OrbitBranch b = continueOrbit(p, g, settled(p, 0.5, 0.1, 0.1), 8.4, {.to = 0.6});
-  const OrbitSpecialPoint* torus = first(b, OrbitSpecialType::kTorus);
-  ASSERT_NE(torus, nullptr) << b.stop;
   for (const double side : {0.01, -0.01}) {
     model::Parameters at = p;
-    at.g = torus->at.param + 0.01 * (side > 0 ? 1.0 : -1.0);
+    at.g = torus.at.param + side;
     model::Parameters from = p;
-    from.g = torus->at.param;
+    from.g = torus.at.param;
     const OrbitBranch near =
-        continueOrbit(from, g, torus->at.state, torus->at.period, {.to = at.g, .step = 0.002});
+        continueOrbit(from, g, torus.at.state, torus.at.period, {.to = at.g, .step = 0.002});
     ASSERT_NEAR(near.points.back().param, at.g, 1e-12) << near.stop;
     const OrbitPoint& o = near.points.back();
     const model::FullModel m(at);
-    const double rate = growthPerPeriod(m, o.state, o.period);
+    const double rate = growthPerPeriod(m, o.state, o.period, size, periods);
     const double period = returnTime(m, o.state, o.period);
+    const std::complex<double> mu = dominantMultiplier(m, o.state, o.period).multiplier;
     std::printf(
-        "g = %.6f: period %.12f (shooting) %.12f (simulation), |mu| %.6f, growth %.6f a "
-        "period\n",
-        at.g, o.period, period, o.largestMultiplier(), rate);
+        "g = %.6f: period %.12f (shooting) %.12f (simulation), |mu| %.6f (continuation) %.6f "
+        "(simulation), growth %.6f a period\n",
+        at.g, o.period, period, o.largestMultiplier(), std::abs(mu), rate);
+    EXPECT_NEAR(std::abs(mu), o.largestMultiplier(), 1e-5 * o.largestMultiplier());
     EXPECT_NEAR(period, o.period, 1e-8);
-    EXPECT_EQ(o.stable, side > 0);
-    if (side > 0) {
-      EXPECT_LT(rate, 1.0);
-    } else {
-      EXPECT_GT(rate, 1.0);
-    }
-    EXPECT_NEAR(rate, o.largestMultiplier(), 2e-3);
+    const bool stable = (side > 0) == stableAbove;
+    EXPECT_EQ(o.stable, stable);
+    EXPECT_EQ(rate < 1.0, stable) << rate;
+    EXPECT_NEAR(rate, o.largestMultiplier(), growthTolerance);
+  }
+}
+
+// Zigzag-1 (gamma = 3, kappa = 0.2) at its torus point g = 0.628329: stable
+// above it.
+TEST(OrbitLines, TheZigzag1TorusPointChangesStabilityInDirectSimulation) {
+  const model::Parameters p = test::params(3.0, 0.2, 1.2);
+  const OrbitBranch b =
+      continueOrbit(p, parameter("g"), settled(p, 0.5, 0.1, 0.1), 8.4, {.to = 0.6});
+  const OrbitSpecialPoint* torus = first(b, OrbitSpecialType::kTorus);
+  ASSERT_NE(torus, nullptr) << b.stop;
+  expectTorusChangesStability(p, *torus, true, 1e-4, 50, 2e-3);
+}
+
+// Zigzag-2 under gravity (gamma = 3, kappa = 0.2) is stable between its
+// two torus points, g = 0.885959 and 1.480947 (Fig 4's scan has it over
+// 0.9 < g < 1.475). Beyond either |mu| is some 1.25 at 0.01: a perturbation
+// of 1e-6 over 20 periods stays linear. Their pair of multipliers turns
+// 0.2-0.3 of a circle a period, so the largest distance over two periods
+// reads the growth only to about 1 %.
+TEST(OrbitLines, TheGravityZigzag2ToriChangeStabilityInDirectSimulation) {
+  const model::Parameters p = test::params(3.0, 0.2, 1.0);
+  const model::FullModel::Core start = settled(p, 0.1, -1.0, 0.1);
+  for (const double to : {1.5, 0.87}) {
+    const OrbitBranch b = continueOrbit(p, parameter("g"), start, 18.8, {.to = to});
+    const OrbitSpecialPoint* torus = first(b, OrbitSpecialType::kTorus);
+    ASSERT_NE(torus, nullptr) << b.stop;
+    EXPECT_NEAR(torus->at.param, to > 1.0 ? 1.48094722503 : 0.885958756547, 1e-8);
+    expectTorusChangesStability(p, *torus, to < 1.0, 1e-6, 20, 0.02);
   }
 }
 
@@ -245,17 +274,29 @@ TEST(OrbitLines, TheElectricZigzag2FoldOfCyclesFollowedInGamma) {
                   -1e-4, 1e-6);
 }
 
-// The fold of cycles of zigzag-2 under the electric-like force (gamma = 4,
-// kappa = 0.5, h = 0.80495) by direct simulation: 0.01 below it the branch
-// has two orbits, the one before the fold decays and the one beyond grows.
-TEST(OrbitLines, TheElectricZigzag2FoldOfCyclesChangesStabilityInDirectSimulation) {
-  const model::Parameters p = test::params(4.0, 0.5, 0.0, 0.78);
+// The upper fold of cycles of zigzag-2 under the electric-like force
+// (kappa = 0.5; h = 0.80495 at gamma = 4, 0.523131 at gamma = 3) by direct
+// simulation: 0.01 below it the branch has two orbits, the one before the
+// fold decays and the one beyond grows.
+struct FoldCase {
+  double gamma, hStart, period, fold;
+  // How far below the fold: beyond it at gamma = 3 the branch's |mu|
+  // reaches 5e5 within 0.004, where its steps stall.
+  double below;
+};
+
+class ElectricZigzag2Fold : public ::testing::TestWithParam<FoldCase> {};
+
+TEST_P(ElectricZigzag2Fold, ChangesStabilityInDirectSimulation) {
+  const FoldCase c = GetParam();
+  const model::Parameters p = test::params(c.gamma, 0.5, 0.0, c.hStart);
   const model::ParameterInfo& h = parameter("h");
-  const OrbitBranch b =
-      continueOrbit(p, h, settled(p, 0.5, 0.1, 0.4), 17.5, {.to = 0.9, .maxPoints = 150});
+  const OrbitBranch b = continueOrbit(p, h, settled(p, 0.5, 0.1, 0.4), c.period,
+                                      {.to = c.hStart + 0.12, .maxPoints = 150});
   const OrbitSpecialPoint* fold = first(b, OrbitSpecialType::kFoldOfCycles);
   ASSERT_NE(fold, nullptr) << b.stop;
-  const double below = fold->at.param - 0.01;
+  EXPECT_NEAR(fold->at.param, c.fold, 1e-6);
+  const double below = fold->at.param - c.below;
   for (const bool beyond : {false, true}) {
     // The branch's point nearest `below` on that side of the fold.
     std::size_t k = beyond ? fold->after + 1 : 0;
@@ -276,7 +317,9 @@ TEST(OrbitLines, TheElectricZigzag2FoldOfCyclesChangesStabilityInDirectSimulatio
     // stays small enough to be linear.
     const double rate = beyond ? growthPerPeriod(m, o.state, o.period, 1e-9, 1)
                                : growthPerPeriod(m, o.state, o.period);
-    const double period = returnTime(m, o.state, o.period);
+    // From 0.9 of the period: at gamma = 3 the orbit crosses its section at
+    // 0.58 of it too.
+    const double period = returnTime(m, o.state, o.period, 0.9);
     std::printf(
         "h = %.6f %s the fold: period %.12f (shooting) %.12f (simulation), |mu| %.6f, "
         "growth %.6f a period\n",
@@ -292,6 +335,10 @@ TEST(OrbitLines, TheElectricZigzag2FoldOfCyclesChangesStabilityInDirectSimulatio
     }
   }
 }
+
+INSTANTIATE_TEST_SUITE_P(OrbitLines, ElectricZigzag2Fold,
+                         ::testing::Values(FoldCase{4.0, 0.78, 17.5, 0.804949, 0.01},
+                                           FoldCase{3.0, 0.5, 21.0, 0.523131, 0.002}));
 
 }  // namespace
 }  // namespace spp::analysis
@@ -567,11 +614,12 @@ namespace spp::analysis {
 namespace {
 
 // The asymmetric orbits born at the electric zigzag-2's branch point of
-// cycles at gamma = 4 (h = 0.5087685) are stable only just below it: a
-// real multiplier runs from +1 at the branch point down through -1, a
-// period doubling, the first of a cascade. Each branch of the cascade is
-// started at the doubling before (orbitNearPeriodDoubling) and followed
-// down in h to its own.
+// cycles at gamma = 4 (h = 0.5087685) are stable only just below it: their
+// critical multiplier runs from +1 at the branch point down to 0, turns
+// with the next one as a complex pair through the left half plane, and,
+// real again, crosses -1: a period doubling, the first of a cascade. Each
+// branch of the cascade is started at the doubling before
+// (orbitNearPeriodDoubling) and followed down in h to its own.
 struct Cascade {
   model::Parameters p;
   // branches[k]: the orbits of 2^k times the first's period, each ending at
@@ -600,7 +648,7 @@ Cascade asymmetricZigzag2Cascade(int doublings) {
     c.starts.push_back(
         orbitNearPeriodDoubling(at, h, pd->at.state, pd->at.period, pd->at.param, 1e-3));
     at.h = c.starts.back().param;
-    // The arclength is mostly the period's (dT/dh is some -400 on the
+    // The arclength is mostly the period's (dT/dh is some -450 on the
     // doubled branch): steps that grow with it.
     const double maxStep = 2e-3 * std::pow(2.0, k - 1);
     c.branches.push_back(continueOrbit(
@@ -610,13 +658,27 @@ Cascade asymmetricZigzag2Cascade(int doublings) {
   return c;
 }
 
-// The branch's orbit nearest `value`.
-const OrbitPoint& nearest(const OrbitBranch& b, double value) {
-  const OrbitPoint* best = &b.points.front();
+// The first four doublings, computed once for the tests below (8 s).
+const Cascade& theCascade() {
+  static const Cascade c = asymmetricZigzag2Cascade(4);
+  return c;
+}
+
+// The orbit at h = value on the branch: continued there from the branch's
+// orbit nearest it.
+OrbitPoint orbitAt(const model::Parameters& p, const OrbitBranch& b, double value) {
+  const OrbitPoint* from = &b.points.front();
   for (const OrbitPoint& q : b.points) {
-    if (std::abs(q.param - value) < std::abs(best->param - value)) best = &q;
+    if (std::abs(q.param - value) < std::abs(from->param - value)) from = &q;
   }
-  return *best;
+  model::Parameters at = p;
+  at.h = from->param;
+  const OrbitBranch to = continueOrbit(at, parameter("h"), from->state, from->period,
+                                       {.to = value, .step = 1e-5, .maxStep = 1e-4});
+  if (to.points.empty() || !(std::abs(to.points.back().param - value) < 1e-12)) {
+    throw std::runtime_error("no orbit at h = " + std::to_string(value) + ": " + to.stop);
+  }
+  return to.points.back();
 }
 
 // The first doubling: the multiplier -1 there; either side of it, by direct
@@ -626,7 +688,7 @@ const OrbitPoint& nearest(const OrbitBranch& b, double value) {
 // doubling is supercritical. By direct simulation it closes after its
 // period, twice the old one's, and not after half of it.
 TEST(OrbitLines, TheAsymmetricElectricZigzag2PeriodDoublesInDirectSimulation) {
-  const Cascade c = asymmetricZigzag2Cascade(2);
+  const Cascade& c = theCascade();
   const OrbitBranch& once = c.branches[0];
   const OrbitSpecialPoint* pd = first(once, OrbitSpecialType::kPeriodDoubling);
   ASSERT_NE(pd, nullptr) << once.stop;
@@ -644,8 +706,7 @@ TEST(OrbitLines, TheAsymmetricElectricZigzag2PeriodDoublesInDirectSimulation) {
     }
   }
   for (const double side : {+1e-4, -1e-4}) {
-    const OrbitPoint& o = nearest(once, pd->at.param + side);
-    ASSERT_NEAR(o.param, pd->at.param + side, 1e-5);
+    const OrbitPoint o = orbitAt(c.p, once, pd->at.param + side);
     model::Parameters here = c.p;
     here.h = o.param;
     const model::FullModel m(here);
@@ -670,13 +731,13 @@ TEST(OrbitLines, TheAsymmetricElectricZigzag2PeriodDoublesInDirectSimulation) {
   EXPECT_NEAR(born.period, 2.0 * pd->at.period, 1e-4);
   const OrbitBranch& twice = c.branches[1];
   // Between the first doubling and the second (0.5083402).
-  const OrbitPoint& o = nearest(twice, pd->at.param - 4e-5);
-  ASSERT_NEAR(o.param, pd->at.param - 4e-5, 2e-6);
+  const OrbitPoint o = orbitAt(c.p, twice, pd->at.param - 4e-5);
   EXPECT_TRUE(o.stable);
   model::Parameters here = c.p;
   here.h = o.param;
   const model::FullModel m(here);
-  // From 0.95 of the period: it crosses the section at 0.84 of it too.
+  // From 0.95 of the period: it crosses its section at 0.84 of it too
+  // (from 0.75 the return time read 38.75 of 46.12).
   const double period = returnTime(m, o.state, o.period, 0.95);
   const double halfway = (flow(m, o.state, 0.5 * o.period) - o.state).norm();
   const Dominant d = dominantMultiplier(m, o.state, o.period);
@@ -698,7 +759,7 @@ TEST(OrbitLines, TheAsymmetricElectricZigzag2PeriodDoublesInDirectSimulation) {
 // an orbit 1e-4 above it finds the doubling again, to 1e-6 (no number of
 // either end was tuned).
 TEST(OrbitLines, ThePeriodDoublingFollowedInGamma) {
-  const Cascade c = asymmetricZigzag2Cascade(1);
+  const Cascade& c = theCascade();
   const OrbitSpecialPoint* pd = first(c.branches[0], OrbitSpecialType::kPeriodDoubling);
   ASSERT_NE(pd, nullptr) << c.branches[0].stop;
   for (const double to : {4.1, 3.9}) {
@@ -728,7 +789,7 @@ TEST(OrbitLines, ThePeriodDoublingFollowedInGamma) {
 // here was tuned to): 4.734 and 4.666 from the first four doublings (0.06 %
 // from delta at the second).
 TEST(OrbitLines, TheAsymmetricElectricZigzag2DoublingsShrinkByFeigenbaumsDelta) {
-  const Cascade c = asymmetricZigzag2Cascade(4);
+  const Cascade& c = theCascade();
   std::vector<double> at;
   for (std::size_t k = 0; k < c.branches.size(); ++k) {
     const OrbitBranch& b = c.branches[k];
@@ -738,7 +799,7 @@ TEST(OrbitLines, TheAsymmetricElectricZigzag2DoublingsShrinkByFeigenbaumsDelta) 
       EXPECT_LT(pd->at.param, at.back());
       // Born with twice the period of the orbit that doubled (a little
       // below it in h, where the doubled period has moved by dT/dh, some
-      // -440 on the second branch: 3.5e-5 of it there).
+      // -450 on the second branch: 3.5e-5 of it there).
       const OrbitPoint& before = first(c.branches[k - 1], OrbitSpecialType::kPeriodDoubling)->at;
       EXPECT_NEAR(c.starts[k - 1].period, 2.0 * before.period, 1e-4 * before.period);
       // Stable from where it is born to where it doubles.

@@ -200,6 +200,21 @@ TEST(ContinueCli, StartsTheAsymmetricBranchAtABranchPointOfCycles) {
   EXPECT_GT(stableBelow, 0);
 }
 
+// The rows of a CSV file past its header, split at commas.
+std::vector<std::vector<std::string>> csvRows(const std::string& text) {
+  std::vector<std::vector<std::string>> rows;
+  std::istringstream in(text);
+  std::string line;
+  std::getline(in, line);
+  while (std::getline(in, line)) {
+    std::vector<std::string> cells;
+    std::istringstream cellsIn(line);
+    for (std::string c; std::getline(cellsIn, c, ',');) cells.push_back(c);
+    rows.push_back(cells);
+  }
+  return rows;
+}
+
 // At gamma = 4 the asymmetric orbits born at zigzag-2's branch point of
 // cycles (h = 0.5087685) period-double at h = 0.5084153 (OrbitLines checks
 // it by simulation); the orbit of twice the period started there from the
@@ -225,17 +240,13 @@ TEST(ContinueCli, StartsTheDoubledOrbitAtAPeriodDoubling) {
   EXPECT_NEAR(std::stod(r.out.substr(26)), 0.5083402, 1e-6) << r.out;
   // The first orbit: just below the first doubling, stable, of twice the
   // period there (23.0490512).
-  std::istringstream rows(readFile(table));
-  std::string row;
-  std::getline(rows, row);
-  std::getline(rows, row);
-  std::vector<std::string> cells;
-  std::istringstream columns(row);
-  for (std::string cell; std::getline(columns, cell, ',');) cells.push_back(cell);
-  ASSERT_GE(cells.size(), 5u) << row;  // parameter,branch,stable,motion,period,...
-  EXPECT_NEAR(std::stod(cells[0]), 0.5084153, 1e-6) << row;
-  EXPECT_EQ(cells[2], "true") << row;
-  EXPECT_NEAR(std::stod(cells[4]), 2.0 * 23.0490512, 1e-4) << row;
+  const auto rows = csvRows(readFile(table));
+  ASSERT_FALSE(rows.empty());
+  const std::vector<std::string>& cells = rows.front();  // parameter,branch,stable,motion,period
+  ASSERT_GE(cells.size(), 5u);
+  EXPECT_NEAR(std::stod(cells[0]), 0.5084153, 1e-6);
+  EXPECT_EQ(cells[2], "true");
+  EXPECT_NEAR(std::stod(cells[4]), 2.0 * 23.0490512, 1e-4);
 }
 
 // The Hopf point found in g followed in gamma: the line g*(gamma) of Eq. 48
@@ -364,20 +375,6 @@ std::string fig4Scan(const fs::path& dir) {
                          "  { v = [0.62, -0.6], S = [0.1, 0.0] },\n]\n"
                          "[time]\ntransient = 1000.0\nduration = 300.0\n";
   return file.string();
-}
-
-std::vector<std::vector<std::string>> csvRows(const std::string& text) {
-  std::vector<std::vector<std::string>> rows;
-  std::istringstream in(text);
-  std::string line;
-  std::getline(in, line);
-  while (std::getline(in, line)) {
-    std::vector<std::string> cells;
-    std::istringstream cellsIn(line);
-    for (std::string c; std::getline(cellsIn, c, ',');) cells.push_back(c);
-    rows.push_back(cells);
-  }
-  return rows;
 }
 
 TEST(ContinueCli, FollowsEveryBranchOfAScanBothWaysOnce) {
