@@ -234,8 +234,11 @@ EquilibriumBranch continueBranch(const model::Parameters& base,
     }
     const bool passed = (x[kD] - settings.to) * ((*next)[kD] - settings.to) <= 0.0;
     if (passed) {
-      if (const auto end = atValue(f, arclength::chordAt<kN>(x, *next, kD, settings.to),
-                                   settings.to, settings.tolerance)) {
+      // On the chord; failing that, from the later point.
+      auto end = atValue(f, arclength::chordAt<kN>(x, *next, kD, settings.to), settings.to,
+                         settings.tolerance);
+      if (!end) end = atValue(f, *next, settings.to, settings.tolerance);
+      if (end) {
         branch.points.push_back(pointAt(f, *end));
       }
       branch.stop = "reached " + describeValue(parameter, settings.to);

@@ -686,8 +686,8 @@ OrbitGuess nearPeriodDoubling(const model::Parameters& base, const model::Parame
     }
     return {.param = (*found)[kD + 1], .state = u, .period = (*found)[kD]};
   }
-  throw std::invalid_argument(lower ? "shooting finds the orbit that doubles run twice near the "
-                                      "point, not the doubled one"
+  throw std::invalid_argument(lower ? "shooting finds only a lower orbit run again near the point "
+                                      "(back at its start half its period on), not the doubled one"
                                     : "shooting finds no doubled orbit near the point");
 }
 
@@ -885,9 +885,15 @@ OrbitBranch continueBranch(const model::Parameters& base, const model::Parameter
       }
     }
     if ((x[kD + 1] - settings.to) * ((*next)[kD + 1] - settings.to) <= 0.0) {
-      const Y through = arclength::chordAt<kN>(x, *next, kD + 1, settings.to);
-      const auto end = arclength::correct<kN>(orbits, through, fixed, through, settings.tolerance,
-                                              kNewtonIterations);
+      // On the chord; failing that, from the later point with p alone moved.
+      auto endFrom = [&](const Y& guess) {
+        return arclength::correct<kN>(orbits, guess, fixed, guess, settings.tolerance,
+                                      kNewtonIterations);
+      };
+      Y moved = *next;
+      moved[kD + 1] = settings.to;
+      auto end = endFrom(arclength::chordAt<kN>(x, *next, kD + 1, settings.to));
+      if (!end) end = endFrom(moved);
       if (end) branch.points.push_back(pointAt(orbits, *end));
       branch.stop = "reached " + describeValue(parameter, settings.to);
       return branch;

@@ -94,11 +94,12 @@ OrbitGuess orbitNearHopf(const model::Parameters& base, const model::ParameterIn
 // w . (u0' - u0) = offset held (the hyperplane normal to the new branch's
 // tangent). The old orbit run twice solves the same equations, and its
 // branch crosses that plane O(offset) away in the parameter (the doubled
-// one O(offset^2)): an orbit found back at its start half its period on (a
-// lower orbit of a cascade run an even number of times) is refused, as is
-// no convergence, and the offset, `amplitude` at first, is cut tenfold, at
-// most twice. Throws std::invalid_argument where the orbit has no real
-// multiplier near -1 or no doubled orbit is found.
+// one O(offset^2)): an orbit found back at its start half its period on
+// (that one run twice, or a lower orbit of a cascade run 2^k times) is
+// refused, as is no convergence, and the offset, `amplitude` at first, is
+// cut tenfold, at most twice. Throws std::invalid_argument where shooting
+// finds no orbit at the point (or it blows up), where none of its
+// multipliers is within 1e-3 of -1, or where no doubled orbit is found.
 // The full equations only: in the plane of the reduced ones an orbit has one
 // nontrivial multiplier, det M > 0, and none doubles.
 OrbitGuess orbitNearPeriodDoubling(const model::Parameters& base,

@@ -240,7 +240,7 @@ TEST(OrbitLines, TheZigzag1TorusPointChangesStabilityInDirectSimulation) {
 // 0.9 < g < 1.475). Beyond either |mu| is some 1.25 at 0.01: a perturbation
 // of 1e-6 over 20 periods stays linear. Their pair of multipliers turns
 // 0.2-0.3 of a circle a period, so the largest distance over two periods
-// reads the growth only to about 1 %.
+// reads the growth only to 1-2 % (0.016 off at g = 0.895959).
 TEST(OrbitLines, TheGravityZigzag2ToriChangeStabilityInDirectSimulation) {
   const model::Parameters p = test::params(3.0, 0.2, 1.0);
   const model::FullModel::Core start = settled(p, 0.1, -1.0, 0.1);
@@ -249,7 +249,7 @@ TEST(OrbitLines, TheGravityZigzag2ToriChangeStabilityInDirectSimulation) {
     const OrbitSpecialPoint* torus = first(b, OrbitSpecialType::kTorus);
     ASSERT_NE(torus, nullptr) << b.stop;
     EXPECT_NEAR(torus->at.param, to > 1.0 ? 1.48094722503 : 0.885958756547, 1e-8);
-    expectTorusChangesStability(p, *torus, to < 1.0, 1e-6, 20, 0.02);
+    expectTorusChangesStability(p, *torus, to < 1.0, 1e-6, 20, 0.03);
   }
 }
 
@@ -276,8 +276,8 @@ TEST(OrbitLines, TheElectricZigzag2FoldOfCyclesFollowedInGamma) {
 
 // The upper fold of cycles of zigzag-2 under the electric-like force
 // (kappa = 0.5; h = 0.80495 at gamma = 4, 0.523131 at gamma = 3) by direct
-// simulation: 0.01 below it the branch has two orbits, the one before the
-// fold decays and the one beyond grows.
+// simulation: a little below it (`below`) the branch has two orbits, the
+// one before the fold decays and the one beyond grows.
 struct FoldCase {
   double gamma, hStart, period, fold;
   // How far below the fold: beyond it at gamma = 3 the branch's |mu|
@@ -303,7 +303,7 @@ TEST_P(ElectricZigzag2Fold, ChangesStabilityInDirectSimulation) {
     for (std::size_t i = k; i < (beyond ? b.points.size() : fold->after + 1); ++i) {
       if (std::abs(b.points[i].param - below) < std::abs(b.points[k].param - below)) k = i;
     }
-    ASSERT_LT(std::abs(b.points[k].param - below), 0.01) << "the branch reaches below the fold";
+    ASSERT_LT(std::abs(b.points[k].param - below), c.below) << "the branch reaches below the fold";
     model::Parameters from = p;
     from.h = b.points[k].param;
     const OrbitBranch near =
@@ -658,12 +658,6 @@ Cascade asymmetricZigzag2Cascade(int doublings) {
   return c;
 }
 
-// The first four doublings, computed once for the tests below (8 s).
-const Cascade& theCascade() {
-  static const Cascade c = asymmetricZigzag2Cascade(4);
-  return c;
-}
-
 // The orbit at h = value on the branch: continued there from the branch's
 // orbit nearest it.
 OrbitPoint orbitAt(const model::Parameters& p, const OrbitBranch& b, double value) {
@@ -688,7 +682,7 @@ OrbitPoint orbitAt(const model::Parameters& p, const OrbitBranch& b, double valu
 // doubling is supercritical. By direct simulation it closes after its
 // period, twice the old one's, and not after half of it.
 TEST(OrbitLines, TheAsymmetricElectricZigzag2PeriodDoublesInDirectSimulation) {
-  const Cascade& c = theCascade();
+  const Cascade c = asymmetricZigzag2Cascade(2);
   const OrbitBranch& once = c.branches[0];
   const OrbitSpecialPoint* pd = first(once, OrbitSpecialType::kPeriodDoubling);
   ASSERT_NE(pd, nullptr) << once.stop;
@@ -759,7 +753,7 @@ TEST(OrbitLines, TheAsymmetricElectricZigzag2PeriodDoublesInDirectSimulation) {
 // an orbit 1e-4 above it finds the doubling again, to 1e-6 (no number of
 // either end was tuned).
 TEST(OrbitLines, ThePeriodDoublingFollowedInGamma) {
-  const Cascade& c = theCascade();
+  const Cascade c = asymmetricZigzag2Cascade(1);
   const OrbitSpecialPoint* pd = first(c.branches[0], OrbitSpecialType::kPeriodDoubling);
   ASSERT_NE(pd, nullptr) << c.branches[0].stop;
   for (const double to : {4.1, 3.9}) {
@@ -789,7 +783,7 @@ TEST(OrbitLines, ThePeriodDoublingFollowedInGamma) {
 // here was tuned to): 4.734 and 4.666 from the first four doublings (0.06 %
 // from delta at the second).
 TEST(OrbitLines, TheAsymmetricElectricZigzag2DoublingsShrinkByFeigenbaumsDelta) {
-  const Cascade& c = theCascade();
+  const Cascade c = asymmetricZigzag2Cascade(4);
   std::vector<double> at;
   for (std::size_t k = 0; k < c.branches.size(); ++k) {
     const OrbitBranch& b = c.branches[k];
