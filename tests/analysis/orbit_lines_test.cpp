@@ -4,6 +4,7 @@
 #include <cmath>
 #include <complex>
 #include <cstdio>
+#include <ostream>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -283,7 +284,9 @@ struct FoldCase {
   // How far below the fold: beyond it at gamma = 3 the branch's |mu|
   // reaches 5e5 within 0.004, where its steps stall.
   double below;
+  const char* name;  // the test's, for ctest -R
 };
+void PrintTo(const FoldCase& c, std::ostream* os) { *os << "gamma " << c.gamma; }
 
 class ElectricZigzag2Fold : public ::testing::TestWithParam<FoldCase> {};
 
@@ -337,8 +340,11 @@ TEST_P(ElectricZigzag2Fold, ChangesStabilityInDirectSimulation) {
 }
 
 INSTANTIATE_TEST_SUITE_P(OrbitLines, ElectricZigzag2Fold,
-                         ::testing::Values(FoldCase{4.0, 0.78, 17.5, 0.804949, 0.01},
-                                           FoldCase{3.0, 0.5, 21.0, 0.523131, 0.002}));
+                         ::testing::Values(FoldCase{4.0, 0.78, 17.5, 0.804949, 0.01, "Gamma4"},
+                                           FoldCase{3.0, 0.5, 21.0, 0.523131, 0.002, "Gamma3"}),
+                         [](const ::testing::TestParamInfo<FoldCase>& param) {
+                           return std::string(param.param.name);
+                         });
 
 }  // namespace
 }  // namespace spp::analysis
