@@ -33,6 +33,11 @@ constexpr double kHomoclinicSlope = 1e-6;
 constexpr double kSaddleReach = 0.5;
 // Periods the classifier is given to name an orbit.
 constexpr int kClassifiedPeriods = 8;
+// A branch followed on a mirror's half map ends before its largest
+// multiplier passes this: about where the full period's equations stall
+// (Fig 4's zigzag-2s at 1.7e4 to 6e5), where the other multipliers still
+// keep ten digits.
+constexpr double kLargestMultiplier = 1e6;
 
 // The orbit, its monodromy M = d phi_T / d u0, d phi_T / d p, and its means,
 // integrated together: (x, y, u, M (D x D, by columns), w = d u / d p, the
@@ -780,6 +785,25 @@ OrbitBranch continueBranch(const model::Parameters& base, const model::Parameter
       arclength::correct<kN>(orbits, x, fixed, x, settings.tolerance, kNewtonIterations);
   if (!first) throw std::invalid_argument("shooting finds no periodic orbit near the start");
   x = *first;
+  // A mirror-symmetric orbit (the zigzag-2s) is followed on its half map
+  // (Orbits::setMirror): there the symmetric branch is regular at the
+  // pitchfork of cycles that breaks the mirror, where the full period's
+  // equations are singular. On them the corrector near the pitchfork could
+  // land on the other branch, and did: gravity's zigzag-2 at gamma = 3,
+  // kappa = 0.2, followed from some starts, turned back at g = 1.5032 onto
+  // the asymmetric orbits, reported as a fold of cycles. The branch point is
+  // then a half map's multiplier through -1 (branchPointTest).
+  std::vector<typename Flow::J> mirrors;
+  if constexpr (requires { Flow::kMirrors; }) {
+    mirrors = mirrorsOf(orbits, typename Flow::U(x.template head<kD>()), x[kD], x[kD + 1]);
+  }
+  if (!mirrors.empty()) {
+    orbits.setMirror(mirrors.front());
+    const auto half =
+        arclength::correct<kN>(orbits, x, fixed, x, settings.tolerance, kNewtonIterations);
+    if (!half) throw std::invalid_argument("shooting finds no periodic orbit near the start");
+    x = *half;
+  }
   orbits.anchorAt(x);
   Y direction = Y::Zero();
   direction[kD + 1] = settings.to >= from ? 1.0 : -1.0;
@@ -791,10 +815,26 @@ OrbitBranch continueBranch(const model::Parameters& base, const model::Parameter
   const double firstPeriod = x[kD];
   double step = settings.step;
   int stalled = 0;  // points in a row taken at steps below kStallFraction of the largest
+  // A branch point's test: the bordered Jacobian's determinant, or on a
+  // mirror's half map H1 = sigma1 D phi_{T/2} the product over the mirrors
+  // the orbit keeps of (lambda + 1) over each half map's nontrivial
+  // multipliers (H_k = sigma_k sigma_1 H_1: a crossing that keeps the first
+  // mirror and breaks another is the other's lambda = -1).
+  auto branchPointTest = [&](const arclength::Jacobian<kN>& jacobian, const Y& tangent) {
+    if (mirrors.empty()) return arclength::bordered<kN>(jacobian, tangent).determinant();
+    using J = typename Flow::J;
+    const J half = jacobian.template block<kD, kD>(0, 0) + J::Identity();
+    double product = 1.0;
+    for (const J& sigma : mirrors) {
+      OrbitPoint q;
+      splitMultipliers(J(sigma * mirrors.front() * half), q);
+      product *= periodDoublingTest(q.multipliers);
+    }
+    return product;
+  };
   auto tests = [&](const OrbitPoint& p, const Y& tangent, const arclength::Jacobian<kN>& jacobian) {
     return std::array<double, 4>{tangent[kD + 1], periodDoublingTest(p.multipliers),
-                                 torusTest(p.multipliers),
-                                 arclength::bordered<kN>(jacobian, tangent).determinant()};
+                                 torusTest(p.multipliers), branchPointTest(jacobian, tangent)};
   };
   std::array<double, 4> before = tests(branch.points.back(), t, firstJacobian);
   auto endAtHomoclinic = [&](const OrbitPoint& last) {
@@ -844,6 +884,19 @@ OrbitBranch continueBranch(const model::Parameters& base, const model::Parameter
     }
     const Y tNext = arclength::tangent<kN>(l->jacobian, t);
     const OrbitPoint point = pointAt(orbits, *next);
+    // The half map's Newton converges far past where the full period's
+    // stalls (its Jacobian's condition is the square root), into orbits
+    // whose other multipliers single shooting's monodromy cannot resolve
+    // (1e-16 of the largest): gravity's zigzag-2 followed down from g = 1
+    // reached |mu| 3e15 in 1,700 orbits, three minutes, with 378 "period
+    // doublings" of noise on the way. Such a branch ends before its
+    // largest multiplier passes kLargestMultiplier.
+    if (!mirrors.empty() && point.largestMultiplier() > kLargestMultiplier) {
+      branch.stop = "stopped at " + describeValue(parameter, x[kD + 1]) +
+                    ": beyond it the largest multiplier passes " +
+                    util::roughNumberText(kLargestMultiplier);
+      return branch;
+    }
     const std::array<double, 4> after = tests(point, tNext, l->jacobian);
     const OrbitSpecialType types[] = {OrbitSpecialType::kFoldOfCycles,
                                       OrbitSpecialType::kPeriodDoubling, OrbitSpecialType::kTorus,
@@ -854,7 +907,7 @@ OrbitBranch continueBranch(const model::Parameters& base, const model::Parameter
       // anchor moved on to x after `before` was taken: near a branch point
       // the move alone can flip its sign. Taken again under this anchor, as
       // `after` and locate's trials are, or the change is no crossing.
-      if (k == 3) {
+      if (k == 3 && mirrors.empty()) {
         const auto here = orbits(x);
         if (!here ||
             (arclength::bordered<kN>(here->jacobian, t).determinant() < 0.0) == (after[3] < 0.0))
@@ -864,7 +917,7 @@ OrbitBranch continueBranch(const model::Parameters& base, const model::Parameter
         if (k == 0) return tangent[kD + 1];
         if (k == 3) {
           const auto lAt = orbits(at);
-          return lAt ? arclength::bordered<kN>(lAt->jacobian, tangent).determinant() : NAN;
+          return lAt ? branchPointTest(lAt->jacobian, tangent) : NAN;
         }
         OrbitPoint q;
         if (const auto s = orbits.shoot(at.template head<kD>(), at[kD], at[kD + 1]))

@@ -13,6 +13,7 @@
 #include "integrate/rk4.h"
 #include "model/parameter_list.h"
 #include "simulation/run.h"
+#include "support/direct_flow.h"
 #include "support/parameters.h"
 
 // Special points of branches of cycles followed in two parameters, each
@@ -22,118 +23,21 @@
 namespace spp::analysis {
 namespace {
 
-const model::ParameterInfo& parameter(std::string_view key) { return *model::findParameter(key); }
+using test::Core;
+using test::Dominant;
+using test::dominantMultiplier;
+using test::flow;
+using test::growthPerPeriod;
+using test::returnTime;
+using test::settled;
 
-model::FullModel::Core settled(const model::Parameters& p, double vx, double vy, double sx) {
-  simulation::RunSpec run;
-  run.parameters = p;
-  run.initial.v = {vx, vy};
-  run.initial.S = {sx, 0.0};
-  run.time.transient = 1000.0;
-  run.time.duration = 0.0;
-  model::FullModel::Core state;
-  simulation::RunCallbacks callbacks;
-  callbacks.onSample = [&](const simulation::Sample& s) { state << s.v1, s.v2, s.s11, s.s12; };
-  simulation::run(run, 1.0, callbacks);
-  return state;
-}
+const model::ParameterInfo& parameter(std::string_view key) { return *model::findParameter(key); }
 
 const OrbitSpecialPoint* first(const OrbitBranch& b, OrbitSpecialType type) {
   for (const OrbitSpecialPoint& s : b.special) {
     if (s.type == type) return &s;
   }
   return nullptr;
-}
-
-// Direct simulation of the (v, S) equations by RK4 with a step far below
-// the shooting's (1/2000 against 1/200 a unit of time), so that it checks
-// the shooting rather than repeating it.
-constexpr double kFineSteps = 2000.0;
-using Core = model::FullModel::Core;
-
-Core flow(const model::FullModel& m, const Core& u, double t) {
-  const auto steps = static_cast<long>(std::ceil(std::abs(t) * kFineSteps));
-  const double dt = t / static_cast<double>(std::max(steps, 1L));
-  model::FullModel::State y, f, next;
-  y << 0.0, 0.0, u;
-  for (long k = 0; k < steps; ++k) {
-    m.derivative(y, f);
-    integrate::rk4Step(m, y, f, dt, next);
-    y = next;
-  }
-  return y.tail<4>();
-}
-
-// The return time to the section through u0 normal to the flow there:
-// the first crossing (in the flow's direction) after `after` of a period,
-// bracketed by steps of 0.01 and bisected. Half a period passes the other
-// crossings of the papers' zigzag-1 and symmetric zigzag-2; an orbit that
-// crosses its section again later in its period needs more.
-double returnTime(const model::FullModel& m, const Core& u0, double period, double after = 0.5) {
-  const Core normal = m.coreDerivative(u0);
-  auto side = [&](const Core& u) { return normal.dot(u - u0); };
-  double t = after * period;
-  Core u = flow(m, u0, t);
-  for (;;) {
-    const Core next = flow(m, u, 0.01);
-    if (side(u) < 0.0 && side(next) >= 0.0) break;
-    u = next;
-    t += 0.01;
-  }
-  double lo = 0.0, hi = 0.01;
-  for (int k = 0; k < 60; ++k) {
-    const double mid = 0.5 * (lo + hi);
-    (side(flow(m, u, mid)) < 0.0 ? lo : hi) = mid;
-  }
-  return t + 0.5 * (lo + hi);
-}
-
-// The nontrivial multiplier of largest modulus, of the monodromy by
-// central differences of the direct flow, and its eigenvector.
-struct Dominant {
-  std::complex<double> multiplier;
-  Core direction;
-};
-Dominant dominantMultiplier(const model::FullModel& m, const Core& u0, double period) {
-  Eigen::Matrix4d monodromy;
-  for (int i = 0; i < 4; ++i) {
-    const Core h = 1e-6 * Core::Unit(i);
-    monodromy.col(i) = (flow(m, u0 + h, period) - flow(m, u0 - h, period)) / 2e-6;
-  }
-  const Eigen::EigenSolver<Eigen::Matrix4d> eigen(monodromy);
-  const Core f = m.coreDerivative(u0).normalized();
-  int largest = -1;
-  for (int i = 0; i < 4; ++i) {
-    // Not the trivial one, the flow's own (its eigenvector along f).
-    const Core w = eigen.eigenvectors().col(i).real().normalized();
-    if (std::abs(eigen.eigenvalues()[i] - 1.0) < 1e-4 && std::abs(w.dot(f)) > 0.99) continue;
-    if (largest < 0 || std::abs(eigen.eigenvalues()[i]) > std::abs(eigen.eigenvalues()[largest]))
-      largest = i;
-  }
-  return {eigen.eigenvalues()[largest], eigen.eigenvectors().col(largest).real().normalized()};
-}
-
-// Perturbed by `size` along the eigenvector of the multiplier of largest
-// modulus (the monodromy by finite differences of the direct flow), the
-// orbit's distance from itself across the flow, its largest over the last
-// tenth of `periods` (at most 5) against the first: the growth a period
-// that ratio implies, > 1 where it grows, < 1 where it decays.
-double growthPerPeriod(const model::FullModel& m, const Core& u0, double period, double size = 1e-4,
-                       int periods = 50) {
-  const Core f = m.coreDerivative(u0).normalized();
-  Core u = u0 + size * dominantMultiplier(m, u0, period).direction;
-  auto across = [&](const Core& x) {
-    const Core d = x - u0;
-    return (d - d.dot(f) * f).norm();
-  };
-  double early = 0.0, late = 0.0;
-  const int window = std::min(5, periods / 10);
-  for (int k = 0; k <= periods; ++k) {
-    if (k <= window) early = std::max(early, across(u));
-    if (k >= periods - window) late = std::max(late, across(u));
-    u = flow(m, u, period);
-  }
-  return std::pow(late / early, 1.0 / (periods - window));
 }
 
 // The line's end (q, p) is where one-parameter continuation in p at that q
@@ -354,8 +258,10 @@ namespace {
 
 // Electric zigzag-2 followed down in h loses stability where a real
 // multiplier goes through +1 with the branch not turning: a branch point of
-// cycles (the bordered Jacobian's determinant changes sign), not a fold
-// (none is flagged). Located at gamma = 3 from two starts, which agree, and
+// cycles (on the orbit's half-period map a multiplier through -1), not a
+// fold (none is flagged). Located at gamma = 3 from two starts, which agree
+// to 1e-9 (on the full period's equations, by their bordered determinant,
+// they differed by 4.1e-8), and
 // at gamma = 4 (the lower end of Fig 9(b)'s zigzag-2, which the scan by
 // simulation puts between its grid points 0.48 and 0.51); the stability on
 // either side by direct simulation.
@@ -390,7 +296,7 @@ TEST(OrbitLines, TheElectricZigzag2LosesStabilityAtABranchPointOfCyclesNotAFold)
   // A branch from further away finds the same point: a property of the
   // orbit, not of where the branch started.
   const OrbitBranch far = zigzag2Branch({3.0, 0.45, 0.354, 0.5, 0.1, 0.4, 21.3});
-  EXPECT_NEAR(onlyBranchPoint(far).at.param, bp.at.param, 3e-7);
+  EXPECT_NEAR(onlyBranchPoint(far).at.param, bp.at.param, 1e-9);
 
   const OrbitBranch other = zigzag2Branch({4.0, 0.53, 0.50, 0.5, 0.5, 0.1, 19.0});
   const OrbitSpecialPoint& bp4 = onlyBranchPoint(other);
@@ -404,10 +310,12 @@ TEST(OrbitLines, TheElectricZigzag2LosesStabilityAtABranchPointOfCyclesNotAFold)
 // The branch point of cycles at gamma = 4 (h = 0.5087685, the lower end of
 // Fig 9(b)'s zigzag-2) followed in gamma, on the half-period map of the
 // orbit's mirror (x -> -x half a period on): down to gamma = 3 it lands on
-// the branch point one-parameter continuation locates there by another test
-// (the full period's bordered determinant: 0.3575995); and at gamma = 3.5,
-// where neither was tuned, one-parameter continuation through the line's h
-// finds a branch point again.
+// the branch point one-parameter continuation locates there (0.3575995: a
+// bisection on the branch's arclength, where the line is Newton's method
+// on the orbit and the test together); and at gamma = 3.5, where neither
+// was tuned, one-parameter continuation through the line's h finds a
+// branch point again, to 1e-9 (3.6e-8 when one-parameter continuation
+// followed the full period's equations).
 TEST(OrbitLines, TheElectricZigzag2BranchPointOfCyclesFollowedInGamma) {
   const OrbitBranch b = zigzag2Branch({4.0, 0.53, 0.50, 0.5, 0.5, 0.1, 19.0});
   const OrbitSpecialPoint& bp = onlyBranchPoint(b);
@@ -437,7 +345,7 @@ TEST(OrbitLines, TheElectricZigzag2BranchPointOfCyclesFollowedInGamma) {
       "3.5: %.10f\n",
       down.points.back().param, half.points.back().param, down.points.size(), half.points.size(),
       onlyBranchPoint(at35).at.param);
-  EXPECT_NEAR(onlyBranchPoint(at35).at.param, half.points.back().param, 1e-6);
+  EXPECT_NEAR(onlyBranchPoint(at35).at.param, half.points.back().param, 1e-9);
 }
 
 // The other branch at the branch point of cycles (gamma = 3, kappa = 0.5,
@@ -588,29 +496,136 @@ TEST(OrbitLines, TheElectricZigzag2BranchPointChangesStabilityInDirectSimulation
   }
 }
 
+// Gravity zigzag-2 (gamma = 3, kappa = 0.2), unstable above its upper
+// torus (g = 1.480947): a real multiplier goes through +1 at g =
+// 1.5032269, where the orbits that break its mirror symmetry branch off,
+// below it (a subcritical pitchfork of cycles). The symmetric branch goes
+// on through it, its own mirror image half a period on at every point, and
+// the point is the same from every start and step. Followed on the full
+// period's equations it was not: from the start 1300 it turned onto the
+// asymmetric orbits there, reported as a fold of cycles at 1.5032419, and
+// the point moved by up to 1e-4 with the steps. By direct simulation the
+// half-period map's multiplier crosses -1 there.
+TEST(OrbitLines, TheGravityZigzag2BranchPointIsTheSameFromEveryStartAndStep) {
+  const model::Parameters p = test::params(3.0, 0.2, 1.0);
+  const model::ParameterInfo& g = parameter("g");
+  struct Start {
+    double transient, maxStep;
+  };
+  std::vector<OrbitBranch> branches;
+  for (const Start s : {Start{1000.0, 0.05}, Start{1300.0, 0.05}, Start{1000.0, 0.1}}) {
+    branches.push_back(continueOrbit(p, g, settled(p, 0.1, -1.0, 0.1, s.transient), 18.8,
+                                     {.to = 1.52, .maxStep = s.maxStep}));
+    const OrbitBranch& b = branches.back();
+    EXPECT_EQ(b.stop, "reached g = 1.52") << s.transient;
+    EXPECT_EQ(first(b, OrbitSpecialType::kFoldOfCycles), nullptr) << s.transient;
+    const OrbitSpecialPoint* bp = first(b, OrbitSpecialType::kBranchPoint);
+    ASSERT_NE(bp, nullptr) << s.transient << ": " << b.stop;
+    std::printf("start %.0f, steps to %.2f: branch point at g = %.12f\n", s.transient, s.maxStep,
+                bp->at.param);
+    EXPECT_NEAR(bp->at.param, 1.5032268635, 1e-9);
+    for (const OrbitPoint& q : b.points) {
+      if (q.param < 1.47) continue;
+      model::Parameters at = p;
+      at.g = q.param;
+      EXPECT_LT(test::mirrorMiss(model::FullModel(at), q.state, q.period), 1e-6) << q.param;
+    }
+  }
+  const OrbitBranch& b = branches.front();
+  const OrbitSpecialPoint& bp = *first(b, OrbitSpecialType::kBranchPoint);
+  model::Parameters atBp = p;
+  atBp.g = bp.at.param;
+  double lambda[2];
+  for (int k = 0; k < 2; ++k) {
+    model::Parameters at = p;
+    at.g = bp.at.param + (k == 0 ? -1e-4 : 1e-4);
+    // From the branch's orbit before or after the point, not from the point
+    // itself, where the full period's equations are singular.
+    const OrbitPoint& o = b.points[k == 0 ? bp.after : bp.after + 1];
+    model::Parameters from = p;
+    from.g = o.param;
+    const OrbitBranch near = continueOrbit(from, g, o.state, o.period, {.to = at.g, .step = 2e-4});
+    ASSERT_NEAR(near.points.back().param, at.g, 1e-12) << near.stop;
+    lambda[k] = test::halfMapMultiplierNearMinusOne(model::FullModel(at), near.points.back().state,
+                                                    near.points.back().period);
+  }
+  std::printf("the half map's multiplier by direct simulation: %.8f at g - 1e-4, %.8f at + 1e-4\n",
+              lambda[0], lambda[1]);
+  EXPECT_LT((lambda[0] + 1.0) * (lambda[1] + 1.0), 0.0);
+  // Where it crosses, linearly between them: 1.8e-6 above the point (the
+  // shooting's RK4 moves its multipliers by some 5e-5, dlambda/dg = 65).
+  const double crossing = bp.at.param - 1e-4 + 2e-4 * (-1.0 - lambda[0]) / (lambda[1] - lambda[0]);
+  std::printf("the direct flow's crossing: g = %.9f\n", crossing);
+  EXPECT_NEAR(crossing, bp.at.param, 3e-6);
+  // The asymmetric orbits, started at the point, lie below it.
+  const OrbitGuess other =
+      orbitNearCycleBranchPoint(atBp, g, bp.at.state, bp.at.period, bp.at.param, 1e-3);
+  EXPECT_LT(other.param, bp.at.param);
+  model::Parameters from = p;
+  from.g = other.param;
+  const OrbitBranch asymmetric = continueOrbit(from, g, other.state, other.period,
+                                               {.to = 1.50, .step = 1e-4, .maxPoints = 12});
+  ASSERT_GE(asymmetric.points.size(), 12u) << asymmetric.stop;
+  for (const OrbitPoint& q : asymmetric.points) {
+    EXPECT_LT(q.param, bp.at.param);
+    model::Parameters at = p;
+    at.g = q.param;
+    EXPECT_GT(test::mirrorMiss(model::FullModel(at), q.state, q.period), 1e-4) << q.param;
+  }
+}
+
 }  // namespace
 }  // namespace spp::analysis
 
 namespace spp::analysis {
 namespace {
 
-// Gravity zigzag-2 (gamma = 3, kappa = 0.2) followed down from g = 1: past
-// its torus point the multiplier grows to 1e5 and more, where shooting
-// converges only in steps that never grow again. The branch ends there,
-// saying so, in about a thousand orbits (it crawled 3,600 to "no
-// convergence" before), and keeps the torus it passed.
-TEST(OrbitLines, ABranchWhoseStepsStallEndsThereNamingItsMultiplier) {
+// Gravity zigzag-2 (gamma = 3, kappa = 0.2) followed down from g = 1, on
+// its half map: past its torus point the multiplier grows past 1e6, where
+// the branch ends, saying so, in under 300 orbits. Its half map's Newton
+// would go on (on the full period's equations it stalled at 1.7e4 after
+// 1,068 orbits, 12 s); through |mu| 1e12 it reported period doublings of
+// noise.
+TEST(OrbitLines, AMirrorSymmetricBranchEndsBeforeItsMultiplierPassesAMillion) {
   const model::Parameters p = test::params(3.0, 0.2, 1.0);
   const OrbitBranch b =
       continueOrbit(p, parameter("g"), settled(p, 0.1, -1.0, 0.1), 18.8, {.to = 0.5});
+  std::printf("%zu orbits: %s (|mu| %.3g)\n", b.points.size(), b.stop.c_str(),
+              b.points.back().largestMultiplier());
+  EXPECT_EQ(b.stop.rfind("stopped at g = 0.810", 0), 0u) << b.stop;
+  EXPECT_NE(b.stop.find("beyond it the largest multiplier passes 1e+06"), std::string::npos)
+      << b.stop;
+  EXPECT_LT(b.points.size(), 400u);
+  EXPECT_LT(b.points.back().largestMultiplier(), 1e6);
+  EXPECT_GT(b.points.back().largestMultiplier(), 1e5);
+  ASSERT_EQ(b.special.size(), 1u) << b.stop;
+  EXPECT_EQ(b.special[0].type, OrbitSpecialType::kTorus);
+  EXPECT_NEAR(b.special[0].at.param, 0.885958756547, 1e-9);
+}
+
+// The asymmetric orbits born at that zigzag-2's branch point of cycles (g =
+// 1.5032269), followed down on the full period's equations: their
+// multiplier grows past 1e5, where single shooting's Newton converges only
+// in steps that never grow again. The branch ends there (g = 1.4235 here,
+// 1.4309 from the command line's start: where the steps give out depends on
+// them), saying so, with its largest multiplier.
+TEST(OrbitLines, ABranchWhoseStepsStallEndsThereNamingItsMultiplier) {
+  const model::Parameters p = test::params(3.0, 0.2, 1.0);
+  const model::ParameterInfo& g = parameter("g");
+  const OrbitBranch symmetric = continueOrbit(p, g, settled(p, 0.1, -1.0, 0.1), 18.8, {.to = 1.52});
+  const OrbitSpecialPoint* bp = first(symmetric, OrbitSpecialType::kBranchPoint);
+  ASSERT_NE(bp, nullptr) << symmetric.stop;
+  model::Parameters at = p;
+  at.g = bp->at.param;
+  const OrbitGuess other =
+      orbitNearCycleBranchPoint(at, g, bp->at.state, bp->at.period, bp->at.param, 1e-3);
+  at.g = other.param;
+  const OrbitBranch b = continueOrbit(at, g, other.state, other.period, {.to = 1.3});
   std::printf("%zu orbits: %s\n", b.points.size(), b.stop.c_str());
-  EXPECT_EQ(b.stop.rfind("no progress beyond g = 0.81", 0), 0u) << b.stop;
+  EXPECT_EQ(b.stop.rfind("no progress beyond g = 1.4", 0), 0u) << b.stop;
   EXPECT_NE(b.stop.find("the largest multiplier"), std::string::npos) << b.stop;
-  EXPECT_LT(b.points.size(), 1300u);
-  EXPECT_GT(b.points.back().largestMultiplier(), 1e4);
-  const OrbitSpecialPoint* torus = first(b, OrbitSpecialType::kTorus);
-  ASSERT_NE(torus, nullptr);
-  EXPECT_NEAR(torus->at.param, 0.885958756547, 1e-6);
+  EXPECT_LT(b.points.size(), 1000u);
+  EXPECT_GT(b.points.back().largestMultiplier(), 1e5);
 }
 
 }  // namespace
