@@ -46,6 +46,7 @@ spp_test(analysis_tests
           analysis/drift_angle_test.cpp analysis/equilibrium_continuation_test.cpp
           analysis/hopf_curve_test.cpp
           analysis/orbit_continuation_test.cpp analysis/orbit_lines_test.cpp
+          analysis/orbit_branch_points_test.cpp analysis/period_doubling_test.cpp
           analysis/reduced_continuation_test.cpp analysis/saddle_loop_test.cpp
   LIBS spp_simulation LABELS analysis)
 

@@ -36,7 +36,8 @@ constexpr int kClassifiedPeriods = 8;
 // A branch followed on a mirror's half map ends before its largest
 // multiplier passes this: about where the full period's equations stall
 // (Fig 4's zigzag-2s at 1.7e4 to 6e5), where the other multipliers still
-// keep ten digits.
+// keep ten digits. Beyond it lie crawls: gravity's zigzag-1 below its torus
+// ran on to 2.5e9, 1,059 orbits and 52 s over 0.02 in g.
 constexpr double kLargestMultiplier = 1e6;
 
 // The orbit, its monodromy M = d phi_T / d u0, d phi_T / d p, and its means,
@@ -785,7 +786,7 @@ OrbitBranch continueBranch(const model::Parameters& base, const model::Parameter
       arclength::correct<kN>(orbits, x, fixed, x, settings.tolerance, kNewtonIterations);
   if (!first) throw std::invalid_argument("shooting finds no periodic orbit near the start");
   x = *first;
-  // A mirror-symmetric orbit (the zigzag-2s) is followed on its half map
+  // A mirror-symmetric orbit (the zigzags) is followed on its half map
   // (Orbits::setMirror): there the symmetric branch is regular at the
   // pitchfork of cycles that breaks the mirror, where the full period's
   // equations are singular. On them the corrector near the pitchfork could
@@ -797,6 +798,10 @@ OrbitBranch continueBranch(const model::Parameters& base, const model::Parameter
   if constexpr (requires { Flow::kMirrors; }) {
     mirrors = mirrorsOf(orbits, typename Flow::U(x.template head<kD>()), x[kD], x[kD + 1]);
   }
+  // One mirror only: an orbit that keeps two lies in the plane their product
+  // keeps, and a pitchfork out of that plane would keep the first half map's
+  // multiplier at a double root of branchPointTest (no change of sign).
+  if (mirrors.size() > 1) mirrors.clear();
   if (!mirrors.empty()) {
     orbits.setMirror(mirrors.front());
     const auto half =
@@ -815,22 +820,15 @@ OrbitBranch continueBranch(const model::Parameters& base, const model::Parameter
   const double firstPeriod = x[kD];
   double step = settings.step;
   int stalled = 0;  // points in a row taken at steps below kStallFraction of the largest
-  // A branch point's test: the bordered Jacobian's determinant, or on a
-  // mirror's half map H1 = sigma1 D phi_{T/2} the product over the mirrors
-  // the orbit keeps of (lambda + 1) over each half map's nontrivial
-  // multipliers (H_k = sigma_k sigma_1 H_1: a crossing that keeps the first
-  // mirror and breaks another is the other's lambda = -1).
+  // A branch point's test: the bordered Jacobian's determinant, or on the
+  // mirror's half map H = sigma D phi_{T/2} the product of (lambda + 1)
+  // over its nontrivial multipliers.
   auto branchPointTest = [&](const arclength::Jacobian<kN>& jacobian, const Y& tangent) {
     if (mirrors.empty()) return arclength::bordered<kN>(jacobian, tangent).determinant();
     using J = typename Flow::J;
-    const J half = jacobian.template block<kD, kD>(0, 0) + J::Identity();
-    double product = 1.0;
-    for (const J& sigma : mirrors) {
-      OrbitPoint q;
-      splitMultipliers(J(sigma * mirrors.front() * half), q);
-      product *= periodDoublingTest(q.multipliers);
-    }
-    return product;
+    OrbitPoint q;
+    splitMultipliers(J(jacobian.template block<kD, kD>(0, 0) + J::Identity()), q);
+    return periodDoublingTest(q.multipliers);
   };
   auto tests = [&](const OrbitPoint& p, const Y& tangent, const arclength::Jacobian<kN>& jacobian) {
     return std::array<double, 4>{tangent[kD + 1], periodDoublingTest(p.multipliers),
@@ -884,19 +882,6 @@ OrbitBranch continueBranch(const model::Parameters& base, const model::Parameter
     }
     const Y tNext = arclength::tangent<kN>(l->jacobian, t);
     const OrbitPoint point = pointAt(orbits, *next);
-    // The half map's Newton converges far past where the full period's
-    // stalls (its Jacobian's condition is the square root), into orbits
-    // whose other multipliers single shooting's monodromy cannot resolve
-    // (1e-16 of the largest): gravity's zigzag-2 followed down from g = 1
-    // reached |mu| 3e15 in 1,700 orbits, three minutes, with 378 "period
-    // doublings" of noise on the way. Such a branch ends before its
-    // largest multiplier passes kLargestMultiplier.
-    if (!mirrors.empty() && point.largestMultiplier() > kLargestMultiplier) {
-      branch.stop = "stopped at " + describeValue(parameter, x[kD + 1]) +
-                    ": beyond it the largest multiplier passes " +
-                    util::roughNumberText(kLargestMultiplier);
-      return branch;
-    }
     const std::array<double, 4> after = tests(point, tNext, l->jacobian);
     const OrbitSpecialType types[] = {OrbitSpecialType::kFoldOfCycles,
                                       OrbitSpecialType::kPeriodDoubling, OrbitSpecialType::kTorus,
@@ -936,6 +921,20 @@ OrbitBranch continueBranch(const model::Parameters& base, const model::Parameter
         branch.stop = "stopped at the first " + std::string(settings.stopAt) + " point";
         return branch;
       }
+    }
+    // The half map's Newton converges far past where the full period's
+    // stalls (its Jacobian's condition is the square root), into orbits
+    // whose other multipliers single shooting's monodromy cannot resolve
+    // (1e-16 of the largest): gravity's zigzag-2 followed down from g = 1
+    // reached |mu| 3e15 in 1,700 orbits, three minutes, with 378 "period
+    // doublings" of noise on the way. Such a branch ends before its
+    // largest multiplier passes kLargestMultiplier (the special points
+    // before it kept).
+    if (!mirrors.empty() && point.largestMultiplier() > kLargestMultiplier) {
+      branch.stop = "stopped at " + describeValue(parameter, x[kD + 1]) +
+                    ": beyond it the largest multiplier passes " +
+                    util::roughNumberText(kLargestMultiplier);
+      return branch;
     }
     if ((x[kD + 1] - settings.to) * ((*next)[kD + 1] - settings.to) <= 0.0) {
       // On the chord; failing that, from the later point with p alone moved.

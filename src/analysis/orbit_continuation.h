@@ -122,8 +122,8 @@ OrbitGuess orbitNearCycleBranchPoint(const model::Parameters& base,
                                      double value, double amplitude);
 
 // The branch from (start, period), converged by shooting at base's value.
-// An orbit that is its own mirror image half a period on (the zigzag-2s) is
-// followed on that mirror's half-period map, whose solutions are the
+// An orbit that is its own mirror image half a period on under one mirror
+// (the zigzags) is followed on that mirror's half-period map, whose solutions are the
 // symmetric orbits alone: regular at the pitchfork of cycles that breaks
 // the mirror (a branch point: the half map's multiplier through -1), where
 // the full period's equations are singular and their corrector can take

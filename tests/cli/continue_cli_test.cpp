@@ -354,7 +354,7 @@ TEST(ContinueCli, FollowsAMirrorSymmetricOrbitsBranchPointInASecondParameter) {
              up.string());
   ASSERT_EQ(r.exitCode, 0) << r.err;
   ASSERT_EQ(r.out.rfind("branch-point model.h = ", 0), 0u) << r.out;
-  EXPECT_NEAR(std::stod(r.out.substr(23)), first.back().second, 2e-6) << r.out;
+  EXPECT_NEAR(std::stod(r.out.substr(23)), first.back().second, 1e-9) << r.out;
   const auto second = rowsOf(up);
   ASSERT_FALSE(second.empty());
   EXPECT_EQ(second.front().first, 3.9);
@@ -492,16 +492,16 @@ TEST(ContinueCli, RefusesWhatItCannotFollowWithOneLine) {
   }
 }
 
-// Ctrl-C stops continuation within a shooting: zigzag-1 followed from g = 1.2
-// down past its torus point is most of a minute of orbits of growing period;
-// stopped after 1.5 s it ends at once with the signal's exit code and
-// writes neither its table nor its points.
+// Ctrl-C stops continuation within a shooting: the reduced circular-drift
+// followed from g = 0.2 to its homoclinic end is over a minute of orbits of
+// growing period; stopped after 1.5 s it ends at once with the signal's
+// exit code and writes neither its table nor its points.
 TEST(ContinueCli, SigintStopsALongContinuationAndWritesNothing) {
   TempDir dir;
   const fs::path table = dir.path() / "branch.csv", points = dir.path() / "points.json";
   RunningSpp spp("continue " + std::string(SPP_SOURCE_DIR) +
-                 "/scenes/gravity/zigzag1.toml --set model.gamma=3 --set model.g=1.2 "
-                 "--param model.g --to 0.3 --table " +
+                 "/scenes/paper/fig10c_reduced_g0245132.toml --set model.g=0.2 "
+                 "--param model.g --to 0.25 --table " +
                  table.string() + " --points " + points.string());
   std::this_thread::sleep_for(std::chrono::milliseconds(1500));
   const auto asked = std::chrono::steady_clock::now();
