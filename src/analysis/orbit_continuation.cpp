@@ -798,9 +798,10 @@ OrbitBranch continueBranch(const model::Parameters& base, const model::Parameter
   if constexpr (requires { Flow::kMirrors; }) {
     mirrors = mirrorsOf(orbits, typename Flow::U(x.template head<kD>()), x[kD], x[kD + 1]);
   }
-  // One mirror only: an orbit that keeps two lies in the plane their product
-  // keeps, and a pitchfork out of that plane would keep the first half map's
-  // multiplier at a double root of branchPointTest (no change of sign).
+  // One mirror only: of an orbit that keeps two, a pitchfork that keeps the
+  // first and breaks the other is a branch point of the first's half map
+  // too, singular there as the full period's equations are, and its
+  // multiplier there is +1, where branchPointTest does not vanish.
   if (mirrors.size() > 1) mirrors.clear();
   if (!mirrors.empty()) {
     orbits.setMirror(mirrors.front());

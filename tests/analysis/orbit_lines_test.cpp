@@ -54,7 +54,7 @@ TEST(OrbitLines, TheZigzag1TorusPointFollowedInGamma) {
 // Asked to stop at its first torus point (settings.stopAt), the branch of
 // the test above ends there, the point its last, though `to` lies far
 // beyond (below the torus the orbit's period grows, and its branch runs on
-// to g = 0.4031, where its largest multiplier reaches 1e6).
+// to g = 0.4031, where it stops short of a largest multiplier of 1e6).
 TEST(OrbitLines, ABranchAskedToStopAtItsFirstTorusEndsThere) {
   const model::Parameters p = test::params(3.0, 0.2, 1.2);
   const OrbitBranch b = continueOrbit(p, parameter("g"), settled(p, 0.5, 0.1, 0.1), 8.4,
