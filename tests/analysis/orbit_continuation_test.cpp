@@ -9,6 +9,7 @@
 #include "analysis/stability.h"
 #include "model/parameter_list.h"
 #include "simulation/run.h"
+#include "support/direct_flow.h"
 #include "support/parameters.h"
 
 // Continuation of periodic orbits by shooting, against direct simulation:
@@ -22,17 +23,7 @@ struct Attractor {
   double period;
 };
 Attractor attractorOf(const model::Parameters& p, double vx, double vy) {
-  simulation::RunSpec run;
-  run.parameters = p;
-  run.initial.v = {vx, vy};
-  run.initial.S = {0.1, 0.0};
-  run.time.transient = 2000.0;
-  run.time.duration = 0.0;
-  simulation::RunCallbacks callbacks;
-  Attractor a{};
-  callbacks.onSample = [&](const simulation::Sample& s) { a.state << s.v1, s.v2, s.s11, s.s12; };
-  simulation::run(run, 1.0, callbacks);
-  return a;
+  return {test::settled(p, vx, vy, 0.1, 2000.0), 0.0};
 }
 
 TEST(OrbitContinuation, TheZigzag1OrbitsPeriodAndStabilityAgreeWithSimulation) {
